@@ -1,0 +1,41 @@
+//! `toonvk`: render OBJ models as cartoons and technical illustrations, on any Vulkan
+//! device including lavapipe (no GPU, no display).
+
+mod cli;
+mod devices_cmd;
+mod render_cmd;
+
+use std::process::ExitCode;
+
+use clap::Parser;
+
+fn main() -> ExitCode {
+    env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("warn"))
+        .format_timestamp(None)
+        .init();
+    let cli = cli::Cli::parse();
+    let validate = cli::validation_requested();
+    let result = match &cli.command {
+        Some(cli::Command::Render(args)) => render_cmd::run(args, validate),
+        Some(cli::Command::Devices(args)) => devices_cmd::run(args, validate),
+        Some(cli::Command::Passes(args)) => render_cmd::print_passes(args, validate),
+        None => render_cmd::run(&cli::RenderArgs::default_args(), validate),
+    };
+    match result {
+        Ok(messages) if messages.is_empty() => ExitCode::SUCCESS,
+        Ok(messages) => {
+            eprintln!(
+                "error: the validation layer reported {} message(s):",
+                messages.len()
+            );
+            for m in &messages {
+                eprintln!("  {m}");
+            }
+            ExitCode::from(3)
+        }
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}

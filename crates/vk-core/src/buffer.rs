@@ -1,0 +1,157 @@
+//! Buffers backed by gpu-allocator memory, and staging uploads.
+//!
+//! GL equivalent: `glGenBuffers` + `glBufferData`. In Vulkan the buffer, its memory and the
+//! copy into device-local memory are three explicit steps.
+
+use std::sync::Arc;
+
+use ash::vk;
+use gpu_allocator::vulkan::{Allocation, AllocationCreateDesc, AllocationScheme};
+use gpu_allocator::MemoryLocation;
+
+use crate::commands::OneShot;
+use crate::device::Device;
+use crate::error::{Check, Result, VkError};
+
+/// A `VkBuffer` with its memory.
+pub struct Buffer {
+    device: Arc<Device>,
+    buffer: vk::Buffer,
+    allocation: Option<Allocation>,
+    size: u64,
+}
+
+impl Buffer {
+    /// Creates a buffer of `size` bytes in `location` (GpuOnly, CpuToGpu, GpuToCpu).
+    pub fn new(
+        device: &Arc<Device>,
+        name: &str,
+        size: u64,
+        usage: vk::BufferUsageFlags,
+        location: MemoryLocation,
+    ) -> Result<Self> {
+        let size = size.max(4);
+        let info = vk::BufferCreateInfo::default()
+            .size(size)
+            .usage(usage)
+            .sharing_mode(vk::SharingMode::EXCLUSIVE);
+        let raw = device.raw();
+        // SAFETY: valid device and create info.
+        let buffer = unsafe { raw.create_buffer(&info, None) }.check("vkCreateBuffer")?;
+        // SAFETY: `buffer` was just created on this device.
+        let requirements = unsafe { raw.get_buffer_memory_requirements(buffer) };
+        let allocation = device.allocator().allocate(&AllocationCreateDesc {
+            name,
+            requirements,
+            location,
+            linear: true,
+            allocation_scheme: AllocationScheme::GpuAllocatorManaged,
+        });
+        let allocation = match allocation {
+            Ok(a) => a,
+            Err(e) => {
+                // SAFETY: the buffer is unused and not bound.
+                unsafe { raw.destroy_buffer(buffer, None) };
+                return Err(e.into());
+            }
+        };
+        let this = Self {
+            device: device.clone(),
+            buffer,
+            allocation: Some(allocation),
+            size,
+        };
+        let a = this.allocation.as_ref().expect("set above");
+        // SAFETY: the allocation satisfies `requirements` and is bound to nothing else; on
+        // failure `this` is dropped, which frees both.
+        unsafe { raw.bind_buffer_memory(buffer, a.memory(), a.offset()) }
+            .check("vkBindBufferMemory")?;
+        Ok(this)
+    }
+
+    /// Creates a GPU-only buffer holding `data`, uploaded through a staging buffer.
+    pub fn with_data(
+        device: &Arc<Device>,
+        name: &str,
+        data: &[u8],
+        usage: vk::BufferUsageFlags,
+    ) -> Result<Self> {
+        let buffer = Self::new(
+            device,
+            name,
+            data.len() as u64,
+            usage | vk::BufferUsageFlags::TRANSFER_DST,
+            MemoryLocation::GpuOnly,
+        )?;
+        let mut staging = Self::new(
+            device,
+            "staging",
+            data.len() as u64,
+            vk::BufferUsageFlags::TRANSFER_SRC,
+            MemoryLocation::CpuToGpu,
+        )?;
+        staging.write(0, data)?;
+        let once = OneShot::begin(device)?;
+        let region = vk::BufferCopy::default().size(data.len() as u64);
+        // SAFETY: both buffers are alive until the submission below has completed.
+        unsafe {
+            device
+                .raw()
+                .cmd_copy_buffer(once.cmd(), staging.raw(), buffer.raw(), &[region])
+        };
+        once.submit_and_wait()?;
+        Ok(buffer)
+    }
+
+    /// The raw handle.
+    pub fn raw(&self) -> vk::Buffer {
+        self.buffer
+    }
+
+    /// Size in bytes.
+    pub fn size(&self) -> u64 {
+        self.size
+    }
+
+    /// Copies `data` into a host-visible buffer at `offset`.
+    pub fn write(&mut self, offset: usize, data: &[u8]) -> Result<()> {
+        let slice = self.mapped_mut()?;
+        let end = offset + data.len();
+        if end > slice.len() {
+            return Err(VkError::Unsupported(format!(
+                "write of {} bytes at {offset} past a {}-byte buffer",
+                data.len(),
+                slice.len()
+            )));
+        }
+        slice[offset..end].copy_from_slice(data);
+        Ok(())
+    }
+
+    /// The mapped bytes of a host-visible buffer.
+    pub fn mapped(&self) -> Result<&[u8]> {
+        self.allocation
+            .as_ref()
+            .and_then(|a| a.mapped_slice())
+            .ok_or_else(|| VkError::Unsupported("buffer is not host visible".into()))
+    }
+
+    /// The mapped bytes of a host-visible buffer, writable.
+    pub fn mapped_mut(&mut self) -> Result<&mut [u8]> {
+        self.allocation
+            .as_mut()
+            .and_then(|a| a.mapped_slice_mut())
+            .ok_or_else(|| VkError::Unsupported("buffer is not host visible".into()))
+    }
+}
+
+impl Drop for Buffer {
+    fn drop(&mut self) {
+        if let Some(allocation) = self.allocation.take() {
+            let _ = self.device.allocator().free(allocation);
+        }
+        // SAFETY: owners make sure the GPU is done with the buffer (one-shot submissions wait,
+        // frame resources are fenced) before dropping it.
+        unsafe { self.device.raw().destroy_buffer(self.buffer, None) };
+    }
+}

@@ -1,0 +1,244 @@
+//! Command pools, one-shot submissions, fences, semaphores and image barriers.
+//!
+//! GL equivalent: GL records nothing; every call executes "now" on an implicit queue, and
+//! the driver inserts the hazards' barriers itself. Here commands are recorded into a
+//! command buffer, submitted, and waited on with a fence, and layout transitions and memory
+//! dependencies are written out as barriers (synchronization2).
+
+use std::sync::Arc;
+
+use ash::vk;
+
+use crate::device::Device;
+use crate::error::{Check, Result};
+
+/// A command pool on the device's queue family.
+pub struct CommandPool {
+    device: Arc<Device>,
+    pool: vk::CommandPool,
+}
+
+impl CommandPool {
+    /// Creates a pool whose buffers can be reset one by one.
+    pub fn new(device: &Arc<Device>) -> Result<Self> {
+        let info = vk::CommandPoolCreateInfo::default()
+            .flags(vk::CommandPoolCreateFlags::RESET_COMMAND_BUFFER)
+            .queue_family_index(device.queue_family());
+        // SAFETY: valid device and create info.
+        let pool = unsafe { device.raw().create_command_pool(&info, None) }
+            .check("vkCreateCommandPool")?;
+        Ok(Self {
+            device: device.clone(),
+            pool,
+        })
+    }
+
+    /// Allocates `count` primary command buffers (freed with the pool).
+    pub fn allocate(&self, count: u32) -> Result<Vec<vk::CommandBuffer>> {
+        let info = vk::CommandBufferAllocateInfo::default()
+            .command_pool(self.pool)
+            .level(vk::CommandBufferLevel::PRIMARY)
+            .command_buffer_count(count);
+        // SAFETY: valid pool; external sync: the pool is used from one thread at a time (&self
+        // is not Sync-shared across threads by the renderer).
+        unsafe { self.device.raw().allocate_command_buffers(&info) }
+            .check("vkAllocateCommandBuffers")
+    }
+}
+
+impl Drop for CommandPool {
+    fn drop(&mut self) {
+        // SAFETY: owners wait for their submissions before dropping the pool.
+        unsafe { self.device.raw().destroy_command_pool(self.pool, None) };
+    }
+}
+
+/// A fence (GL: `glFenceSync`/`glClientWaitSync`).
+pub struct Fence {
+    device: Arc<Device>,
+    fence: vk::Fence,
+}
+
+impl Fence {
+    /// Creates a fence, optionally already signalled.
+    pub fn new(device: &Arc<Device>, signaled: bool) -> Result<Self> {
+        let flags = if signaled {
+            vk::FenceCreateFlags::SIGNALED
+        } else {
+            vk::FenceCreateFlags::empty()
+        };
+        // SAFETY: valid device.
+        let fence = unsafe {
+            device
+                .raw()
+                .create_fence(&vk::FenceCreateInfo::default().flags(flags), None)
+        }
+        .check("vkCreateFence")?;
+        Ok(Self {
+            device: device.clone(),
+            fence,
+        })
+    }
+
+    /// The raw handle.
+    pub fn raw(&self) -> vk::Fence {
+        self.fence
+    }
+
+    /// Waits without a timeout (lavapipe can be slow; a short timeout is a false failure).
+    pub fn wait(&self) -> Result<()> {
+        // SAFETY: valid fence of this device.
+        unsafe {
+            self.device
+                .raw()
+                .wait_for_fences(&[self.fence], true, u64::MAX)
+        }
+        .check("vkWaitForFences")
+    }
+
+    /// Resets to unsignalled.
+    pub fn reset(&self) -> Result<()> {
+        // SAFETY: valid fence, not in use by a pending submission (callers wait first).
+        unsafe { self.device.raw().reset_fences(&[self.fence]) }.check("vkResetFences")
+    }
+}
+
+impl Drop for Fence {
+    fn drop(&mut self) {
+        // SAFETY: owners wait for the fence's submission before dropping it.
+        unsafe { self.device.raw().destroy_fence(self.fence, None) };
+    }
+}
+
+/// A binary semaphore (GPU-to-GPU ordering; no GL counterpart).
+pub struct Semaphore {
+    device: Arc<Device>,
+    semaphore: vk::Semaphore,
+}
+
+impl Semaphore {
+    /// Creates a binary semaphore.
+    pub fn new(device: &Arc<Device>) -> Result<Self> {
+        // SAFETY: valid device.
+        let semaphore = unsafe {
+            device
+                .raw()
+                .create_semaphore(&vk::SemaphoreCreateInfo::default(), None)
+        }
+        .check("vkCreateSemaphore")?;
+        Ok(Self {
+            device: device.clone(),
+            semaphore,
+        })
+    }
+
+    /// The raw handle.
+    pub fn raw(&self) -> vk::Semaphore {
+        self.semaphore
+    }
+}
+
+impl Drop for Semaphore {
+    fn drop(&mut self) {
+        // SAFETY: owners wait for the device before dropping semaphores.
+        unsafe { self.device.raw().destroy_semaphore(self.semaphore, None) };
+    }
+}
+
+/// Records into a fresh command buffer, submits it and waits: for uploads and read-backs.
+pub struct OneShot {
+    device: Arc<Device>,
+    pool: CommandPool,
+    cmd: vk::CommandBuffer,
+}
+
+impl OneShot {
+    /// Begins recording.
+    pub fn begin(device: &Arc<Device>) -> Result<Self> {
+        let pool = CommandPool::new(device)?;
+        let cmd = pool.allocate(1)?[0];
+        let begin = vk::CommandBufferBeginInfo::default()
+            .flags(vk::CommandBufferUsageFlags::ONE_TIME_SUBMIT);
+        // SAFETY: freshly allocated command buffer.
+        unsafe { device.raw().begin_command_buffer(cmd, &begin) }.check("vkBeginCommandBuffer")?;
+        Ok(Self {
+            device: device.clone(),
+            pool,
+            cmd,
+        })
+    }
+
+    /// The command buffer being recorded.
+    pub fn cmd(&self) -> vk::CommandBuffer {
+        self.cmd
+    }
+
+    /// Ends, submits and waits for completion.
+    pub fn submit_and_wait(self) -> Result<()> {
+        submit_and_wait(&self.device, self.cmd)?;
+        drop(self.pool);
+        Ok(())
+    }
+}
+
+/// Ends `cmd`, submits it alone, and waits for it with a fence.
+pub fn submit_and_wait(device: &Arc<Device>, cmd: vk::CommandBuffer) -> Result<()> {
+    let raw = device.raw();
+    // SAFETY: `cmd` is in the recording state.
+    unsafe { raw.end_command_buffer(cmd) }.check("vkEndCommandBuffer")?;
+    let fence = Fence::new(device, false)?;
+    let cmds = [vk::CommandBufferSubmitInfo::default().command_buffer(cmd)];
+    let submit = vk::SubmitInfo2::default().command_buffer_infos(&cmds);
+    {
+        let queue = device.queue();
+        // SAFETY: the queue is locked; `cmd` is executable; the fence is unsignalled.
+        unsafe { raw.queue_submit2(*queue, &[submit], fence.raw()) }.check("vkQueueSubmit2")?;
+    }
+    fence.wait()
+}
+
+/// One image layout transition with its memory dependency (synchronization2).
+#[derive(Clone, Copy, Debug)]
+pub struct ImageBarrier {
+    /// Layout before.
+    pub old_layout: vk::ImageLayout,
+    /// Layout after.
+    pub new_layout: vk::ImageLayout,
+    /// Stages that must finish first.
+    pub src_stage: vk::PipelineStageFlags2,
+    /// Writes that must be made available.
+    pub src_access: vk::AccessFlags2,
+    /// Stages that wait.
+    pub dst_stage: vk::PipelineStageFlags2,
+    /// Accesses that must see the writes.
+    pub dst_access: vk::AccessFlags2,
+}
+
+/// Records `barrier` for all mips and layers of `image` with `aspect`.
+pub fn image_barrier(
+    device: &Device,
+    cmd: vk::CommandBuffer,
+    image: vk::Image,
+    aspect: vk::ImageAspectFlags,
+    barrier: ImageBarrier,
+) {
+    let b = [vk::ImageMemoryBarrier2::default()
+        .src_stage_mask(barrier.src_stage)
+        .src_access_mask(barrier.src_access)
+        .dst_stage_mask(barrier.dst_stage)
+        .dst_access_mask(barrier.dst_access)
+        .old_layout(barrier.old_layout)
+        .new_layout(barrier.new_layout)
+        .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
+        .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
+        .image(image)
+        .subresource_range(
+            vk::ImageSubresourceRange::default()
+                .aspect_mask(aspect)
+                .level_count(vk::REMAINING_MIP_LEVELS)
+                .layer_count(vk::REMAINING_ARRAY_LAYERS),
+        )];
+    let dep = vk::DependencyInfo::default().image_memory_barriers(&b);
+    // SAFETY: `cmd` is recording and `image` is a live image of this device.
+    unsafe { device.raw().cmd_pipeline_barrier2(cmd, &dep) };
+}

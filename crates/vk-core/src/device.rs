@@ -1,0 +1,433 @@
+//! Physical-device listing and choice, the logical device, its queue and its allocator.
+//!
+//! GL equivalent: none; a GL context comes with one implicit device. Here the renderer
+//! picks one explicitly and enables, one by one, the features its passes rely on:
+//! `wideLines` (what makes `glLineWidth(5)` legal), `fillModeNonSolid`
+//! (`glPolygonMode(GL_LINE)`), `depthBiasClamp` and `samplerAnisotropy`.
+
+use std::ffi::CStr;
+use std::mem::ManuallyDrop;
+use std::sync::{Arc, Mutex, MutexGuard};
+
+use ash::vk;
+use gpu_allocator::vulkan::{Allocator, AllocatorCreateDesc};
+
+use crate::error::{Check, Result, VkError};
+use crate::instance::Instance;
+
+/// How to choose the physical device.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub enum DeviceChoice {
+    /// Discrete GPU first, then integrated, virtual, CPU (lavapipe), other.
+    #[default]
+    Auto,
+    /// The first device (in the order of `Auto`) whose name contains this, ignoring case.
+    NameContains(String),
+    /// The first device with this driver, e.g. `vk::DriverId::MESA_LLVMPIPE` for lavapipe.
+    Driver(vk::DriverId),
+}
+
+impl DeviceChoice {
+    /// `--device NAME` if given, else `TOONVK_DEVICE`, else automatic. `driver:NAME`
+    /// selects by driver id instead of device name (see [`DeviceChoice::parse`]).
+    pub fn from_name_or_env(name: Option<&str>) -> Self {
+        match name.map(str::to_owned).or_else(|| {
+            std::env::var("TOONVK_DEVICE")
+                .ok()
+                .filter(|s| !s.is_empty())
+        }) {
+            Some(n) => Self::parse(&n),
+            None => DeviceChoice::Auto,
+        }
+    }
+
+    /// `driver:lavapipe` (or `llvmpipe`, `radv`, `anv`, `nvidia`, `amd`) picks by driver id;
+    /// anything else is a device-name substring.
+    pub fn parse(spec: &str) -> Self {
+        if let Some(driver) = spec.strip_prefix("driver:") {
+            let id = match driver.to_lowercase().as_str() {
+                "lavapipe" | "llvmpipe" => Some(vk::DriverId::MESA_LLVMPIPE),
+                "radv" => Some(vk::DriverId::MESA_RADV),
+                "anv" | "intel" => Some(vk::DriverId::INTEL_OPEN_SOURCE_MESA),
+                "nvidia" => Some(vk::DriverId::NVIDIA_PROPRIETARY),
+                "amd" => Some(vk::DriverId::AMD_PROPRIETARY),
+                _ => None,
+            };
+            if let Some(id) = id {
+                return DeviceChoice::Driver(id);
+            }
+        }
+        DeviceChoice::NameContains(spec.to_owned())
+    }
+}
+
+/// The optional features the renderer uses, as the device reports them.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct RendererFeatures {
+    /// Lines wider than one pixel (`glLineWidth` > 1).
+    pub wide_lines: bool,
+    /// `polygonMode` LINE and POINT (`glPolygonMode`).
+    pub fill_mode_non_solid: bool,
+    /// A non-zero depth-bias clamp.
+    pub depth_bias_clamp: bool,
+    /// Anisotropic texture filtering.
+    pub sampler_anisotropy: bool,
+}
+
+/// What the renderer needs to know about one physical device.
+#[derive(Clone, Debug)]
+pub struct PhysicalDeviceInfo {
+    /// The handle (valid while the instance lives).
+    pub handle: vk::PhysicalDevice,
+    /// `deviceName`.
+    pub name: String,
+    /// Discrete, integrated, CPU, ...
+    pub device_type: vk::PhysicalDeviceType,
+    /// The driver id (e.g. `MESA_LLVMPIPE`).
+    pub driver_id: vk::DriverId,
+    /// Driver name and info strings.
+    pub driver: String,
+    /// The device's Vulkan version.
+    pub api_version: u32,
+    /// The optional features present.
+    pub features: RendererFeatures,
+    /// Whether dynamic rendering and synchronization2 are present (required).
+    pub has_core_13_features: bool,
+    /// `lineWidthRange`.
+    pub line_width_range: [f32; 2],
+    /// `lineWidthGranularity`.
+    pub line_width_granularity: f32,
+    /// Nanoseconds per timestamp tick.
+    pub timestamp_period: f32,
+    /// Whether the graphics queue supports timestamps.
+    pub timestamps: bool,
+    /// Highest MSAA sample count usable for colour and depth together, capped at 4.
+    pub msaa_samples: vk::SampleCountFlags,
+    /// Maximum sampler anisotropy.
+    pub max_anisotropy: f32,
+    /// `optimalBufferCopyRowPitchAlignment`.
+    pub row_pitch_alignment: u64,
+    /// A queue family with graphics and compute, if any.
+    pub graphics_family: Option<u32>,
+}
+
+impl PhysicalDeviceInfo {
+    /// Whether the renderer can run on this device at all.
+    pub fn usable(&self) -> bool {
+        self.api_version >= vk::API_VERSION_1_3
+            && self.has_core_13_features
+            && self.graphics_family.is_some()
+    }
+
+    /// The order of automatic choice: lower is preferred.
+    fn rank(&self) -> u32 {
+        match self.device_type {
+            vk::PhysicalDeviceType::DISCRETE_GPU => 0,
+            vk::PhysicalDeviceType::INTEGRATED_GPU => 1,
+            vk::PhysicalDeviceType::VIRTUAL_GPU => 2,
+            vk::PhysicalDeviceType::CPU => 3,
+            _ => 4,
+        }
+    }
+
+    /// `major.minor.patch` of the device's API version.
+    pub fn api_version_string(&self) -> String {
+        format!(
+            "{}.{}.{}",
+            vk::api_version_major(self.api_version),
+            vk::api_version_minor(self.api_version),
+            vk::api_version_patch(self.api_version)
+        )
+    }
+}
+
+/// Lists every physical device with the facts the renderer cares about.
+pub fn enumerate(instance: &Instance) -> Result<Vec<PhysicalDeviceInfo>> {
+    let raw = instance.raw();
+    // SAFETY: valid instance.
+    let handles =
+        unsafe { raw.enumerate_physical_devices() }.check("vkEnumeratePhysicalDevices")?;
+    let mut out = Vec::new();
+    for handle in handles {
+        let mut driver = vk::PhysicalDeviceDriverProperties::default();
+        let mut props2 = vk::PhysicalDeviceProperties2::default().push_next(&mut driver);
+        // SAFETY: valid handle; the chain points to locals.
+        unsafe { raw.get_physical_device_properties2(handle, &mut props2) };
+        let props = props2.properties;
+        let mut f13 = vk::PhysicalDeviceVulkan13Features::default();
+        let mut features2 = vk::PhysicalDeviceFeatures2::default().push_next(&mut f13);
+        // SAFETY: valid handle; the chain points to locals.
+        unsafe { raw.get_physical_device_features2(handle, &mut features2) };
+        let f = features2.features;
+        let has_core_13_features =
+            f13.dynamic_rendering == vk::TRUE && f13.synchronization2 == vk::TRUE;
+        // SAFETY: valid handle.
+        let families = unsafe { raw.get_physical_device_queue_family_properties(handle) };
+        let wanted = vk::QueueFlags::GRAPHICS | vk::QueueFlags::COMPUTE;
+        let graphics_family = families
+            .iter()
+            .position(|q| q.queue_flags.contains(wanted))
+            .map(|i| i as u32);
+        let timestamps = graphics_family
+            .map(|i| families[i as usize].timestamp_valid_bits > 0)
+            .unwrap_or(false);
+        let counts = props.limits.framebuffer_color_sample_counts
+            & props.limits.framebuffer_depth_sample_counts;
+        let msaa_samples = if counts.contains(vk::SampleCountFlags::TYPE_4) {
+            vk::SampleCountFlags::TYPE_4
+        } else {
+            vk::SampleCountFlags::TYPE_1
+        };
+        let name = text(props.device_name_as_c_str());
+        let driver_name = format!(
+            "{} {}",
+            text(driver.driver_name_as_c_str()),
+            text(driver.driver_info_as_c_str())
+        );
+        out.push(PhysicalDeviceInfo {
+            handle,
+            name,
+            device_type: props.device_type,
+            driver_id: driver.driver_id,
+            driver: driver_name.trim().to_owned(),
+            api_version: props.api_version,
+            features: RendererFeatures {
+                wide_lines: f.wide_lines == vk::TRUE,
+                fill_mode_non_solid: f.fill_mode_non_solid == vk::TRUE,
+                depth_bias_clamp: f.depth_bias_clamp == vk::TRUE,
+                sampler_anisotropy: f.sampler_anisotropy == vk::TRUE,
+            },
+            has_core_13_features,
+            line_width_range: props.limits.line_width_range,
+            line_width_granularity: props.limits.line_width_granularity,
+            timestamp_period: props.limits.timestamp_period,
+            timestamps: timestamps && props.limits.timestamp_compute_and_graphics == vk::TRUE,
+            msaa_samples,
+            max_anisotropy: props.limits.max_sampler_anisotropy,
+            row_pitch_alignment: props.limits.optimal_buffer_copy_row_pitch_alignment.max(1),
+            graphics_family,
+        });
+    }
+    Ok(out)
+}
+
+/// A fixed-size string field of a Vulkan struct, as text.
+fn text<E>(field: std::result::Result<&CStr, E>) -> String {
+    field
+        .map(|c| c.to_string_lossy().into_owned())
+        .unwrap_or_default()
+}
+
+/// Picks a device from `list` (as returned by [`enumerate`]); returns its index.
+pub fn choose(list: &[PhysicalDeviceInfo], choice: &DeviceChoice) -> Result<usize> {
+    let mut order: Vec<usize> = (0..list.len()).filter(|&i| list[i].usable()).collect();
+    order.sort_by_key(|&i| list[i].rank());
+    let names = || {
+        list.iter()
+            .map(|d| {
+                let note = if d.usable() {
+                    ""
+                } else {
+                    " (not usable: needs Vulkan 1.3)"
+                };
+                format!("'{}'{}", d.name, note)
+            })
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    if list.is_empty() {
+        return Err(VkError::NoDevice(
+            "no Vulkan device found; install a driver (Debian: apt install mesa-vulkan-drivers for lavapipe)".into(),
+        ));
+    }
+    let found = match choice {
+        DeviceChoice::Auto => order.first().copied(),
+        DeviceChoice::NameContains(s) => {
+            let s = s.to_lowercase();
+            order
+                .iter()
+                .copied()
+                .find(|&i| list[i].name.to_lowercase().contains(&s))
+        }
+        DeviceChoice::Driver(id) => order.iter().copied().find(|&i| list[i].driver_id == *id),
+    };
+    found.ok_or_else(|| {
+        let what = match choice {
+            DeviceChoice::Auto => "no usable Vulkan device".to_owned(),
+            DeviceChoice::NameContains(s) => format!("no usable Vulkan device name contains '{s}'"),
+            DeviceChoice::Driver(id) => format!("no usable Vulkan device has driver {id:?}"),
+        };
+        VkError::NoDevice(format!("{what}; devices: {}", names()))
+    })
+}
+
+/// What to create the logical device with.
+#[derive(Clone, Debug, Default)]
+pub struct DeviceDesc {
+    /// Which physical device.
+    pub choice: DeviceChoice,
+    /// Extra device extensions (`VK_KHR_swapchain` for a window).
+    pub extensions: Vec<&'static CStr>,
+}
+
+/// The logical device with one graphics+compute queue and the memory allocator.
+pub struct Device {
+    instance: Arc<Instance>,
+    info: PhysicalDeviceInfo,
+    device: ash::Device,
+    queue: Mutex<vk::Queue>,
+    queue_family: u32,
+    enabled: RendererFeatures,
+    allocator: ManuallyDrop<Mutex<Allocator>>,
+}
+
+impl Device {
+    /// Chooses a physical device and creates the logical device on it.
+    pub fn new(instance: Arc<Instance>, desc: &DeviceDesc) -> Result<Arc<Self>> {
+        let list = enumerate(&instance)?;
+        let info = list[choose(&list, &desc.choice)?].clone();
+        let queue_family = info
+            .graphics_family
+            .expect("usable devices have a graphics queue");
+        let enabled = info.features;
+        if !enabled.wide_lines {
+            log::warn!(
+                "'{}' has no wideLines: outlines and lines are drawn 1 px wide",
+                info.name
+            );
+        }
+        if !enabled.fill_mode_non_solid {
+            log::warn!(
+                "'{}' has no fillModeNonSolid: the back-face line outline is unavailable",
+                info.name
+            );
+        }
+        let features = vk::PhysicalDeviceFeatures::default()
+            .wide_lines(enabled.wide_lines)
+            .fill_mode_non_solid(enabled.fill_mode_non_solid)
+            .depth_bias_clamp(enabled.depth_bias_clamp)
+            .sampler_anisotropy(enabled.sampler_anisotropy);
+        let mut f13 = vk::PhysicalDeviceVulkan13Features::default()
+            .dynamic_rendering(true)
+            .synchronization2(true);
+        let priorities = [1.0f32];
+        let queues = [vk::DeviceQueueCreateInfo::default()
+            .queue_family_index(queue_family)
+            .queue_priorities(&priorities)];
+        let extensions: Vec<_> = desc.extensions.iter().map(|e| e.as_ptr()).collect();
+        let create = vk::DeviceCreateInfo::default()
+            .queue_create_infos(&queues)
+            .enabled_extension_names(&extensions)
+            .enabled_features(&features)
+            .push_next(&mut f13);
+        // SAFETY: valid physical device; all pointers refer to locals that outlive the call.
+        let device = unsafe { instance.raw().create_device(info.handle, &create, None) }
+            .check("vkCreateDevice")?;
+        // SAFETY: the family and index were requested in `create`.
+        let queue = unsafe { device.get_device_queue(queue_family, 0) };
+        let allocator = Allocator::new(&AllocatorCreateDesc {
+            instance: instance.raw().clone(),
+            device: device.clone(),
+            physical_device: info.handle,
+            debug_settings: Default::default(),
+            buffer_device_address: false,
+            allocation_sizes: Default::default(),
+        })?;
+        log::info!("device: {} ({})", info.name, info.driver);
+        Ok(Arc::new(Self {
+            instance,
+            info,
+            device,
+            queue: Mutex::new(queue),
+            queue_family,
+            enabled,
+            allocator: ManuallyDrop::new(Mutex::new(allocator)),
+        }))
+    }
+
+    /// The ash device (function table and handle).
+    pub fn raw(&self) -> &ash::Device {
+        &self.device
+    }
+
+    /// The instance this device was created from.
+    pub fn instance(&self) -> &Arc<Instance> {
+        &self.instance
+    }
+
+    /// Facts about the physical device.
+    pub fn info(&self) -> &PhysicalDeviceInfo {
+        &self.info
+    }
+
+    /// The optional features that were enabled.
+    pub fn features(&self) -> RendererFeatures {
+        self.enabled
+    }
+
+    /// The queue family of [`Device::queue`].
+    pub fn queue_family(&self) -> u32 {
+        self.queue_family
+    }
+
+    /// The graphics queue; hold the guard while submitting (queues need external sync).
+    pub fn queue(&self) -> MutexGuard<'_, vk::Queue> {
+        self.queue.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    /// The memory allocator.
+    pub fn allocator(&self) -> MutexGuard<'_, Allocator> {
+        self.allocator.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    /// A line width the device can draw: clamped to the range, rounded to the granularity,
+    /// and 1 when `wideLines` is absent.
+    pub fn clamp_line_width(&self, width: f32) -> f32 {
+        if !self.enabled.wide_lines {
+            return 1.0;
+        }
+        let [lo, hi] = self.info.line_width_range;
+        let g = self.info.line_width_granularity.max(f32::EPSILON);
+        let w = width.clamp(lo, hi);
+        (lo + ((w - lo) / g).round() * g).clamp(lo, hi)
+    }
+
+    /// Waits until the device is idle.
+    pub fn wait_idle(&self) -> Result<()> {
+        let _queue = self.queue();
+        // SAFETY: valid device; the queue lock keeps other threads from submitting meanwhile.
+        unsafe { self.device.device_wait_idle() }.check("vkDeviceWaitIdle")
+    }
+
+    /// Formats from `candidates` usable as a depth attachment, first match wins.
+    pub fn find_depth_format(&self, candidates: &[vk::Format]) -> Result<vk::Format> {
+        for &format in candidates {
+            // SAFETY: valid physical device.
+            let props = unsafe {
+                self.instance
+                    .raw()
+                    .get_physical_device_format_properties(self.info.handle, format)
+            };
+            if props
+                .optimal_tiling_features
+                .contains(vk::FormatFeatureFlags::DEPTH_STENCIL_ATTACHMENT)
+            {
+                return Ok(format);
+            }
+        }
+        Err(VkError::Unsupported("no depth attachment format".into()))
+    }
+}
+
+impl Drop for Device {
+    fn drop(&mut self) {
+        // SAFETY: every object created from this device holds an Arc to it, so none is alive;
+        // waiting for idle makes sure no submitted work still uses them. The allocator frees
+        // its memory blocks before the device is destroyed.
+        unsafe {
+            let _ = self.device.device_wait_idle();
+            ManuallyDrop::drop(&mut self.allocator);
+            self.device.destroy_device(None);
+        }
+    }
+}

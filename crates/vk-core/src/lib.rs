@@ -1,0 +1,38 @@
+//! `vk-core`: the Vulkan layer of toonvk.
+//!
+//! Every Vulkan object the renderer uses is owned by a Rust value from this crate whose
+//! `Drop` destroys it, and every `unsafe` block of the project lives here, each with a
+//! `// SAFETY:` line. Objects hold an `Arc<Device>`, so the device (and the instance behind
+//! it) outlive everything created from them; destruction order follows from ownership.
+//!
+//! One concept per file:
+//! - [`instance`]: loader, instance, validation layer and its debug-utils messenger
+//! - [`validation`]: where validation messages go (log, and a sink tests check)
+//! - [`device`]: physical-device listing and choice, logical device, queue, features
+//! - [`buffer`], [`image`]: memory-backed resources through gpu-allocator
+//! - [`commands`]: command pool, one-shot submissions, barriers
+//! - [`descriptors`]: descriptor set layouts, pools and sets
+//! - [`shader`]: shader modules from SPIR-V
+//! - [`pipeline`]: graphics pipelines described as plain, printable data
+//! - [`target`]: the offscreen colour + depth target with MSAA resolve, and read-back
+//! - [`record`]: the safe wrapper for recording draw commands (`vkCmd*`)
+//! - [`query`]: GPU timestamp queries
+
+pub mod buffer;
+pub mod commands;
+pub mod descriptors;
+pub mod device;
+pub mod error;
+pub mod image;
+pub mod instance;
+pub mod pipeline;
+pub mod query;
+pub mod record;
+pub mod shader;
+pub mod target;
+pub mod validation;
+
+pub use ash;
+pub use ash::vk;
+pub use error::{Result, VkError};
+pub use gpu_allocator::MemoryLocation;

@@ -1,0 +1,367 @@
+//! Graphics pipelines described as plain data.
+//!
+//! A [`PipelineDesc`] holds every piece of fixed-function state a pass uses: the GL 3
+//! renderer set the same state with individual calls (`glPolygonMode`, `glCullFace`,
+//! `glLineWidth`, `glPolygonOffset`, `glDepthFunc`, `glBlendFunc`, `glVertexAttribPointer`)
+//! right before drawing. Vulkan bakes it into an immutable `VkPipeline`, apart from the
+//! states listed as dynamic. Because the description is data, `Display` prints exactly what
+//! a pass uses, and [`Pipeline::new`] is the only place that turns it into create-infos.
+
+use std::ffi::CStr;
+use std::fmt;
+use std::sync::Arc;
+
+use ash::vk;
+
+use crate::descriptors::DescriptorSetLayout;
+use crate::device::Device;
+use crate::error::{Check, Result, VkError};
+use crate::shader::ShaderModule;
+
+/// Depth bias (GL: `glEnable(GL_POLYGON_OFFSET_*)` + `glPolygonOffset(slope, constant)`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DepthBias {
+    /// `depthBiasConstantFactor`: multiples of the depth format's minimum resolvable step.
+    pub constant: f32,
+    /// `depthBiasSlopeFactor`: multiples of the polygon's maximum depth slope.
+    pub slope: f32,
+    /// `depthBiasClamp` (0 = no clamp; non-zero needs the `depthBiasClamp` feature).
+    pub clamp: f32,
+}
+
+/// Rasterization state (GL: `glPolygonMode`, `glCullFace`, `glFrontFace`, `glLineWidth`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RasterState {
+    /// FILL, LINE (needs `fillModeNonSolid`) or POINT.
+    pub polygon_mode: vk::PolygonMode,
+    /// Which faces are discarded.
+    pub cull_mode: vk::CullModeFlags,
+    /// Which winding is front-facing.
+    pub front_face: vk::FrontFace,
+    /// Line width when LINE_WIDTH is not dynamic (> 1 needs `wideLines`).
+    pub line_width: f32,
+    /// Depth bias, if enabled.
+    pub depth_bias: Option<DepthBias>,
+}
+
+/// Depth test state (GL: `glEnable(GL_DEPTH_TEST)`, `glDepthFunc`, `glDepthMask`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct DepthState {
+    /// Depth test on.
+    pub test: bool,
+    /// Depth writes on.
+    pub write: bool,
+    /// The comparison.
+    pub compare: vk::CompareOp,
+}
+
+/// Colour blending (GL: `glEnable(GL_BLEND)` + `glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct BlendState {
+    /// Straight-alpha "over" blending on.
+    pub alpha_blend: bool,
+}
+
+/// One vertex attribute (GL: `glVertexAttribPointer(location, …, offset)`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct VertexAttribute {
+    /// Shader input location.
+    pub location: u32,
+    /// Data format.
+    pub format: vk::Format,
+    /// Byte offset in the vertex.
+    pub offset: u32,
+}
+
+/// Vertex input: one interleaved binding (GL: the VAO's layout).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct VertexInput {
+    /// Bytes per vertex.
+    pub stride: u32,
+    /// The attributes the vertex shader consumes.
+    pub attributes: Vec<VertexAttribute>,
+}
+
+/// Everything needed to build one graphics pipeline.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PipelineDesc {
+    /// For messages and printing.
+    pub name: String,
+    /// Primitive topology (GL: the `mode` of `glDrawElements`).
+    pub topology: vk::PrimitiveTopology,
+    /// Vertex layout.
+    pub vertex_input: VertexInput,
+    /// Rasterization.
+    pub raster: RasterState,
+    /// Depth test.
+    pub depth: DepthState,
+    /// Blending.
+    pub blend: BlendState,
+    /// States set at record time with `vkCmdSet*`.
+    pub dynamic: Vec<vk::DynamicState>,
+    /// MSAA samples of the target.
+    pub samples: vk::SampleCountFlags,
+    /// Colour attachment format (dynamic rendering).
+    pub color_format: vk::Format,
+    /// Depth attachment format.
+    pub depth_format: vk::Format,
+}
+
+impl fmt::Display for PipelineDesc {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let r = &self.raster;
+        writeln!(f, "pipeline '{}'", self.name)?;
+        writeln!(f, "  inputAssembly.topology     = {:?}", self.topology)?;
+        writeln!(
+            f,
+            "  vertexInput.stride         = {} bytes",
+            self.vertex_input.stride
+        )?;
+        for a in &self.vertex_input.attributes {
+            writeln!(
+                f,
+                "  vertexInput.attribute[{}]   = {:?} at offset {}",
+                a.location, a.format, a.offset
+            )?;
+        }
+        writeln!(f, "  rasterization.polygonMode  = {:?}", r.polygon_mode)?;
+        writeln!(f, "  rasterization.cullMode     = {:?}", r.cull_mode)?;
+        writeln!(f, "  rasterization.frontFace    = {:?}", r.front_face)?;
+        if self.dynamic.contains(&vk::DynamicState::LINE_WIDTH) {
+            writeln!(
+                f,
+                "  rasterization.lineWidth    = dynamic (vkCmdSetLineWidth)"
+            )?;
+        } else {
+            writeln!(f, "  rasterization.lineWidth    = {}", r.line_width)?;
+        }
+        match r.depth_bias {
+            Some(b) => writeln!(
+                f,
+                "  rasterization.depthBias    = constant {} slope {} clamp {}{}",
+                b.constant,
+                b.slope,
+                b.clamp,
+                if self.dynamic.contains(&vk::DynamicState::DEPTH_BIAS) {
+                    " (dynamic: vkCmdSetDepthBias)"
+                } else {
+                    ""
+                }
+            )?,
+            None => writeln!(f, "  rasterization.depthBias    = off")?,
+        }
+        writeln!(
+            f,
+            "  depthStencil               = test {} write {} compare {:?}",
+            self.depth.test, self.depth.write, self.depth.compare
+        )?;
+        writeln!(
+            f,
+            "  colorBlend.alphaBlend      = {}",
+            self.blend.alpha_blend
+        )?;
+        writeln!(f, "  multisample.samples        = {:?}", self.samples)?;
+        writeln!(f, "  dynamic                    = {:?}", self.dynamic)?;
+        write!(
+            f,
+            "  rendering                  = colour {:?}, depth {:?}",
+            self.color_format, self.depth_format
+        )
+    }
+}
+
+/// A `VkPipelineLayout`: the descriptor set layouts and push-constant ranges.
+pub struct PipelineLayout {
+    device: Arc<Device>,
+    layout: vk::PipelineLayout,
+}
+
+impl PipelineLayout {
+    /// Creates a layout.
+    pub fn new(
+        device: &Arc<Device>,
+        sets: &[&DescriptorSetLayout],
+        push_constants: &[vk::PushConstantRange],
+    ) -> Result<Self> {
+        let raw_sets: Vec<_> = sets.iter().map(|s| s.raw()).collect();
+        let info = vk::PipelineLayoutCreateInfo::default()
+            .set_layouts(&raw_sets)
+            .push_constant_ranges(push_constants);
+        // SAFETY: valid device; the set layouts are alive.
+        let layout = unsafe { device.raw().create_pipeline_layout(&info, None) }
+            .check("vkCreatePipelineLayout")?;
+        Ok(Self {
+            device: device.clone(),
+            layout,
+        })
+    }
+
+    /// The raw handle.
+    pub fn raw(&self) -> vk::PipelineLayout {
+        self.layout
+    }
+}
+
+impl Drop for PipelineLayout {
+    fn drop(&mut self) {
+        // SAFETY: owners drop pipelines and wait for the device first.
+        unsafe { self.device.raw().destroy_pipeline_layout(self.layout, None) };
+    }
+}
+
+/// A graphics `VkPipeline` built from a [`PipelineDesc`].
+pub struct Pipeline {
+    device: Arc<Device>,
+    pipeline: vk::Pipeline,
+    desc: PipelineDesc,
+}
+
+const ENTRY: &CStr = c"main";
+
+impl Pipeline {
+    /// Builds the pipeline. Fails with a clear message if the state needs a feature the
+    /// device lacks (callers choose a fallback before getting here).
+    pub fn new(
+        device: &Arc<Device>,
+        layout: &PipelineLayout,
+        desc: &PipelineDesc,
+        vertex: &ShaderModule,
+        fragment: &ShaderModule,
+    ) -> Result<Self> {
+        let features = device.features();
+        let r = &desc.raster;
+        if r.polygon_mode != vk::PolygonMode::FILL && !features.fill_mode_non_solid {
+            return Err(VkError::Unsupported(format!(
+                "pipeline '{}' needs fillModeNonSolid for polygonMode {:?}",
+                desc.name, r.polygon_mode
+            )));
+        }
+        let stages = [
+            vk::PipelineShaderStageCreateInfo::default()
+                .stage(vk::ShaderStageFlags::VERTEX)
+                .module(vertex.raw())
+                .name(ENTRY),
+            vk::PipelineShaderStageCreateInfo::default()
+                .stage(vk::ShaderStageFlags::FRAGMENT)
+                .module(fragment.raw())
+                .name(ENTRY),
+        ];
+        let bindings = [vk::VertexInputBindingDescription::default()
+            .binding(0)
+            .stride(desc.vertex_input.stride)
+            .input_rate(vk::VertexInputRate::VERTEX)];
+        let attributes: Vec<_> = desc
+            .vertex_input
+            .attributes
+            .iter()
+            .map(|a| {
+                vk::VertexInputAttributeDescription::default()
+                    .location(a.location)
+                    .binding(0)
+                    .format(a.format)
+                    .offset(a.offset)
+            })
+            .collect();
+        let vertex_input = vk::PipelineVertexInputStateCreateInfo::default()
+            .vertex_binding_descriptions(&bindings)
+            .vertex_attribute_descriptions(&attributes);
+        let input_assembly =
+            vk::PipelineInputAssemblyStateCreateInfo::default().topology(desc.topology);
+        // Viewport and scissor are always dynamic: the same pipeline serves any target size.
+        let viewport = vk::PipelineViewportStateCreateInfo::default()
+            .viewport_count(1)
+            .scissor_count(1);
+        let bias = r.depth_bias.unwrap_or(DepthBias {
+            constant: 0.0,
+            slope: 0.0,
+            clamp: 0.0,
+        });
+        let clamp = if features.depth_bias_clamp {
+            bias.clamp
+        } else {
+            0.0
+        };
+        let line_width = if desc.dynamic.contains(&vk::DynamicState::LINE_WIDTH) {
+            1.0
+        } else {
+            device.clamp_line_width(r.line_width)
+        };
+        let raster = vk::PipelineRasterizationStateCreateInfo::default()
+            .polygon_mode(r.polygon_mode)
+            .cull_mode(r.cull_mode)
+            .front_face(r.front_face)
+            .line_width(line_width)
+            .depth_bias_enable(r.depth_bias.is_some())
+            .depth_bias_constant_factor(bias.constant)
+            .depth_bias_slope_factor(bias.slope)
+            .depth_bias_clamp(clamp);
+        let multisample =
+            vk::PipelineMultisampleStateCreateInfo::default().rasterization_samples(desc.samples);
+        let depth = vk::PipelineDepthStencilStateCreateInfo::default()
+            .depth_test_enable(desc.depth.test)
+            .depth_write_enable(desc.depth.write)
+            .depth_compare_op(desc.depth.compare);
+        let blend_attachment = [vk::PipelineColorBlendAttachmentState::default()
+            .blend_enable(desc.blend.alpha_blend)
+            .src_color_blend_factor(vk::BlendFactor::SRC_ALPHA)
+            .dst_color_blend_factor(vk::BlendFactor::ONE_MINUS_SRC_ALPHA)
+            .color_blend_op(vk::BlendOp::ADD)
+            .src_alpha_blend_factor(vk::BlendFactor::ONE)
+            .dst_alpha_blend_factor(vk::BlendFactor::ONE_MINUS_SRC_ALPHA)
+            .alpha_blend_op(vk::BlendOp::ADD)
+            .color_write_mask(vk::ColorComponentFlags::RGBA)];
+        let blend = vk::PipelineColorBlendStateCreateInfo::default().attachments(&blend_attachment);
+        let mut dynamic_states = vec![vk::DynamicState::VIEWPORT, vk::DynamicState::SCISSOR];
+        dynamic_states.extend(desc.dynamic.iter().copied());
+        let dynamic = vk::PipelineDynamicStateCreateInfo::default().dynamic_states(&dynamic_states);
+        let color_formats = [desc.color_format];
+        let mut rendering = vk::PipelineRenderingCreateInfo::default()
+            .color_attachment_formats(&color_formats)
+            .depth_attachment_format(desc.depth_format);
+        let info = vk::GraphicsPipelineCreateInfo::default()
+            .stages(&stages)
+            .vertex_input_state(&vertex_input)
+            .input_assembly_state(&input_assembly)
+            .viewport_state(&viewport)
+            .rasterization_state(&raster)
+            .multisample_state(&multisample)
+            .depth_stencil_state(&depth)
+            .color_blend_state(&blend)
+            .dynamic_state(&dynamic)
+            .layout(layout.raw())
+            .push_next(&mut rendering);
+        // SAFETY: valid device, layout and modules; every pointer refers to locals alive for
+        // the call.
+        let pipelines = unsafe {
+            device
+                .raw()
+                .create_graphics_pipelines(vk::PipelineCache::null(), &[info], None)
+        }
+        .map_err(|(_, result)| VkError::Call {
+            call: "vkCreateGraphicsPipelines",
+            result,
+        })?;
+        Ok(Self {
+            device: device.clone(),
+            pipeline: pipelines[0],
+            desc: desc.clone(),
+        })
+    }
+
+    /// The raw handle.
+    pub fn raw(&self) -> vk::Pipeline {
+        self.pipeline
+    }
+
+    /// The description it was built from.
+    pub fn desc(&self) -> &PipelineDesc {
+        &self.desc
+    }
+}
+
+impl Drop for Pipeline {
+    fn drop(&mut self) {
+        // SAFETY: owners wait for the device before dropping pipelines.
+        unsafe { self.device.raw().destroy_pipeline(self.pipeline, None) };
+    }
+}

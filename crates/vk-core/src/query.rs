@@ -1,0 +1,83 @@
+//! GPU timestamp queries, for `toonvk bench`.
+//!
+//! GL equivalent: `glQueryCounter(GL_TIMESTAMP)` + `glGetQueryObjectui64v`.
+
+use std::sync::Arc;
+
+use ash::vk;
+
+use crate::device::Device;
+use crate::error::{Check, Result, VkError};
+
+/// A pool of timestamp queries.
+pub struct TimestampQueries {
+    device: Arc<Device>,
+    pool: vk::QueryPool,
+    count: u32,
+}
+
+impl TimestampQueries {
+    /// Creates `count` timestamp queries; fails if the queue has no timestamps.
+    pub fn new(device: &Arc<Device>, count: u32) -> Result<Self> {
+        if !device.info().timestamps {
+            return Err(VkError::Unsupported(
+                "the graphics queue has no timestamps".into(),
+            ));
+        }
+        let info = vk::QueryPoolCreateInfo::default()
+            .query_type(vk::QueryType::TIMESTAMP)
+            .query_count(count);
+        // SAFETY: valid device and create info.
+        let pool =
+            unsafe { device.raw().create_query_pool(&info, None) }.check("vkCreateQueryPool")?;
+        Ok(Self {
+            device: device.clone(),
+            pool,
+            count,
+        })
+    }
+
+    /// Records a reset of all queries (must precede writes in each use).
+    pub fn reset(&self, cmd: vk::CommandBuffer) {
+        // SAFETY: `cmd` is recording, outside a render pass instance.
+        unsafe {
+            self.device
+                .raw()
+                .cmd_reset_query_pool(cmd, self.pool, 0, self.count)
+        };
+    }
+
+    /// Records a timestamp after all previous commands reach `stage`.
+    pub fn write(&self, cmd: vk::CommandBuffer, stage: vk::PipelineStageFlags2, index: u32) {
+        // SAFETY: `cmd` is recording and `index` < count (checked by validation).
+        unsafe {
+            self.device
+                .raw()
+                .cmd_write_timestamp2(cmd, stage, self.pool, index)
+        };
+    }
+
+    /// Waits for and returns the results, in nanoseconds since an arbitrary origin.
+    pub fn results_ns(&self) -> Result<Vec<f64>> {
+        let mut ticks = vec![0u64; self.count as usize];
+        // SAFETY: valid pool; the buffer holds `count` u64 values.
+        unsafe {
+            self.device.raw().get_query_pool_results(
+                self.pool,
+                0,
+                &mut ticks,
+                vk::QueryResultFlags::TYPE_64 | vk::QueryResultFlags::WAIT,
+            )
+        }
+        .check("vkGetQueryPoolResults")?;
+        let period = self.device.info().timestamp_period as f64;
+        Ok(ticks.iter().map(|&t| t as f64 * period).collect())
+    }
+}
+
+impl Drop for TimestampQueries {
+    fn drop(&mut self) {
+        // SAFETY: owners wait for the work that writes the queries before dropping.
+        unsafe { self.device.raw().destroy_query_pool(self.pool, None) };
+    }
+}

@@ -1,0 +1,302 @@
+//! A thin safe wrapper over the `vkCmd*` calls the passes record.
+//!
+//! The rule that makes these safe to call: whoever owns the command buffer keeps every
+//! object passed to a [`Recorder`] alive until the submission has completed (headless
+//! renders wait on a fence; the viewer fences each frame in flight). Each method names the
+//! GL 3 call it stands for.
+
+use ash::vk;
+
+use crate::buffer::Buffer;
+use crate::commands::{image_barrier, ImageBarrier};
+use crate::device::Device;
+use crate::pipeline::{DepthBias, Pipeline, PipelineLayout};
+use crate::target::TargetViews;
+
+/// Records commands into one command buffer.
+pub struct Recorder<'a> {
+    device: &'a Device,
+    cmd: vk::CommandBuffer,
+}
+
+impl<'a> Recorder<'a> {
+    /// Wraps `cmd`, which must be in the recording state.
+    pub fn new(device: &'a Device, cmd: vk::CommandBuffer) -> Self {
+        Self { device, cmd }
+    }
+
+    /// Begins recording (implicitly resetting the buffer; its pool allows that).
+    pub fn begin(&self) -> crate::Result<()> {
+        let info = vk::CommandBufferBeginInfo::default()
+            .flags(vk::CommandBufferUsageFlags::ONE_TIME_SUBMIT);
+        // SAFETY: the buffer is not pending: its owner waited for the previous submission.
+        unsafe { self.device.raw().begin_command_buffer(self.cmd, &info) }.map_err(|result| {
+            crate::VkError::Call {
+                call: "vkBeginCommandBuffer",
+                result,
+            }
+        })
+    }
+
+    /// The command buffer.
+    pub fn cmd(&self) -> vk::CommandBuffer {
+        self.cmd
+    }
+
+    /// The device.
+    pub fn device(&self) -> &Device {
+        self.device
+    }
+
+    /// Transitions the target's images for drawing and begins dynamic rendering with the
+    /// colour cleared to `clear` and depth to 1 (GL: `glBindFramebuffer` + `glClearColor` +
+    /// `glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)`).
+    pub fn begin_rendering(&self, views: &TargetViews, clear: [f32; 4]) {
+        let color_barrier = ImageBarrier {
+            old_layout: vk::ImageLayout::UNDEFINED,
+            new_layout: vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
+            src_stage: vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT,
+            src_access: vk::AccessFlags2::NONE,
+            dst_stage: vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT,
+            dst_access: vk::AccessFlags2::COLOR_ATTACHMENT_WRITE,
+        };
+        image_barrier(
+            self.device,
+            self.cmd,
+            views.color_image,
+            vk::ImageAspectFlags::COLOR,
+            color_barrier,
+        );
+        if views.resolve.is_some() {
+            image_barrier(
+                self.device,
+                self.cmd,
+                views.final_image,
+                vk::ImageAspectFlags::COLOR,
+                color_barrier,
+            );
+        }
+        let depth_stages = vk::PipelineStageFlags2::EARLY_FRAGMENT_TESTS
+            | vk::PipelineStageFlags2::LATE_FRAGMENT_TESTS;
+        image_barrier(
+            self.device,
+            self.cmd,
+            views.depth_image,
+            vk::ImageAspectFlags::DEPTH,
+            ImageBarrier {
+                old_layout: vk::ImageLayout::UNDEFINED,
+                new_layout: vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL,
+                src_stage: depth_stages,
+                src_access: vk::AccessFlags2::DEPTH_STENCIL_ATTACHMENT_WRITE,
+                dst_stage: depth_stages,
+                dst_access: vk::AccessFlags2::DEPTH_STENCIL_ATTACHMENT_WRITE
+                    | vk::AccessFlags2::DEPTH_STENCIL_ATTACHMENT_READ,
+            },
+        );
+        let mut color = vk::RenderingAttachmentInfo::default()
+            .image_view(views.color)
+            .image_layout(vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL)
+            .load_op(vk::AttachmentLoadOp::CLEAR)
+            .store_op(vk::AttachmentStoreOp::STORE)
+            .clear_value(vk::ClearValue {
+                color: vk::ClearColorValue { float32: clear },
+            });
+        if let Some(resolve) = views.resolve {
+            // The multisampled image is resolved into the single-sample one at the end of
+            // rendering (GL: glBlitFramebuffer from the MSAA FBO), then discarded.
+            color = color
+                .store_op(vk::AttachmentStoreOp::DONT_CARE)
+                .resolve_mode(vk::ResolveModeFlags::AVERAGE)
+                .resolve_image_view(resolve)
+                .resolve_image_layout(vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL);
+        }
+        let colors = [color];
+        let depth = vk::RenderingAttachmentInfo::default()
+            .image_view(views.depth)
+            .image_layout(vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL)
+            .load_op(vk::AttachmentLoadOp::CLEAR)
+            .store_op(vk::AttachmentStoreOp::DONT_CARE)
+            .clear_value(vk::ClearValue {
+                depth_stencil: vk::ClearDepthStencilValue {
+                    depth: 1.0,
+                    stencil: 0,
+                },
+            });
+        let info = vk::RenderingInfo::default()
+            .render_area(vk::Rect2D {
+                offset: vk::Offset2D::default(),
+                extent: views.extent,
+            })
+            .layer_count(1)
+            .color_attachments(&colors)
+            .depth_attachment(&depth);
+        // SAFETY: recording; the views are alive and in the layouts just transitioned to.
+        unsafe { self.device.raw().cmd_begin_rendering(self.cmd, &info) };
+    }
+
+    /// Ends dynamic rendering; the final image stays in `COLOR_ATTACHMENT_OPTIMAL`.
+    pub fn end_rendering(&self) {
+        // SAFETY: matches `begin_rendering`.
+        unsafe { self.device.raw().cmd_end_rendering(self.cmd) };
+    }
+
+    /// Sets a full-target viewport with GL's orientation (GL: `glViewport`).
+    ///
+    /// The height is negative (core since Vulkan 1.1): clip-space +Y then points up as in GL,
+    /// and counter-clockwise triangles stay front-facing. The scissor covers the target.
+    pub fn set_viewport_gl(&self, extent: vk::Extent2D) {
+        let viewport = vk::Viewport {
+            x: 0.0,
+            y: extent.height as f32,
+            width: extent.width as f32,
+            height: -(extent.height as f32),
+            min_depth: 0.0,
+            max_depth: 1.0,
+        };
+        let scissor = vk::Rect2D {
+            offset: vk::Offset2D::default(),
+            extent,
+        };
+        // SAFETY: recording; viewport and scissor are dynamic in every pipeline.
+        unsafe {
+            self.device.raw().cmd_set_viewport(self.cmd, 0, &[viewport]);
+            self.device.raw().cmd_set_scissor(self.cmd, 0, &[scissor]);
+        }
+    }
+
+    /// Binds a graphics pipeline (GL: `glUseProgram` plus all the fixed-function state).
+    pub fn bind_pipeline(&self, pipeline: &Pipeline) {
+        // SAFETY: recording; the pipeline is alive.
+        unsafe {
+            self.device.raw().cmd_bind_pipeline(
+                self.cmd,
+                vk::PipelineBindPoint::GRAPHICS,
+                pipeline.raw(),
+            )
+        };
+    }
+
+    /// Binds descriptor set 0 (GL: `glBindBufferBase` / `glBindTexture`).
+    pub fn bind_descriptor_set(&self, layout: &PipelineLayout, set: vk::DescriptorSet) {
+        // SAFETY: recording; the set matches set 0 of `layout` and is fully written.
+        unsafe {
+            self.device.raw().cmd_bind_descriptor_sets(
+                self.cmd,
+                vk::PipelineBindPoint::GRAPHICS,
+                layout.raw(),
+                0,
+                &[set],
+                &[],
+            )
+        };
+    }
+
+    /// Pushes constants (GL: `glUniform*` for small per-draw values).
+    pub fn push_constants(
+        &self,
+        layout: &PipelineLayout,
+        stages: vk::ShaderStageFlags,
+        bytes: &[u8],
+    ) {
+        // SAFETY: recording; the range lies within the layout's push-constant range.
+        unsafe {
+            self.device
+                .raw()
+                .cmd_push_constants(self.cmd, layout.raw(), stages, 0, bytes)
+        };
+    }
+
+    /// Binds the vertex buffer to binding 0 (GL: `glBindVertexArray`).
+    pub fn bind_vertex_buffer(&self, buffer: &Buffer) {
+        // SAFETY: recording; the buffer is alive and has VERTEX_BUFFER usage.
+        unsafe {
+            self.device
+                .raw()
+                .cmd_bind_vertex_buffers(self.cmd, 0, &[buffer.raw()], &[0])
+        };
+    }
+
+    /// Binds a 32-bit index buffer (GL: `GL_ELEMENT_ARRAY_BUFFER`).
+    pub fn bind_index_buffer(&self, buffer: &Buffer) {
+        // SAFETY: recording; the buffer is alive and has INDEX_BUFFER usage.
+        unsafe {
+            self.device.raw().cmd_bind_index_buffer(
+                self.cmd,
+                buffer.raw(),
+                0,
+                vk::IndexType::UINT32,
+            )
+        };
+    }
+
+    /// Draws indexed triangles (GL: `glDrawElements`).
+    pub fn draw_indexed(&self, index_count: u32, first_index: u32) {
+        // SAFETY: recording inside rendering with a pipeline and buffers bound.
+        unsafe {
+            self.device
+                .raw()
+                .cmd_draw_indexed(self.cmd, index_count, 1, first_index, 0, 0)
+        };
+    }
+
+    /// Draws non-indexed vertices (GL: `glDrawArrays`).
+    pub fn draw(&self, vertex_count: u32) {
+        // SAFETY: recording inside rendering with a pipeline bound.
+        unsafe { self.device.raw().cmd_draw(self.cmd, vertex_count, 1, 0, 0) };
+    }
+
+    /// Sets the dynamic line width, clamped to what the device draws (GL: `glLineWidth`).
+    pub fn set_line_width(&self, width: f32) {
+        let width = self.device.clamp_line_width(width);
+        // SAFETY: recording; the bound pipeline has LINE_WIDTH dynamic; `width` is legal.
+        unsafe { self.device.raw().cmd_set_line_width(self.cmd, width) };
+    }
+
+    /// Sets the dynamic depth bias (GL: `glPolygonOffset(slope, constant)`).
+    pub fn set_depth_bias(&self, bias: DepthBias) {
+        let clamp = if self.device.features().depth_bias_clamp {
+            bias.clamp
+        } else {
+            0.0
+        };
+        // SAFETY: recording; the bound pipeline has DEPTH_BIAS dynamic.
+        unsafe {
+            self.device
+                .raw()
+                .cmd_set_depth_bias(self.cmd, bias.constant, clamp, bias.slope)
+        };
+    }
+
+    /// Copies a colour image in `TRANSFER_SRC_OPTIMAL` into `buffer` with rows of
+    /// `row_length` texels (GL: `glReadPixels` with `GL_PACK_ROW_LENGTH`).
+    pub fn copy_image_to_buffer(
+        &self,
+        image: vk::Image,
+        buffer: &Buffer,
+        extent: vk::Extent2D,
+        row_length: u32,
+    ) {
+        let region = vk::BufferImageCopy::default()
+            .buffer_row_length(row_length)
+            .image_subresource(
+                vk::ImageSubresourceLayers::default()
+                    .aspect_mask(vk::ImageAspectFlags::COLOR)
+                    .layer_count(1),
+            )
+            .image_extent(vk::Extent3D {
+                width: extent.width,
+                height: extent.height,
+                depth: 1,
+            });
+        // SAFETY: recording; the image is in TRANSFER_SRC layout and the buffer is large enough.
+        unsafe {
+            self.device.raw().cmd_copy_image_to_buffer(
+                self.cmd,
+                image,
+                vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
+                buffer.raw(),
+                &[region],
+            )
+        };
+    }
+}

@@ -1,0 +1,202 @@
+//! The offscreen render target: a multisampled colour image, a depth image, a
+//! single-sample resolve image, and read-back of the result into host memory.
+//!
+//! GL equivalent: a framebuffer object with `glRenderbufferStorageMultisample` colour and
+//! depth attachments, `glBlitFramebuffer` to resolve, and `glReadPixels`.
+
+use std::sync::Arc;
+
+use ash::vk;
+
+use crate::buffer::Buffer;
+use crate::commands::{image_barrier, ImageBarrier, OneShot};
+use crate::device::Device;
+use crate::error::Result;
+use crate::image::{Image, ImageDesc};
+use crate::MemoryLocation;
+
+/// Colour format of offscreen targets: 8-bit sRGB, so shading happens in linear light and
+/// the stored bytes are display-ready (as on an sRGB swapchain).
+pub const COLOR_FORMAT: vk::Format = vk::Format::R8G8B8A8_SRGB;
+
+/// Depth formats in order of preference.
+pub const DEPTH_FORMATS: [vk::Format; 3] = [
+    vk::Format::D32_SFLOAT,
+    vk::Format::D24_UNORM_S8_UINT,
+    vk::Format::D16_UNORM,
+];
+
+/// The image views and formats a frame is rendered into, whatever owns them (an
+/// [`OffscreenTarget`] or a swapchain).
+#[derive(Clone, Copy, Debug)]
+pub struct TargetViews {
+    /// Where the rasterizer writes (multisampled, or the final image if samples = 1).
+    pub color: vk::ImageView,
+    /// The single-sample image that receives the resolve (None when samples = 1).
+    pub resolve: Option<vk::ImageView>,
+    /// Depth attachment.
+    pub depth: vk::ImageView,
+    /// The image that ends up holding the picture (resolve image or colour image).
+    pub final_image: vk::Image,
+    /// The multisampled colour image (for layout transitions).
+    pub color_image: vk::Image,
+    /// The depth image (for layout transitions).
+    pub depth_image: vk::Image,
+    /// Size in pixels.
+    pub extent: vk::Extent2D,
+    /// Colour format.
+    pub color_format: vk::Format,
+    /// Depth format.
+    pub depth_format: vk::Format,
+    /// MSAA samples.
+    pub samples: vk::SampleCountFlags,
+}
+
+/// An offscreen colour + depth target with optional MSAA resolve.
+pub struct OffscreenTarget {
+    device: Arc<Device>,
+    color: Image,
+    depth: Image,
+    resolve: Option<Image>,
+}
+
+impl OffscreenTarget {
+    /// Creates a target of `extent` with `samples` (1 or the device's MSAA count).
+    pub fn new(
+        device: &Arc<Device>,
+        extent: vk::Extent2D,
+        samples: vk::SampleCountFlags,
+    ) -> Result<Self> {
+        let depth_format = device.find_depth_format(&DEPTH_FORMATS)?;
+        let msaa = samples != vk::SampleCountFlags::TYPE_1;
+        let final_usage = vk::ImageUsageFlags::COLOR_ATTACHMENT
+            | vk::ImageUsageFlags::TRANSFER_SRC
+            | vk::ImageUsageFlags::SAMPLED;
+        let color = Image::new(
+            device,
+            "offscreen colour",
+            ImageDesc {
+                extent,
+                format: COLOR_FORMAT,
+                usage: if msaa {
+                    vk::ImageUsageFlags::COLOR_ATTACHMENT
+                        | vk::ImageUsageFlags::TRANSIENT_ATTACHMENT
+                } else {
+                    final_usage
+                },
+                samples,
+                aspect: vk::ImageAspectFlags::COLOR,
+                mip_levels: 1,
+            },
+        )?;
+        let depth = Image::new(
+            device,
+            "offscreen depth",
+            ImageDesc {
+                extent,
+                format: depth_format,
+                usage: vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT,
+                samples,
+                aspect: vk::ImageAspectFlags::DEPTH,
+                mip_levels: 1,
+            },
+        )?;
+        let resolve = if msaa {
+            Some(Image::new(
+                device,
+                "offscreen resolve",
+                ImageDesc {
+                    extent,
+                    format: COLOR_FORMAT,
+                    usage: final_usage,
+                    samples: vk::SampleCountFlags::TYPE_1,
+                    aspect: vk::ImageAspectFlags::COLOR,
+                    mip_levels: 1,
+                },
+            )?)
+        } else {
+            None
+        };
+        Ok(Self {
+            device: device.clone(),
+            color,
+            depth,
+            resolve,
+        })
+    }
+
+    /// The views to render into.
+    pub fn views(&self) -> TargetViews {
+        let final_image = self.resolve.as_ref().unwrap_or(&self.color);
+        TargetViews {
+            color: self.color.view(),
+            resolve: self.resolve.as_ref().map(|r| r.view()),
+            depth: self.depth.view(),
+            final_image: final_image.raw(),
+            color_image: self.color.raw(),
+            depth_image: self.depth.raw(),
+            extent: self.color.desc().extent,
+            color_format: COLOR_FORMAT,
+            depth_format: self.depth.desc().format,
+            samples: self.color.desc().samples,
+        }
+    }
+
+    /// Copies the final image (in `COLOR_ATTACHMENT_OPTIMAL` layout, as rendering leaves
+    /// it) to host memory as tightly packed RGBA8 rows, top row first.
+    pub fn read_back(&self) -> Result<Vec<u8>> {
+        let views = self.views();
+        read_back_image(&self.device, views.final_image, views.extent)
+    }
+}
+
+/// Reads an RGBA8 image in `COLOR_ATTACHMENT_OPTIMAL` layout back to host memory.
+///
+/// The copy uses the device's optimal row pitch (`optimalBufferCopyRowPitchAlignment`), and
+/// the rows are repacked tightly on the host, so the result does not depend on it.
+pub fn read_back_image(
+    device: &Arc<Device>,
+    image: vk::Image,
+    extent: vk::Extent2D,
+) -> Result<Vec<u8>> {
+    let tight = extent.width as u64 * 4;
+    let align = device.info().row_pitch_alignment.max(4);
+    let pitch = tight.div_ceil(align) * align;
+    let buffer = Buffer::new(
+        device,
+        "read-back",
+        pitch * extent.height as u64,
+        vk::BufferUsageFlags::TRANSFER_DST,
+        MemoryLocation::GpuToCpu,
+    )?;
+    let once = OneShot::begin(device)?;
+    let cmd = once.cmd();
+    image_barrier(
+        device,
+        cmd,
+        image,
+        vk::ImageAspectFlags::COLOR,
+        ImageBarrier {
+            old_layout: vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
+            new_layout: vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
+            src_stage: vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT,
+            src_access: vk::AccessFlags2::COLOR_ATTACHMENT_WRITE,
+            dst_stage: vk::PipelineStageFlags2::COPY,
+            dst_access: vk::AccessFlags2::TRANSFER_READ,
+        },
+    );
+    crate::record::Recorder::new(device, cmd).copy_image_to_buffer(
+        image,
+        &buffer,
+        extent,
+        (pitch / 4) as u32,
+    );
+    once.submit_and_wait()?;
+    let mapped = buffer.mapped()?;
+    let mut out = Vec::with_capacity((tight * extent.height as u64) as usize);
+    for row in 0..extent.height as u64 {
+        let start = (row * pitch) as usize;
+        out.extend_from_slice(&mapped[start..start + tight as usize]);
+    }
+    Ok(out)
+}

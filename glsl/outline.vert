@@ -1,0 +1,9 @@
+#version 450
+// Outline pass, vertex stage: position only.
+#include "frame.glsl"
+
+layout(location = 0) in vec3 in_position;
+
+void main() {
+    gl_Position = frame.proj * frame.view * frame.model * vec4(in_position, 1.0);
+}

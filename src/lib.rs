@@ -1,0 +1,54 @@
+//! toonvk: a Vulkan-native non-photorealistic renderer.
+//!
+//! The renderer proper: what is drawn, in which passes, with which state.
+//! - [`gpu`]: creating the instance and device the renderer runs on
+//! - [`camera`], [`light`], [`style`]: what a picture is made of
+//! - [`frame`]: the per-frame uniform block shared by all passes
+//! - [`gpu_mesh`]: a mesh's vertex and index buffers on the GPU
+//! - [`passes`]: one file per pass, each naming the GL 3 calls it replaces
+//! - [`renderer`]: the one `record` that serves the headless path and the window
+//! - [`headless`]: render to an offscreen image and read it back, write PNGs
+//! - [`shaders`]: the SPIR-V that `build.rs` compiled from `glsl/`
+
+pub mod camera;
+pub mod frame;
+pub mod gpu;
+pub mod gpu_mesh;
+pub mod headless;
+pub mod light;
+pub mod passes;
+pub mod renderer;
+pub mod shaders;
+pub mod style;
+
+pub use camera::Camera;
+pub use gpu::{Gpu, GpuOptions};
+pub use headless::{render_image, RgbaImage};
+pub use light::Light;
+pub use renderer::{Renderer, Scene};
+pub use style::Style;
+
+/// Errors of the renderer.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// From the Vulkan layer.
+    #[error(transparent)]
+    Vulkan(#[from] vk_core::VkError),
+    /// From loading a mesh.
+    #[error(transparent)]
+    Mesh(#[from] mesh::MeshError),
+    /// Writing or reading an image file.
+    #[error("{path}: {message}")]
+    Image {
+        /// The file.
+        path: String,
+        /// What went wrong.
+        message: String,
+    },
+    /// A parameter is out of range.
+    #[error("{0}")]
+    Invalid(String),
+}
+
+/// Result with an [`Error`].
+pub type Result<T> = std::result::Result<T, Error>;

@@ -1,0 +1,59 @@
+//! Model pass: the lit, cel-shaded model, drawn over the outline pass.
+//!
+//! The fragment shader (`glsl/model.frag`) does the report's figure 3: ambient, diffuse and
+//! Blinn-Phong specular light, the terminator rim, the clamp of extreme values and the cel
+//! bands. Both faces are drawn (open meshes show their inside) and lit two-sided.
+//!
+//! | GL 3 (the report)                                   | Vulkan (this file)                              |
+//! |-----------------------------------------------------|-------------------------------------------------|
+//! | `glPolygonMode(GL_FRONT_AND_BACK, GL_FILL)`         | `polygonMode = FILL`                            |
+//! | `glDisable(GL_CULL_FACE)`                           | `cullMode = NONE`                               |
+//! | `glDisable(GL_POLYGON_OFFSET_FILL)`                 | `depthBiasEnable = false`                       |
+//! | `glEnable(GL_DEPTH_TEST); glDepthFunc(GL_LESS)`     | `depthTestEnable`, `depthWriteEnable`, `compareOp = LESS` |
+//! | `glUniform4fv(u_diffuse, Kd)` per material          | `vkCmdPushConstants` (32 bytes: Kd, Ks)         |
+//! | `glUseProgram(model); glDrawElements(...)`          | `vkCmdBindPipeline`, `vkCmdDrawIndexed` per material |
+
+use vk_core::pipeline::{BlendState, DepthState, PipelineDesc, PipelineLayout, RasterState};
+use vk_core::record::Recorder;
+use vk_core::vk;
+
+use super::TargetFormat;
+use crate::gpu_mesh::GpuMesh;
+
+/// The model pipeline's state.
+pub fn pipeline_desc(target: TargetFormat) -> PipelineDesc {
+    PipelineDesc {
+        name: "model".into(),
+        topology: vk::PrimitiveTopology::TRIANGLE_LIST,
+        vertex_input: super::vertex_input(&[0, 1]),
+        raster: RasterState {
+            polygon_mode: vk::PolygonMode::FILL,
+            cull_mode: vk::CullModeFlags::NONE,
+            front_face: vk::FrontFace::COUNTER_CLOCKWISE,
+            line_width: 1.0,
+            depth_bias: None,
+        },
+        depth: DepthState {
+            test: true,
+            write: true,
+            compare: vk::CompareOp::LESS,
+        },
+        blend: BlendState { alpha_blend: false },
+        dynamic: vec![],
+        samples: target.samples,
+        color_format: target.color,
+        depth_format: target.depth,
+    }
+}
+
+/// Records one draw per material, each with its push constants.
+pub fn record(rec: &Recorder<'_>, layout: &PipelineLayout, mesh: &GpuMesh) {
+    for range in &mesh.ranges {
+        rec.push_constants(
+            layout,
+            vk::ShaderStageFlags::VERTEX | vk::ShaderStageFlags::FRAGMENT,
+            &range.material.to_bytes(),
+        );
+        rec.draw_indexed(range.count, range.first);
+    }
+}

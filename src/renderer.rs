@@ -1,0 +1,189 @@
+//! The renderer: pipelines, the uniform block, and the one `record` that draws a scene
+//! into any target — an offscreen image (headless, tests) or a swapchain image (window).
+
+use std::sync::Arc;
+
+use vk_core::buffer::Buffer;
+use vk_core::descriptors::{DescriptorPool, DescriptorSetLayout};
+use vk_core::device::Device;
+use vk_core::pipeline::{Pipeline, PipelineDesc, PipelineLayout};
+use vk_core::record::Recorder;
+use vk_core::shader::ShaderModule;
+use vk_core::target::TargetViews;
+use vk_core::{vk, MemoryLocation};
+
+use crate::camera::Camera;
+use crate::frame::{FrameUniforms, FRAME_UNIFORMS_SIZE};
+use crate::gpu_mesh::GpuMesh;
+use crate::light::Light;
+use crate::passes::{self, TargetFormat};
+use crate::shaders;
+use crate::style::Style;
+
+/// What to draw: a mesh seen by a camera, lit by a light, in a style.
+#[derive(Clone, Copy)]
+pub struct Scene<'a> {
+    /// The model.
+    pub mesh: &'a GpuMesh,
+    /// The camera.
+    pub camera: Camera,
+    /// The light.
+    pub light: Light,
+    /// Shading and outline parameters.
+    pub style: Style,
+}
+
+/// Per-frame-in-flight resources: a uniform buffer and the descriptor set pointing at it.
+struct FrameSlot {
+    ubo: Buffer,
+    set: vk::DescriptorSet,
+}
+
+/// Pipelines and per-frame resources for one target format.
+pub struct Renderer {
+    device: Arc<Device>,
+    target: TargetFormat,
+    // Declaration order is drop order: pipelines before their layout, sets' pool before
+    // the set layout.
+    outline: Option<Pipeline>,
+    model: Pipeline,
+    slots: Vec<FrameSlot>,
+    _pool: DescriptorPool,
+    layout: PipelineLayout,
+    _set_layout: DescriptorSetLayout,
+}
+
+impl Renderer {
+    /// Builds the pipelines for `target` and `frames` frames in flight.
+    pub fn new(device: &Arc<Device>, target: TargetFormat, frames: usize) -> crate::Result<Self> {
+        let set_layout = DescriptorSetLayout::new(
+            device,
+            &[vk::DescriptorSetLayoutBinding::default()
+                .binding(0)
+                .descriptor_type(vk::DescriptorType::UNIFORM_BUFFER)
+                .descriptor_count(1)
+                .stage_flags(vk::ShaderStageFlags::VERTEX | vk::ShaderStageFlags::FRAGMENT)],
+        )?;
+        let push = [vk::PushConstantRange::default()
+            .stage_flags(vk::ShaderStageFlags::VERTEX | vk::ShaderStageFlags::FRAGMENT)
+            .offset(0)
+            .size(32)];
+        let layout = PipelineLayout::new(device, &[&set_layout], &push)?;
+        let pool = DescriptorPool::new(
+            device,
+            frames as u32,
+            &[vk::DescriptorPoolSize {
+                ty: vk::DescriptorType::UNIFORM_BUFFER,
+                descriptor_count: frames as u32,
+            }],
+        )?;
+        let mut slots = Vec::with_capacity(frames);
+        for _ in 0..frames {
+            let ubo = Buffer::new(
+                device,
+                "frame uniforms",
+                FRAME_UNIFORMS_SIZE as u64,
+                vk::BufferUsageFlags::UNIFORM_BUFFER,
+                MemoryLocation::CpuToGpu,
+            )?;
+            let set = pool.allocate(&set_layout)?;
+            pool.write_uniform_buffer(set, 0, ubo.raw(), FRAME_UNIFORMS_SIZE as u64);
+            slots.push(FrameSlot { ubo, set });
+        }
+
+        let model = Pipeline::new(
+            device,
+            &layout,
+            &passes::model::pipeline_desc(target),
+            &ShaderModule::new(device, shaders::MODEL_VERT)?,
+            &ShaderModule::new(device, shaders::MODEL_FRAG)?,
+        )?;
+        let outline = if device.features().fill_mode_non_solid {
+            Some(Pipeline::new(
+                device,
+                &layout,
+                &passes::outline::pipeline_desc(target),
+                &ShaderModule::new(device, shaders::OUTLINE_VERT)?,
+                &ShaderModule::new(device, shaders::OUTLINE_FRAG)?,
+            )?)
+        } else {
+            log::warn!("no fillModeNonSolid: the outline pass is skipped");
+            None
+        };
+        Ok(Self {
+            device: device.clone(),
+            target,
+            outline,
+            model,
+            slots,
+            _pool: pool,
+            layout,
+            _set_layout: set_layout,
+        })
+    }
+
+    /// The target format the pipelines were built for.
+    pub fn target(&self) -> TargetFormat {
+        self.target
+    }
+
+    /// The state of every pipeline, in drawing order.
+    pub fn pipeline_descs(&self) -> Vec<&PipelineDesc> {
+        self.outline
+            .iter()
+            .chain(std::iter::once(&self.model))
+            .map(Pipeline::desc)
+            .collect()
+    }
+
+    /// Writes the uniform block of frame `slot` for `scene` at `extent`. The caller makes
+    /// sure the GPU no longer reads that slot (a fence per frame in flight).
+    pub fn prepare(
+        &mut self,
+        slot: usize,
+        scene: &Scene<'_>,
+        extent: vk::Extent2D,
+    ) -> crate::Result<()> {
+        let uniforms = FrameUniforms::new(
+            &scene.camera,
+            &scene.light,
+            &scene.style,
+            &scene.mesh.bounds,
+            [extent.width, extent.height],
+        );
+        self.slots[slot].ubo.write(0, &uniforms.to_bytes())?;
+        Ok(())
+    }
+
+    /// Records the whole frame into `rec`: clear, outline pass, model pass. The final image
+    /// is left in `COLOR_ATTACHMENT_OPTIMAL`.
+    pub fn record(&self, rec: &Recorder<'_>, slot: usize, views: &TargetViews, scene: &Scene<'_>) {
+        let bg = scene.style.background;
+        rec.begin_rendering(views, [bg[0], bg[1], bg[2], 1.0]);
+        rec.set_viewport_gl(views.extent);
+        rec.bind_vertex_buffer(&scene.mesh.vertices);
+        rec.bind_index_buffer(&scene.mesh.indices);
+        let set = self.slots[slot].set;
+        if let (Some(outline), true) = (&self.outline, scene.style.outline.enabled) {
+            rec.bind_pipeline(outline);
+            rec.bind_descriptor_set(&self.layout, set);
+            passes::outline::record(rec, scene.mesh, &scene.style.outline);
+        }
+        rec.bind_pipeline(&self.model);
+        rec.bind_descriptor_set(&self.layout, set);
+        passes::model::record(rec, &self.layout, scene.mesh);
+        rec.end_rendering();
+    }
+
+    /// The device.
+    pub fn device(&self) -> &Arc<Device> {
+        &self.device
+    }
+}
+
+impl Drop for Renderer {
+    fn drop(&mut self) {
+        // The slots' buffers may still be read by a frame in flight.
+        let _ = self.device.wait_idle();
+    }
+}

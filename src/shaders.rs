@@ -1,0 +1,16 @@
+//! SPIR-V compiled by `build.rs` from `glsl/`.
+
+macro_rules! spirv {
+    ($name:literal) => {
+        include_bytes!(concat!(env!("OUT_DIR"), "/", $name, ".spv"))
+    };
+}
+
+/// `glsl/model.vert`.
+pub const MODEL_VERT: &[u8] = spirv!("model.vert");
+/// `glsl/model.frag`.
+pub const MODEL_FRAG: &[u8] = spirv!("model.frag");
+/// `glsl/outline.vert`.
+pub const OUTLINE_VERT: &[u8] = spirv!("outline.vert");
+/// `glsl/outline.frag`.
+pub const OUTLINE_FRAG: &[u8] = spirv!("outline.frag");
