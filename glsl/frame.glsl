@@ -1,23 +1,49 @@
 // Per-frame uniforms and per-draw material constants, shared by every pass.
 // GL equivalent: the program's uniforms (glUniformMatrix4fv, glUniform4f, ...), here one
-// uniform buffer at set 0, binding 0, plus push constants for what changes per draw.
+// uniform buffer at set 0, binding 0 (src/frame.rs writes it in this order), plus push
+// constants for what changes per draw, and the material's texture at set 1, binding 0.
+
+#define MAX_LIGHTS 4
+#define MAX_PALETTE 16
+#define MAX_RAMP 8
+
+#define MODEL_PHONG 0
+#define MODEL_GOOCH 1
+#define MODEL_TF2 2
+#define MODEL_MTOON 3
+#define MODEL_UNLIT 4
+
+struct LightData {
+    vec4 vector; // view space; w = 0: xyz is the direction the light travels; w = 1: position
+    vec4 color;  // rgb: colour x intensity
+};
 
 layout(set = 0, binding = 0, std140) uniform Frame {
     mat4 view;          // world -> view
     mat4 proj;          // view -> clip (depth 0..1; +Y up, the viewport flips it)
     mat4 model;         // object -> world
     mat4 normal_matrix; // object -> view, for normals (inverse transpose of view * model)
-    vec4 light;         // view space; w = 0: xyz is the direction the light travels; w = 1: position
-    vec4 light_color;   // rgb: colour x intensity
+    vec4 viewport;      // x, y: size in pixels; z, w: 1 / size
+    ivec4 modes;        // x: shading model; y: 1 = flat; z: light count; w: band mode (0 even, 1 report)
     vec4 ambient;       // rgb: ambient light
     vec4 specular;      // rgb: specular light colour; w: shininess
     vec4 terminator;    // the report's rim: x, y: n.l range; z: grey added; w: 1 = on
-    vec4 bands;         // x: band count (0 = off); y, z: lighting clamp low, high
+    vec4 bands;         // x: band count (0 = off); y, z: lighting clamp low, high; w: 1 = fwidth AA
     vec4 outline_color; // rgba of the outline pass
-    vec4 viewport;      // x, y: size in pixels; z, w: 1 / size
+    vec4 rim_color;     // rgb; w: 1 = on
+    vec4 rim;           // x: power; y: lift; z: light mask; w: up bias
+    vec4 up;            // xyz: world up in view space
+    vec4 gooch;         // x: b; y: y; z: alpha; w: beta
+    vec4 tf2;           // x: alpha; y: beta; z: gamma; w: ramp stop count
+    vec4 ramp[MAX_RAMP];// rgb: colour; w: position
+    vec4 mtoon;         // x: shift; y: toony
+    vec4 mtoon_shade;   // rgb: shade colour
+    vec4 texture_mode;  // x: 1 = textures on; y: cel levels (0 off); z: palette size (0 off)
+    vec4 palette[MAX_PALETTE]; // rgb, sRGB-encoded
+    LightData lights[MAX_LIGHTS];
 } frame;
 
 layout(push_constant, std430) uniform Material {
-    vec4 diffuse;  // rgb: Kd
+    vec4 diffuse;  // rgb: Kd; w: 1 = the material has a texture
     vec4 specular; // rgb: Ks; w: Ns, or < 0 to use the style's shininess
 } material;

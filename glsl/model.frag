@@ -1,37 +1,169 @@
 #version 450
-// Model pass, fragment stage: the report's figure 3 (ambient + diffuse + Blinn-Phong
-// specular + the terminator rim), then the clamp and the cel bands.
+// Model pass, fragment stage. One shader for every shading model; the uniform block says
+// which (frame.modes.x). The report's model (MODEL_PHONG) is its figure 3: ambient +
+// diffuse + Blinn-Phong specular + the terminator rim, then the clamp and the cel bands.
+// Bands quantise the summed light of all lights, not each light.
 #include "frame.glsl"
+#include "color.glsl"
 #include "cel.glsl"
 
 layout(location = 0) in vec3 v_position;
 layout(location = 1) in vec3 v_normal;
+layout(location = 2) flat in vec3 v_flat_normal;
+layout(location = 3) in vec2 v_uv;
+
+layout(set = 1, binding = 0) uniform sampler2D material_texture;
 
 layout(location = 0) out vec4 out_color;
 
+// Kd times the texture colour (cel-levelled and palette-mapped if asked for).
+vec3 base_color() {
+    vec3 c = material.diffuse.rgb;
+    if (frame.texture_mode.x > 0.5 && material.diffuse.w > 0.5) {
+        vec3 s = linear_to_srgb(texture(material_texture, v_uv).rgb);
+        if (frame.texture_mode.y >= 1.0) {
+            s = cel_levels(s, frame.texture_mode.y);
+        }
+        int k = int(frame.texture_mode.z);
+        if (k > 0) {
+            vec3 best = frame.palette[0].rgb;
+            float best_d = 1e9;
+            for (int i = 0; i < k; i++) {
+                vec3 d = s - frame.palette[i].rgb;
+                float dd = dot(d, d);
+                if (dd < best_d) {
+                    best_d = dd;
+                    best = frame.palette[i].rgb;
+                }
+            }
+            s = best;
+        }
+        c *= srgb_to_linear(s);
+    }
+    return c;
+}
+
+vec3 light_dir(int i) {
+    vec4 l = frame.lights[i].vector;
+    return l.w == 0.0 ? normalize(-l.xyz) : normalize(l.xyz - v_position);
+}
+
+float shininess() {
+    return material.specular.w >= 0.0 ? material.specular.w : frame.specular.w;
+}
+
+vec3 specular_term(vec3 n, vec3 v) {
+    vec3 s = vec3(0.0);
+    for (int i = 0; i < frame.modes.z; i++) {
+        vec3 l = light_dir(i);
+        if (dot(n, l) > 0.0) {
+            vec3 h = normalize(l + v);
+            s += frame.lights[i].color.rgb * pow(max(dot(n, h), 0.0), shininess());
+        }
+    }
+    return s * frame.specular.rgb * material.specular.rgb;
+}
+
+vec3 band(vec3 x) {
+    x = clamp(x, vec3(frame.bands.y), vec3(frame.bands.z));
+    if (frame.bands.x < 1.0) {
+        return x;
+    }
+    if (frame.modes.w == 1) {
+        return cel_report(x, frame.bands.x);
+    }
+    return cel_even(x, frame.bands.x, frame.bands.y, frame.bands.z, frame.bands.w > 0.5);
+}
+
+// A scalar 0..1 through the bands (Gooch, MToon): n levels from 0 to 1.
+float band_scalar(float t) {
+    if (frame.bands.x < 1.0) {
+        return t;
+    }
+    return cel_even(vec3(t), frame.bands.x, 0.0, 1.0, frame.bands.w > 0.5).x;
+}
+
+vec3 ramp(float x) {
+    int count = int(frame.tf2.w);
+    vec3 c = frame.ramp[0].rgb;
+    for (int i = 1; i < count; i++) {
+        vec4 a = frame.ramp[i - 1];
+        vec4 b = frame.ramp[i];
+        if (x >= a.w) {
+            c = mix(a.rgb, b.rgb, clamp((x - a.w) / max(b.w - a.w, 1e-5), 0.0, 1.0));
+        }
+    }
+    return c;
+}
+
+// Mean n.l over the lights, weighted by their brightness: -1..1.
+float mean_ndotl(vec3 n) {
+    float sum = 0.0;
+    float weight = 0.0;
+    for (int i = 0; i < frame.modes.z; i++) {
+        float w = luminance(frame.lights[i].color.rgb);
+        sum += w * dot(n, light_dir(i));
+        weight += w;
+    }
+    return weight > 0.0 ? sum / weight : 0.0;
+}
+
 void main() {
-    vec3 n = normalize(v_normal);
+    vec3 n = normalize(frame.modes.y == 1 ? v_flat_normal : v_normal);
     if (!gl_FrontFacing) {
         n = -n; // open meshes: light the inside as a surface of its own
     }
-    vec3 l = frame.light.w == 0.0 ? normalize(-frame.light.xyz)
-                                  : normalize(frame.light.xyz - v_position);
     vec3 v = normalize(-v_position);
-    float d = dot(n, l);
+    vec3 base = base_color();
+    vec3 color;
 
-    vec3 lighting = frame.ambient.rgb + frame.light_color.rgb * max(d, 0.0);
-    if (d > 0.0) {
-        float shininess = material.specular.w >= 0.0 ? material.specular.w : frame.specular.w;
-        vec3 h = normalize(l + v);
-        lighting += frame.specular.rgb * material.specular.rgb * pow(max(dot(n, h), 0.0), shininess);
+    if (frame.modes.x == MODEL_PHONG) {
+        vec3 lighting = frame.ambient.rgb;
+        for (int i = 0; i < frame.modes.z; i++) {
+            float d = dot(n, light_dir(i));
+            lighting += frame.lights[i].color.rgb * max(d, 0.0);
+            // The report's rim: grey where the light grazes the surface (0 < n.l < 0.16).
+            if (frame.terminator.w > 0.5 && d > frame.terminator.x && d < frame.terminator.y) {
+                lighting += vec3(frame.terminator.z);
+            }
+        }
+        lighting += specular_term(n, v);
+        color = base * band(lighting);
+    } else if (frame.modes.x == MODEL_GOOCH) {
+        // Gooch et al.: blend from cool to warm by (1 + n.l) / 2.
+        float t = band_scalar((1.0 + mean_ndotl(n)) * 0.5);
+        vec3 cool = vec3(0.0, 0.0, frame.gooch.x) + frame.gooch.z * base;
+        vec3 warm = vec3(frame.gooch.y, frame.gooch.y, 0.0) + frame.gooch.w * base;
+        color = mix(cool, warm, t) + specular_term(n, v);
+    } else if (frame.modes.x == MODEL_TF2) {
+        // Mitchell et al.: ambient + sum of c_i * warp((alpha n.l + beta)^gamma).
+        vec3 lighting = frame.ambient.rgb;
+        for (int i = 0; i < frame.modes.z; i++) {
+            float hl = pow(clamp(frame.tf2.x * dot(n, light_dir(i)) + frame.tf2.y, 0.0, 1.0), frame.tf2.z);
+            lighting += frame.lights[i].color.rgb * ramp(hl);
+        }
+        color = base * band(lighting) + specular_term(n, v);
+    } else if (frame.modes.x == MODEL_MTOON) {
+        // MToon: shade = linearstep(-1 + toony, 1 - toony, n.l + shift); lit/shade blend.
+        float lo = -1.0 + frame.mtoon.y;
+        float hi = 1.0 - frame.mtoon.y;
+        float s = clamp((mean_ndotl(n) + frame.mtoon.x - lo) / max(hi - lo, 1e-4), 0.0, 1.0);
+        s = band_scalar(s);
+        color = mix(base * frame.mtoon_shade.rgb, base, s);
+    } else {
+        color = base;
     }
-    // The report's rim: a grey added where the light grazes the surface (0 < n.l < 0.16).
-    if (frame.terminator.w > 0.5 && d > frame.terminator.x && d < frame.terminator.y) {
-        lighting += vec3(frame.terminator.z);
+
+    if (frame.rim_color.w > 0.5) {
+        // Fresnel rim: pow(saturate(1 - n.v + lift), power), masked by light and by "up".
+        float f = pow(clamp(1.0 - dot(n, v) + frame.rim.y, 0.0, 1.0), frame.rim.x);
+        float lit = 0.0;
+        for (int i = 0; i < frame.modes.z; i++) {
+            lit += max(dot(n, light_dir(i)), 0.0);
+        }
+        float mask = mix(1.0, clamp(lit, 0.0, 1.0), frame.rim.z);
+        mask *= mix(1.0, max(dot(n, frame.up.xyz), 0.0), frame.rim.w);
+        color += frame.rim_color.rgb * f * mask;
     }
-    lighting = clamp(lighting, vec3(frame.bands.y), vec3(frame.bands.z));
-    if (frame.bands.x >= 1.0) {
-        lighting = cel_band(lighting, frame.bands.x, frame.bands.y, frame.bands.z);
-    }
-    out_color = vec4(material.diffuse.rgb * lighting, 1.0);
+    out_color = vec4(color, 1.0);
 }

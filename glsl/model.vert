@@ -1,17 +1,24 @@
 #version 450
 // Model pass, vertex stage: transforms to clip space and hands the fragment stage
-// view-space position and normal (lighting is per fragment, as in the report).
+// view-space position and normal (lighting is per fragment, as in the report), the normal
+// once more without interpolation (flat shading), and the texture coordinate.
 #include "frame.glsl"
 
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
+layout(location = 2) in vec3 in_uvw;
 
 layout(location = 0) out vec3 v_position;
 layout(location = 1) out vec3 v_normal;
+layout(location = 2) flat out vec3 v_flat_normal;
+layout(location = 3) out vec2 v_uv;
 
 void main() {
     vec4 view_pos = frame.view * frame.model * vec4(in_position, 1.0);
     v_position = view_pos.xyz;
     v_normal = mat3(frame.normal_matrix) * in_normal;
+    v_flat_normal = v_normal;
+    // OBJ's v axis points up, Vulkan's image rows go down.
+    v_uv = vec2(in_uvw.x, 1.0 - in_uvw.y);
     gl_Position = frame.proj * view_pos;
 }

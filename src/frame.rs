@@ -1,125 +1,170 @@
 //! The per-frame uniform block (`glsl/frame.glsl`'s `Frame`) and the per-draw material
-//! push constants, laid out byte for byte as std140 / std430 expect.
+//! push constants, written byte for byte in the order and layout (std140 / std430) the
+//! shaders declare. Every member is a mat4, vec4 or ivec4, so std140 adds no padding.
 
-use glam::Mat4;
+use glam::{Mat4, Vec3};
 
 use crate::camera::Camera;
 use crate::light::Light;
-use crate::style::Style;
+use crate::style::{
+    BandMode, Interpolation, ShadingModel, Style, MAX_LIGHTS, MAX_PALETTE, MAX_RAMP_STOPS,
+};
 
-/// CPU copy of `Frame`. Every member is a mat4 or vec4, so std140 adds no padding.
-#[repr(C)]
-#[derive(Clone, Copy, Debug)]
-pub struct FrameUniforms {
-    /// World → view.
-    pub view: [f32; 16],
-    /// View → clip.
-    pub proj: [f32; 16],
-    /// Object → world.
-    pub model: [f32; 16],
-    /// Object → view for normals.
-    pub normal_matrix: [f32; 16],
-    /// Light vector (w = 0 direction, 1 position), view space.
-    pub light: [f32; 4],
-    /// Light colour × intensity.
-    pub light_color: [f32; 4],
-    /// Ambient light.
-    pub ambient: [f32; 4],
-    /// Specular colour, w = shininess.
-    pub specular: [f32; 4],
-    /// Terminator rim: low, high, amount, on.
-    pub terminator: [f32; 4],
-    /// Bands: count, clamp low, clamp high, 0.
-    pub bands: [f32; 4],
-    /// Outline colour.
-    pub outline_color: [f32; 4],
-    /// Viewport: width, height, 1/width, 1/height.
-    pub viewport: [f32; 4],
+/// Size of the uniform block in bytes: 4 mat4, 15 vec4, 8 ramp stops, 16 palette colours,
+/// 2 vec4 per light.
+pub const FRAME_UNIFORMS_SIZE: usize =
+    4 * 64 + (15 + MAX_RAMP_STOPS + MAX_PALETTE + 2 * MAX_LIGHTS) * 16;
+
+/// Appends std140 members.
+#[derive(Default)]
+struct Std140(Vec<u8>);
+
+impl Std140 {
+    fn mat4(&mut self, m: Mat4) {
+        for f in m.to_cols_array() {
+            self.0.extend_from_slice(&f.to_le_bytes());
+        }
+    }
+    fn vec4(&mut self, v: [f32; 4]) {
+        for f in v {
+            self.0.extend_from_slice(&f.to_le_bytes());
+        }
+    }
+    fn ivec4(&mut self, v: [i32; 4]) {
+        for i in v {
+            self.0.extend_from_slice(&i.to_le_bytes());
+        }
+    }
 }
 
-/// Size of the uniform block in bytes.
-pub const FRAME_UNIFORMS_SIZE: usize = std::mem::size_of::<FrameUniforms>();
+fn on(b: bool) -> f32 {
+    if b {
+        1.0
+    } else {
+        0.0
+    }
+}
 
-impl FrameUniforms {
-    /// Fills the block for one picture.
-    pub fn new(
-        camera: &Camera,
-        light: &Light,
-        style: &Style,
-        bounds: &mesh::Bounds,
-        size: [u32; 2],
-    ) -> Self {
-        let aspect = size[0] as f32 / size[1].max(1) as f32;
-        let (view, proj) = camera.matrices(bounds, aspect);
-        let model = Mat4::IDENTITY;
-        let normal_matrix = (view * model).inverse().transpose();
-        let c = light.color * light.intensity;
-        let t = &style.terminator;
-        let v3 = |v: [f32; 3], w: f32| [v[0], v[1], v[2], w];
-        Self {
-            view: view.to_cols_array(),
-            proj: proj.to_cols_array(),
-            model: model.to_cols_array(),
-            normal_matrix: normal_matrix.to_cols_array(),
-            light: light.as_vec4(),
-            light_color: [c.x, c.y, c.z, 1.0],
-            ambient: v3(style.ambient, 1.0),
-            specular: v3(style.specular, style.shininess),
-            terminator: [t.low, t.high, t.amount, if t.enabled { 1.0 } else { 0.0 }],
-            bands: [style.bands as f32, style.clamp[0], style.clamp[1], 0.0],
-            outline_color: style.outline.color,
-            viewport: [
-                size[0] as f32,
-                size[1] as f32,
-                1.0 / size[0].max(1) as f32,
-                1.0 / size[1].max(1) as f32,
-            ],
+/// The bytes of `Frame` for one picture of `size` pixels. `palette` holds the texture
+/// palette (sRGB, at most 16 colours; empty = off).
+pub fn frame_bytes(
+    camera: &Camera,
+    style: &Style,
+    bounds: &mesh::Bounds,
+    size: [u32; 2],
+    palette: &[[f32; 3]],
+) -> Vec<u8> {
+    let aspect = size[0] as f32 / size[1].max(1) as f32;
+    let (view, proj) = camera.matrices(bounds, aspect);
+    let model = Mat4::IDENTITY;
+    let normal_matrix = (view * model).inverse().transpose();
+    let mut w = Std140::default();
+    w.mat4(view);
+    w.mat4(proj);
+    w.mat4(model);
+    w.mat4(normal_matrix);
+    w.vec4([
+        size[0] as f32,
+        size[1] as f32,
+        1.0 / size[0].max(1) as f32,
+        1.0 / size[1].max(1) as f32,
+    ]);
+    let lights: Vec<&Light> = style.lighting.lights.iter().take(MAX_LIGHTS).collect();
+    w.ivec4([
+        match style.shading.model {
+            ShadingModel::Phong => 0,
+            ShadingModel::Gooch => 1,
+            ShadingModel::Tf2 => 2,
+            ShadingModel::Mtoon => 3,
+            ShadingModel::Unlit => 4,
+        },
+        (style.shading.interpolation == Interpolation::Flat) as i32,
+        lights.len() as i32,
+        (style.bands.mode == BandMode::Report) as i32,
+    ]);
+    let l = &style.lighting;
+    let v3 = |v: [f32; 3], x: f32| [v[0], v[1], v[2], x];
+    w.vec4(v3(l.ambient, 0.0));
+    w.vec4(v3(l.specular, l.shininess));
+    let t = &style.terminator;
+    w.vec4([t.low, t.high, t.amount, on(t.enabled)]);
+    w.vec4([
+        style.bands.count as f32,
+        l.clamp[0],
+        l.clamp[1],
+        on(style.bands.antialias),
+    ]);
+    w.vec4(style.outline.color);
+    let r = &style.rim;
+    w.vec4(v3(r.color, on(r.enabled)));
+    w.vec4([r.power, r.lift, r.light_mask, r.up_bias]);
+    let up = view.transform_vector3(Vec3::Y).normalize_or(Vec3::Y);
+    w.vec4([up.x, up.y, up.z, 0.0]);
+    let g = &style.gooch;
+    w.vec4([g.blue, g.yellow, g.alpha, g.beta]);
+    let tf = &style.tf2;
+    let stops = &tf.ramp[..tf.ramp.len().min(MAX_RAMP_STOPS)];
+    w.vec4([tf.alpha, tf.beta, tf.gamma, stops.len() as f32]);
+    for i in 0..MAX_RAMP_STOPS {
+        match stops.get(i) {
+            Some(s) => w.vec4(v3(s.color, s.at)),
+            None => w.vec4([0.0; 4]),
         }
     }
-
-    /// The bytes to copy into the uniform buffer.
-    pub fn to_bytes(&self) -> Vec<u8> {
-        let mut out = Vec::with_capacity(FRAME_UNIFORMS_SIZE);
-        let groups: [&[f32]; 12] = [
-            &self.view,
-            &self.proj,
-            &self.model,
-            &self.normal_matrix,
-            &self.light,
-            &self.light_color,
-            &self.ambient,
-            &self.specular,
-            &self.terminator,
-            &self.bands,
-            &self.outline_color,
-            &self.viewport,
-        ];
-        for g in groups {
-            for f in g {
-                out.extend_from_slice(&f.to_le_bytes());
+    w.vec4([style.mtoon.shift, style.mtoon.toony, 0.0, 0.0]);
+    w.vec4(v3(style.mtoon.shade_color, 0.0));
+    let palette = &palette[..palette.len().min(MAX_PALETTE)];
+    w.vec4([
+        on(style.texture.enabled),
+        style.texture.levels as f32,
+        palette.len() as f32,
+        0.0,
+    ]);
+    for i in 0..MAX_PALETTE {
+        w.vec4(palette.get(i).map(|&c| v3(c, 1.0)).unwrap_or([0.0; 4]));
+    }
+    for i in 0..MAX_LIGHTS {
+        match lights.get(i) {
+            Some(light) => {
+                w.vec4(light.as_vec4());
+                let c = light.color * light.intensity;
+                w.vec4([c.x, c.y, c.z, 1.0]);
+            }
+            None => {
+                w.vec4([0.0; 4]);
+                w.vec4([0.0; 4]);
             }
         }
-        out
     }
+    debug_assert_eq!(w.0.len(), FRAME_UNIFORMS_SIZE);
+    w.0
 }
 
 /// CPU copy of the `Material` push constants.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MaterialConstants {
-    /// Kd, 1.
+    /// Kd; w = 1 when the material has a texture.
     pub diffuse: [f32; 4],
-    /// Ks, Ns (negative: the style's shininess).
+    /// Ks; w = Ns (negative: the style's shininess).
     pub specular: [f32; 4],
 }
 
 impl MaterialConstants {
-    /// From an MTL material: Kd (or the fallback), Ks (or white: the style decides).
-    pub fn from_material(m: &mesh::Material) -> Self {
-        let d = m.diffuse_or_fallback();
+    /// From an MTL material under `style`: Kd (or the style's base colour, or the fallback),
+    /// Ks (or white: the style decides), Ns where the style allows it.
+    pub fn new(m: &mesh::Material, textured: bool, style: &Style) -> Self {
+        let d = style
+            .shading
+            .base_color
+            .unwrap_or_else(|| m.diffuse_or_fallback());
         let s = m.specular.unwrap_or([1.0; 3]);
+        let ns = match (style.lighting.material_shininess, m.shininess) {
+            (true, Some(ns)) => ns,
+            _ => -1.0,
+        };
         Self {
-            diffuse: [d[0], d[1], d[2], 1.0],
-            specular: [s[0], s[1], s[2], -1.0],
+            diffuse: [d[0], d[1], d[2], on(textured)],
+            specular: [s[0], s[1], s[2], ns],
         }
     }
 
@@ -130,5 +175,23 @@ impl MaterialConstants {
             out[4 * i..4 * i + 4].copy_from_slice(&f.to_le_bytes());
         }
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn block_size_matches_the_layout() {
+        let bytes = frame_bytes(
+            &Camera::default(),
+            &Style::report(),
+            &mesh::Bounds::of([[0.0; 3], [1.0; 3]]),
+            [64, 64],
+            &[[1.0, 0.0, 0.0]],
+        );
+        assert_eq!(bytes.len(), FRAME_UNIFORMS_SIZE);
+        assert_eq!(FRAME_UNIFORMS_SIZE, 1008);
     }
 }

@@ -1,15 +1,35 @@
-//! A mesh's vertex and index buffers on the GPU, with its per-material draw ranges.
+//! A mesh on the GPU: vertex and index buffers, one texture per material (or a white
+//! texel), a descriptor set per material, and the texture palette.
 //!
 //! GL equivalent: a VAO with `GL_ARRAY_BUFFER` and `GL_ELEMENT_ARRAY_BUFFER` filled once by
-//! `glBufferData` (the report: "the buffer only ever has to be calculated once per model").
+//! `glBufferData` (the report: "the buffer only ever has to be calculated once per model"),
+//! and `glTexImage2D` + `glGenerateMipmap` per texture, bound with `glBindTexture` per draw.
 
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use vk_core::buffer::Buffer;
+use vk_core::descriptors::{DescriptorPool, DescriptorSetLayout};
 use vk_core::device::Device;
+use vk_core::texture::{Sampler, Texture};
 use vk_core::vk;
 
-use crate::frame::MaterialConstants;
+use crate::palette;
+use crate::style::{PaletteMode, TextureStyle};
+use crate::{Error, Result};
+
+/// The layout of set 1: the material's texture (binding 0, fragment stage).
+pub fn material_set_layout(device: &Arc<Device>) -> Result<DescriptorSetLayout> {
+    Ok(DescriptorSetLayout::new(
+        device,
+        &[vk::DescriptorSetLayoutBinding::default()
+            .binding(0)
+            .descriptor_type(vk::DescriptorType::COMBINED_IMAGE_SAMPLER)
+            .descriptor_count(1)
+            .stage_flags(vk::ShaderStageFlags::FRAGMENT)],
+    )?)
+}
 
 /// One `vkCmdDrawIndexed` with its material.
 #[derive(Clone, Copy, Debug)]
@@ -18,11 +38,39 @@ pub struct DrawRange {
     pub first: u32,
     /// Index count.
     pub count: u32,
-    /// Push constants for the material.
-    pub material: MaterialConstants,
+    /// Index into [`GpuMesh::materials`].
+    pub material: usize,
+    /// Whether the material has a texture.
+    pub textured: bool,
+    /// Set 1 for this draw.
+    pub set: vk::DescriptorSet,
 }
 
-/// Buffers and draw ranges of one mesh.
+/// An RGBA8 image loaded from a file.
+pub struct LoadedImage {
+    /// Width.
+    pub width: u32,
+    /// Height.
+    pub height: u32,
+    /// Pixels, rows top first.
+    pub pixels: Vec<u8>,
+}
+
+/// Loads an image file as RGBA8.
+pub fn load_image(path: &Path) -> Result<LoadedImage> {
+    let img = image::open(path).map_err(|e| Error::Image {
+        path: path.display().to_string(),
+        message: format!("cannot read image: {e}"),
+    })?;
+    let rgba = img.to_rgba8();
+    Ok(LoadedImage {
+        width: rgba.width(),
+        height: rgba.height(),
+        pixels: rgba.into_raw(),
+    })
+}
+
+/// Buffers, textures and draw ranges of one mesh.
 pub struct GpuMesh {
     /// Interleaved 9-float vertices.
     pub vertices: Buffer,
@@ -30,17 +78,28 @@ pub struct GpuMesh {
     pub indices: Buffer,
     /// Draws, one per material.
     pub ranges: Vec<DrawRange>,
+    /// The mesh's materials.
+    pub materials: Vec<mesh::Material>,
+    /// The texture palette (sRGB), empty when off.
+    pub palette: Vec<[f32; 3]>,
     /// Bounds, for the camera.
     pub bounds: mesh::Bounds,
     /// Triangles in total.
     pub triangles: usize,
     /// Where it came from.
     pub name: String,
+    // Owned for the descriptor sets; dropped after them (the pool frees the sets).
+    _pool: DescriptorPool,
+    _set_layout: DescriptorSetLayout,
+    _textures: Vec<Texture>,
+    _sampler: Sampler,
 }
 
 impl GpuMesh {
-    /// Uploads `mesh` through staging buffers into device-local memory.
-    pub fn upload(device: &Arc<Device>, mesh: &mesh::Mesh) -> crate::Result<Self> {
+    /// Uploads `mesh`, loading its textures (or `style.file` for every material) and
+    /// extracting the palette `style` asks for. A material texture that cannot be read is a
+    /// warning and the diffuse colour; a replacement texture that cannot be read is an error.
+    pub fn upload(device: &Arc<Device>, mesh: &mesh::Mesh, style: &TextureStyle) -> Result<Self> {
         let vertices = Buffer::with_data(
             device,
             "vertices",
@@ -54,22 +113,117 @@ impl GpuMesh {
             &index_bytes,
             vk::BufferUsageFlags::INDEX_BUFFER,
         )?;
-        let ranges = mesh
-            .ranges
+
+        // Images, deduplicated by path; a white texel for untextured materials.
+        let replacement = match &style.file {
+            Some(p) => Some((p.clone(), load_image(p)?)),
+            None => None,
+        };
+        let mut images: Vec<LoadedImage> = vec![LoadedImage {
+            width: 1,
+            height: 1,
+            pixels: vec![255; 4],
+        }];
+        let mut by_path: HashMap<PathBuf, usize> = HashMap::new();
+        if let Some((path, img)) = replacement {
+            by_path.insert(path, 1);
+            images.push(img);
+        }
+        let mut material_image = Vec::with_capacity(mesh.materials.len());
+        for m in &mesh.materials {
+            let path = match (&style.file, &m.diffuse_texture) {
+                (Some(p), _) => Some(p.clone()),
+                (None, Some(p)) => Some(p.clone()),
+                (None, None) => None,
+            };
+            let index = match path {
+                None => 0,
+                Some(p) => match by_path.get(&p) {
+                    Some(&i) => i,
+                    None => match load_image(&p) {
+                        Ok(img) => {
+                            images.push(img);
+                            by_path.insert(p, images.len() - 1);
+                            images.len() - 1
+                        }
+                        Err(e) => {
+                            log::warn!(
+                                "{}: material '{}': {e}; using the diffuse colour",
+                                mesh.name,
+                                m.name
+                            );
+                            by_path.insert(p, 0);
+                            0
+                        }
+                    },
+                },
+            };
+            material_image.push(index);
+        }
+
+        let palette = match style.palette {
+            PaletteMode::None => Vec::new(),
+            PaletteMode::List => style.colors.clone(),
+            mode => {
+                let texels: Vec<[f32; 3]> = images[1..]
+                    .iter()
+                    .flat_map(|i| palette::sample_texels(&i.pixels))
+                    .collect();
+                if texels.is_empty() {
+                    log::warn!(
+                        "{}: palette requested but the model has no texture",
+                        mesh.name
+                    );
+                    Vec::new()
+                } else if mode == PaletteMode::Kmeans {
+                    palette::kmeans(&texels, style.palette_size as usize, 20)
+                } else {
+                    palette::median_cut(&texels, style.palette_size as usize)
+                }
+            }
+        };
+
+        let textures = images
             .iter()
-            .map(|r| DrawRange {
+            .map(|i| Texture::from_rgba8(device, i.width, i.height, &i.pixels, true))
+            .collect::<std::result::Result<Vec<_>, _>>()?;
+        let sampler = Sampler::new(device, 16.0)?;
+        let set_layout = material_set_layout(device)?;
+        let n = mesh.ranges.len().max(1) as u32;
+        let pool = DescriptorPool::new(
+            device,
+            n,
+            &[vk::DescriptorPoolSize {
+                ty: vk::DescriptorType::COMBINED_IMAGE_SAMPLER,
+                descriptor_count: n,
+            }],
+        )?;
+        let mut ranges = Vec::with_capacity(mesh.ranges.len());
+        for r in &mesh.ranges {
+            let image = material_image[r.material];
+            let set = pool.allocate(&set_layout)?;
+            pool.write_image_sampler(set, 0, textures[image].view(), sampler.raw());
+            ranges.push(DrawRange {
                 first: r.first,
                 count: r.count,
-                material: MaterialConstants::from_material(&mesh.materials[r.material]),
-            })
-            .collect();
+                material: r.material,
+                textured: image != 0,
+                set,
+            });
+        }
         Ok(Self {
             vertices,
             indices,
             ranges,
+            materials: mesh.materials.clone(),
+            palette,
             bounds: mesh.bounds,
             triangles: mesh.triangle_count(),
             name: mesh.name.clone(),
+            _pool: pool,
+            _set_layout: set_layout,
+            _textures: textures,
+            _sampler: sampler,
         })
     }
 }

@@ -94,8 +94,18 @@ pub struct Headless {
 impl Headless {
     /// Creates the target (4× MSAA where available) and the pipelines.
     pub fn new(device: &Arc<Device>, width: u32, height: u32) -> Result<Self> {
+        Self::with_samples(device, width, height, device.info().msaa_samples)
+    }
+
+    /// Like [`Headless::new`] with a chosen sample count (1 = no MSAA: every pixel is one
+    /// fragment's colour, which exact colour-counting tests need).
+    pub fn with_samples(
+        device: &Arc<Device>,
+        width: u32,
+        height: u32,
+        samples: vk::SampleCountFlags,
+    ) -> Result<Self> {
         let extent = check_size(device, width, height)?;
-        let samples = device.info().msaa_samples;
         let target = OffscreenTarget::new(device, extent, samples)?;
         let views = target.views();
         let renderer = Renderer::new(
@@ -141,6 +151,8 @@ impl Headless {
 }
 
 /// Renders one picture of `scene` at `width × height`.
+///
+/// Builds a target and pipelines for this one picture; use [`Headless`] for many.
 pub fn render_image(
     device: &Arc<Device>,
     scene: &Scene<'_>,

@@ -5,9 +5,11 @@
 //! - [`camera`], [`light`], [`style`]: what a picture is made of
 //! - [`frame`]: the per-frame uniform block shared by all passes
 //! - [`gpu_mesh`]: a mesh's vertex and index buffers on the GPU
+//! - [`palette`]: texture palettes (median cut, k-means)
 //! - [`passes`]: one file per pass, each naming the GL 3 calls it replaces
 //! - [`renderer`]: the one `record` that serves the headless path and the window
 //! - [`headless`]: render to an offscreen image and read it back, write PNGs
+//! - [`sheet`]: labelled comparison sheets
 //! - [`shaders`]: the SPIR-V that `build.rs` compiled from `glsl/`
 
 pub mod camera;
@@ -16,9 +18,11 @@ pub mod gpu;
 pub mod gpu_mesh;
 pub mod headless;
 pub mod light;
+pub mod palette;
 pub mod passes;
 pub mod renderer;
 pub mod shaders;
+pub mod sheet;
 pub mod style;
 
 pub use camera::Camera;
@@ -26,7 +30,7 @@ pub use gpu::{Gpu, GpuOptions};
 pub use headless::{render_image, RgbaImage};
 pub use light::Light;
 pub use renderer::{Renderer, Scene};
-pub use style::Style;
+pub use style::{load_style, Style};
 
 /// Errors of the renderer.
 #[derive(Debug, thiserror::Error)]

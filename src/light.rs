@@ -2,18 +2,22 @@
 //! `dir:0,0,-1` always lights the model head-on).
 
 use glam::Vec3;
+use serde::{Deserialize, Serialize};
 
 /// Directional or point.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum LightKind {
-    /// Parallel rays travelling along the vector.
+    /// Parallel rays travelling along the vector (`"dir"` in style files).
+    #[serde(rename = "dir")]
     Directional,
-    /// Rays from a position.
+    /// Rays from a position (`"point"`).
+    #[serde(rename = "point")]
     Point,
 }
 
-/// One light.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// One light (a `[[lighting.lights]]` table in a style file).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
 pub struct Light {
     /// Directional or point.
     pub kind: LightKind,

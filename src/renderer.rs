@@ -13,24 +13,21 @@ use vk_core::target::TargetViews;
 use vk_core::{vk, MemoryLocation};
 
 use crate::camera::Camera;
-use crate::frame::{FrameUniforms, FRAME_UNIFORMS_SIZE};
-use crate::gpu_mesh::GpuMesh;
-use crate::light::Light;
+use crate::frame::{frame_bytes, FRAME_UNIFORMS_SIZE};
+use crate::gpu_mesh::{material_set_layout, GpuMesh};
 use crate::passes::{self, TargetFormat};
 use crate::shaders;
 use crate::style::Style;
 
-/// What to draw: a mesh seen by a camera, lit by a light, in a style.
+/// What to draw: a mesh seen by a camera, in a style (which holds the lights).
 #[derive(Clone, Copy)]
 pub struct Scene<'a> {
     /// The model.
     pub mesh: &'a GpuMesh,
     /// The camera.
     pub camera: Camera,
-    /// The light.
-    pub light: Light,
-    /// Shading and outline parameters.
-    pub style: Style,
+    /// Shading, lights and outline parameters.
+    pub style: &'a Style,
 }
 
 /// Per-frame-in-flight resources: a uniform buffer and the descriptor set pointing at it.
@@ -51,6 +48,7 @@ pub struct Renderer {
     _pool: DescriptorPool,
     layout: PipelineLayout,
     _set_layout: DescriptorSetLayout,
+    _material_layout: DescriptorSetLayout,
 }
 
 impl Renderer {
@@ -68,7 +66,8 @@ impl Renderer {
             .stage_flags(vk::ShaderStageFlags::VERTEX | vk::ShaderStageFlags::FRAGMENT)
             .offset(0)
             .size(32)];
-        let layout = PipelineLayout::new(device, &[&set_layout], &push)?;
+        let material_layout = material_set_layout(device)?;
+        let layout = PipelineLayout::new(device, &[&set_layout, &material_layout], &push)?;
         let pool = DescriptorPool::new(
             device,
             frames as u32,
@@ -119,6 +118,7 @@ impl Renderer {
             _pool: pool,
             layout,
             _set_layout: set_layout,
+            _material_layout: material_layout,
         })
     }
 
@@ -144,14 +144,14 @@ impl Renderer {
         scene: &Scene<'_>,
         extent: vk::Extent2D,
     ) -> crate::Result<()> {
-        let uniforms = FrameUniforms::new(
+        let bytes = frame_bytes(
             &scene.camera,
-            &scene.light,
-            &scene.style,
+            scene.style,
             &scene.mesh.bounds,
             [extent.width, extent.height],
+            &scene.mesh.palette,
         );
-        self.slots[slot].ubo.write(0, &uniforms.to_bytes())?;
+        self.slots[slot].ubo.write(0, &bytes)?;
         Ok(())
     }
 
@@ -166,12 +166,14 @@ impl Renderer {
         let set = self.slots[slot].set;
         if let (Some(outline), true) = (&self.outline, scene.style.outline.enabled) {
             rec.bind_pipeline(outline);
-            rec.bind_descriptor_set(&self.layout, set);
+            rec.bind_descriptor_set(&self.layout, 0, set);
             passes::outline::record(rec, scene.mesh, &scene.style.outline);
         }
-        rec.bind_pipeline(&self.model);
-        rec.bind_descriptor_set(&self.layout, set);
-        passes::model::record(rec, &self.layout, scene.mesh);
+        if scene.style.passes.model {
+            rec.bind_pipeline(&self.model);
+            rec.bind_descriptor_set(&self.layout, 0, set);
+            passes::model::record(rec, &self.layout, scene.mesh, scene.style);
+        }
         rec.end_rendering();
     }
 

@@ -4,28 +4,14 @@
 mod common;
 
 use common::{render, with_gpu};
-use toonvk::{Camera, Light, Style};
+use toonvk::{Camera, Style};
 
 #[test]
 fn two_renders_are_identical() {
     let mesh = mesh::Mesh::load("builtin:torus:30000").unwrap();
     let (a, b) = with_gpu(|gpu| {
-        let a = render(
-            gpu,
-            &mesh,
-            Camera::default(),
-            Light::default(),
-            Style::report(),
-            (320, 240),
-        );
-        let b = render(
-            gpu,
-            &mesh,
-            Camera::default(),
-            Light::default(),
-            Style::report(),
-            (320, 240),
-        );
+        let a = render(gpu, &mesh, Camera::default(), &Style::report(), (320, 240));
+        let b = render(gpu, &mesh, Camera::default(), &Style::report(), (320, 240));
         (a, b)
     });
     assert_eq!(a.pixels.len(), 320 * 240 * 4);

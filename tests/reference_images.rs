@@ -1,45 +1,62 @@
-//! Reference images compared with NVIDIA FLIP. Thresholds: mean FLIP error ≤ 0.01 and
-//! 99th percentile ≤ 0.25 (a few edge pixels may move between llvmpipe versions; a
-//! changed band, outline or colour moves the mean well past 0.01).
+//! Reference images compared with NVIDIA FLIP: every built-in style on the default model and
+//! on `spot`, and the report style on the Cornell box. Thresholds: mean FLIP error ≤ 0.01 and
+//! 99th percentile ≤ 0.25 (a few edge pixels may move between llvmpipe versions; a changed
+//! band, outline, texture or colour moves the mean well past 0.01).
 //!
-//! Regenerate on purpose with `TOONVK_BLESS=1 cargo test --test reference_images`.
+//! Regenerate on purpose with `TOONVK_BLESS=1 cargo test -p toonvk --test reference_images`.
 
 mod common;
 
-use common::{compare_with_reference, render, shared_model, with_gpu, Tolerance};
-use toonvk::{Camera, Light, Style};
+use common::{compare_with_reference, lit, render, shared_model, with_gpu, Tolerance};
+use toonvk::style::{builtin, BUILTIN_STYLES};
+use toonvk::Camera;
 
 const TOL: Tolerance = Tolerance {
     mean: 0.01,
     p99: 0.25,
 };
-const SIZE: (u32, u32) = (640, 360);
+const SIZE: (u32, u32) = (320, 240);
 
 #[test]
-fn default_model() {
+fn default_model_in_every_style() {
     let mesh = mesh::Mesh::load(mesh::DEFAULT_MODEL).unwrap();
-    let img = with_gpu(|gpu| {
-        render(
-            gpu,
-            &mesh,
-            Camera::default(),
-            Light::default(),
-            Style::report(),
-            SIZE,
-        )
+    let images = with_gpu(|gpu| {
+        BUILTIN_STYLES
+            .iter()
+            .map(|&name| {
+                (
+                    name,
+                    render(gpu, &mesh, Camera::default(), &builtin(name).unwrap(), SIZE),
+                )
+            })
+            .collect::<Vec<_>>()
     });
-    compare_with_reference("default_model", &img, TOL);
+    for (name, img) in images {
+        compare_with_reference(&format!("default_model-{name}"), &img, TOL);
+    }
 }
 
 #[test]
-fn spot() {
+fn spot_in_every_style() {
     let Some(mesh) = shared_model("spot/spot.obj") else {
         return;
     };
     // Spot faces −Z: look at her from the front left.
     let camera = Camera::parse("210,10").unwrap();
-    let img = with_gpu(|gpu| render(gpu, &mesh, camera, Light::default(), Style::report(), SIZE));
-    compare_with_reference("spot", &img, TOL);
+    let images = with_gpu(|gpu| {
+        BUILTIN_STYLES
+            .iter()
+            .map(|&name| {
+                (
+                    name,
+                    render(gpu, &mesh, camera, &builtin(name).unwrap(), SIZE),
+                )
+            })
+            .collect::<Vec<_>>()
+    });
+    for (name, img) in images {
+        compare_with_reference(&format!("spot-{name}"), &img, TOL);
+    }
 }
 
 #[test]
@@ -48,15 +65,7 @@ fn cornell_box() {
         return;
     };
     let camera = Camera::parse("0,0").unwrap();
-    let img = with_gpu(|gpu| {
-        render(
-            gpu,
-            &mesh,
-            camera,
-            Light::parse("dir:0,0,-1").unwrap(),
-            Style::report(),
-            SIZE,
-        )
-    });
+    let style = lit(builtin("report").unwrap(), "dir:0,0,-1");
+    let img = with_gpu(|gpu| render(gpu, &mesh, camera, &style, SIZE));
     compare_with_reference("cornell_box", &img, TOL);
 }

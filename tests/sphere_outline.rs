@@ -6,8 +6,8 @@
 
 mod common;
 
-use common::{classify, render, with_gpu, Class};
-use toonvk::{Camera, Light, Style};
+use common::{classify, lit, render, with_gpu, Class};
+use toonvk::{Camera, Style};
 
 const SIZE: u32 = 512;
 const R: f32 = 1.0;
@@ -61,14 +61,13 @@ fn camera() -> Camera {
 fn outline_radius_matches_the_analytic_silhouette() {
     let mesh = sphere();
     let style = Style::report();
-    let w = style.outline.width_px;
+    let w = style.outline.width;
     let img = with_gpu(|gpu| {
         render(
             gpu,
             &mesh,
             camera(),
-            Light::parse("dir:0,0,-1").unwrap(),
-            style,
+            &lit(style.clone(), "dir:0,0,-1"),
             (SIZE, SIZE),
         )
     });
@@ -102,8 +101,7 @@ fn without_outline_the_surface_ends_at_the_silhouette() {
             gpu,
             &mesh,
             camera(),
-            Light::parse("dir:0,0,-1").unwrap(),
-            style,
+            &lit(style.clone(), "dir:0,0,-1"),
             (SIZE, SIZE),
         )
     });

@@ -10,7 +10,9 @@
 //! | `glDisable(GL_CULL_FACE)`                           | `cullMode = NONE`                               |
 //! | `glDisable(GL_POLYGON_OFFSET_FILL)`                 | `depthBiasEnable = false`                       |
 //! | `glEnable(GL_DEPTH_TEST); glDepthFunc(GL_LESS)`     | `depthTestEnable`, `depthWriteEnable`, `compareOp = LESS` |
-//! | `glUniform4fv(u_diffuse, Kd)` per material          | `vkCmdPushConstants` (32 bytes: Kd, Ks)         |
+//! | `glUniform4fv(u_diffuse, Kd)` per material          | `vkCmdPushConstants` (32 bytes: Kd, Ks, Ns)     |
+//! | `glActiveTexture(GL_TEXTURE0); glBindTexture(...)`  | `vkCmdBindDescriptorSets` set 1 per material    |
+//! | `glShadeModel(GL_FLAT)` (the report's flat look)    | a `flat` normal in the shader, chosen by the style |
 //! | `glUseProgram(model); glDrawElements(...)`          | `vkCmdBindPipeline`, `vkCmdDrawIndexed` per material |
 
 use vk_core::pipeline::{BlendState, DepthState, PipelineDesc, PipelineLayout, RasterState};
@@ -18,14 +20,16 @@ use vk_core::record::Recorder;
 use vk_core::vk;
 
 use super::TargetFormat;
+use crate::frame::MaterialConstants;
 use crate::gpu_mesh::GpuMesh;
+use crate::style::Style;
 
 /// The model pipeline's state.
 pub fn pipeline_desc(target: TargetFormat) -> PipelineDesc {
     PipelineDesc {
         name: "model".into(),
         topology: vk::PrimitiveTopology::TRIANGLE_LIST,
-        vertex_input: super::vertex_input(&[0, 1]),
+        vertex_input: super::vertex_input(&[0, 1, 2]),
         raster: RasterState {
             polygon_mode: vk::PolygonMode::FILL,
             cull_mode: vk::CullModeFlags::NONE,
@@ -46,13 +50,16 @@ pub fn pipeline_desc(target: TargetFormat) -> PipelineDesc {
     }
 }
 
-/// Records one draw per material, each with its push constants.
-pub fn record(rec: &Recorder<'_>, layout: &PipelineLayout, mesh: &GpuMesh) {
+/// Records one draw per material, each with its texture set and push constants.
+pub fn record(rec: &Recorder<'_>, layout: &PipelineLayout, mesh: &GpuMesh, style: &Style) {
     for range in &mesh.ranges {
+        let constants =
+            MaterialConstants::new(&mesh.materials[range.material], range.textured, style);
+        rec.bind_descriptor_set(layout, 1, range.set);
         rec.push_constants(
             layout,
             vk::ShaderStageFlags::VERTEX | vk::ShaderStageFlags::FRAGMENT,
-            &range.material.to_bytes(),
+            &constants.to_bytes(),
         );
         rec.draw_indexed(range.count, range.first);
     }

@@ -20,6 +20,7 @@ use vk_core::vk;
 use super::TargetFormat;
 use crate::gpu_mesh::GpuMesh;
 use crate::style::Outline;
+use vk_core::pipeline::DepthBias as Bias;
 
 /// The outline pipeline's state.
 pub fn pipeline_desc(target: TargetFormat) -> PipelineDesc {
@@ -55,8 +56,12 @@ pub fn pipeline_desc(target: TargetFormat) -> PipelineDesc {
 /// Records the outline draws (the pipeline, descriptor set and buffers are bound by the
 /// caller).
 pub fn record(rec: &Recorder<'_>, mesh: &GpuMesh, outline: &Outline) {
-    rec.set_line_width(outline.width_px);
-    rec.set_depth_bias(outline.depth_bias);
+    rec.set_line_width(outline.width);
+    rec.set_depth_bias(Bias {
+        constant: outline.depth_bias_constant,
+        slope: outline.depth_bias_slope,
+        clamp: 0.0,
+    });
     for range in &mesh.ranges {
         rec.draw_indexed(range.count, range.first);
     }

@@ -44,26 +44,49 @@ pub fn with_gpu<T>(f: impl FnOnce(&Gpu) -> T) -> T {
     out
 }
 
-/// Renders `mesh` headless.
+/// Renders `mesh` headless with 4× MSAA.
 pub fn render(
     gpu: &Gpu,
     mesh: &mesh::Mesh,
     camera: Camera,
-    light: Light,
-    style: Style,
+    style: &Style,
     size: (u32, u32),
 ) -> RgbaImage {
-    let gpu_mesh = GpuMesh::upload(&gpu.device, mesh).expect("upload");
+    render_samples(
+        gpu,
+        mesh,
+        camera,
+        style,
+        size,
+        gpu.device.info().msaa_samples,
+    )
+}
+
+/// Renders `mesh` headless with the given MSAA sample count.
+pub fn render_samples(
+    gpu: &Gpu,
+    mesh: &mesh::Mesh,
+    camera: Camera,
+    style: &Style,
+    size: (u32, u32),
+    samples: vk::SampleCountFlags,
+) -> RgbaImage {
+    let gpu_mesh = GpuMesh::upload(&gpu.device, mesh, &style.texture).expect("upload");
     let scene = Scene {
         mesh: &gpu_mesh,
         camera,
-        light,
         style,
     };
-    Headless::new(&gpu.device, size.0, size.1)
+    Headless::with_samples(&gpu.device, size.0, size.1, samples)
         .expect("headless target")
         .render(&scene)
         .expect("render")
+}
+
+/// `style` with its lights replaced by one light.
+pub fn lit(mut style: Style, light: &str) -> Style {
+    style.lighting.lights = vec![Light::parse(light).unwrap()];
+    style
 }
 
 /// `TOONVK_MODELS`, else `../shared/models` beside the repository; `None` (with a printed

@@ -24,6 +24,10 @@ pub enum Command {
     Devices(DeviceArgs),
     /// Print the pipeline state of every pass (the Vulkan state that replaces each GL call).
     Passes(DeviceArgs),
+    /// Write a labelled comparison sheet (bands, stages, lights, styles, textures).
+    Sheet(SheetArgs),
+    /// Print a style as TOML: every key with its value (the defaults, for `report`).
+    Style(StyleArgs),
 }
 
 /// Options of `devices` and `passes`.
@@ -31,6 +35,61 @@ pub enum Command {
 pub struct DeviceArgs {
     /// Use the first device whose name contains NAME (case-insensitive); default: the
     /// TOONVK_DEVICE variable, else discrete GPU, integrated GPU, then CPU.
+    #[arg(long, value_name = "NAME")]
+    pub device: Option<String>,
+}
+
+/// Options that make a picture: model, style, camera, light (shared by `render` and `sheet`).
+#[derive(Args, Debug, Clone)]
+pub struct SceneArgs {
+    /// Style: a built-in name (report, gooch, tf2, mtoon, ink) or a TOML file; `toonvk style
+    /// NAME` prints every key with its value.
+    #[arg(long, default_value = "report", value_name = "NAME|FILE")]
+    pub style: String,
+
+    /// Override one style key, e.g. `--set bands.count=3 --set shading.model=gooch`
+    /// (repeatable; applied in order, after --style).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+
+    /// Number of cel bands, 0 = smooth [default: the style's, 4 for report].
+    #[arg(long, value_name = "N")]
+    pub bands: Option<u32>,
+
+    /// Outline line width in pixels [default: the style's, 5 for report].
+    #[arg(long, value_name = "PX")]
+    pub outline_width: Option<f32>,
+
+    /// Do not draw the outline pass.
+    #[arg(long)]
+    pub no_outline: bool,
+
+    /// Camera: yaw and pitch in degrees about the model's centre, and the distance from it
+    /// in model units. `0,0,D` looks down −Z from +Z with +Y up; yaw turns about +Y, pitch
+    /// raises the camera toward +Y [default: 25,15 at the distance that fits the model].
+    #[arg(long, value_name = "YAW,PITCH[,DIST]")]
+    pub camera: Option<String>,
+
+    /// Vertical field of view in degrees.
+    #[arg(long, default_value_t = 40.0, value_name = "DEG")]
+    pub fov: f32,
+
+    /// A light, in view space (it follows the camera): dir:X,Y,Z is the direction the light
+    /// travels (dir:0,0,-1 lights the model head-on), point:X,Y,Z a position with the camera
+    /// at the origin looking down −Z. Repeat for up to 4 lights; replaces the style's lights
+    /// [default: the style's, dir:0.45,-0.55,-1 at intensity 0.85].
+    #[arg(long, value_name = "dir:X,Y,Z|point:X,Y,Z")]
+    pub light: Vec<String>,
+
+    /// Background colour, linear RGB components from 0 to 1 [default: the style's, white].
+    #[arg(long, value_name = "R,G,B", value_parser = parse_rgb)]
+    pub background: Option<[f32; 3]>,
+
+    /// Replace every material's texture with this image.
+    #[arg(long, value_name = "FILE")]
+    pub texture: Option<std::path::PathBuf>,
+
+    /// Use the first device whose name contains NAME, or `driver:lavapipe` (see `toonvk devices`).
     #[arg(long, value_name = "NAME")]
     pub device: Option<String>,
 }
@@ -50,45 +109,60 @@ pub struct RenderArgs {
     #[arg(long, default_value = "1280x720", value_name = "WxH", value_parser = parse_size)]
     pub size: (u32, u32),
 
-    /// Number of cel bands (0 = smooth shading).
-    #[arg(long, default_value_t = 4, value_name = "N")]
-    pub bands: u32,
+    /// Model, style, camera and light.
+    #[command(flatten)]
+    pub scene: SceneArgs,
+}
 
-    /// Outline line width in pixels.
-    #[arg(long, default_value_t = 5.0, value_name = "PX")]
-    pub outline_width: f32,
+/// What a comparison sheet compares.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SheetKind {
+    /// 1 to 6 cel bands (the report's figure 4).
+    Bands,
+    /// Outline pass only, model pass only, both (figure 13).
+    Stages,
+    /// Directional light along (0,0,−1), (0,10,−1), (0,100,−1) (figure 15).
+    Lights,
+    /// Every built-in style.
+    Styles,
+    /// Texture: original, cel levels, palette (figures 9 and 10, and the palette the report proposed).
+    Textures,
+}
 
-    /// Do not draw the outline pass.
-    #[arg(long)]
-    pub no_outline: bool,
+/// Options of `sheet`.
+#[derive(Args, Debug)]
+pub struct SheetArgs {
+    /// What to compare.
+    #[arg(value_enum)]
+    pub kind: SheetKind,
 
-    /// Camera: yaw and pitch in degrees about the model's centre, and the distance from it
-    /// in model units. `0,0,D` looks down −Z from +Z with +Y up; yaw turns about +Y, pitch
-    /// raises the camera toward +Y [default: 25,15 at the distance that fits the model].
-    #[arg(long, value_name = "YAW,PITCH[,DIST]")]
-    pub camera: Option<String>,
+    /// OBJ file or builtin:NAME[:TRIANGLES].
+    #[arg(default_value = mesh::DEFAULT_MODEL)]
+    pub model: String,
 
-    /// Vertical field of view in degrees.
-    #[arg(long, default_value_t = 40.0, value_name = "DEG")]
-    pub fov: f32,
+    /// Output PNG file.
+    #[arg(short, long, default_value = "sheet.png", value_name = "FILE")]
+    pub output: std::path::PathBuf,
 
-    /// The light, in view space (it follows the camera): dir:X,Y,Z is the direction the light
-    /// travels (dir:0,0,-1 lights the model head-on), point:X,Y,Z a position with the camera at
-    /// the origin looking down −Z.
-    #[arg(
-        long,
-        default_value = "dir:0.45,-0.55,-1",
-        value_name = "dir:X,Y,Z|point:X,Y,Z"
-    )]
-    pub light: String,
+    /// Size of each tile in pixels (the label is added below).
+    #[arg(long, default_value = "480x360", value_name = "WxH", value_parser = parse_size)]
+    pub tile: (u32, u32),
 
-    /// Background colour, linear RGB components from 0 to 1.
-    #[arg(long, default_value = "1,1,1", value_name = "R,G,B", value_parser = parse_rgb)]
-    pub background: [f32; 3],
+    /// Model, style, camera and light of every tile (each tile then varies one thing).
+    #[command(flatten)]
+    pub scene: SceneArgs,
+}
 
-    /// Use the first device whose name contains NAME (see `toonvk devices`).
-    #[arg(long, value_name = "NAME")]
-    pub device: Option<String>,
+/// Options of `style`.
+#[derive(Args, Debug)]
+pub struct StyleArgs {
+    /// A built-in style or a TOML file.
+    #[arg(default_value = "report")]
+    pub style: String,
+
+    /// Overrides, as for `render`.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
 }
 
 impl RenderArgs {

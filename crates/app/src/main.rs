@@ -19,6 +19,8 @@ fn main() -> ExitCode {
         Some(cli::Command::Render(args)) => render_cmd::run(args, validate),
         Some(cli::Command::Devices(args)) => devices_cmd::run(args, validate),
         Some(cli::Command::Passes(args)) => render_cmd::print_passes(args, validate),
+        Some(cli::Command::Sheet(args)) => render_cmd::sheet(args, validate),
+        Some(cli::Command::Style(args)) => render_cmd::print_style(args),
         None => render_cmd::run(&cli::RenderArgs::default_args(), validate),
     };
     match result {

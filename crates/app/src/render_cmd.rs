@@ -1,16 +1,54 @@
-//! `toonvk render` and `toonvk passes`.
+//! `toonvk render`, `toonvk sheet`, `toonvk style` and `toonvk passes`.
 
 use anyhow::{bail, Context, Result};
 use toonvk::gpu_mesh::GpuMesh;
 use toonvk::headless::Headless;
-use toonvk::{Camera, Gpu, GpuOptions, Light, Scene, Style};
+use toonvk::sheet;
+use toonvk::style::apply_set;
+use toonvk::{load_style, Camera, Gpu, GpuOptions, Light, Scene, Style};
 use vk_core::device::DeviceChoice;
 use vk_core::validation::ValidationMessage;
 
-use crate::cli::{DeviceArgs, RenderArgs};
+use crate::cli::{DeviceArgs, RenderArgs, SceneArgs, SheetArgs, SheetKind, StyleArgs};
 
-/// Renders the model to a PNG; returns the validation messages (empty when all is well).
-pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
+/// The style: `--style`, then each `--set`, then the shorthand flags.
+pub fn build_style(args: &SceneArgs) -> Result<Style> {
+    let mut style = load_style(&args.style).map_err(anyhow::Error::msg)?;
+    for s in &args.set {
+        style = apply_set(&style, s).map_err(anyhow::Error::msg)?;
+    }
+    if let Some(b) = args.bands {
+        style.bands.count = b;
+    }
+    if let Some(w) = args.outline_width {
+        style.outline.width = w;
+    }
+    if args.no_outline {
+        style.outline.enabled = false;
+    }
+    if !args.light.is_empty() {
+        style.lighting.lights = args
+            .light
+            .iter()
+            .map(|l| Light::parse(l))
+            .collect::<std::result::Result<_, _>>()
+            .map_err(anyhow::Error::msg)?;
+    }
+    if let Some(bg) = args.background {
+        style.background = bg;
+    }
+    if let Some(t) = &args.texture {
+        style.texture.file = Some(t.clone());
+        style.texture.enabled = true;
+    }
+    style.resolve_files().map_err(anyhow::Error::msg)?;
+    style
+        .validate()
+        .map_err(|e| anyhow::anyhow!("invalid option: {e}"))?;
+    Ok(style)
+}
+
+fn build_camera(args: &SceneArgs) -> Result<Camera> {
     let mut camera = match &args.camera {
         Some(spec) => Camera::parse(spec).map_err(anyhow::Error::msg)?,
         None => Camera::default(),
@@ -19,31 +57,31 @@ pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> 
         bail!("--fov {}: allowed 1 to 179 degrees", args.fov);
     }
     camera.fov_y_deg = args.fov;
-    let light = Light::parse(&args.light).map_err(anyhow::Error::msg)?;
-    let mut style = Style::report();
-    style.bands = args.bands;
-    style.outline.width_px = args.outline_width;
-    style.outline.enabled = !args.no_outline;
-    style.background = args.background;
-    style
-        .validate()
-        .map_err(|e| anyhow::anyhow!("invalid option: {e}"))?;
+    Ok(camera)
+}
 
+fn gpu(device: Option<&str>, validate: bool) -> Result<Gpu> {
+    Ok(Gpu::new(&GpuOptions {
+        validation: validate,
+        device: DeviceChoice::from_name_or_env(device),
+        ..Default::default()
+    })?)
+}
+
+/// Renders the model to a PNG; returns the validation messages (empty when all is well).
+pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
+    let style = build_style(&args.scene)?;
+    let camera = build_camera(&args.scene)?;
     // Load the model before touching Vulkan: bad input fails fast and clearly.
     let mesh = mesh::Mesh::load(&args.model)?;
-    let gpu = Gpu::new(&GpuOptions {
-        validation: validate,
-        device: DeviceChoice::from_name_or_env(args.device.as_deref()),
-        ..Default::default()
-    })?;
+    let gpu = gpu(args.scene.device.as_deref(), validate)?;
     let sink = gpu.device.instance().sink().clone();
     {
-        let gpu_mesh = GpuMesh::upload(&gpu.device, &mesh)?;
+        let gpu_mesh = GpuMesh::upload(&gpu.device, &mesh, &style.texture)?;
         let scene = Scene {
             mesh: &gpu_mesh,
             camera,
-            light,
-            style,
+            style: &style,
         };
         let (w, h) = args.size;
         let image = Headless::new(&gpu.device, w, h)?.render(&scene)?;
@@ -51,10 +89,11 @@ pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> 
             .save_png(&args.output)
             .with_context(|| format!("rendering {}", args.model))?;
         println!(
-            "wrote {} ({w}x{h}, {} triangles of {}, on {})",
+            "wrote {} ({w}x{h}, {} triangles of {}, style {}, on {})",
             args.output.display(),
             mesh.triangle_count(),
             mesh.name,
+            style.name,
             gpu.device.info().name
         );
     }
@@ -63,13 +102,69 @@ pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> 
     Ok(sink.take())
 }
 
+/// Writes a comparison sheet.
+pub fn sheet(args: &SheetArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
+    let base = build_style(&args.scene)?;
+    let camera = build_camera(&args.scene)?;
+    let mesh = mesh::Mesh::load(&args.model)?;
+    let kind = match args.kind {
+        SheetKind::Bands => sheet::SheetKind::Bands,
+        SheetKind::Stages => sheet::SheetKind::Stages,
+        SheetKind::Lights => sheet::SheetKind::Lights,
+        SheetKind::Styles => sheet::SheetKind::Styles,
+        SheetKind::Textures => sheet::SheetKind::Textures,
+    };
+    if kind == sheet::SheetKind::Textures
+        && base.texture.file.is_none()
+        && mesh.materials.iter().all(|m| m.diffuse_texture.is_none())
+    {
+        bail!(
+            "{}: has no texture; give one with --texture FILE",
+            mesh.name
+        );
+    }
+    let gpu = gpu(args.scene.device.as_deref(), validate)?;
+    let sink = gpu.device.instance().sink().clone();
+    {
+        let (w, h) = args.tile;
+        let mut headless = Headless::new(&gpu.device, w, h)?;
+        let mut tiles = Vec::new();
+        for (label, style) in sheet::variants(kind, &base) {
+            // Textures and palettes are made at upload, so each tile uploads its own.
+            let gpu_mesh = GpuMesh::upload(&gpu.device, &mesh, &style.texture)?;
+            let scene = Scene {
+                mesh: &gpu_mesh,
+                camera,
+                style: &style,
+            };
+            tiles.push((label, headless.render(&scene)?));
+        }
+        let out = sheet::compose(&tiles);
+        out.save_png(&args.output)?;
+        println!(
+            "wrote {} ({} tiles of {})",
+            args.output.display(),
+            tiles.len(),
+            mesh.name
+        );
+    }
+    drop(gpu);
+    Ok(sink.take())
+}
+
+/// Prints a style as TOML.
+pub fn print_style(args: &StyleArgs) -> Result<Vec<ValidationMessage>> {
+    let mut style = load_style(&args.style).map_err(anyhow::Error::msg)?;
+    for s in &args.set {
+        style = apply_set(&style, s).map_err(anyhow::Error::msg)?;
+    }
+    print!("{}", toml::to_string_pretty(&style)?);
+    Ok(Vec::new())
+}
+
 /// Prints every pass's pipeline state.
 pub fn print_passes(args: &DeviceArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
-    let gpu = Gpu::new(&GpuOptions {
-        validation: validate,
-        device: DeviceChoice::from_name_or_env(args.device.as_deref()),
-        ..Default::default()
-    })?;
+    let gpu = gpu(args.device.as_deref(), validate)?;
     let sink = gpu.device.instance().sink().clone();
     {
         let headless = Headless::new(&gpu.device, 64, 64)?;

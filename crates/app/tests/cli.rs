@@ -231,3 +231,146 @@ fn no_vulkan_driver_is_a_clear_error() {
         .unwrap();
     assert_clean_error(&o, "no Vulkan device");
 }
+
+#[test]
+fn sheet_writes_labelled_tiles() {
+    let dir = temp_dir("sheet");
+    let o = toonvk(
+        &dir,
+        &[
+            "sheet",
+            "bands",
+            "builtin:sphere:5000",
+            "--tile",
+            "160x120",
+            "-o",
+            "bands.png",
+        ],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let img = image::open(dir.join("bands.png")).unwrap().to_rgba8();
+    // 6 tiles, 3 per row, each with a 28-px label strip.
+    assert_eq!(img.dimensions(), (3 * 160, 2 * (120 + 28)));
+    // The label strips hold black text pixels.
+    let label_row = 120 + 14;
+    assert!(
+        (0..480).any(|x| img.get_pixel(x, label_row).0[0] == 0),
+        "no label text"
+    );
+    for kind in ["stages", "lights", "styles"] {
+        let o = toonvk(
+            &dir,
+            &[
+                "sheet",
+                kind,
+                "builtin:sphere:2000",
+                "--tile",
+                "96x72",
+                "-o",
+                "s.png",
+            ],
+        );
+        assert!(o.status.success(), "{kind}: {}", stderr(&o));
+    }
+    // A textures sheet needs a texture.
+    let o = toonvk(&dir, &["sheet", "textures", "builtin:sphere:2000"]);
+    assert_clean_error(&o, "--texture");
+}
+
+#[test]
+fn style_prints_every_key_and_style_files_are_checked() {
+    let dir = temp_dir("style");
+    let o = toonvk(&dir, &["style", "report"]);
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success());
+    for key in [
+        "[bands]",
+        "count = 4",
+        "[terminator]",
+        "high = 0.16",
+        "[outline]",
+        "width = 5.0",
+        "[gooch]",
+        "[tf2]",
+        "[mtoon]",
+        "[texture]",
+        "[rim]",
+    ] {
+        assert!(out.contains(key), "missing {key} in:\n{out}");
+    }
+    std::fs::write(dir.join("mine.toml"), &*out).unwrap();
+    let o = toonvk(
+        &dir,
+        &[
+            "render",
+            "builtin:cube",
+            "--style",
+            "mine.toml",
+            "--size",
+            "64x64",
+        ],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    std::fs::write(dir.join("bad.toml"), "[outline]\nwidht = 3\n").unwrap();
+    let o = toonvk(&dir, &["render", "builtin:cube", "--style", "bad.toml"]);
+    assert_clean_error(&o, "widht");
+    let o = toonvk(
+        &dir,
+        &["render", "builtin:cube", "--set", "bands.count=lots"],
+    );
+    assert_clean_error(&o, "bands.count");
+}
+
+#[test]
+fn flat_interpolation_changes_a_coarse_sphere() {
+    let dir = temp_dir("flat");
+    let args = |extra: &'static str, out: &'static str| {
+        vec![
+            "render",
+            "builtin:sphere:200",
+            "--size",
+            "128x128",
+            "--bands",
+            "0",
+            "--no-outline",
+            "--set",
+            "lighting.ambient=[0.0, 0.0, 0.0]",
+            "--set",
+            "lighting.specular=[0.0, 0.0, 0.0]",
+            "--set",
+            "terminator.enabled=false",
+            "--set",
+            extra,
+            "-o",
+            out,
+        ]
+    };
+    assert!(
+        toonvk(&dir, &args("shading.interpolation=smooth", "smooth.png"))
+            .status
+            .success()
+    );
+    assert!(
+        toonvk(&dir, &args("shading.interpolation=flat", "flat.png"))
+            .status
+            .success()
+    );
+    // Fraction of horizontally adjacent object pixels with equal colour: flat faces are
+    // uniform, smooth shading changes from pixel to pixel.
+    let uniform = |f: &str| {
+        let img = image::open(dir.join(f)).unwrap().to_rgba8();
+        let (mut same, mut pairs) = (0, 0);
+        for y in 0..128 {
+            for x in 0..127 {
+                let (a, b) = (img.get_pixel(x, y).0, img.get_pixel(x + 1, y).0);
+                if a[0] < 250 && b[0] < 250 {
+                    pairs += 1;
+                    same += (a == b) as u32;
+                }
+            }
+        }
+        same as f32 / pairs.max(1) as f32
+    };
+    let (flat, smooth) = (uniform("flat.png"), uniform("smooth.png"));
+    assert!(flat > smooth + 0.2, "flat {flat} vs smooth {smooth}");
+}

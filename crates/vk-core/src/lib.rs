@@ -14,6 +14,7 @@
 //! - [`descriptors`]: descriptor set layouts, pools and sets
 //! - [`shader`]: shader modules from SPIR-V
 //! - [`pipeline`]: graphics pipelines described as plain, printable data
+//! - [`texture`]: sampled textures with mipmaps, and samplers
 //! - [`target`]: the offscreen colour + depth target with MSAA resolve, and read-back
 //! - [`record`]: the safe wrapper for recording draw commands (`vkCmd*`)
 //! - [`query`]: GPU timestamp queries
@@ -30,6 +31,7 @@ pub mod query;
 pub mod record;
 pub mod shader;
 pub mod target;
+pub mod texture;
 pub mod validation;
 
 pub use ash;

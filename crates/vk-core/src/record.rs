@@ -176,15 +176,15 @@ impl<'a> Recorder<'a> {
         };
     }
 
-    /// Binds descriptor set 0 (GL: `glBindBufferBase` / `glBindTexture`).
-    pub fn bind_descriptor_set(&self, layout: &PipelineLayout, set: vk::DescriptorSet) {
-        // SAFETY: recording; the set matches set 0 of `layout` and is fully written.
+    /// Binds descriptor set number `index` (GL: `glBindBufferBase` / `glBindTexture`).
+    pub fn bind_descriptor_set(&self, layout: &PipelineLayout, index: u32, set: vk::DescriptorSet) {
+        // SAFETY: recording; the set matches set `index` of `layout` and is fully written.
         unsafe {
             self.device.raw().cmd_bind_descriptor_sets(
                 self.cmd,
                 vk::PipelineBindPoint::GRAPHICS,
                 layout.raw(),
-                0,
+                index,
                 &[set],
                 &[],
             )

@@ -1,0 +1,82 @@
+//! Style files: every built-in style prints as TOML that loads back to itself; unknown
+//! keys, wrong types and out-of-range values are errors naming the key.
+
+use std::path::PathBuf;
+
+use toonvk::style::{builtin, BUILTIN_STYLES};
+use toonvk::{load_style, Style};
+
+fn write(name: &str, text: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("toonvk-style-tests-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+#[test]
+fn builtin_styles_load_from_their_own_toml() {
+    for name in BUILTIN_STYLES {
+        let style = builtin(name).unwrap();
+        let p = write(
+            &format!("{name}.toml"),
+            &toml::to_string_pretty(&style).unwrap(),
+        );
+        let back = load_style(p.to_str().unwrap()).unwrap();
+        assert_eq!(back, style, "{name}");
+    }
+}
+
+#[test]
+fn a_partial_file_keeps_the_defaults() {
+    let p = write(
+        "partial.toml",
+        "[bands]\ncount = 3\n\n[shading]\nmodel = \"gooch\"\n",
+    );
+    let s = load_style(p.to_str().unwrap()).unwrap();
+    assert_eq!(s.bands.count, 3);
+    assert_eq!(s.lighting, Style::report().lighting);
+}
+
+#[test]
+fn unknown_key_is_named_with_the_allowed_keys() {
+    let p = write("unknown.toml", "[bands]\ncount = 3\nsoftness = 2\n");
+    let e = load_style(p.to_str().unwrap()).unwrap_err();
+    assert!(
+        e.contains("unknown.toml:3") && e.contains("softness") && e.contains("antialias"),
+        "{e}"
+    );
+}
+
+#[test]
+fn wrong_type_is_named() {
+    let p = write("type.toml", "[outline]\nwidth = \"thick\"\n");
+    let e = load_style(p.to_str().unwrap()).unwrap_err();
+    assert!(e.contains("type.toml:2") && e.contains("width"), "{e}");
+}
+
+#[test]
+fn bad_enum_value_lists_the_choices() {
+    let p = write("enum.toml", "[shading]\nmodel = \"cartoon\"\n");
+    let e = load_style(p.to_str().unwrap()).unwrap_err();
+    assert!(
+        e.contains("cartoon") && e.contains("phong") && e.contains("mtoon"),
+        "{e}"
+    );
+}
+
+#[test]
+fn out_of_range_value_is_named_with_the_range() {
+    let p = write("range.toml", "[rim]\npower = -3\n");
+    let e = load_style(p.to_str().unwrap()).unwrap_err();
+    assert!(e.contains("rim.power") && e.contains("allowed"), "{e}");
+    let p = write("range2.toml", "[lighting]\nclamp = [0.9, 0.1]\n");
+    let e = load_style(p.to_str().unwrap()).unwrap_err();
+    assert!(e.contains("lighting.clamp"), "{e}");
+}
+
+#[test]
+fn unknown_style_name_lists_the_builtins() {
+    let e = load_style("no-such-style").unwrap_err();
+    assert!(e.contains("report") && e.contains("gooch"), "{e}");
+}

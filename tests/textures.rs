@@ -1,0 +1,116 @@
+//! Textures: palettes extracted from `spot`'s texture hold at most K colours, on the CPU and
+//! in the rendered picture; a replacement texture reaches every material; a missing
+//! replacement texture is an error naming the file.
+
+mod common;
+
+use common::{render_samples, shared_model, with_gpu};
+use toonvk::gpu_mesh::{load_image, GpuMesh};
+use toonvk::palette;
+use toonvk::style::{apply_set, builtin, PaletteMode};
+use toonvk::Camera;
+use vk_core::vk;
+
+fn distinct(pixels: &[u8]) -> usize {
+    let mut c: Vec<[u8; 3]> = pixels.chunks_exact(4).map(|p| [p[0], p[1], p[2]]).collect();
+    c.sort();
+    c.dedup();
+    c.len()
+}
+
+#[test]
+fn spot_palette_mapping_has_at_most_k_colours() {
+    let Some(dir) = common::models_dir() else {
+        return;
+    };
+    let img = load_image(&dir.join("spot/spot_texture.png")).unwrap();
+    assert!(distinct(&img.pixels) > 100, "the original has many colours");
+    let texels = palette::sample_texels(&img.pixels);
+    for k in [2usize, 4, 6, 8, 16] {
+        for (name, p) in [
+            ("kmeans", palette::kmeans(&texels, k, 20)),
+            ("median-cut", palette::median_cut(&texels, k)),
+        ] {
+            assert!(
+                p.len() <= k && p.len() >= k.min(2),
+                "{name} {k}: {} colours",
+                p.len()
+            );
+            let mapped = palette::map_image(&img.pixels, &p);
+            let n = distinct(&mapped);
+            assert!(n <= k, "{name} with K = {k}: {n} distinct texel colours");
+        }
+    }
+}
+
+#[test]
+fn rendered_palette_has_at_most_k_colours() {
+    let Some(mesh) = shared_model("spot/spot.obj") else {
+        return;
+    };
+    let k = 5;
+    let mut style = builtin("ink").unwrap();
+    style = apply_set(&style, "shading.base_color=[1.0, 1.0, 1.0]").unwrap();
+    style.texture.enabled = true;
+    style.texture.palette = PaletteMode::Kmeans;
+    style.texture.palette_size = k;
+    style.outline.enabled = false;
+    style.background = [1.0, 0.0, 1.0]; // magenta: not in spot's palette
+    let camera = Camera::parse("210,10").unwrap();
+    let img = with_gpu(|gpu| {
+        render_samples(
+            gpu,
+            &mesh,
+            camera,
+            &style,
+            (320, 240),
+            vk::SampleCountFlags::TYPE_1,
+        )
+    });
+    let object: Vec<u8> = img
+        .pixels
+        .chunks_exact(4)
+        .filter(|p| p[..3] != [255, 0, 255])
+        .flatten()
+        .copied()
+        .collect();
+    assert!(object.len() > 4 * 5000, "spot should cover the picture");
+    let n = distinct(&object);
+    println!("rendered colours with a {k}-colour palette: {n}");
+    assert!(n <= k as usize, "{n} colours with a palette of {k}");
+}
+
+#[test]
+fn replacement_texture_must_exist() {
+    let mesh = mesh::Mesh::load("builtin:cube").unwrap();
+    let mut style = builtin("report").unwrap();
+    style.texture.file = Some("/nonexistent/replacement.png".into());
+    let err = with_gpu(|gpu| {
+        GpuMesh::upload(&gpu.device, &mesh, &style.texture)
+            .err()
+            .map(|e| e.to_string())
+    });
+    let err = err.expect("an error");
+    assert!(err.contains("/nonexistent/replacement.png"), "{err}");
+}
+
+#[test]
+fn every_holodeck_material_draws_with_a_replacement_texture() {
+    let Some(mesh) = shared_model("holodeck/holodeck.obj") else {
+        return;
+    };
+    let Some(dir) = common::models_dir() else {
+        return;
+    };
+    let mut style = builtin("report").unwrap();
+    style.texture.file = Some(dir.join("spot/spot_texture.png"));
+    let ranges = with_gpu(|gpu| {
+        let m = GpuMesh::upload(&gpu.device, &mesh, &style.texture).unwrap();
+        m.ranges.iter().map(|r| r.textured).collect::<Vec<_>>()
+    });
+    assert_eq!(ranges.len(), 7);
+    assert!(
+        ranges.iter().all(|t| *t),
+        "every material should be textured: {ranges:?}"
+    );
+}
