@@ -11,6 +11,9 @@ packages=(
   libshaderc-dev glslang-dev spirv-tools glslc
   # C/C++ toolchain for the nv-flip image metric (tests) and shaderc's C++ runtime
   build-essential pkg-config
+  # The window viewer: X client libraries winit loads at run time; Xvfb and xdotool for
+  # its tests (a virtual display, scripted resizes, keys and drags)
+  libx11-6 libx11-xcb1 libxcursor1 libxrandr2 libxi6 libxkbcommon-x11-0 xvfb xdotool
 )
 
 missing=()

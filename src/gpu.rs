@@ -38,6 +38,7 @@ impl Gpu {
             &DeviceDesc {
                 choice: options.device.clone(),
                 extensions: options.device_extensions.clone(),
+                present_to: None,
             },
         )?;
         Ok(Self { device })

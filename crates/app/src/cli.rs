@@ -28,6 +28,8 @@ pub enum Command {
     Sheet(SheetArgs),
     /// Print a style as TOML: every key with its value (the defaults, for `report`).
     Style(StyleArgs),
+    /// Examine a model in a window: orbit camera, every effect on a key (H lists them).
+    View(ViewArgs),
 }
 
 /// Options of `devices` and `passes`.
@@ -149,6 +151,40 @@ pub struct SheetArgs {
     pub tile: (u32, u32),
 
     /// Model, style, camera and light of every tile (each tile then varies one thing).
+    #[command(flatten)]
+    pub scene: SceneArgs,
+}
+
+/// Options of `view`.
+#[derive(Args, Debug, Clone)]
+pub struct ViewArgs {
+    /// OBJ file or builtin:NAME[:TRIANGLES]; drop another OBJ on the window to load it.
+    #[arg(default_value = mesh::DEFAULT_MODEL)]
+    pub model: String,
+
+    /// Window size in pixels.
+    #[arg(long, default_value = "1280x720", value_name = "WxH", value_parser = parse_size)]
+    pub size: (u32, u32),
+
+    /// Swapchain present mode (FIFO is always available; others fall back to it).
+    #[arg(long, value_enum, default_value = "fifo")]
+    pub present_mode: crate::viewer::PresentMode,
+
+    /// Render N frames, then exit (for tests and benchmarks).
+    #[arg(long, value_name = "N")]
+    pub frames: Option<u64>,
+
+    /// With --frames: save the last frame (the exact swapchain image) as a PNG.
+    #[arg(long, value_name = "FILE", requires = "frames")]
+    pub screenshot: Option<std::path::PathBuf>,
+
+    /// After the first frame, load FILE as if it had been dropped on the window (for
+    /// scripted tests of the drop path).
+    #[arg(long, value_name = "FILE")]
+    pub drop: Option<std::path::PathBuf>,
+
+    /// Model, style, camera and light; a style file given with --style is reloaded when it
+    /// changes on disk.
     #[command(flatten)]
     pub scene: SceneArgs,
 }

@@ -4,6 +4,7 @@
 mod cli;
 mod devices_cmd;
 mod render_cmd;
+mod viewer;
 
 use std::process::ExitCode;
 
@@ -21,6 +22,7 @@ fn main() -> ExitCode {
         Some(cli::Command::Passes(args)) => render_cmd::print_passes(args, validate),
         Some(cli::Command::Sheet(args)) => render_cmd::sheet(args, validate),
         Some(cli::Command::Style(args)) => render_cmd::print_style(args),
+        Some(cli::Command::View(args)) => viewer::run(args.clone(), validate),
         None => render_cmd::run(&cli::RenderArgs::default_args(), validate),
     };
     match result {

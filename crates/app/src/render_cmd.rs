@@ -48,7 +48,7 @@ pub fn build_style(args: &SceneArgs) -> Result<Style> {
     Ok(style)
 }
 
-fn build_camera(args: &SceneArgs) -> Result<Camera> {
+pub fn build_camera(args: &SceneArgs) -> Result<Camera> {
     let mut camera = match &args.camera {
         Some(spec) => Camera::parse(spec).map_err(anyhow::Error::msg)?,
         None => Camera::default(),

@@ -262,12 +262,14 @@ pub fn choose(list: &[PhysicalDeviceInfo], choice: &DeviceChoice) -> Result<usiz
 }
 
 /// What to create the logical device with.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Default)]
 pub struct DeviceDesc {
     /// Which physical device.
     pub choice: DeviceChoice,
     /// Extra device extensions (`VK_KHR_swapchain` for a window).
     pub extensions: Vec<&'static CStr>,
+    /// A surface the device must be able to present to (devices that cannot are skipped).
+    pub present_to: Option<Arc<crate::surface::Surface>>,
 }
 
 /// The logical device with one graphics+compute queue and the memory allocator.
@@ -284,7 +286,18 @@ pub struct Device {
 impl Device {
     /// Chooses a physical device and creates the logical device on it.
     pub fn new(instance: Arc<Instance>, desc: &DeviceDesc) -> Result<Arc<Self>> {
-        let list = enumerate(&instance)?;
+        let mut list = enumerate(&instance)?;
+        if let Some(surface) = &desc.present_to {
+            // A device whose graphics queue cannot present to the window is not usable here.
+            for d in &mut list {
+                if let Some(f) = d.graphics_family {
+                    if !surface.supports(d.handle, f) {
+                        log::info!("'{}' cannot present to this window", d.name);
+                        d.graphics_family = None;
+                    }
+                }
+            }
+        }
         let info = list[choose(&list, &desc.choice)?].clone();
         let queue_family = info
             .graphics_family

@@ -13,6 +13,7 @@
 //! - [`commands`]: command pool, one-shot submissions, barriers
 //! - [`descriptors`]: descriptor set layouts, pools and sets
 //! - [`shader`]: shader modules from SPIR-V
+//! - [`surface`], [`swapchain`]: presenting to a window
 //! - [`pipeline`]: graphics pipelines described as plain, printable data
 //! - [`texture`]: sampled textures with mipmaps, and samplers
 //! - [`target`]: the offscreen colour + depth target with MSAA resolve, and read-back
@@ -30,6 +31,8 @@ pub mod pipeline;
 pub mod query;
 pub mod record;
 pub mod shader;
+pub mod surface;
+pub mod swapchain;
 pub mod target;
 pub mod texture;
 pub mod validation;

@@ -200,3 +200,95 @@ pub fn read_back_image(
     }
     Ok(out)
 }
+
+/// Multisampled colour and depth attachments for rendering into an image owned elsewhere
+/// (a swapchain image): the frame resolves into it.
+pub struct Attachments {
+    color: Option<Image>,
+    depth: Image,
+    format: vk::Format,
+    samples: vk::SampleCountFlags,
+}
+
+impl Attachments {
+    /// Creates attachments of `extent` for a final image of `format`.
+    pub fn new(
+        device: &Arc<Device>,
+        extent: vk::Extent2D,
+        format: vk::Format,
+        samples: vk::SampleCountFlags,
+    ) -> Result<Self> {
+        let depth_format = device.find_depth_format(&DEPTH_FORMATS)?;
+        let color = if samples != vk::SampleCountFlags::TYPE_1 {
+            Some(Image::new(
+                device,
+                "window msaa colour",
+                ImageDesc {
+                    extent,
+                    format,
+                    usage: vk::ImageUsageFlags::COLOR_ATTACHMENT
+                        | vk::ImageUsageFlags::TRANSIENT_ATTACHMENT,
+                    samples,
+                    aspect: vk::ImageAspectFlags::COLOR,
+                    mip_levels: 1,
+                },
+            )?)
+        } else {
+            None
+        };
+        let depth = Image::new(
+            device,
+            "window depth",
+            ImageDesc {
+                extent,
+                format: depth_format,
+                usage: vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT,
+                samples,
+                aspect: vk::ImageAspectFlags::DEPTH,
+                mip_levels: 1,
+            },
+        )?;
+        Ok(Self {
+            color,
+            depth,
+            format,
+            samples,
+        })
+    }
+
+    /// The depth format.
+    pub fn depth_format(&self) -> vk::Format {
+        self.depth.desc().format
+    }
+
+    /// Views for rendering into `image`/`view` (which receives the resolve).
+    pub fn views(&self, image: vk::Image, view: vk::ImageView) -> TargetViews {
+        let extent = self.depth.desc().extent;
+        match &self.color {
+            Some(c) => TargetViews {
+                color: c.view(),
+                resolve: Some(view),
+                depth: self.depth.view(),
+                final_image: image,
+                color_image: c.raw(),
+                depth_image: self.depth.raw(),
+                extent,
+                color_format: self.format,
+                depth_format: self.depth.desc().format,
+                samples: self.samples,
+            },
+            None => TargetViews {
+                color: view,
+                resolve: None,
+                depth: self.depth.view(),
+                final_image: image,
+                color_image: image,
+                depth_image: self.depth.raw(),
+                extent,
+                color_format: self.format,
+                depth_format: self.depth.desc().format,
+                samples: self.samples,
+            },
+        }
+    }
+}

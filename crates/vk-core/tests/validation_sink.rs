@@ -17,6 +17,7 @@ fn an_invalid_call_is_reported() {
         &DeviceDesc {
             choice: DeviceChoice::Driver(vk::DriverId::MESA_LLVMPIPE),
             extensions: vec![],
+            present_to: None,
         },
     )
     .expect("lavapipe (is mesa-vulkan-drivers installed?)");

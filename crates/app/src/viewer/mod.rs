@@ -1,0 +1,453 @@
+//! `toonvk view`: the model in a window, with an orbit camera and every effect on a key.
+//!
+//! winit drives the event loop; [`window_renderer`] owns the swapchain and frames in
+//! flight; [`controls`] maps mouse and keys to the camera, the light and the toggles. The
+//! picture comes from the same `Renderer::record` as `toonvk render`.
+
+pub mod controls;
+mod window_renderer;
+
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::{Duration, Instant, SystemTime};
+
+use anyhow::{anyhow, Context, Result};
+use toonvk::gpu_mesh::GpuMesh;
+use toonvk::style::{builtin, BUILTIN_STYLES};
+use toonvk::{load_style, Scene, Style};
+use vk_core::device::{Device, DeviceChoice, DeviceDesc};
+use vk_core::instance::{Instance, InstanceDesc};
+use vk_core::surface::{required_extensions, Surface};
+use vk_core::validation::ValidationMessage;
+use vk_core::vk;
+use winit::application::ApplicationHandler;
+use winit::dpi::PhysicalSize;
+use winit::event::{ElementState, MouseScrollDelta, WindowEvent};
+use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
+use winit::raw_window_handle::{HasDisplayHandle, HasWindowHandle};
+use winit::window::{Window, WindowId};
+
+use crate::cli::ViewArgs;
+use controls::{Action, LightControl, Orbit, Toggles};
+use window_renderer::{Drawn, WindowRenderer};
+
+/// Everything that exists once the window does. Field order is drop order: GPU objects
+/// before the device, the surface before the window.
+struct Live {
+    renderer: WindowRenderer,
+    mesh: GpuMesh,
+    _surface: Arc<Surface>,
+    device: Arc<Device>,
+    window: Window,
+}
+
+struct App {
+    args: ViewArgs,
+    validate: bool,
+    live: Option<Live>,
+    mesh_source: mesh::Mesh,
+    style: Style,
+    style_file: Option<(PathBuf, Option<SystemTime>)>,
+    style_index: usize,
+    toggles: Toggles,
+    orbit: Orbit,
+    light: LightControl,
+    frames: u64,
+    fps: (Instant, u64, f32),
+    last_style_check: Instant,
+    status: String,
+    screenshot_next: Option<PathBuf>,
+    error: Option<anyhow::Error>,
+    sink: Option<Arc<vk_core::validation::ValidationSink>>,
+    minimized: bool,
+}
+
+/// Runs the viewer; returns the validation messages.
+pub fn run(args: ViewArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
+    let style = crate::render_cmd::build_style(&args.scene)?;
+    let camera = crate::render_cmd::build_camera(&args.scene)?;
+    let mesh_source = mesh::Mesh::load(&args.model)?;
+    let style_file = {
+        let p = PathBuf::from(&args.scene.style);
+        p.is_file().then(|| {
+            let t = std::fs::metadata(&p).and_then(|m| m.modified()).ok();
+            (p, t)
+        })
+    };
+    let event_loop = EventLoop::new()
+        .map_err(|e| anyhow!("cannot open a window: {e} (is DISPLAY or WAYLAND_DISPLAY set?)"))?;
+    event_loop.set_control_flow(ControlFlow::Poll);
+    let light = LightControl::from_light(&style.lighting.lights[0]);
+    let mut app = App {
+        toggles: Toggles::from_style(&style),
+        style_index: BUILTIN_STYLES
+            .iter()
+            .position(|s| *s == style.name)
+            .unwrap_or(0),
+        args,
+        validate,
+        live: None,
+        mesh_source,
+        style,
+        style_file,
+        orbit: Orbit::new(camera),
+        light,
+        frames: 0,
+        fps: (Instant::now(), 0, 0.0),
+        last_style_check: Instant::now(),
+        status: String::new(),
+        screenshot_next: None,
+        error: None,
+        sink: None,
+        minimized: false,
+    };
+    event_loop.run_app(&mut app).context("event loop")?;
+    if let Some(e) = app.error.take() {
+        return Err(e);
+    }
+    let sink = app.sink.take();
+    drop(app);
+    Ok(sink.map(|s| s.take()).unwrap_or_default())
+}
+
+impl App {
+    fn start(&mut self, event_loop: &ActiveEventLoop) -> Result<()> {
+        let (w, h) = self.args.size;
+        let window = event_loop.create_window(
+            Window::default_attributes()
+                .with_title("toonvk")
+                .with_inner_size(PhysicalSize::new(w, h)),
+        )?;
+        let display = window.display_handle()?.as_raw();
+        let instance = Instance::new(&InstanceDesc {
+            validation: self.validate,
+            extensions: required_extensions(display)?,
+        })?;
+        self.sink = Some(instance.sink().clone());
+        let surface = Surface::new(&instance, display, window.window_handle()?.as_raw())?;
+        let device = Device::new(
+            instance,
+            &DeviceDesc {
+                choice: DeviceChoice::from_name_or_env(self.args.scene.device.as_deref()),
+                extensions: vec![vk_core::swapchain::EXTENSION],
+                present_to: Some(surface.clone()),
+            },
+        )?;
+        let mesh = GpuMesh::upload(&device, &self.mesh_source, &self.style.texture)?;
+        let renderer = WindowRenderer::new(&device, &surface, self.args.present_mode.into())?;
+        println!(
+            "toonvk view: {} on {} (H for keys)",
+            self.mesh_source.name,
+            device.info().name
+        );
+        self.live = Some(Live {
+            renderer,
+            mesh,
+            _surface: surface,
+            device,
+            window,
+        });
+        Ok(())
+    }
+
+    fn effective_style(&self, distance: f32) -> Style {
+        let mut s = self.toggles.apply(&self.style);
+        let base = s.lighting.lights[0];
+        s.lighting.lights[0] = self.light.light(&base, distance);
+        s
+    }
+
+    fn update_title(&self) {
+        let Some(live) = &self.live else { return };
+        let mut title = format!(
+            "toonvk - {} - {} - {} - {:.1} fps",
+            self.mesh_source.name,
+            self.style.name,
+            self.toggles.summary(),
+            self.fps.2
+        );
+        if !self.status.is_empty() {
+            title.push_str(" - ");
+            title.push_str(&self.status);
+        }
+        live.window.set_title(&title);
+    }
+
+    fn set_status(&mut self, message: String) {
+        log::warn!("{message}");
+        self.status = message;
+        self.update_title();
+    }
+
+    fn load_model(&mut self, path: PathBuf) {
+        let Some(live) = &mut self.live else { return };
+        let result = mesh::Mesh::load(&path.to_string_lossy())
+            .map_err(anyhow::Error::from)
+            .and_then(|m| {
+                live.device.wait_idle()?;
+                let gpu = GpuMesh::upload(&live.device, &m, &self.style.texture)?;
+                Ok((m, gpu))
+            });
+        match result {
+            Ok((m, gpu)) => {
+                live.mesh = gpu;
+                self.mesh_source = m;
+                self.orbit.frame();
+                self.status.clear();
+                self.update_title();
+            }
+            Err(e) => self.set_status(format!("error: {e:#} (kept the previous model)")),
+        }
+    }
+
+    fn set_style(&mut self, style: Style) {
+        let textures_changed = style.texture != self.style.texture;
+        self.style = style;
+        self.toggles = Toggles::from_style(&self.style);
+        self.light = LightControl::from_light(&self.style.lighting.lights[0]);
+        if textures_changed {
+            if let Some(live) = &mut self.live {
+                let r = live
+                    .device
+                    .wait_idle()
+                    .map_err(anyhow::Error::from)
+                    .and_then(|_| {
+                        Ok(GpuMesh::upload(
+                            &live.device,
+                            &self.mesh_source,
+                            &self.style.texture,
+                        )?)
+                    });
+                match r {
+                    Ok(m) => live.mesh = m,
+                    Err(e) => self.set_status(format!("error: {e:#}")),
+                }
+            }
+        }
+        self.update_title();
+    }
+
+    fn check_style_file(&mut self) {
+        if self.last_style_check.elapsed() < Duration::from_millis(500) {
+            return;
+        }
+        self.last_style_check = Instant::now();
+        let Some((path, seen)) = &self.style_file else {
+            return;
+        };
+        let now = std::fs::metadata(path).and_then(|m| m.modified()).ok();
+        if now == *seen {
+            return;
+        }
+        let path = path.clone();
+        self.style_file = Some((path.clone(), now));
+        match load_style(&path.to_string_lossy()) {
+            Ok(s) => {
+                println!("reloaded {}", path.display());
+                self.status.clear();
+                self.set_style(s);
+            }
+            Err(e) => self.set_status(format!("style error: {e} (kept the previous style)")),
+        }
+    }
+
+    fn act(&mut self, action: Action, event_loop: &ActiveEventLoop) {
+        let t = &mut self.toggles;
+        match action {
+            Action::Quit => event_loop.exit(),
+            Action::Frame => self.orbit.frame(),
+            Action::Reset => self.orbit.reset(),
+            Action::Outline => t.outline = !t.outline,
+            Action::Terminator => t.terminator = !t.terminator,
+            Action::Rim => t.rim = !t.rim,
+            Action::Specular => t.specular = !t.specular,
+            Action::Bands => t.bands = !t.bands,
+            Action::MoreBands => t.band_count = (t.band_count + 1).min(16),
+            Action::FewerBands => t.band_count = t.band_count.saturating_sub(1).max(1),
+            Action::BandAa => t.band_aa = !t.band_aa,
+            Action::Texture => t.texture = !t.texture,
+            Action::Flat => t.flat = !t.flat,
+            Action::Contours => t.contours = !t.contours,
+            Action::Suggestive => t.suggestive = !t.suggestive,
+            Action::Light(da, de) => {
+                self.light.azimuth += da;
+                self.light.elevation = (self.light.elevation + de).clamp(-89.0, 89.0);
+            }
+            Action::LightKind => {
+                self.light.kind = match self.light.kind {
+                    toonvk::light::LightKind::Directional => toonvk::light::LightKind::Point,
+                    toonvk::light::LightKind::Point => toonvk::light::LightKind::Directional,
+                }
+            }
+            Action::NextStyle => {
+                self.style_index = (self.style_index + 1) % BUILTIN_STYLES.len();
+                let mut s = builtin(BUILTIN_STYLES[self.style_index]).expect("built-in");
+                s.lighting.lights = self.style.lighting.lights.clone();
+                self.set_style(s);
+            }
+            Action::Screenshot => {
+                let stamp = SystemTime::now()
+                    .duration_since(SystemTime::UNIX_EPOCH)
+                    .map(|d| d.as_millis())
+                    .unwrap_or(0);
+                self.screenshot_next = Some(PathBuf::from(format!("toonvk-{stamp}.png")));
+            }
+            Action::Help => controls::print_keymap(),
+        }
+        self.update_title();
+    }
+
+    fn redraw(&mut self, event_loop: &ActiveEventLoop) -> Result<()> {
+        self.check_style_file();
+        let Some(live) = &self.live else {
+            return Ok(());
+        };
+        let size = live.window.inner_size();
+        let aspect = size.width.max(1) as f32 / size.height.max(1) as f32;
+        let distance = self.orbit.camera.distance_for(&live.mesh.bounds, aspect);
+        let style = self.effective_style(distance);
+        let Some(live) = &mut self.live else {
+            return Ok(());
+        };
+        let last = self.args.frames.is_some_and(|n| self.frames + 1 >= n);
+        let shot = if last {
+            self.args.screenshot.clone().or(self.screenshot_next.take())
+        } else {
+            self.screenshot_next.take()
+        };
+        let scene = Scene {
+            mesh: &live.mesh,
+            camera: self.orbit.camera,
+            style: &style,
+        };
+        let drawn = live
+            .renderer
+            .draw(&scene, (size.width, size.height), shot.as_deref())?;
+        if drawn == Drawn::Presented {
+            if self.frames == 0 {
+                if let Some(path) = self.args.drop.take() {
+                    self.load_model(path);
+                }
+            }
+            if let Some(p) = &shot {
+                println!("screenshot: {}", p.display());
+            }
+            self.frames += 1;
+            self.fps.1 += 1;
+            let dt = self.fps.0.elapsed().as_secs_f32();
+            if dt >= 1.0 {
+                self.fps = (Instant::now(), 0, self.fps.1 as f32 / dt);
+                self.update_title();
+            }
+            if self.args.frames.is_some_and(|n| self.frames >= n) {
+                event_loop.exit();
+            }
+        } else if let Some(p) = shot {
+            // Not drawn (swapchain recreated): take the screenshot on the next frame.
+            self.screenshot_next = Some(p);
+        }
+        Ok(())
+    }
+}
+
+impl ApplicationHandler for App {
+    fn resumed(&mut self, event_loop: &ActiveEventLoop) {
+        if self.live.is_none() {
+            if let Err(e) = self.start(event_loop) {
+                self.error = Some(e);
+                event_loop.exit();
+            }
+        }
+    }
+
+    fn window_event(&mut self, event_loop: &ActiveEventLoop, _id: WindowId, event: WindowEvent) {
+        match event {
+            WindowEvent::CloseRequested => event_loop.exit(),
+            WindowEvent::Resized(size) => {
+                self.minimized = size.width == 0 || size.height == 0;
+                if let Some(live) = &mut self.live {
+                    live.renderer.resized();
+                }
+            }
+            WindowEvent::Occluded(occluded) => self.minimized = occluded,
+            WindowEvent::RedrawRequested => {
+                if let Err(e) = self.redraw(event_loop) {
+                    self.error = Some(e);
+                    event_loop.exit();
+                }
+            }
+            WindowEvent::KeyboardInput { event, .. } if event.state == ElementState::Pressed => {
+                if let Some(a) = controls::action(&event.logical_key) {
+                    self.act(a, event_loop);
+                }
+            }
+            WindowEvent::MouseInput { state, button, .. } => {
+                self.orbit.button(button, state == ElementState::Pressed);
+            }
+            WindowEvent::CursorMoved { position, .. } => {
+                if let Some(live) = &self.live {
+                    let size = live.window.inner_size();
+                    let aspect = size.width.max(1) as f32 / size.height.max(1) as f32;
+                    let d = self.orbit.camera.distance_for(&live.mesh.bounds, aspect);
+                    self.orbit.moved(position.x, position.y, d, size.height);
+                }
+            }
+            WindowEvent::MouseWheel { delta, .. } => {
+                if let Some(live) = &self.live {
+                    let size = live.window.inner_size();
+                    let aspect = size.width.max(1) as f32 / size.height.max(1) as f32;
+                    let d = self.orbit.camera.distance_for(&live.mesh.bounds, aspect);
+                    let steps = match delta {
+                        MouseScrollDelta::LineDelta(_, y) => y,
+                        // Touchpads scroll in pixels: 50 px is about one notch.
+                        MouseScrollDelta::PixelDelta(p) => p.y as f32 / 50.0,
+                    };
+                    self.orbit.zoom(steps, d);
+                }
+            }
+            WindowEvent::DroppedFile(path) => self.load_model(path),
+            _ => {}
+        }
+    }
+
+    fn about_to_wait(&mut self, event_loop: &ActiveEventLoop) {
+        // A minimised window waits for events instead of drawing (and spinning).
+        if self.minimized {
+            event_loop.set_control_flow(ControlFlow::Wait);
+        } else {
+            event_loop.set_control_flow(ControlFlow::Poll);
+            if let Some(live) = &self.live {
+                live.window.request_redraw();
+            }
+        }
+    }
+
+    fn exiting(&mut self, _event_loop: &ActiveEventLoop) {
+        // Wait for the GPU, then destroy in order (see `Live`).
+        if let Some(live) = &self.live {
+            let _ = live.device.wait_idle();
+        }
+        self.live = None;
+    }
+}
+
+/// `--present-mode` values.
+#[derive(clap::ValueEnum, Clone, Copy, Debug)]
+pub enum PresentMode {
+    /// Vsync, never tears (always available).
+    Fifo,
+    /// Vsync, latest frame wins.
+    Mailbox,
+    /// No vsync, may tear.
+    Immediate,
+}
+
+impl From<PresentMode> for vk::PresentModeKHR {
+    fn from(p: PresentMode) -> Self {
+        match p {
+            PresentMode::Fifo => vk::PresentModeKHR::FIFO,
+            PresentMode::Mailbox => vk::PresentModeKHR::MAILBOX,
+            PresentMode::Immediate => vk::PresentModeKHR::IMMEDIATE,
+        }
+    }
+}

@@ -1,0 +1,383 @@
+//! The window viewer under X (Xvfb), on lavapipe with validation on: its screenshot matches
+//! the headless render, it survives a resize storm, unmap/map, key presses and mouse drags,
+//! and a broken dropped model keeps the previous one. Uses `$DISPLAY` when set (CI starts
+//! Xvfb), else starts its own Xvfb, else skips with a printed reason.
+
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+/// An X display for the tests: the given one, or an Xvfb we started (killed on drop).
+struct Display {
+    name: String,
+    xvfb: Option<Child>,
+}
+
+impl Drop for Display {
+    fn drop(&mut self) {
+        if let Some(mut c) = self.xvfb.take() {
+            let _ = c.kill();
+            let _ = c.wait();
+        }
+    }
+}
+
+fn display(tag: u32) -> Option<Display> {
+    if let Ok(d) = std::env::var("DISPLAY") {
+        if !d.is_empty() {
+            return Some(Display {
+                name: d,
+                xvfb: None,
+            });
+        }
+    }
+    let n = 200 + (std::process::id() % 300) * 3 + tag;
+    let name = format!(":{n}");
+    match Command::new("Xvfb")
+        .args([
+            name.as_str(),
+            "-screen",
+            "0",
+            "1600x1200x24",
+            "-nolisten",
+            "tcp",
+        ])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+    {
+        Ok(child) => {
+            std::thread::sleep(Duration::from_millis(700));
+            Some(Display {
+                name,
+                xvfb: Some(child),
+            })
+        }
+        Err(_) => {
+            println!("skipped: no DISPLAY and no Xvfb (scripts/setup.sh installs it)");
+            None
+        }
+    }
+}
+
+fn toonvk(display: &Display, dir: &Path) -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_toonvk"));
+    c.current_dir(dir)
+        .env("DISPLAY", &display.name)
+        .env_remove("WAYLAND_DISPLAY")
+        .env("TOONVK_VALIDATE", "1")
+        .env("TOONVK_DEVICE", "driver:lavapipe")
+        .env("MESA_VK_IGNORE_CONFORMANCE_WARNING", "1");
+    c
+}
+
+fn temp_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("toonvk-viewer-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn check(o: &Output) {
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!err.contains("panicked"), "panicked: {err}");
+    assert!(o.status.success(), "exit {:?}: {err}", o.status.code());
+}
+
+fn rgb(path: &Path) -> (u32, u32, Vec<u8>) {
+    let img = image::open(path).unwrap().to_rgb8();
+    (img.width(), img.height(), img.into_raw())
+}
+
+/// Mean FLIP error of `test` against `reference` (same size required).
+fn flip_mean(reference: &Path, test: &Path) -> f32 {
+    let (w, h, a) = rgb(reference);
+    let (w2, h2, b) = rgb(test);
+    assert_eq!(
+        (w, h),
+        (w2, h2),
+        "{} and {} differ in size",
+        reference.display(),
+        test.display()
+    );
+    let fa = nv_flip::FlipImageRgb8::with_data(w, h, &a);
+    let fb = nv_flip::FlipImageRgb8::with_data(w, h, &b);
+    let err = nv_flip::flip(fa, fb, nv_flip::DEFAULT_PIXELS_PER_DEGREE);
+    nv_flip::FlipPool::from_image(&err).mean()
+}
+
+#[test]
+fn screenshot_matches_the_headless_render() {
+    let Some(d) = display(0) else { return };
+    let dir = temp_dir("screenshot");
+    let o = toonvk(&d, &dir)
+        .args([
+            "view",
+            "--size",
+            "480x320",
+            "--frames",
+            "10",
+            "--screenshot",
+            "window.png",
+        ])
+        .output()
+        .unwrap();
+    check(&o);
+    let o = toonvk(&d, &dir)
+        .args(["render", "--size", "480x320", "-o", "headless.png"])
+        .output()
+        .unwrap();
+    check(&o);
+    // The window's swapchain is BGRA sRGB, the offscreen target RGBA sRGB: a few pixels may
+    // round differently, nothing more.
+    let mean = flip_mean(&dir.join("headless.png"), &dir.join("window.png"));
+    println!("viewer vs headless: FLIP mean {mean:.6} (limit 0.001)");
+    assert!(mean <= 0.001, "FLIP mean {mean}");
+}
+
+fn xdotool(display: &Display, args: &[&str]) -> Output {
+    Command::new("xdotool")
+        .args(args)
+        .env("DISPLAY", &display.name)
+        .output()
+        .expect("xdotool")
+}
+
+/// Focuses the window and types `keys` as real (XTEST) key events; synthetic events sent
+/// to a window are ignored by X clients.
+fn keys(display: &Display, wid: &str, keys: &[&str]) {
+    xdotool(display, &["windowfocus", "--sync", wid]);
+    for k in keys {
+        xdotool(display, &["key", k]);
+    }
+}
+
+#[test]
+fn resize_storm_keys_and_drags() {
+    let Some(d) = display(1) else { return };
+    if Command::new("xdotool").arg("version").output().is_err() {
+        println!("skipped: no xdotool (scripts/setup.sh installs it)");
+        return;
+    }
+    let dir = temp_dir("storm");
+    let mut child = toonvk(&d, &dir)
+        .args([
+            "view",
+            "builtin:torus:20000",
+            "--size",
+            "400x300",
+            "--frames",
+            "400",
+            "--screenshot",
+            "last.png",
+        ])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let o = xdotool(&d, &["search", "--sync", "--name", "^toonvk"]);
+    let wid = String::from_utf8_lossy(&o.stdout)
+        .lines()
+        .next()
+        .unwrap_or("")
+        .trim()
+        .to_owned();
+    assert!(!wid.is_empty(), "no toonvk window appeared");
+    for i in 0..60u32 {
+        let (w, h) = (100 + (i * 37) % 420, 80 + (i * 53) % 320);
+        xdotool(&d, &["windowsize", &wid, &w.to_string(), &h.to_string()]);
+        std::thread::sleep(Duration::from_millis(15));
+    }
+    // Unmap and map again (what minimising does without a window manager).
+    xdotool(&d, &["windowunmap", &wid]);
+    std::thread::sleep(Duration::from_millis(300));
+    xdotool(&d, &["windowmap", &wid]);
+    xdotool(&d, &["windowsize", &wid, "500", "380"]);
+    // Every toggle, the band count, the light, the style cycle.
+    keys(
+        &d,
+        &wid,
+        &[
+            "Tab", "Tab", "o", "i", "v", "p", "b", "b", "plus", "minus", "a", "x", "m", "c", "g",
+            "Left", "Up", "l", "h", "f", "r",
+        ],
+    );
+    // Drags with each button, and the wheel.
+    for button in ["1", "3", "2"] {
+        xdotool(
+            &d,
+            &[
+                "mousemove",
+                "--window",
+                &wid,
+                "100",
+                "100",
+                "mousedown",
+                button,
+            ],
+        );
+        xdotool(
+            &d,
+            &[
+                "mousemove",
+                "--window",
+                &wid,
+                "220",
+                "160",
+                "mouseup",
+                button,
+            ],
+        );
+    }
+    xdotool(
+        &d,
+        &[
+            "mousemove",
+            "--window",
+            &wid,
+            "200",
+            "150",
+            "click",
+            "4",
+            "click",
+            "4",
+            "click",
+            "5",
+        ],
+    );
+    std::thread::sleep(Duration::from_millis(300));
+    let title = String::from_utf8_lossy(&xdotool(&d, &["getwindowname", &wid]).stdout).into_owned();
+    let start = Instant::now();
+    let status = loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            break s;
+        }
+        if start.elapsed() > Duration::from_secs(240) {
+            let _ = child.kill();
+            panic!("the viewer did not finish its frames");
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    };
+    let o = child.wait_with_output().unwrap();
+    let out = Output { status, ..o };
+    check(&out);
+    assert!(
+        title.contains("toonvk") && title.contains("torus"),
+        "title: {title}"
+    );
+    // The keys arrived: Tab twice moved from report to tf2, O turned the outline off, M flat.
+    assert!(
+        title.contains("tf2") && title.contains("flat") && !title.contains("outline"),
+        "title: {title}"
+    );
+    let out = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.contains("toonvk view keys:"),
+        "H printed the key map: {out}"
+    );
+    assert!(dir.join("last.png").exists());
+}
+
+#[test]
+fn a_broken_dropped_model_keeps_the_previous_one() {
+    let Some(d) = display(2) else { return };
+    let dir = temp_dir("drop");
+    std::fs::write(dir.join("broken.obj"), "v 0 0 0\nv 1 x 0\nf 1 2 3\n").unwrap();
+    let o = toonvk(&d, &dir)
+        .args([
+            "view",
+            "--size",
+            "320x240",
+            "--frames",
+            "8",
+            "--drop",
+            "broken.obj",
+            "--screenshot",
+            "after.png",
+        ])
+        .output()
+        .unwrap();
+    check(&o);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("broken.obj:2") && err.contains("kept the previous model"),
+        "{err}"
+    );
+    let o = toonvk(&d, &dir)
+        .args(["render", "--size", "320x240", "-o", "default.png"])
+        .output()
+        .unwrap();
+    check(&o);
+    let mean = flip_mean(&dir.join("default.png"), &dir.join("after.png"));
+    assert!(
+        mean <= 0.001,
+        "the default model should still be shown (FLIP mean {mean})"
+    );
+}
+
+#[test]
+fn a_style_file_is_reloaded_when_it_changes() {
+    let Some(d) = display(3) else { return };
+    if Command::new("xdotool").arg("version").output().is_err() {
+        println!("skipped: no xdotool (scripts/setup.sh installs it)");
+        return;
+    }
+    let dir = temp_dir("reload");
+    let style = dir.join("live.toml");
+    std::fs::write(&style, "background = [1.0, 1.0, 1.0]\n").unwrap();
+    let mut child = toonvk(&d, &dir)
+        .args([
+            "view",
+            "builtin:sphere:2000",
+            "--size",
+            "200x150",
+            "--style",
+            "live.toml",
+        ])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let o = xdotool(&d, &["search", "--sync", "--name", "^toonvk"]);
+    let wid = String::from_utf8_lossy(&o.stdout)
+        .lines()
+        .next()
+        .unwrap_or("")
+        .trim()
+        .to_owned();
+    std::thread::sleep(Duration::from_millis(800));
+    // A broken edit is reported and the previous style stays; a good edit is picked up.
+    std::fs::write(&style, "background = \"blue\"\n").unwrap();
+    std::thread::sleep(Duration::from_millis(1500));
+    std::fs::write(&style, "background = [0.0, 0.0, 1.0]\n").unwrap();
+    std::thread::sleep(Duration::from_millis(1500));
+    keys(&d, &wid, &["s"]);
+    std::thread::sleep(Duration::from_millis(800));
+    keys(&d, &wid, &["q"]);
+    let start = Instant::now();
+    while child.try_wait().unwrap().is_none() {
+        if start.elapsed() > Duration::from_secs(60) {
+            let _ = child.kill();
+            panic!("the viewer did not quit on q");
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    let o = child.wait_with_output().unwrap();
+    check(&o);
+    let err = String::from_utf8_lossy(&o.stderr);
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        err.contains("live.toml") && err.contains("kept the previous style"),
+        "{err}"
+    );
+    assert!(out.contains("reloaded"), "{out}");
+    let shot = out
+        .lines()
+        .find_map(|l| l.strip_prefix("screenshot: "))
+        .expect("a screenshot path");
+    let img = image::open(dir.join(shot.trim())).unwrap().to_rgb8();
+    assert_eq!(
+        img.get_pixel(0, 0).0,
+        [0, 0, 255],
+        "the reloaded background"
+    );
+}
