@@ -41,7 +41,17 @@ layout(set = 0, binding = 0, std140) uniform Frame {
     vec4 texture_mode;  // x: 1 = textures on; y: cel levels (0 off); z: palette size (0 off)
     vec4 palette[MAX_PALETTE]; // rgb, sRGB-encoded
     LightData lights[MAX_LIGHTS];
+    vec4 eye;           // xyz: the camera position in object space
+    vec4 lines;         // x: contours on; y: suggestive on; z: width px; w: method (0 band, 1 segments, 2 report)
+    vec4 line_tests;    // x: SC threshold / fs^2; y: fade / fs^2; z: report ratio; w: 1 = hidden lines
+    vec4 line_color;    // rgb
+    vec4 hidden_color;  // rgb
+    vec4 outline;       // x: hull offset px; y: hull offset in model units; z: 1 = world width; w: line width px
 } frame;
+
+#define LINE_BAND 0
+#define LINE_SEGMENTS 1
+#define LINE_REPORT 2
 
 layout(push_constant, std430) uniform Material {
     vec4 diffuse;  // rgb: Kd; w: 1 = the material has a texture

@@ -11,6 +11,7 @@ layout(location = 0) in vec3 v_position;
 layout(location = 1) in vec3 v_normal;
 layout(location = 2) flat in vec3 v_flat_normal;
 layout(location = 3) in vec2 v_uv;
+layout(location = 4) in vec4 v_lines;
 
 layout(set = 1, binding = 0) uniform sampler2D material_texture;
 
@@ -108,6 +109,30 @@ float mean_ndotl(vec3 n) {
     return weight > 0.0 ? sum / weight : 0.0;
 }
 
+// Coverage of a band |f| < (w/2) fwidth(f) around the zero set of f: its width is w pixels
+// whatever the distance or the curvature, with a one-pixel anti-aliased edge.
+float band(float f, float w) {
+    float d = abs(f) / max(fwidth(f), 1e-8);
+    return 1.0 - smoothstep(0.5 * w - 0.5, 0.5 * w + 0.5, d);
+}
+
+// The band method's lines: contours where n.v = 0 (kept where kappa_r > 0, as rtsc trims
+// them), suggestive contours where kappa_r = 0 on front faces with D_w kappa_r tan(theta)
+// above the threshold, faded as rtsc fades them. Only one side of a contour is ever
+// visible (the other faces away), so its band is twice as wide: w pixels show.
+float line_band_coverage() {
+    float w = frame.lines.z;
+    float c = 0.0;
+    if (frame.lines.x > 0.5 && v_lines.y > 0.0) {
+        c = band(v_lines.x, 2.0 * w);
+    }
+    if (frame.lines.y > 0.5 && gl_FrontFacing && v_lines.w > 0.0 && v_lines.z > 0.0) {
+        float fade = frame.line_tests.y > 0.0 ? v_lines.z / (v_lines.z + frame.line_tests.y * v_lines.w) : 1.0;
+        c = max(c, band(v_lines.y, w) * fade);
+    }
+    return c;
+}
+
 void main() {
     vec3 n = normalize(frame.modes.y == 1 ? v_flat_normal : v_normal);
     if (!gl_FrontFacing) {
@@ -164,6 +189,9 @@ void main() {
         float mask = mix(1.0, clamp(lit, 0.0, 1.0), frame.rim.z);
         mask *= mix(1.0, max(dot(n, frame.up.xyz), 0.0), frame.rim.w);
         color += frame.rim_color.rgb * f * mask;
+    }
+    if (frame.lines.w == float(LINE_BAND)) {
+        color = mix(color, frame.line_color.rgb, line_band_coverage());
     }
     out_color = vec4(color, 1.0);
 }

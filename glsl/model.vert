@@ -3,15 +3,21 @@
 // view-space position and normal (lighting is per fragment, as in the report), the normal
 // once more without interpolation (flat shading), and the texture coordinate.
 #include "frame.glsl"
+#include "lines.glsl"
 
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
 layout(location = 2) in vec3 in_uvw;
+layout(location = 3) in vec3 in_smooth_normal;
+layout(location = 4) in vec3 in_pdir1;
+layout(location = 5) in vec2 in_k;
+layout(location = 6) in vec4 in_dcurv;
 
 layout(location = 0) out vec3 v_position;
 layout(location = 1) out vec3 v_normal;
 layout(location = 2) flat out vec3 v_flat_normal;
 layout(location = 3) out vec2 v_uv;
+layout(location = 4) out vec4 v_lines; // ndotv, kr, SC test (num - t ndotv), ndotv for the fade
 
 void main() {
     vec4 view_pos = frame.view * frame.model * vec4(in_position, 1.0);
@@ -21,4 +27,6 @@ void main() {
     // OBJ's v axis points up, Vulkan's image rows go down.
     v_uv = vec2(in_uvw.x, 1.0 - in_uvw.y);
     gl_Position = frame.proj * view_pos;
+    PerView q = per_view(in_position, normalize(in_smooth_normal), in_pdir1, in_k, in_dcurv, frame.eye.xyz);
+    v_lines = vec4(q.ndotv, q.kr, q.num - frame.line_tests.x * q.ndotv, q.ndotv);
 }

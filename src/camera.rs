@@ -53,9 +53,9 @@ impl Camera {
         };
         let yaw = num(parts[0], "yaw")?;
         let pitch = num(parts[1], "pitch")?;
-        if pitch.abs() >= 90.0 {
+        if pitch.abs() > 90.0 {
             return Err(format!(
-                "--camera '{spec}': pitch must be strictly between -90 and 90 degrees"
+                "--camera '{spec}': pitch must be between -90 and 90 degrees"
             ));
         }
         let distance = match parts.get(2) {
@@ -117,7 +117,15 @@ impl Camera {
     pub fn matrices(&self, bounds: &Bounds, aspect: f32) -> (Mat4, Mat4) {
         let d = self.distance_for(bounds, aspect);
         let eye = self.eye(bounds, aspect);
-        let view = glam::camera::rh::view::look_at_mat4(eye, self.target(bounds), Vec3::Y);
+        // Screen-up is +Y, except looking straight down or up, where it is the direction the
+        // yaw faces (so `0,90` looks down with −Z at the top of the picture).
+        let up = if self.direction().y.abs() > 0.9999 {
+            let yaw = self.yaw_deg.to_radians();
+            -Vec3::new(yaw.sin(), 0.0, yaw.cos()) * self.direction().y.signum()
+        } else {
+            Vec3::Y
+        };
+        let view = glam::camera::rh::view::look_at_mat4(eye, self.target(bounds), up);
         let r = bounds.radius() * 1.2 + self.pan.length();
         let near = (d - r).max(d * 1e-3).max(r * 1e-3);
         let far = d + r;
@@ -152,7 +160,10 @@ mod tests {
     fn bad_camera_specs_are_errors() {
         assert!(Camera::parse("10").is_err());
         assert!(Camera::parse("a,b").is_err());
-        assert!(Camera::parse("0,90").is_err());
+        assert!(Camera::parse("0,91").is_err());
+        let b = Bounds::of([[-1.0, -1.0, -1.0], [1.0, 1.0, 1.0]]);
+        let (view, _) = Camera::parse("0,90,5").unwrap().matrices(&b, 1.0);
+        assert!(view.is_finite(), "looking straight down works");
         assert!(Camera::parse("0,0,-1").is_err());
     }
 }

@@ -7,13 +7,39 @@ use glam::{Mat4, Vec3};
 use crate::camera::Camera;
 use crate::light::Light;
 use crate::style::{
-    BandMode, Interpolation, ShadingModel, Style, MAX_LIGHTS, MAX_PALETTE, MAX_RAMP_STOPS,
+    BandMode, Interpolation, LineMethod, ShadingModel, Style, WidthMode, MAX_LIGHTS, MAX_PALETTE,
+    MAX_RAMP_STOPS,
 };
 
-/// Size of the uniform block in bytes: 4 mat4, 15 vec4, 8 ramp stops, 16 palette colours,
+/// Size of the uniform block in bytes: 4 mat4, 21 vec4, 8 ramp stops, 16 palette colours,
 /// 2 vec4 per light.
 pub const FRAME_UNIFORMS_SIZE: usize =
-    4 * 64 + (15 + MAX_RAMP_STOPS + MAX_PALETTE + 2 * MAX_LIGHTS) * 16;
+    4 * 64 + (21 + MAX_RAMP_STOPS + MAX_PALETTE + 2 * MAX_LIGHTS) * 16;
+
+/// The outline's widths this frame: (line width px, hull offset px, hull offset in model
+/// units). In `world` mode the style's width holds at the distance that fits the model and
+/// scales as 1/distance from there.
+pub fn outline_widths(
+    camera: &Camera,
+    style: &Style,
+    bounds: &mesh::Bounds,
+    size: [u32; 2],
+) -> (f32, f32, f32) {
+    let aspect = size[0] as f32 / size[1].max(1) as f32;
+    let fit = camera.fit_distance(bounds, aspect);
+    let distance = camera.distance_for(bounds, aspect);
+    let w = style.outline.width;
+    // Model units per pixel at the fitting distance.
+    let pixel = 2.0 * fit * (camera.fov_y_deg.to_radians() / 2.0).tan() / size[1].max(1) as f32;
+    match style.outline.width_mode {
+        WidthMode::Px => (w, w / 2.0, w / 2.0 * pixel),
+        WidthMode::World => (
+            w * fit / distance,
+            w / 2.0 * fit / distance,
+            w / 2.0 * pixel,
+        ),
+    }
+}
 
 /// Appends std140 members.
 #[derive(Default)]
@@ -53,6 +79,7 @@ pub fn frame_bytes(
     bounds: &mesh::Bounds,
     size: [u32; 2],
     palette: &[[f32; 3]],
+    feature_size: f32,
 ) -> Vec<u8> {
     let aspect = size[0] as f32 / size[1].max(1) as f32;
     let (view, proj) = camera.matrices(bounds, aspect);
@@ -136,6 +163,31 @@ pub fn frame_bytes(
             }
         }
     }
+    let eye = camera.eye(bounds, aspect);
+    w.vec4([eye.x, eye.y, eye.z, 1.0]);
+    let li = &style.lines;
+    let method = match li.method {
+        LineMethod::Band => 0.0,
+        LineMethod::Segments => 1.0,
+        LineMethod::Report => 2.0,
+    };
+    w.vec4([on(li.contours), on(li.suggestive), li.width, method]);
+    let fs2 = (feature_size * feature_size).max(1e-12);
+    w.vec4([
+        li.threshold / fs2,
+        li.fade / fs2,
+        li.report_ratio,
+        on(li.hidden),
+    ]);
+    w.vec4(v3(li.color, 1.0));
+    w.vec4(v3(li.hidden_color, 1.0));
+    let (line_px, hull_px, hull_world) = outline_widths(camera, style, bounds, size);
+    w.vec4([
+        hull_px,
+        hull_world,
+        on(style.outline.width_mode == WidthMode::World),
+        line_px,
+    ]);
     debug_assert_eq!(w.0.len(), FRAME_UNIFORMS_SIZE);
     w.0
 }
@@ -190,8 +242,9 @@ mod tests {
             &mesh::Bounds::of([[0.0; 3], [1.0; 3]]),
             [64, 64],
             &[[1.0, 0.0, 0.0]],
+            0.01,
         );
         assert_eq!(bytes.len(), FRAME_UNIFORMS_SIZE);
-        assert_eq!(FRAME_UNIFORMS_SIZE, 1008);
+        assert_eq!(FRAME_UNIFORMS_SIZE, 1104);
     }
 }

@@ -31,6 +31,30 @@ pub fn material_set_layout(device: &Arc<Device>) -> Result<DescriptorSetLayout> 
     )?)
 }
 
+/// Bytes per vertex of the surface stream (binding 1): smoothed normal 3, first principal
+/// direction 3, principal curvatures 2, curvature derivative 4 (floats).
+pub const SURFACE_STRIDE: u32 = 12 * 4;
+
+/// The surface stream of `mesh` (binding 1), for lines and the inverted hull, and the
+/// feature size.
+pub fn surface_bytes(mesh: &mesh::Mesh) -> (Vec<u8>, f32) {
+    let c = mesh::curvature::compute(&mesh.vertices, &mesh.indices);
+    let mut out = Vec::with_capacity(mesh.vertices.len() * SURFACE_STRIDE as usize);
+    for v in &c.vertices {
+        for f in v
+            .normal
+            .to_array()
+            .into_iter()
+            .chain(v.pdir1.to_array())
+            .chain([v.k1, v.k2])
+            .chain(v.dcurv)
+        {
+            out.extend_from_slice(&f.to_le_bytes());
+        }
+    }
+    (out, c.feature_size)
+}
+
 /// One `vkCmdDrawIndexed` with its material.
 #[derive(Clone, Copy, Debug)]
 pub struct DrawRange {
@@ -76,6 +100,10 @@ pub struct GpuMesh {
     pub vertices: Buffer,
     /// 32-bit indices.
     pub indices: Buffer,
+    /// Surface stream: smoothed normals, principal directions, curvatures, derivatives.
+    pub surface: Buffer,
+    /// rtsc's feature size (line thresholds are divided by its square).
+    pub feature_size: f32,
     /// Draws, one per material.
     pub ranges: Vec<DrawRange>,
     /// The mesh's materials.
@@ -104,14 +132,21 @@ impl GpuMesh {
             device,
             "vertices",
             &mesh::vertex::as_bytes(&mesh.vertices),
-            vk::BufferUsageFlags::VERTEX_BUFFER,
+            vk::BufferUsageFlags::VERTEX_BUFFER | vk::BufferUsageFlags::STORAGE_BUFFER,
         )?;
         let index_bytes: Vec<u8> = mesh.indices.iter().flat_map(|i| i.to_le_bytes()).collect();
         let indices = Buffer::with_data(
             device,
             "indices",
             &index_bytes,
-            vk::BufferUsageFlags::INDEX_BUFFER,
+            vk::BufferUsageFlags::INDEX_BUFFER | vk::BufferUsageFlags::STORAGE_BUFFER,
+        )?;
+        let (surface_data, feature_size) = surface_bytes(mesh);
+        let surface = Buffer::with_data(
+            device,
+            "surface",
+            &surface_data,
+            vk::BufferUsageFlags::VERTEX_BUFFER | vk::BufferUsageFlags::STORAGE_BUFFER,
         )?;
 
         // Images, deduplicated by path; a white texel for untextured materials.
@@ -214,6 +249,8 @@ impl GpuMesh {
         Ok(Self {
             vertices,
             indices,
+            surface,
+            feature_size,
             ranges,
             materials: mesh.materials.clone(),
             palette,

@@ -150,6 +150,7 @@ impl Renderer {
             &scene.mesh.bounds,
             [extent.width, extent.height],
             &scene.mesh.palette,
+            scene.mesh.feature_size,
         );
         self.slots[slot].ubo.write(0, &bytes)?;
         Ok(())
@@ -161,7 +162,7 @@ impl Renderer {
         let bg = scene.style.background;
         rec.begin_rendering(views, [bg[0], bg[1], bg[2], 1.0]);
         rec.set_viewport_gl(views.extent);
-        rec.bind_vertex_buffer(&scene.mesh.vertices);
+        rec.bind_vertex_buffers(&[&scene.mesh.vertices, &scene.mesh.surface]);
         rec.bind_index_buffer(&scene.mesh.indices);
         let set = self.slots[slot].set;
         if let (Some(outline), true) = (&self.outline, scene.style.outline.enabled) {

@@ -55,6 +55,8 @@ fn rendered_palette_has_at_most_k_colours() {
     style.texture.palette = PaletteMode::Kmeans;
     style.texture.palette_size = k;
     style.outline.enabled = false;
+    style.lines.contours = false;
+    style.lines.suggestive = false;
     style.background = [1.0, 0.0, 1.0]; // magenta: not in spot's palette
     let camera = Camera::parse("210,10").unwrap();
     let img = with_gpu(|gpu| {

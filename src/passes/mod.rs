@@ -21,23 +21,34 @@ pub struct TargetFormat {
     pub samples: vk::SampleCountFlags,
 }
 
-/// The 9-float vertex; `locations` picks which attributes a pass's vertex shader reads
-/// (0 position, 1 normal, 2 texture coordinate).
-/// GL: `glVertexAttribPointer(i, 3, GL_FLOAT, GL_FALSE, 36, offset_i)` per attribute.
+/// The vertex streams; `locations` picks which attributes a pass's vertex shader reads.
+/// Binding 0 is the report's 9-float vertex (0 position, 1 normal, 2 texture coordinate);
+/// binding 1 the surface data of `gpu_mesh::SurfaceVertex` (3 smoothed normal, 4 first
+/// principal direction, 5 principal curvatures, 6 curvature derivative).
+/// GL: `glVertexAttribPointer(i, size, GL_FLOAT, GL_FALSE, stride, offset_i)` per attribute.
 pub fn vertex_input(locations: &[u32]) -> VertexInput {
-    let offsets = [
-        mesh::vertex::POSITION_OFFSET,
-        mesh::vertex::NORMAL_OFFSET,
-        mesh::vertex::UVW_OFFSET,
+    use vk::Format as F;
+    let table = [
+        (0, F::R32G32B32_SFLOAT, mesh::vertex::POSITION_OFFSET),
+        (0, F::R32G32B32_SFLOAT, mesh::vertex::NORMAL_OFFSET),
+        (0, F::R32G32B32_SFLOAT, mesh::vertex::UVW_OFFSET),
+        (1, F::R32G32B32_SFLOAT, 0),
+        (1, F::R32G32B32_SFLOAT, 12),
+        (1, F::R32G32_SFLOAT, 24),
+        (1, F::R32G32B32A32_SFLOAT, 32),
     ];
     VertexInput {
-        stride: mesh::vertex::STRIDE,
+        strides: vec![mesh::vertex::STRIDE, crate::gpu_mesh::SURFACE_STRIDE],
         attributes: locations
             .iter()
-            .map(|&location| VertexAttribute {
-                location,
-                format: vk::Format::R32G32B32_SFLOAT,
-                offset: offsets[location as usize],
+            .map(|&location| {
+                let (binding, format, offset) = table[location as usize];
+                VertexAttribute {
+                    binding,
+                    location,
+                    format,
+                    offset,
+                }
             })
             .collect(),
     }

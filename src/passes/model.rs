@@ -29,7 +29,7 @@ pub fn pipeline_desc(target: TargetFormat) -> PipelineDesc {
     PipelineDesc {
         name: "model".into(),
         topology: vk::PrimitiveTopology::TRIANGLE_LIST,
-        vertex_input: super::vertex_input(&[0, 1, 2]),
+        vertex_input: super::vertex_input(&[0, 1, 2, 3, 4, 5, 6]),
         raster: RasterState {
             polygon_mode: vk::PolygonMode::FILL,
             cull_mode: vk::CullModeFlags::NONE,

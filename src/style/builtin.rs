@@ -66,6 +66,8 @@ pub fn builtin(name: &str) -> Option<Style> {
             s.bands.count = 0;
             s.texture.enabled = false;
             s.outline.width = 3.0;
+            s.lines.contours = true;
+            s.lines.suggestive = true;
         }
         _ => return None,
     }

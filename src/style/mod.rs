@@ -219,6 +219,11 @@ pub struct TextureStyle {
 pub struct Outline {
     /// On (default true).
     pub enabled: bool,
+    /// `lines` (the report's back-face wide lines) | `hull` (inverted hull) (default `lines`).
+    pub method: OutlineMethod,
+    /// `px` | `world` (default `px`). In `world` mode the width is `width` pixels at the
+    /// distance that fits the model, and scales as 1/distance from there.
+    pub width_mode: WidthMode,
     /// Line width in pixels (default 5).
     pub width: f32,
     /// Colour, linear RGBA (default black).
@@ -227,6 +232,85 @@ pub struct Outline {
     pub depth_bias_constant: f32,
     /// Depth bias slope factor (default 1).
     pub depth_bias_slope: f32,
+}
+
+/// How view-dependent lines are drawn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum LineMethod {
+    /// A band around each zero set in the model pass's fragment shader, normalised by
+    /// `fwidth` so its width is constant in pixels.
+    Band,
+    /// Segments extracted per face in a compute shader (exact zero crossings and trimming),
+    /// drawn as screen-aligned quads against the depth-biased surface, as rtsc draws them.
+    Segments,
+    /// The report's method: per-face n·v compared with the neighbouring faces.
+    Report,
+}
+
+/// How the outline is drawn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum OutlineMethod {
+    /// The report's: back faces as wide lines.
+    Lines,
+    /// An inverted hull: back faces pushed out along smoothed normals, filled.
+    Hull,
+}
+
+/// Whether the outline width is in pixels or in model units.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum WidthMode {
+    /// Constant on screen at any distance.
+    Px,
+    /// Fixed in model units: a far model gets thinner lines.
+    World,
+}
+
+/// Contours and suggestive contours (DeCarlo et al. 2003, with rtsc's tests and defaults).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Lines {
+    /// Contours, n·v = 0 (default false).
+    pub contours: bool,
+    /// Suggestive contours, κ_r = 0 with D_w κ_r · tanθ above the threshold (default false).
+    pub suggestive: bool,
+    /// `band` | `segments` | `report` (default `band`).
+    pub method: LineMethod,
+    /// Line width in pixels (default 2.5, rtsc's).
+    pub width: f32,
+    /// Colour, linear RGB (default black).
+    pub color: [f32; 3],
+    /// Suggestive-contour threshold on fs²·D_w κ_r·tanθ (default 0.01, rtsc's).
+    pub threshold: f32,
+    /// Fade: alpha = s / (s + fade·cosθ) with s the amount above the threshold (default
+    /// 0.03, rtsc's; 0 = no fade).
+    pub fade: f32,
+    /// The report's method: a face is a suggestive contour when its n·v is below this
+    /// fraction of its neighbours' mean (default 0.5).
+    pub report_ratio: f32,
+    /// Draw hidden lines faintly, through the surface (default false).
+    pub hidden: bool,
+    /// Colour of hidden lines (default light grey).
+    pub hidden_color: [f32; 3],
+}
+
+impl Default for Lines {
+    fn default() -> Self {
+        Self {
+            contours: false,
+            suggestive: false,
+            method: LineMethod::Band,
+            width: 2.5,
+            color: [0.0; 3],
+            threshold: 0.01,
+            fade: 0.03,
+            report_ratio: 0.5,
+            hidden: false,
+            hidden_color: [0.6; 3],
+        }
+    }
 }
 
 /// Which passes run (for the report's figure 13: outline only, model only, both).
@@ -263,6 +347,8 @@ pub struct Style {
     pub texture: TextureStyle,
     /// The outline pass.
     pub outline: Outline,
+    /// Contours and suggestive contours.
+    pub lines: Lines,
     /// Which passes run.
     pub passes: Passes,
     /// Background colour, linear RGB (default white).
@@ -393,6 +479,8 @@ impl Default for Outline {
     fn default() -> Self {
         Self {
             enabled: true,
+            method: OutlineMethod::Lines,
+            width_mode: WidthMode::Px,
             width: 5.0,
             color: [0.0, 0.0, 0.0, 1.0],
             depth_bias_constant: 1.0,
@@ -421,6 +509,7 @@ impl Default for Style {
             mtoon: Mtoon::default(),
             texture: TextureStyle::default(),
             outline: Outline::default(),
+            lines: Lines::default(),
             passes: Passes::default(),
             background: [1.0; 3],
         }
@@ -604,6 +693,12 @@ impl Style {
             1e4,
         )?;
         color("background", &self.background)?;
+        range("lines.width", self.lines.width, 0.5, 64.0)?;
+        color("lines.color", &self.lines.color)?;
+        color("lines.hidden_color", &self.lines.hidden_color)?;
+        range("lines.threshold", self.lines.threshold, 0.0, 10.0)?;
+        range("lines.fade", self.lines.fade, 0.0, 10.0)?;
+        range("lines.report_ratio", self.lines.report_ratio, 0.0, 1.0)?;
         Ok(())
     }
 }

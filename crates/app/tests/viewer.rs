@@ -1,7 +1,8 @@
 //! The window viewer under X (Xvfb), on lavapipe with validation on: its screenshot matches
 //! the headless render, it survives a resize storm, unmap/map, key presses and mouse drags,
 //! and a broken dropped model keeps the previous one. Uses `$DISPLAY` when set (CI starts
-//! Xvfb), else starts its own Xvfb, else skips with a printed reason.
+//! Xvfb) or its own Xvfb (always, for the tests that type keys), else skips with a printed
+//! reason.
 
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Output, Stdio};
@@ -22,9 +23,19 @@ impl Drop for Display {
     }
 }
 
-fn display(tag: u32) -> Option<Display> {
+/// A display: `$DISPLAY` if set (unless `own`), else an Xvfb of our own. Tests that type
+/// keys and search windows by name take their own display (`own`), so that tests running
+/// in parallel cannot steal each other's focus or windows.
+fn display(tag: u32, own: bool) -> Option<Display> {
     if let Ok(d) = std::env::var("DISPLAY") {
-        if !d.is_empty() {
+        let have_xvfb = Command::new("Xvfb")
+            .arg("-help")
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .status()
+            .is_ok();
+        let take_own = own && have_xvfb;
+        if !d.is_empty() && !take_own {
             return Some(Display {
                 name: d,
                 xvfb: None,
@@ -107,7 +118,7 @@ fn flip_mean(reference: &Path, test: &Path) -> f32 {
 
 #[test]
 fn screenshot_matches_the_headless_render() {
-    let Some(d) = display(0) else { return };
+    let Some(d) = display(0, false) else { return };
     let dir = temp_dir("screenshot");
     let o = toonvk(&d, &dir)
         .args([
@@ -153,7 +164,7 @@ fn keys(display: &Display, wid: &str, keys: &[&str]) {
 
 #[test]
 fn resize_storm_keys_and_drags() {
-    let Some(d) = display(1) else { return };
+    let Some(d) = display(1, true) else { return };
     if Command::new("xdotool").arg("version").output().is_err() {
         println!("skipped: no xdotool (scripts/setup.sh installs it)");
         return;
@@ -279,7 +290,7 @@ fn resize_storm_keys_and_drags() {
 
 #[test]
 fn a_broken_dropped_model_keeps_the_previous_one() {
-    let Some(d) = display(2) else { return };
+    let Some(d) = display(2, false) else { return };
     let dir = temp_dir("drop");
     std::fs::write(dir.join("broken.obj"), "v 0 0 0\nv 1 x 0\nf 1 2 3\n").unwrap();
     let o = toonvk(&d, &dir)
@@ -316,7 +327,7 @@ fn a_broken_dropped_model_keeps_the_previous_one() {
 
 #[test]
 fn a_style_file_is_reloaded_when_it_changes() {
-    let Some(d) = display(3) else { return };
+    let Some(d) = display(3, true) else { return };
     if Command::new("xdotool").arg("version").output().is_err() {
         println!("skipped: no xdotool (scripts/setup.sh installs it)");
         return;

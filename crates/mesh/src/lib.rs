@@ -5,10 +5,12 @@
 //! - [`material`]: what an MTL material gives the renderer
 //! - [`weld`]: grouping vertices that share a position (UV seams, hard edges)
 //! - [`normals`]: smooth, angle-weighted normals across welded positions
+//! - [`curvature`]: principal curvatures, directions and their derivative (Rusinkiewicz 2004)
 //! - [`bounds`]: axis-aligned bounds and the bounding sphere the camera frames
 //! - [`shapes`]: generated models (`builtin:NAME[:TRIANGLES]`)
 
 pub mod bounds;
+pub mod curvature;
 pub mod error;
 pub mod material;
 pub mod normals;

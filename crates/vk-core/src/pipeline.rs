@@ -65,6 +65,8 @@ pub struct BlendState {
 /// One vertex attribute (GL: `glVertexAttribPointer(location, …, offset)`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct VertexAttribute {
+    /// Which vertex buffer binding it reads.
+    pub binding: u32,
     /// Shader input location.
     pub location: u32,
     /// Data format.
@@ -73,11 +75,11 @@ pub struct VertexAttribute {
     pub offset: u32,
 }
 
-/// Vertex input: one interleaved binding (GL: the VAO's layout).
+/// Vertex input: interleaved bindings (GL: the VAO's layout).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct VertexInput {
-    /// Bytes per vertex.
-    pub stride: u32,
+    /// Bytes per vertex of each binding, in binding order (0, 1, ...).
+    pub strides: Vec<u32>,
     /// The attributes the vertex shader consumes.
     pub attributes: Vec<VertexAttribute>,
 }
@@ -112,16 +114,14 @@ impl fmt::Display for PipelineDesc {
         let r = &self.raster;
         writeln!(f, "pipeline '{}'", self.name)?;
         writeln!(f, "  inputAssembly.topology     = {:?}", self.topology)?;
-        writeln!(
-            f,
-            "  vertexInput.stride         = {} bytes",
-            self.vertex_input.stride
-        )?;
+        for (b, stride) in self.vertex_input.strides.iter().enumerate() {
+            writeln!(f, "  vertexInput.binding[{b}]     = stride {stride} bytes")?;
+        }
         for a in &self.vertex_input.attributes {
             writeln!(
                 f,
-                "  vertexInput.attribute[{}]   = {:?} at offset {}",
-                a.location, a.format, a.offset
+                "  vertexInput.attribute[{}]   = {:?} at binding {} offset {}",
+                a.location, a.format, a.binding, a.offset
             )?;
         }
         writeln!(f, "  rasterization.polygonMode  = {:?}", r.polygon_mode)?;
@@ -246,10 +246,18 @@ impl Pipeline {
                 .module(fragment.raw())
                 .name(ENTRY),
         ];
-        let bindings = [vk::VertexInputBindingDescription::default()
-            .binding(0)
-            .stride(desc.vertex_input.stride)
-            .input_rate(vk::VertexInputRate::VERTEX)];
+        let bindings: Vec<_> = desc
+            .vertex_input
+            .strides
+            .iter()
+            .enumerate()
+            .map(|(b, &stride)| {
+                vk::VertexInputBindingDescription::default()
+                    .binding(b as u32)
+                    .stride(stride)
+                    .input_rate(vk::VertexInputRate::VERTEX)
+            })
+            .collect();
         let attributes: Vec<_> = desc
             .vertex_input
             .attributes
@@ -257,7 +265,7 @@ impl Pipeline {
             .map(|a| {
                 vk::VertexInputAttributeDescription::default()
                     .location(a.location)
-                    .binding(0)
+                    .binding(a.binding)
                     .format(a.format)
                     .offset(a.offset)
             })

@@ -206,13 +206,15 @@ impl<'a> Recorder<'a> {
         };
     }
 
-    /// Binds the vertex buffer to binding 0 (GL: `glBindVertexArray`).
-    pub fn bind_vertex_buffer(&self, buffer: &Buffer) {
-        // SAFETY: recording; the buffer is alive and has VERTEX_BUFFER usage.
+    /// Binds vertex buffers to bindings 0, 1, ... (GL: `glBindVertexArray`).
+    pub fn bind_vertex_buffers(&self, buffers: &[&Buffer]) {
+        let raw: Vec<_> = buffers.iter().map(|b| b.raw()).collect();
+        let offsets = vec![0; raw.len()];
+        // SAFETY: recording; the buffers are alive and have VERTEX_BUFFER usage.
         unsafe {
             self.device
                 .raw()
-                .cmd_bind_vertex_buffers(self.cmd, 0, &[buffer.raw()], &[0])
+                .cmd_bind_vertex_buffers(self.cmd, 0, &raw, &offsets)
         };
     }
 

@@ -1,0 +1,354 @@
+//! Per-vertex curvature (Rusinkiewicz, "Estimating curvatures and their derivatives on
+//! triangle meshes", 3DPVT 2004), implemented from the paper's math.
+//!
+//! On the welded mesh (UV seams do not split it):
+//! 1. each vertex gets a smooth normal and a tangent frame;
+//! 2. each face fits its second fundamental form II to the change of the vertex normals
+//!    along its three edges (least squares: II·(e·t, e·b) ≈ (Δn·t, Δn·b));
+//! 3. the face tensors are rotated into each corner's vertex frame and averaged with
+//!    mixed-Voronoi corner-area weights (Meyer et al. 2003);
+//! 4. each vertex tensor is diagonalised into principal curvatures and directions;
+//! 5. the same fit on the change of the curvature tensor gives the derivative tensor C
+//!    (four numbers: C111, C112, C122, C222 in the principal frame).
+//!
+//! Sign: convex is positive for outward normals (a sphere of radius R has 1/R).
+
+use glam::Vec3;
+
+use crate::normals::smooth_normals;
+use crate::vertex::Vertex;
+use crate::weld::weld_positions;
+
+/// Curvature at one vertex.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct VertexCurvature {
+    /// Unit normal used for the estimate (smooth, welded).
+    pub normal: Vec3,
+    /// First principal direction (|k1| ≥ |k2|).
+    pub pdir1: Vec3,
+    /// Second principal direction.
+    pub pdir2: Vec3,
+    /// First principal curvature.
+    pub k1: f32,
+    /// Second principal curvature.
+    pub k2: f32,
+    /// Derivative tensor in the principal frame: C(e1,e1,e1), C(e1,e1,e2), C(e1,e2,e2), C(e2,e2,e2).
+    pub dcurv: [f32; 4],
+}
+
+/// Curvature of a whole mesh.
+#[derive(Clone, Debug)]
+pub struct Curvature {
+    /// One entry per vertex of the input (split vertices share their welded value).
+    pub vertices: Vec<VertexCurvature>,
+    /// rtsc's feature size: thresholds divided by fs² become scale-free.
+    pub feature_size: f32,
+}
+
+/// Solves the symmetric positive (semi-)definite system `a x = b` by Gaussian elimination
+/// with partial pivoting; singular systems give zeros.
+fn solve<const N: usize>(mut a: [[f64; N]; N], mut b: [f64; N]) -> [f64; N] {
+    for col in 0..N {
+        let pivot = (col..N)
+            .max_by(|&i, &j| a[i][col].abs().total_cmp(&a[j][col].abs()))
+            .unwrap();
+        if a[pivot][col].abs() < 1e-30 {
+            return [0.0; N];
+        }
+        a.swap(col, pivot);
+        b.swap(col, pivot);
+        let pivot_row = a[col];
+        for row in col + 1..N {
+            let f = a[row][col] / pivot_row[col];
+            for (x, p) in a[row][col..].iter_mut().zip(&pivot_row[col..]) {
+                *x -= f * p;
+            }
+            b[row] -= f * b[col];
+        }
+    }
+    let mut x = [0.0; N];
+    for row in (0..N).rev() {
+        let mut s = b[row];
+        for k in row + 1..N {
+            s -= a[row][k] * x[k];
+        }
+        x[row] = s / a[row][row];
+    }
+    x
+}
+
+/// Rotates the frame (u, v) with normal `from` so its normal becomes `to` (the rotation
+/// about from × to), keeping it tangent to the new normal.
+fn rotate_frame(u: Vec3, v: Vec3, from: Vec3, to: Vec3) -> (Vec3, Vec3) {
+    let d = from.dot(to);
+    if d <= -0.9999 {
+        return (-u, -v);
+    }
+    let perp_raw = to - from * d;
+    let sin = perp_raw.length();
+    if sin < 1e-12 {
+        return (u, v);
+    }
+    let perp = perp_raw / sin;
+    // The rotation maps from → to and perp → perp·d − from·sin, and fixes from × to.
+    let perp_rot = perp * d - from * sin;
+    let turn = |w: Vec3| {
+        let (a, b) = (w.dot(from), w.dot(perp));
+        w - from * a - perp * b + to * a + perp_rot * b
+    };
+    (turn(u), turn(v))
+}
+
+/// Re-expresses the 2-D symmetric tensor (e, f, g) given in frame (u, v) in frame (nu, nv)
+/// (all four tangent to the same plane).
+fn project_tensor(u: Vec3, v: Vec3, e: f32, f: f32, g: f32, nu: Vec3, nv: Vec3) -> (f32, f32, f32) {
+    let (u1, v1) = (nu.dot(u), nu.dot(v));
+    let (u2, v2) = (nv.dot(u), nv.dot(v));
+    (
+        u1 * u1 * e + 2.0 * u1 * v1 * f + v1 * v1 * g,
+        u1 * u2 * e + (u1 * v2 + u2 * v1) * f + v1 * v2 * g,
+        u2 * u2 * e + 2.0 * u2 * v2 * f + v2 * v2 * g,
+    )
+}
+
+/// Re-expresses the symmetric 3-tensor (a, b, c, d) given in frame (u, v) in frame (nu, nv).
+fn project_cubic(u: Vec3, v: Vec3, c: [f32; 4], nu: Vec3, nv: Vec3) -> [f32; 4] {
+    let x = [nu.dot(u), nu.dot(v)];
+    let y = [nv.dot(u), nv.dot(v)];
+    // C(p, q, r) for 2-vectors in the old frame.
+    let eval = |p: [f32; 2], q: [f32; 2], r: [f32; 2]| {
+        c[0] * p[0] * q[0] * r[0]
+            + c[1] * (p[0] * q[0] * r[1] + p[0] * q[1] * r[0] + p[1] * q[0] * r[0])
+            + c[2] * (p[0] * q[1] * r[1] + p[1] * q[0] * r[1] + p[1] * q[1] * r[0])
+            + c[3] * p[1] * q[1] * r[1]
+    };
+    [eval(x, x, x), eval(x, x, y), eval(x, y, y), eval(y, y, y)]
+}
+
+/// Mixed-Voronoi corner areas of a triangle (Meyer et al.): Voronoi areas for non-obtuse
+/// triangles; half the area to an obtuse corner and a quarter to the others.
+fn corner_areas(p: [Vec3; 3]) -> [f32; 3] {
+    let e = [p[2] - p[1], p[0] - p[2], p[1] - p[0]];
+    let area = 0.5 * e[0].cross(e[1]).length();
+    let l2 = [
+        e[0].length_squared(),
+        e[1].length_squared(),
+        e[2].length_squared(),
+    ];
+    // Weight of edge i in the Voronoi areas: l_i² (l_j² + l_k² − l_i²) ∝ l_i² cot(angle_i).
+    let w = [
+        l2[0] * (l2[1] + l2[2] - l2[0]),
+        l2[1] * (l2[2] + l2[0] - l2[1]),
+        l2[2] * (l2[0] + l2[1] - l2[2]),
+    ];
+    for i in 0..3 {
+        if w[i] <= 0.0 {
+            let mut c = [area * 0.25; 3];
+            c[i] = area * 0.5;
+            return c;
+        }
+    }
+    let s = 0.5 * area / (w[0] + w[1] + w[2]);
+    [s * (w[1] + w[2]), s * (w[0] + w[2]), s * (w[0] + w[1])]
+}
+
+/// Computes curvature and its derivative for every vertex of `vertices`/`indices`.
+pub fn compute(vertices: &[Vertex], indices: &[u32]) -> Curvature {
+    let welded = weld_positions(vertices.iter().map(|v| v.position));
+    let n = welded.count;
+    // Welded positions, normals and faces.
+    let mut pos = vec![Vec3::ZERO; n];
+    for (i, v) in vertices.iter().enumerate() {
+        pos[welded.id[i] as usize] = Vec3::from(v.position);
+    }
+    let smooth = smooth_normals(vertices, indices);
+    let mut normal = vec![Vec3::ZERO; n];
+    for (i, s) in smooth.iter().enumerate() {
+        normal[welded.id[i] as usize] = Vec3::from(*s);
+    }
+    let faces: Vec<[usize; 3]> = indices
+        .chunks_exact(3)
+        .map(|t| [0, 1, 2].map(|k| welded.id[t[k] as usize] as usize))
+        .filter(|f| f[0] != f[1] && f[1] != f[2] && f[0] != f[2])
+        .collect();
+
+    // Initial vertex frames: any incident edge, made tangent.
+    let mut pdir1 = vec![Vec3::ZERO; n];
+    for f in &faces {
+        for k in 0..3 {
+            let (a, b) = (f[k], f[(k + 1) % 3]);
+            if pdir1[a] == Vec3::ZERO {
+                pdir1[a] = (pos[b] - pos[a]).cross(normal[a]).normalize_or_zero();
+            }
+        }
+    }
+    let mut pdir2: Vec<Vec3> = (0..n).map(|i| normal[i].cross(pdir1[i])).collect();
+
+    let corners: Vec<[f32; 3]> = faces
+        .iter()
+        .map(|f| corner_areas(f.map(|i| pos[i])))
+        .collect();
+    let mut point_area = vec![0.0f32; n];
+    for (f, c) in faces.iter().zip(&corners) {
+        for k in 0..3 {
+            point_area[f[k]] += c[k];
+        }
+    }
+
+    // Face frame: t along an edge, b in the plane, nf the face normal.
+    let frame = |f: &[usize; 3]| {
+        let p = f.map(|i| pos[i]);
+        let t = (p[1] - p[0]).normalize_or_zero();
+        let nf = (p[1] - p[0]).cross(p[2] - p[0]).normalize_or_zero();
+        let b = nf.cross(t);
+        (p, t, b, nf)
+    };
+
+    // Second fundamental form per face, accumulated into vertex frames.
+    let mut tensor = vec![[0.0f32; 3]; n];
+    for (f, c) in faces.iter().zip(&corners) {
+        let (p, t, b, nf) = frame(f);
+        let mut m = [[0.0f64; 3]; 3];
+        let mut rhs = [0.0f64; 3];
+        for k in 0..3 {
+            let (i, j) = (f[(k + 1) % 3], f[(k + 2) % 3]);
+            let e = p[(k + 2) % 3] - p[(k + 1) % 3];
+            let dn = normal[j] - normal[i];
+            let (u, v) = (e.dot(t) as f64, e.dot(b) as f64);
+            let (dnu, dnv) = (dn.dot(t) as f64, dn.dot(b) as f64);
+            // Rows [u v 0]·(e f g) = dnu and [0 u v]·(e f g) = dnv.
+            m[0][0] += u * u;
+            m[0][1] += u * v;
+            m[1][1] += u * u + v * v;
+            m[1][2] += u * v;
+            m[2][2] += v * v;
+            rhs[0] += dnu * u;
+            rhs[1] += dnu * v + dnv * u;
+            rhs[2] += dnv * v;
+        }
+        m[1][0] = m[0][1];
+        m[2][1] = m[1][2];
+        let [e, ff, g] = solve(m, rhs).map(|x| x as f32);
+        for k in 0..3 {
+            let vi = f[k];
+            if point_area[vi] <= 0.0 {
+                continue;
+            }
+            let w = c[k] / point_area[vi];
+            let (tu, tv) = rotate_frame(t, b, nf, normal[vi]);
+            let (a, bb, cc) = project_tensor(tu, tv, e, ff, g, pdir1[vi], pdir2[vi]);
+            tensor[vi][0] += w * a;
+            tensor[vi][1] += w * bb;
+            tensor[vi][2] += w * cc;
+        }
+    }
+
+    // Diagonalise: principal curvatures and directions, |k1| ≥ |k2|.
+    let mut k1 = vec![0.0f32; n];
+    let mut k2 = vec![0.0f32; n];
+    for i in 0..n {
+        let [a, b, c] = tensor[i];
+        let half_diff = 0.5 * (a - c);
+        let r = (half_diff * half_diff + b * b).sqrt();
+        let mean = 0.5 * (a + c);
+        let (l1, l2) = (mean + r, mean - r);
+        // Eigenvector of l1 in the (pdir1, pdir2) frame.
+        let angle = 0.5 * (2.0 * b).atan2(a - c);
+        let (s, co) = angle.sin_cos();
+        let d1 = pdir1[i] * co + pdir2[i] * s;
+        let d2 = normal[i].cross(d1);
+        if l1.abs() >= l2.abs() {
+            (k1[i], k2[i], pdir1[i], pdir2[i]) = (l1, l2, d1, d2);
+        } else {
+            (k1[i], k2[i], pdir1[i], pdir2[i]) = (l2, l1, d2, -d1);
+        }
+        pdir2[i] = normal[i].cross(pdir1[i]);
+    }
+
+    // Derivative of curvature: fit C to the change of the curvature tensor along edges.
+    let mut dcurv = vec![[0.0f32; 4]; n];
+    for (f, c) in faces.iter().zip(&corners) {
+        let (p, t, b, nf) = frame(f);
+        // Each vertex's tensor in the face frame.
+        let fcurv: [[f32; 3]; 3] = [0, 1, 2].map(|k| {
+            let vi = f[k];
+            let (pu, pv) = rotate_frame(pdir1[vi], pdir2[vi], normal[vi], nf);
+            let (a, bb, cc) = project_tensor(pu, pv, k1[vi], 0.0, k2[vi], t, b);
+            [a, bb, cc]
+        });
+        let mut m = [[0.0f64; 4]; 4];
+        let mut rhs = [0.0f64; 4];
+        for k in 0..3 {
+            let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+            let e = p[j] - p[i];
+            let (u, v) = (e.dot(t) as f64, e.dot(b) as f64);
+            let d = [0, 1, 2].map(|q| (fcurv[j][q] - fcurv[i][q]) as f64);
+            // Δe = a u + b v; Δf = b u + c v; Δg = c u + d v.
+            m[0][0] += u * u;
+            m[0][1] += u * v;
+            m[1][1] += 2.0 * u * u + v * v;
+            m[1][2] += 2.0 * u * v;
+            m[2][2] += u * u + 2.0 * v * v;
+            m[2][3] += u * v;
+            m[3][3] += v * v;
+            rhs[0] += u * d[0];
+            rhs[1] += v * d[0] + 2.0 * u * d[1];
+            rhs[2] += 2.0 * v * d[1] + u * d[2];
+            rhs[3] += v * d[2];
+        }
+        m[1][0] = m[0][1];
+        m[2][1] = m[1][2];
+        m[3][2] = m[2][3];
+        let cf = solve(m, rhs).map(|x| x as f32);
+        for k in 0..3 {
+            let vi = f[k];
+            if point_area[vi] <= 0.0 {
+                continue;
+            }
+            let w = c[k] / point_area[vi];
+            let (tu, tv) = rotate_frame(t, b, nf, normal[vi]);
+            let proj = project_cubic(tu, tv, cf, pdir1[vi], pdir2[vi]);
+            for q in 0..4 {
+                dcurv[vi][q] += w * proj[q];
+            }
+        }
+    }
+
+    // rtsc's feature size: 0.01 over the 10th percentile of |k|, at most 5 % of the
+    // bounding sphere's radius.
+    let mut samples: Vec<f32> = Vec::new();
+    let stride = (n / 500).max(1);
+    for i in (0..n).step_by(stride) {
+        samples.push(k1[i].abs());
+        samples.push(k2[i].abs());
+    }
+    samples.sort_by(f32::total_cmp);
+    let k10 = samples.get(samples.len() / 10).copied().unwrap_or(0.0);
+    let bounds = crate::Bounds::of(pos.iter().map(|p| p.to_array()));
+    let max_fs = 0.05 * bounds.radius();
+    let feature_size = if k10 > 0.0 {
+        (0.01 / k10).min(max_fs)
+    } else {
+        max_fs
+    };
+
+    let vertices = welded
+        .id
+        .iter()
+        .map(|&g| {
+            let g = g as usize;
+            VertexCurvature {
+                normal: normal[g],
+                pdir1: pdir1[g],
+                pdir2: pdir2[g],
+                k1: k1[g],
+                k2: k2[g],
+                dcurv: dcurv[g],
+            }
+        })
+        .collect();
+    Curvature {
+        vertices,
+        feature_size,
+    }
+}

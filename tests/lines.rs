@@ -1,0 +1,145 @@
+//! Lines measured against analytic curves (lines only: the `ink` style without the outline
+//! pass, one sample per pixel, no fade). Line pixels are those darker than mid-grey;
+//! precision is the fraction of them within 1.5 px of the analytic curves, recall the
+//! fraction of curve samples with a line pixel within 1.5 px. Both must be ≥ 0.95.
+//!
+//! - sphere: one contour circle of radius f·R/√(D²−R²), no suggestive contours;
+//! - torus seen along its axis: two contour circles of radius f·(R + r cos v)/(H − r sin v),
+//!   v = φ + asin(r/√(H²+R²)) and φ + π − asin(…), φ = atan2(R, H); no suggestive contours;
+//! - Gaussian bump seen along its axis: a suggestive contour on the circle ρ = σ, of
+//!   radius f·σ/(H − a·e^(−1/2)).
+
+mod common;
+
+use common::{render_samples, with_gpu};
+use toonvk::style::{builtin, LineMethod, Style};
+use toonvk::{Camera, RgbaImage};
+use vk_core::vk;
+
+const SIZE: u32 = 400;
+const FOV: f32 = 40.0;
+
+fn focal() -> f32 {
+    (SIZE as f32 / 2.0) / (FOV.to_radians() / 2.0).tan()
+}
+
+fn lines_only(method: LineMethod) -> Style {
+    let mut s = builtin("ink").unwrap();
+    s.outline.enabled = false;
+    s.lines.method = method;
+    s.lines.fade = 0.0;
+    s
+}
+
+fn camera(spec: &str) -> Camera {
+    let mut c = Camera::parse(spec).unwrap();
+    c.fov_y_deg = FOV;
+    c
+}
+
+/// Precision and recall of the dark pixels against circles about the image centre.
+fn score(img: &RgbaImage, radii: &[f32]) -> (f32, f32, usize) {
+    let c = SIZE as f32 / 2.0;
+    let mut line = Vec::new();
+    for y in 0..SIZE {
+        for x in 0..SIZE {
+            let p = img.pixel(x, y);
+            if (p[0] as u32 + p[1] as u32 + p[2] as u32) < 3 * 128 {
+                line.push((x as f32 + 0.5 - c, y as f32 + 0.5 - c));
+            }
+        }
+    }
+    let near = |(x, y): (f32, f32)| {
+        radii
+            .iter()
+            .any(|r| ((x * x + y * y).sqrt() - r).abs() <= 1.5)
+    };
+    let precision = line.iter().filter(|&&p| near(p)).count() as f32 / line.len().max(1) as f32;
+    let mut samples = 0;
+    let mut hit = 0;
+    for &r in radii {
+        let n = (std::f32::consts::TAU * r).ceil() as usize;
+        for k in 0..n {
+            let a = k as f32 / n as f32 * std::f32::consts::TAU;
+            let (sx, sy) = (r * a.cos(), r * a.sin());
+            samples += 1;
+            if line
+                .iter()
+                .any(|&(x, y)| ((x - sx).powi(2) + (y - sy).powi(2)).sqrt() <= 1.5)
+            {
+                hit += 1;
+            }
+        }
+    }
+    (precision, hit as f32 / samples.max(1) as f32, line.len())
+}
+
+fn check(name: &str, img: &RgbaImage, radii: &[f32]) {
+    let (p, r, n) = score(img, radii);
+    println!("{name}: {n} line pixels, precision {p:.3}, recall {r:.3} (radii {radii:?})");
+    assert!(p >= 0.95 && r >= 0.95, "{name}: precision {p}, recall {r}");
+}
+
+fn render(mesh: &mesh::Mesh, camera: Camera, style: &Style) -> RgbaImage {
+    with_gpu(|gpu| {
+        render_samples(
+            gpu,
+            mesh,
+            camera,
+            style,
+            (SIZE, SIZE),
+            vk::SampleCountFlags::TYPE_1,
+        )
+    })
+}
+
+fn sphere_case(method: LineMethod) {
+    let mesh = mesh::Mesh::load("builtin:sphere:100000").unwrap();
+    let d = 4.0f32;
+    let img = render(&mesh, camera(&format!("0,0,{d}")), &lines_only(method));
+    check(
+        &format!("sphere {method:?}"),
+        &img,
+        &[focal() / (d * d - 1.0).sqrt()],
+    );
+}
+
+fn torus_case(method: LineMethod) {
+    let mesh = mesh::Mesh::load("builtin:torus:100000").unwrap();
+    let (big, small, h) = (1.0f32, 0.4f32, 4.0f32);
+    // Bounds centre is the torus centre; the camera looks straight down the axis.
+    let img = render(&mesh, camera(&format!("0,90,{h}")), &lines_only(method));
+    let phi = big.atan2(h);
+    let a = (small / (h * h + big * big).sqrt()).asin();
+    let radii: Vec<f32> = [phi + a, phi + std::f32::consts::PI - a]
+        .iter()
+        .map(|&v| focal() * (big + small * v.cos()) / (h - small * v.sin()))
+        .collect();
+    check(&format!("torus {method:?}"), &img, &radii);
+}
+
+fn bump_case(method: LineMethod) {
+    let mesh = mesh::Mesh::load("builtin:bump:200000").unwrap();
+    let (sigma, height) = (0.5f32, 0.5f32);
+    // The camera orbits the bounds' centre, at z = height / 2 above the plate.
+    let d = 3.0f32;
+    let h = d + height / 2.0;
+    let img = render(&mesh, camera(&format!("0,0,{d}")), &lines_only(method));
+    let r = focal() * sigma / (h - height * (-0.5f32).exp());
+    check(&format!("bump {method:?}"), &img, &[r]);
+}
+
+#[test]
+fn band_sphere_has_one_contour_and_no_suggestive_contours() {
+    sphere_case(LineMethod::Band);
+}
+
+#[test]
+fn band_torus_along_its_axis_has_two_contour_circles() {
+    torus_case(LineMethod::Band);
+}
+
+#[test]
+fn band_bump_has_a_suggestive_contour_at_sigma() {
+    bump_case(LineMethod::Band);
+}
