@@ -13,11 +13,11 @@ use vk_core::target::TargetViews;
 use vk_core::{vk, MemoryLocation};
 
 use crate::camera::Camera;
-use crate::frame::{frame_bytes, FRAME_UNIFORMS_SIZE};
+use crate::frame::{frame_bytes, outline_widths, FRAME_UNIFORMS_SIZE};
 use crate::gpu_mesh::{material_set_layout, GpuMesh};
 use crate::passes::{self, TargetFormat};
 use crate::shaders;
-use crate::style::Style;
+use crate::style::{OutlineMethod, Style};
 
 /// What to draw: a mesh seen by a camera, in a style (which holds the lights).
 #[derive(Clone, Copy)]
@@ -43,6 +43,7 @@ pub struct Renderer {
     // Declaration order is drop order: pipelines before their layout, sets' pool before
     // the set layout.
     outline: Option<Pipeline>,
+    hull: Pipeline,
     model: Pipeline,
     slots: Vec<FrameSlot>,
     _pool: DescriptorPool,
@@ -109,10 +110,18 @@ impl Renderer {
             log::warn!("no fillModeNonSolid: the outline pass is skipped");
             None
         };
+        let hull = Pipeline::new(
+            device,
+            &layout,
+            &passes::outline::hull_pipeline_desc(target),
+            &ShaderModule::new(device, shaders::HULL_VERT)?,
+            &ShaderModule::new(device, shaders::OUTLINE_FRAG)?,
+        )?;
         Ok(Self {
             device: device.clone(),
             target,
             outline,
+            hull,
             model,
             slots,
             _pool: pool,
@@ -131,7 +140,7 @@ impl Renderer {
     pub fn pipeline_descs(&self) -> Vec<&PipelineDesc> {
         self.outline
             .iter()
-            .chain(std::iter::once(&self.model))
+            .chain([&self.hull, &self.model])
             .map(Pipeline::desc)
             .collect()
     }
@@ -165,10 +174,27 @@ impl Renderer {
         rec.bind_vertex_buffers(&[&scene.mesh.vertices, &scene.mesh.surface]);
         rec.bind_index_buffer(&scene.mesh.indices);
         let set = self.slots[slot].set;
-        if let (Some(outline), true) = (&self.outline, scene.style.outline.enabled) {
-            rec.bind_pipeline(outline);
-            rec.bind_descriptor_set(&self.layout, 0, set);
-            passes::outline::record(rec, scene.mesh, &scene.style.outline);
+        let o = &scene.style.outline;
+        if o.enabled {
+            match (o.method, &self.outline) {
+                (OutlineMethod::Lines, Some(outline)) => {
+                    let (width, _, _) = outline_widths(
+                        &scene.camera,
+                        scene.style,
+                        &scene.mesh.bounds,
+                        [views.extent.width, views.extent.height],
+                    );
+                    rec.bind_pipeline(outline);
+                    rec.bind_descriptor_set(&self.layout, 0, set);
+                    passes::outline::record(rec, scene.mesh, o, width);
+                }
+                _ => {
+                    // The hull also serves where the device cannot draw lines.
+                    rec.bind_pipeline(&self.hull);
+                    rec.bind_descriptor_set(&self.layout, 0, set);
+                    passes::outline::record_hull(rec, scene.mesh);
+                }
+            }
         }
         if scene.style.passes.model {
             rec.bind_pipeline(&self.model);

@@ -14,3 +14,5 @@ pub const MODEL_FRAG: &[u8] = spirv!("model.frag");
 pub const OUTLINE_VERT: &[u8] = spirv!("outline.vert");
 /// `glsl/outline.frag`.
 pub const OUTLINE_FRAG: &[u8] = spirv!("outline.frag");
+/// `glsl/hull.vert`.
+pub const HULL_VERT: &[u8] = spirv!("hull.vert");

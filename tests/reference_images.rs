@@ -69,3 +69,21 @@ fn cornell_box() {
     let img = with_gpu(|gpu| render(gpu, &mesh, camera, &style, SIZE));
     compare_with_reference("cornell_box", &img, TOL);
 }
+
+/// Contours and suggestive contours (the `ink` style, band method) on the real models.
+#[test]
+fn line_drawings_of_real_models() {
+    let cases = [
+        ("skull", "skull/skull.obj", "25,15"),
+        ("demosthenes", "demosthenes/demosthenes-low-res.obj", "20,5"),
+        ("bunny", "bunny/stanford-bunny.obj", "20,10"),
+    ];
+    for (name, path, cam) in cases {
+        let Some(mesh) = shared_model(path) else {
+            return;
+        };
+        let camera = Camera::parse(cam).unwrap();
+        let img = with_gpu(|gpu| render(gpu, &mesh, camera, &builtin("ink").unwrap(), (400, 400)));
+        compare_with_reference(&format!("lines-{name}"), &img, TOL);
+    }
+}

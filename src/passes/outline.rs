@@ -53,10 +53,29 @@ pub fn pipeline_desc(target: TargetFormat) -> PipelineDesc {
     }
 }
 
-/// Records the outline draws (the pipeline, descriptor set and buffers are bound by the
-/// caller).
-pub fn record(rec: &Recorder<'_>, mesh: &GpuMesh, outline: &Outline) {
-    rec.set_line_width(outline.width);
+/// The inverted-hull pipeline's state: the hull's back faces, filled (GL: the same
+/// `glCullFace(GL_FRONT)` with `glPolygonMode(GL_FILL)` and a vertex shader that extrudes).
+pub fn hull_pipeline_desc(target: TargetFormat) -> PipelineDesc {
+    let mut d = pipeline_desc(target);
+    d.name = "outline (inverted hull)".into();
+    d.vertex_input = super::vertex_input(&[0, 3]);
+    d.raster.polygon_mode = vk::PolygonMode::FILL;
+    d.raster.depth_bias = None;
+    d.dynamic = vec![];
+    d
+}
+
+/// Records the hull draws.
+pub fn record_hull(rec: &Recorder<'_>, mesh: &GpuMesh) {
+    for range in &mesh.ranges {
+        rec.draw_indexed(range.count, range.first);
+    }
+}
+
+/// Records the outline draws with lines `width_px` wide (the pipeline, descriptor set and
+/// buffers are bound by the caller).
+pub fn record(rec: &Recorder<'_>, mesh: &GpuMesh, outline: &Outline, width_px: f32) {
+    rec.set_line_width(width_px);
     rec.set_depth_bias(Bias {
         constant: outline.depth_bias_constant,
         slope: outline.depth_bias_slope,

@@ -66,6 +66,30 @@ pub struct SceneArgs {
     #[arg(long)]
     pub no_outline: bool,
 
+    /// Outline method: `lines` (the report's back-face wide lines) or `hull` (inverted hull on
+    /// smoothed normals) [default: the style's, lines].
+    #[arg(long, value_name = "lines|hull")]
+    pub outline_method: Option<String>,
+
+    /// Outline width in pixels (`px`, constant on screen) or model units (`world`: the width
+    /// holds at the fitting distance and scales as 1/distance) [default: px].
+    #[arg(long, value_name = "px|world")]
+    pub outline_width_mode: Option<String>,
+
+    /// View-dependent lines: `contours`, `suggestive`, both comma-separated, or `none`
+    /// [default: the style's; ink draws both].
+    #[arg(long, value_name = "contours,suggestive|none")]
+    pub lines: Option<String>,
+
+    /// How lines are drawn: `band` (fwidth band in the model pass), `segments` (compute-shader
+    /// extraction drawn as quads) or `report` (per-face n·v against the neighbours).
+    #[arg(long, value_name = "band|segments|report")]
+    pub line_method: Option<String>,
+
+    /// Line width in pixels [default: the style's, 2.5].
+    #[arg(long, value_name = "PX")]
+    pub line_width: Option<f32>,
+
     /// Camera: yaw and pitch in degrees about the model's centre, and the distance from it
     /// in model units. `0,0,D` looks down −Z from +Z with +Y up; yaw turns about +Y, pitch
     /// raises the camera toward +Y [default: 25,15 at the distance that fits the model].

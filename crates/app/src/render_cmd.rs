@@ -26,6 +26,36 @@ pub fn build_style(args: &SceneArgs) -> Result<Style> {
     if args.no_outline {
         style.outline.enabled = false;
     }
+    // The line and outline flags are shorthands for style keys: same parsing, same errors.
+    let set = |style: &Style, key: &str, value: &str| {
+        apply_set(style, &format!("{key}=\"{value}\"")).map_err(anyhow::Error::msg)
+    };
+    if let Some(m) = &args.outline_method {
+        style = set(&style, "outline.method", m)?;
+    }
+    if let Some(m) = &args.outline_width_mode {
+        style = set(&style, "outline.width_mode", m)?;
+    }
+    if let Some(m) = &args.line_method {
+        style = set(&style, "lines.method", m)?;
+    }
+    if let Some(w) = args.line_width {
+        style.lines.width = w;
+    }
+    if let Some(lines) = &args.lines {
+        style.lines.contours = false;
+        style.lines.suggestive = false;
+        for kind in lines.split(',').map(str::trim) {
+            match kind {
+                "contours" => style.lines.contours = true,
+                "suggestive" => style.lines.suggestive = true,
+                "none" => {}
+                other => bail!(
+                    "--lines: unknown line type '{other}'; allowed: contours, suggestive, none"
+                ),
+            }
+        }
+    }
     if !args.light.is_empty() {
         style.lighting.lights = args
             .light
