@@ -55,6 +55,125 @@ pub fn surface_bytes(mesh: &mesh::Mesh) -> (Vec<u8>, f32) {
     (out, c.feature_size)
 }
 
+/// The layout of the line-extraction set: vertices, surface, indices, segments, the
+/// indirect draw, adjacency (storage buffers 0–5, compute and vertex stages).
+pub fn line_set_layout(device: &Arc<Device>) -> Result<DescriptorSetLayout> {
+    let bindings: Vec<_> = (0..6)
+        .map(|b| {
+            vk::DescriptorSetLayoutBinding::default()
+                .binding(b)
+                .descriptor_type(vk::DescriptorType::STORAGE_BUFFER)
+                .descriptor_count(1)
+                .stage_flags(vk::ShaderStageFlags::COMPUTE | vk::ShaderStageFlags::VERTEX)
+        })
+        .collect();
+    Ok(DescriptorSetLayout::new(device, &bindings)?)
+}
+
+/// For each face, the faces across its edges (corner k to k+1), −1 on a border or a
+/// non-manifold edge; computed on welded positions so UV seams are not borders.
+pub fn face_adjacency(mesh: &mesh::Mesh) -> Vec<i32> {
+    let welded = mesh::weld::weld_positions(mesh.vertices.iter().map(|v| v.position));
+    let mut edges: HashMap<(u32, u32), Vec<(usize, usize)>> = HashMap::new();
+    for (f, t) in mesh.indices.chunks_exact(3).enumerate() {
+        for k in 0..3 {
+            let (a, b) = (welded.id[t[k] as usize], welded.id[t[(k + 1) % 3] as usize]);
+            edges.entry((a.min(b), a.max(b))).or_default().push((f, k));
+        }
+    }
+    let mut adjacency = vec![-1i32; mesh.indices.len()];
+    for sides in edges.values() {
+        if let [(f, k), (g, l)] = sides[..] {
+            adjacency[3 * f + k] = g as i32;
+            adjacency[3 * g + l] = f as i32;
+        }
+    }
+    adjacency
+}
+
+/// Buffers of GPU line extraction for one mesh.
+pub struct LineBuffers {
+    /// Extracted segments (two vec4 each), at most 2 per face.
+    pub segments: Buffer,
+    /// The indirect draw command, then the face count and segment capacity.
+    pub draw: Buffer,
+    /// Face adjacency (the report's method).
+    pub adjacency: Buffer,
+    /// Set 1 of the compute and segment pipelines.
+    pub set: vk::DescriptorSet,
+    /// Faces.
+    pub faces: u32,
+    /// Segment capacity.
+    pub capacity: u32,
+    _pool: DescriptorPool,
+    _layout: DescriptorSetLayout,
+}
+
+impl LineBuffers {
+    fn new(
+        device: &Arc<Device>,
+        mesh: &mesh::Mesh,
+        vertices: &Buffer,
+        surface: &Buffer,
+        indices: &Buffer,
+    ) -> Result<Self> {
+        let faces = mesh.triangle_count() as u32;
+        let capacity = 2 * faces.max(1);
+        let segments = Buffer::new(
+            device,
+            "segments",
+            capacity as u64 * 32,
+            vk::BufferUsageFlags::STORAGE_BUFFER,
+            vk_core::MemoryLocation::GpuOnly,
+        )?;
+        let draw = Buffer::new(
+            device,
+            "line draw",
+            32,
+            vk::BufferUsageFlags::STORAGE_BUFFER
+                | vk::BufferUsageFlags::INDIRECT_BUFFER
+                | vk::BufferUsageFlags::TRANSFER_DST,
+            vk_core::MemoryLocation::GpuOnly,
+        )?;
+        let adjacency_data: Vec<u8> = face_adjacency(mesh)
+            .iter()
+            .flat_map(|a| a.to_le_bytes())
+            .collect();
+        let adjacency = Buffer::with_data(
+            device,
+            "adjacency",
+            &adjacency_data,
+            vk::BufferUsageFlags::STORAGE_BUFFER,
+        )?;
+        let layout = line_set_layout(device)?;
+        let pool = DescriptorPool::new(
+            device,
+            1,
+            &[vk::DescriptorPoolSize {
+                ty: vk::DescriptorType::STORAGE_BUFFER,
+                descriptor_count: 6,
+            }],
+        )?;
+        let set = pool.allocate(&layout)?;
+        for (b, buf) in [vertices, surface, indices, &segments, &draw, &adjacency]
+            .iter()
+            .enumerate()
+        {
+            pool.write_storage_buffer(set, b as u32, buf.raw());
+        }
+        Ok(Self {
+            segments,
+            draw,
+            adjacency,
+            set,
+            faces,
+            capacity,
+            _pool: pool,
+            _layout: layout,
+        })
+    }
+}
+
 /// One `vkCmdDrawIndexed` with its material.
 #[derive(Clone, Copy, Debug)]
 pub struct DrawRange {
@@ -104,6 +223,8 @@ pub struct GpuMesh {
     pub surface: Buffer,
     /// rtsc's feature size (line thresholds are divided by its square).
     pub feature_size: f32,
+    /// Buffers for extracting lines on the GPU.
+    pub lines: LineBuffers,
     /// Draws, one per material.
     pub ranges: Vec<DrawRange>,
     /// The mesh's materials.
@@ -246,11 +367,13 @@ impl GpuMesh {
                 set,
             });
         }
+        let lines = LineBuffers::new(device, mesh, &vertices, &surface, &indices)?;
         Ok(Self {
             vertices,
             indices,
             surface,
             feature_size,
+            lines,
             ranges,
             materials: mesh.materials.clone(),
             palette,

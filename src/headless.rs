@@ -150,6 +150,28 @@ impl Headless {
     }
 }
 
+impl Headless {
+    /// Renders `scene` `frames` times and returns each frame's GPU time in milliseconds,
+    /// from timestamps written before and after the frame's commands (no read-back).
+    pub fn time_frames(&mut self, scene: &Scene<'_>, frames: usize) -> Result<Vec<f64>> {
+        let queries = vk_core::query::TimestampQueries::new(&self.device, 2)?;
+        let mut out = Vec::with_capacity(frames);
+        self.renderer.prepare(0, scene, self.extent)?;
+        for _ in 0..frames {
+            let rec = Recorder::new(&self.device, self.cmd);
+            rec.begin()?;
+            queries.reset(self.cmd);
+            queries.write(self.cmd, vk::PipelineStageFlags2::TOP_OF_PIPE, 0);
+            self.renderer.record(&rec, 0, &self.target.views(), scene);
+            queries.write(self.cmd, vk::PipelineStageFlags2::BOTTOM_OF_PIPE, 1);
+            submit_and_wait(&self.device, self.cmd)?;
+            let t = queries.results_ns()?;
+            out.push((t[1] - t[0]) / 1e6);
+        }
+        Ok(out)
+    }
+}
+
 /// Renders one picture of `scene` at `width × height`.
 ///
 /// Builds a target and pipelines for this one picture; use [`Headless`] for many.

@@ -4,6 +4,7 @@
 use std::sync::Arc;
 
 use vk_core::buffer::Buffer;
+use vk_core::compute::ComputePipeline;
 use vk_core::descriptors::{DescriptorPool, DescriptorSetLayout};
 use vk_core::device::Device;
 use vk_core::pipeline::{Pipeline, PipelineDesc, PipelineLayout};
@@ -14,10 +15,10 @@ use vk_core::{vk, MemoryLocation};
 
 use crate::camera::Camera;
 use crate::frame::{frame_bytes, outline_widths, FRAME_UNIFORMS_SIZE};
-use crate::gpu_mesh::{material_set_layout, GpuMesh};
+use crate::gpu_mesh::{line_set_layout, material_set_layout, GpuMesh};
 use crate::passes::{self, TargetFormat};
 use crate::shaders;
-use crate::style::{OutlineMethod, Style};
+use crate::style::{LineMethod, OutlineMethod, Style};
 
 /// What to draw: a mesh seen by a camera, in a style (which holds the lights).
 #[derive(Clone, Copy)]
@@ -45,9 +46,15 @@ pub struct Renderer {
     outline: Option<Pipeline>,
     hull: Pipeline,
     model: Pipeline,
+    segments_compute: ComputePipeline,
+    report_compute: ComputePipeline,
+    segments: Pipeline,
+    segments_hidden: Pipeline,
     slots: Vec<FrameSlot>,
     _pool: DescriptorPool,
     layout: PipelineLayout,
+    line_layout: PipelineLayout,
+    _line_set_layout: DescriptorSetLayout,
     _set_layout: DescriptorSetLayout,
     _material_layout: DescriptorSetLayout,
 }
@@ -61,7 +68,11 @@ impl Renderer {
                 .binding(0)
                 .descriptor_type(vk::DescriptorType::UNIFORM_BUFFER)
                 .descriptor_count(1)
-                .stage_flags(vk::ShaderStageFlags::VERTEX | vk::ShaderStageFlags::FRAGMENT)],
+                .stage_flags(
+                    vk::ShaderStageFlags::VERTEX
+                        | vk::ShaderStageFlags::FRAGMENT
+                        | vk::ShaderStageFlags::COMPUTE,
+                )],
         )?;
         let push = [vk::PushConstantRange::default()
             .stage_flags(vk::ShaderStageFlags::VERTEX | vk::ShaderStageFlags::FRAGMENT)
@@ -110,6 +121,33 @@ impl Renderer {
             log::warn!("no fillModeNonSolid: the outline pass is skipped");
             None
         };
+        let line_set_layout = line_set_layout(device)?;
+        let line_layout = PipelineLayout::new(device, &[&set_layout, &line_set_layout], &push)?;
+        let segments_compute = ComputePipeline::new(
+            device,
+            &line_layout,
+            &ShaderModule::new(device, shaders::SEGMENTS_COMP)?,
+        )?;
+        let report_compute = ComputePipeline::new(
+            device,
+            &line_layout,
+            &ShaderModule::new(device, shaders::REPORT_LINES_COMP)?,
+        )?;
+        let segments_vert = ShaderModule::new(device, shaders::SEGMENTS_VERT)?;
+        let segments = Pipeline::new(
+            device,
+            &line_layout,
+            &passes::lines::pipeline_desc(target, false),
+            &segments_vert,
+            &ShaderModule::new(device, shaders::SEGMENTS_FRAG)?,
+        )?;
+        let segments_hidden = Pipeline::new(
+            device,
+            &line_layout,
+            &passes::lines::pipeline_desc(target, true),
+            &segments_vert,
+            &ShaderModule::new(device, shaders::SEGMENTS_HIDDEN_FRAG)?,
+        )?;
         let hull = Pipeline::new(
             device,
             &layout,
@@ -123,9 +161,15 @@ impl Renderer {
             outline,
             hull,
             model,
+            segments_compute,
+            report_compute,
+            segments,
+            segments_hidden,
             slots,
             _pool: pool,
             layout,
+            line_layout,
+            _line_set_layout: line_set_layout,
             _set_layout: set_layout,
             _material_layout: material_layout,
         })
@@ -140,7 +184,12 @@ impl Renderer {
     pub fn pipeline_descs(&self) -> Vec<&PipelineDesc> {
         self.outline
             .iter()
-            .chain([&self.hull, &self.model])
+            .chain([
+                &self.hull,
+                &self.model,
+                &self.segments_hidden,
+                &self.segments,
+            ])
             .map(Pipeline::desc)
             .collect()
     }
@@ -168,6 +217,20 @@ impl Renderer {
     /// Records the whole frame into `rec`: clear, outline pass, model pass. The final image
     /// is left in `COLOR_ATTACHMENT_OPTIMAL`.
     pub fn record(&self, rec: &Recorder<'_>, slot: usize, views: &TargetViews, scene: &Scene<'_>) {
+        let extracted = passes::lines::uses_segments(scene.style);
+        if extracted {
+            let compute = match scene.style.lines.method {
+                LineMethod::Report => &self.report_compute,
+                _ => &self.segments_compute,
+            };
+            passes::lines::extract(
+                rec,
+                compute,
+                &self.line_layout,
+                self.slots[slot].set,
+                scene.mesh,
+            );
+        }
         let bg = scene.style.background;
         rec.begin_rendering(views, [bg[0], bg[1], bg[2], 1.0]);
         rec.set_viewport_gl(views.extent);
@@ -199,7 +262,17 @@ impl Renderer {
         if scene.style.passes.model {
             rec.bind_pipeline(&self.model);
             rec.bind_descriptor_set(&self.layout, 0, set);
-            passes::model::record(rec, &self.layout, scene.mesh, scene.style);
+            passes::model::record(rec, &self.layout, scene.mesh, scene.style, extracted);
+        }
+        if extracted {
+            passes::lines::draw(
+                rec,
+                &self.segments,
+                scene.style.lines.hidden.then_some(&self.segments_hidden),
+                &self.line_layout,
+                set,
+                scene.mesh,
+            );
         }
         rec.end_rendering();
     }

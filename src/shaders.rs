@@ -16,3 +16,13 @@ pub const OUTLINE_VERT: &[u8] = spirv!("outline.vert");
 pub const OUTLINE_FRAG: &[u8] = spirv!("outline.frag");
 /// `glsl/hull.vert`.
 pub const HULL_VERT: &[u8] = spirv!("hull.vert");
+/// `glsl/segments.comp`.
+pub const SEGMENTS_COMP: &[u8] = spirv!("segments.comp");
+/// `glsl/report_lines.comp`.
+pub const REPORT_LINES_COMP: &[u8] = spirv!("report_lines.comp");
+/// `glsl/segments.vert`.
+pub const SEGMENTS_VERT: &[u8] = spirv!("segments.vert");
+/// `glsl/segments.frag`.
+pub const SEGMENTS_FRAG: &[u8] = spirv!("segments.frag");
+/// `glsl/segments_hidden.frag`.
+pub const SEGMENTS_HIDDEN_FRAG: &[u8] = spirv!("segments_hidden.frag");

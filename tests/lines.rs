@@ -143,3 +143,59 @@ fn band_torus_along_its_axis_has_two_contour_circles() {
 fn band_bump_has_a_suggestive_contour_at_sigma() {
     bump_case(LineMethod::Band);
 }
+
+#[test]
+fn segments_sphere_has_one_contour_and_no_suggestive_contours() {
+    sphere_case(LineMethod::Segments);
+}
+
+#[test]
+fn segments_torus_along_its_axis_has_two_contour_circles() {
+    torus_case(LineMethod::Segments);
+}
+
+#[test]
+fn segments_bump_has_a_suggestive_contour_at_sigma() {
+    bump_case(LineMethod::Segments);
+}
+
+/// The report's per-face method: its contour follows the mesh's front/back boundary (a
+/// polygon), so it is scored with the same oracle but looser, and it must still find the
+/// sphere's outline and little else.
+#[test]
+fn report_method_finds_the_sphere_contour() {
+    let mesh = mesh::Mesh::load("builtin:sphere:100000").unwrap();
+    let d = 4.0f32;
+    let img = render(
+        &mesh,
+        camera(&format!("0,0,{d}")),
+        &lines_only(LineMethod::Report),
+    );
+    let (p, r, n) = score(&img, &[focal() / (d * d - 1.0).sqrt()]);
+    println!("sphere Report: {n} line pixels, precision {p:.3}, recall {r:.3}");
+    assert!(p >= 0.9 && r >= 0.9, "precision {p}, recall {r}");
+}
+
+/// Hidden lines: with `lines.hidden`, the torus's far contour (behind the near tube) shows
+/// faintly; without, it does not.
+#[test]
+fn hidden_lines_are_drawn_faintly_when_asked() {
+    let mesh = mesh::Mesh::load("builtin:torus:40000").unwrap();
+    let cam = camera("0,20,4");
+    let mut style = lines_only(LineMethod::Segments);
+    let plain = render(&mesh, cam, &style);
+    style.lines.hidden = true;
+    let hidden = render(&mesh, cam, &style);
+    let faint = |img: &RgbaImage| {
+        img.pixels
+            .chunks_exact(4)
+            .filter(|p| (150..=230).contains(&p[0]) && p[0] == p[1] && p[1] == p[2])
+            .count()
+    };
+    println!(
+        "faint pixels: {} without hidden lines, {} with",
+        faint(&plain),
+        faint(&hidden)
+    );
+    assert!(faint(&hidden) > faint(&plain) + 100);
+}

@@ -2,8 +2,11 @@
 //! data and the commands it records, with the GL 3 calls it replaces.
 //!
 //! 1. [`outline`]: back faces as wide black lines (the report's outline render loop)
-//! 2. [`model`]: the lit, cel-banded model (the report's model render loop)
+//! 2. [`model`]: the lit, cel-banded model (the report's model render loop), with the
+//!    band-method lines
+//! 3. [`lines`]: lines extracted per face in a compute shader, drawn as quads
 
+pub mod lines;
 pub mod model;
 pub mod outline;
 

@@ -8,7 +8,7 @@
 //! |-----------------------------------------------------|-------------------------------------------------|
 //! | `glPolygonMode(GL_FRONT_AND_BACK, GL_FILL)`         | `polygonMode = FILL`                            |
 //! | `glDisable(GL_CULL_FACE)`                           | `cullMode = NONE`                               |
-//! | `glDisable(GL_POLYGON_OFFSET_FILL)`                 | `depthBiasEnable = false`                       |
+//! | `glPolygonOffset(5, 30)` when lines are extracted    | dynamic `DEPTH_BIAS`, `vkCmdSetDepthBias(30, 0, 5)` (else 0) |
 //! | `glEnable(GL_DEPTH_TEST); glDepthFunc(GL_LESS)`     | `depthTestEnable`, `depthWriteEnable`, `compareOp = LESS` |
 //! | `glUniform4fv(u_diffuse, Kd)` per material          | `vkCmdPushConstants` (32 bytes: Kd, Ks, Ns)     |
 //! | `glActiveTexture(GL_TEXTURE0); glBindTexture(...)`  | `vkCmdBindDescriptorSets` set 1 per material    |
@@ -35,7 +35,13 @@ pub fn pipeline_desc(target: TargetFormat) -> PipelineDesc {
             cull_mode: vk::CullModeFlags::NONE,
             front_face: vk::FrontFace::COUNTER_CLOCKWISE,
             line_width: 1.0,
-            depth_bias: None,
+            // Off (0, 0) unless extracted lines are drawn: then pushed back as rtsc pushes
+            // its mesh (glPolygonOffset(5, 30)) so the lines on the surface win.
+            depth_bias: Some(vk_core::pipeline::DepthBias {
+                constant: 0.0,
+                slope: 0.0,
+                clamp: 0.0,
+            }),
         },
         depth: DepthState {
             test: true,
@@ -43,7 +49,7 @@ pub fn pipeline_desc(target: TargetFormat) -> PipelineDesc {
             compare: vk::CompareOp::LESS,
         },
         blend: BlendState { alpha_blend: false },
-        dynamic: vec![],
+        dynamic: vec![vk::DynamicState::DEPTH_BIAS],
         samples: target.samples,
         color_format: target.color,
         depth_format: target.depth,
@@ -51,7 +57,22 @@ pub fn pipeline_desc(target: TargetFormat) -> PipelineDesc {
 }
 
 /// Records one draw per material, each with its texture set and push constants.
-pub fn record(rec: &Recorder<'_>, layout: &PipelineLayout, mesh: &GpuMesh, style: &Style) {
+pub fn record(
+    rec: &Recorder<'_>,
+    layout: &PipelineLayout,
+    mesh: &GpuMesh,
+    style: &Style,
+    biased: bool,
+) {
+    rec.set_depth_bias(if biased {
+        super::lines::SURFACE_BIAS
+    } else {
+        vk_core::pipeline::DepthBias {
+            constant: 0.0,
+            slope: 0.0,
+            clamp: 0.0,
+        }
+    });
     for range in &mesh.ranges {
         let constants =
             MaterialConstants::new(&mesh.materials[range.material], range.textured, style);

@@ -30,6 +30,33 @@ pub enum Command {
     Style(StyleArgs),
     /// Examine a model in a window: orbit camera, every effect on a key (H lists them).
     View(ViewArgs),
+    /// Measure GPU frame times of the passes (timestamps): the model pass alone against the
+    /// outline and each line method, medians and ratios from one run.
+    Bench(BenchArgs),
+}
+
+/// Options of `bench`.
+#[derive(Args, Debug)]
+pub struct BenchArgs {
+    /// OBJ file or builtin:NAME[:TRIANGLES].
+    #[arg(default_value = mesh::DEFAULT_MODEL)]
+    pub model: String,
+
+    /// Image size in pixels.
+    #[arg(long, default_value = "1280x720", value_name = "WxH", value_parser = parse_size)]
+    pub size: (u32, u32),
+
+    /// Frames measured per configuration (after 2 warm-up frames).
+    #[arg(long, default_value_t = 15, value_name = "N")]
+    pub frames: usize,
+
+    /// Write the results as JSON here too.
+    #[arg(long, value_name = "FILE")]
+    pub json: Option<std::path::PathBuf>,
+
+    /// Use the first device whose name contains NAME, or `driver:lavapipe`.
+    #[arg(long, value_name = "NAME")]
+    pub device: Option<String>,
 }
 
 /// Options of `devices` and `passes`.

@@ -1,6 +1,7 @@
 //! `toonvk`: render OBJ models as cartoons and technical illustrations, on any Vulkan
 //! device including lavapipe (no GPU, no display).
 
+mod bench_cmd;
 mod cli;
 mod devices_cmd;
 mod render_cmd;
@@ -23,6 +24,7 @@ fn main() -> ExitCode {
         Some(cli::Command::Sheet(args)) => render_cmd::sheet(args, validate),
         Some(cli::Command::Style(args)) => render_cmd::print_style(args),
         Some(cli::Command::View(args)) => viewer::run(args.clone(), validate),
+        Some(cli::Command::Bench(args)) => bench_cmd::run(args, validate),
         None => render_cmd::run(&cli::RenderArgs::default_args(), validate),
     };
     match result {

@@ -374,3 +374,81 @@ fn flat_interpolation_changes_a_coarse_sphere() {
     let (flat, smooth) = (uniform("flat.png"), uniform("smooth.png"));
     assert!(flat > smooth + 0.2, "flat {flat} vs smooth {smooth}");
 }
+
+#[test]
+fn line_and_outline_flags() {
+    let dir = temp_dir("lineflags");
+    for method in ["band", "segments", "report"] {
+        let o = toonvk(
+            &dir,
+            &[
+                "render",
+                "builtin:torus:5000",
+                "--size",
+                "160x120",
+                "--lines",
+                "contours,suggestive",
+                "--line-method",
+                method,
+                "--line-width",
+                "3",
+                "-o",
+                "l.png",
+            ],
+        );
+        assert!(o.status.success(), "{method}: {}", stderr(&o));
+    }
+    for (mode, method) in [("px", "hull"), ("world", "lines"), ("world", "hull")] {
+        let o = toonvk(
+            &dir,
+            &[
+                "render",
+                "builtin:torus:5000",
+                "--size",
+                "160x120",
+                "--outline-method",
+                method,
+                "--outline-width-mode",
+                mode,
+                "-o",
+                "o.png",
+            ],
+        );
+        assert!(o.status.success(), "{method} {mode}: {}", stderr(&o));
+    }
+    let o = toonvk(&dir, &["render", "--lines", "ridges"]);
+    assert_clean_error(&o, "ridges");
+    let o = toonvk(&dir, &["render", "--line-method", "magic"]);
+    assert_clean_error(&o, "magic");
+    let o = toonvk(&dir, &["render", "--outline-method", "glow"]);
+    assert_clean_error(&o, "glow");
+}
+
+#[test]
+fn bench_reports_medians_and_ratios() {
+    let dir = temp_dir("bench");
+    let o = toonvk(
+        &dir,
+        &[
+            "bench",
+            "builtin:torus:2000",
+            "--size",
+            "96x64",
+            "--frames",
+            "2",
+            "--json",
+            "b.json",
+        ],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        out.contains("model pass only") && out.contains("segment lines") && out.contains("x1.00"),
+        "{out}"
+    );
+    let json = std::fs::read_to_string(dir.join("b.json")).unwrap();
+    assert!(
+        json.contains("\"median_ms\"") && json.contains("\"ratio\""),
+        "{json}"
+    );
+}

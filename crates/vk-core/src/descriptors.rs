@@ -108,6 +108,21 @@ impl DescriptorPool {
         unsafe { self.device.raw().update_descriptor_sets(&[write], &[]) };
     }
 
+    /// Points `binding` of `set` at a whole storage buffer.
+    pub fn write_storage_buffer(&self, set: vk::DescriptorSet, binding: u32, buffer: vk::Buffer) {
+        let info = [vk::DescriptorBufferInfo::default()
+            .buffer(buffer)
+            .offset(0)
+            .range(vk::WHOLE_SIZE)];
+        let write = vk::WriteDescriptorSet::default()
+            .dst_set(set)
+            .dst_binding(binding)
+            .descriptor_type(vk::DescriptorType::STORAGE_BUFFER)
+            .buffer_info(&info);
+        // SAFETY: the set was allocated from this pool and is not in use by pending work.
+        unsafe { self.device.raw().update_descriptor_sets(&[write], &[]) };
+    }
+
     /// Points `binding` of `set` at a combined image sampler.
     pub fn write_image_sampler(
         &self,

@@ -320,9 +320,12 @@ impl Device {
             .fill_mode_non_solid(enabled.fill_mode_non_solid)
             .depth_bias_clamp(enabled.depth_bias_clamp)
             .sampler_anisotropy(enabled.sampler_anisotropy);
+        // maintenance4 is required by Vulkan 1.3; SPIR-V 1.6 compute shaders (LocalSizeId)
+        // need it enabled.
         let mut f13 = vk::PhysicalDeviceVulkan13Features::default()
             .dynamic_rendering(true)
-            .synchronization2(true);
+            .synchronization2(true)
+            .maintenance4(true);
         let priorities = [1.0f32];
         let queues = [vk::DeviceQueueCreateInfo::default()
             .queue_family_index(queue_family)

@@ -14,6 +14,7 @@
 //! - [`descriptors`]: descriptor set layouts, pools and sets
 //! - [`shader`]: shader modules from SPIR-V
 //! - [`surface`], [`swapchain`]: presenting to a window
+//! - [`compute`]: compute pipelines
 //! - [`pipeline`]: graphics pipelines described as plain, printable data
 //! - [`texture`]: sampled textures with mipmaps, and samplers
 //! - [`target`]: the offscreen colour + depth target with MSAA resolve, and read-back
@@ -22,6 +23,7 @@
 
 pub mod buffer;
 pub mod commands;
+pub mod compute;
 pub mod descriptors;
 pub mod device;
 pub mod error;

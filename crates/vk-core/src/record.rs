@@ -9,6 +9,7 @@ use ash::vk;
 
 use crate::buffer::Buffer;
 use crate::commands::{image_barrier, ImageBarrier};
+use crate::compute::ComputePipeline;
 use crate::device::Device;
 use crate::pipeline::{DepthBias, Pipeline, PipelineLayout};
 use crate::target::TargetViews;
@@ -245,6 +246,89 @@ impl<'a> Recorder<'a> {
     pub fn draw(&self, vertex_count: u32) {
         // SAFETY: recording inside rendering with a pipeline bound.
         unsafe { self.device.raw().cmd_draw(self.cmd, vertex_count, 1, 0, 0) };
+    }
+
+    /// Binds a compute pipeline (GL: `glUseProgram` of a compute program).
+    pub fn bind_compute_pipeline(&self, pipeline: &ComputePipeline) {
+        // SAFETY: recording; the pipeline is alive.
+        unsafe {
+            self.device.raw().cmd_bind_pipeline(
+                self.cmd,
+                vk::PipelineBindPoint::COMPUTE,
+                pipeline.raw(),
+            )
+        };
+    }
+
+    /// Binds descriptor set `index` for compute.
+    pub fn bind_compute_descriptor_set(
+        &self,
+        layout: &PipelineLayout,
+        index: u32,
+        set: vk::DescriptorSet,
+    ) {
+        // SAFETY: recording; the set matches set `index` of `layout`.
+        unsafe {
+            self.device.raw().cmd_bind_descriptor_sets(
+                self.cmd,
+                vk::PipelineBindPoint::COMPUTE,
+                layout.raw(),
+                index,
+                &[set],
+                &[],
+            )
+        };
+    }
+
+    /// Runs `groups` workgroups (GL: `glDispatchCompute`).
+    pub fn dispatch(&self, groups: u32) {
+        // SAFETY: recording outside rendering with a compute pipeline bound.
+        unsafe {
+            self.device
+                .raw()
+                .cmd_dispatch(self.cmd, groups.max(1), 1, 1)
+        };
+    }
+
+    /// Writes `data` (at most 64 KiB, a multiple of 4 bytes) into `buffer` at `offset`
+    /// (GL: `glBufferSubData`).
+    pub fn update_buffer(&self, buffer: &Buffer, offset: u64, data: &[u8]) {
+        // SAFETY: recording outside rendering; the range lies inside the buffer, which has
+        // TRANSFER_DST usage.
+        unsafe {
+            self.device
+                .raw()
+                .cmd_update_buffer(self.cmd, buffer.raw(), offset, data)
+        };
+    }
+
+    /// A global memory barrier (GL: `glMemoryBarrier`).
+    pub fn memory_barrier(
+        &self,
+        src_stage: vk::PipelineStageFlags2,
+        src_access: vk::AccessFlags2,
+        dst_stage: vk::PipelineStageFlags2,
+        dst_access: vk::AccessFlags2,
+    ) {
+        let b = [vk::MemoryBarrier2::default()
+            .src_stage_mask(src_stage)
+            .src_access_mask(src_access)
+            .dst_stage_mask(dst_stage)
+            .dst_access_mask(dst_access)];
+        let dep = vk::DependencyInfo::default().memory_barriers(&b);
+        // SAFETY: recording.
+        unsafe { self.device.raw().cmd_pipeline_barrier2(self.cmd, &dep) };
+    }
+
+    /// Draws with parameters from `buffer` (GL: `glDrawArraysIndirect`).
+    pub fn draw_indirect(&self, buffer: &Buffer) {
+        // SAFETY: recording inside rendering; the buffer holds one VkDrawIndirectCommand and
+        // has INDIRECT_BUFFER usage.
+        unsafe {
+            self.device
+                .raw()
+                .cmd_draw_indirect(self.cmd, buffer.raw(), 0, 1, 16)
+        };
     }
 
     /// Sets the dynamic line width, clamped to what the device draws (GL: `glLineWidth`).

@@ -268,8 +268,8 @@ impl Toggles {
             band_aa: s.bands.antialias,
             texture: s.texture.enabled,
             flat: s.shading.interpolation == Interpolation::Flat,
-            contours: false,
-            suggestive: false,
+            contours: s.lines.contours,
+            suggestive: s.lines.suggestive,
         }
     }
 
@@ -285,6 +285,8 @@ impl Toggles {
         s.bands.count = if self.bands { self.band_count } else { 0 };
         s.bands.antialias = self.band_aa;
         s.texture.enabled = self.texture;
+        s.lines.contours = self.contours;
+        s.lines.suggestive = self.suggestive;
         s.shading.interpolation = if self.flat {
             Interpolation::Flat
         } else {

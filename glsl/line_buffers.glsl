@@ -1,0 +1,22 @@
+// The storage buffers of line extraction (set 1): the mesh as the compute stage reads it,
+// and the segments it writes, drawn by segments.vert with an indirect draw.
+
+struct Segment {
+    vec4 a; // xyz: object-space end point; w: alpha (rtsc's fade)
+    vec4 b;
+};
+
+layout(set = 1, binding = 0, std430) readonly buffer Vertices { float vertex_data[]; };  // 9 floats each
+layout(set = 1, binding = 1, std430) readonly buffer Surface { float surface_data[]; };  // 12 floats each
+layout(set = 1, binding = 2, std430) readonly buffer Indices { uint index_data[]; };
+layout(set = 1, binding = 3, std430) buffer Segments { Segment segments[]; };
+// A VkDrawIndirectCommand (6 vertices, one instance per segment), then the limits.
+layout(set = 1, binding = 4, std430) buffer Draw {
+    uint vertex_count;
+    uint instance_count;
+    uint first_vertex;
+    uint first_instance;
+    uint face_count;
+    uint max_segments;
+} draw;
+layout(set = 1, binding = 5, std430) readonly buffer Adjacency { int adjacency[]; };   // 3 faces per face, -1 = border

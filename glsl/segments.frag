@@ -1,0 +1,3 @@
+#version 450
+// Visible segments.
+#include "segments_body.glsl"
