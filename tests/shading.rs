@@ -64,6 +64,18 @@ fn plain() -> Style {
     s
 }
 
+/// One sample per pixel: every pixel is exactly one fragment's colour.
+fn render1(gpu: &toonvk::Gpu, mesh: &mesh::Mesh, style: &Style) -> RgbaImage {
+    render_samples(
+        gpu,
+        mesh,
+        camera(),
+        style,
+        (SIZE, SIZE),
+        vk::SampleCountFlags::TYPE_1,
+    )
+}
+
 fn interior_colors(img: &RgbaImage) -> Vec<[u8; 3]> {
     let mut out = Vec::new();
     for y in 0..SIZE {
@@ -86,14 +98,7 @@ fn n_bands_give_n_levels() {
             style.bands.count = n;
             style.bands.antialias = false;
             // One sample per pixel: every pixel is exactly one fragment's colour.
-            let img = render_samples(
-                gpu,
-                &mesh,
-                camera(),
-                &style,
-                (SIZE, SIZE),
-                vk::SampleCountFlags::TYPE_1,
-            );
+            let img = render1(gpu, &mesh, &style);
             let mut distinct: Vec<[u8; 3]> = interior_colors(&img);
             distinct.sort();
             distinct.dedup();
@@ -119,14 +124,7 @@ fn n_bands_give_n_levels() {
             }
             // With fwidth anti-aliasing the same n levels still cover almost every pixel.
             style.bands.antialias = true;
-            let img = render_samples(
-                gpu,
-                &mesh,
-                camera(),
-                &style,
-                (SIZE, SIZE),
-                vk::SampleCountFlags::TYPE_1,
-            );
+            let img = render1(gpu, &mesh, &style);
             let colors = interior_colors(&img);
             let on_levels = colors.iter().filter(|c| distinct.contains(c)).count();
             assert!(
@@ -207,16 +205,7 @@ fn fresnel_rim_follows_one_minus_n_dot_v_to_the_power() {
     style.rim.enabled = true;
     style.rim.power = 3.0;
     style.rim.lift = 0.0;
-    let img = with_gpu(|gpu| {
-        render_samples(
-            gpu,
-            &mesh,
-            camera(),
-            &style,
-            (SIZE, SIZE),
-            vk::SampleCountFlags::TYPE_1,
-        )
-    });
+    let img = with_gpu(|gpu| render1(gpu, &mesh, &style));
     let mut worst = 0.0f32;
     for y in 0..SIZE {
         for x in 0..SIZE {
@@ -246,16 +235,7 @@ fn gooch_is_warm_at_the_lit_pole_and_cool_at_the_dark_pole() {
     let cool = Vec3::new(0.0, 0.0, g.blue) + kd * g.alpha;
     let warm = Vec3::new(g.yellow, g.yellow, 0.0) + kd * g.beta;
     let l = Vec3::new(-1.0, 0.0, 0.0); // toward the light
-    let img = with_gpu(|gpu| {
-        render_samples(
-            gpu,
-            &mesh,
-            camera(),
-            &style,
-            (SIZE, SIZE),
-            vk::SampleCountFlags::TYPE_1,
-        )
-    });
+    let img = with_gpu(|gpu| render1(gpu, &mesh, &style));
     let mut worst = 0.0f32;
     let (mut warmest, mut coolest) = ((0.0f32, Vec3::ZERO), (0.0f32, Vec3::ZERO));
     for y in 0..SIZE {

@@ -80,3 +80,38 @@ fn unknown_style_name_lists_the_builtins() {
     let e = load_style("no-such-style").unwrap_err();
     assert!(e.contains("report") && e.contains("gooch"), "{e}");
 }
+
+#[test]
+fn a_ramp_image_becomes_eight_linear_stops() {
+    // A 16×4 ramp: black on the left half, sRGB 188 (linear ≈ 0.5) on the right half.
+    let mut pixels = Vec::new();
+    for _y in 0..4 {
+        for x in 0..16 {
+            let v = if x < 8 { 0u8 } else { 188 };
+            pixels.extend_from_slice(&[v, v, v, 255]);
+        }
+    }
+    let dir = write("ramp-dummy.txt", "").parent().unwrap().to_owned();
+    image::save_buffer(
+        dir.join("ramp.png"),
+        &pixels,
+        16,
+        4,
+        image::ColorType::Rgba8,
+    )
+    .unwrap();
+    let p = write(
+        "ramp.toml",
+        "[shading]\nmodel = \"tf2\"\n\n[tf2]\nramp_image = \"ramp.png\"\n",
+    );
+    let mut s = load_style(p.to_str().unwrap()).unwrap();
+    s.resolve_files().unwrap();
+    assert_eq!(s.tf2.ramp.len(), 8);
+    assert_eq!(s.tf2.ramp[0].color, [0.0; 3]);
+    assert!(
+        (s.tf2.ramp[7].color[0] - 0.5).abs() < 0.01,
+        "{:?}",
+        s.tf2.ramp[7]
+    );
+    assert_eq!(s.tf2.ramp[7].at, 1.0);
+}

@@ -153,6 +153,47 @@ fn xdotool(display: &Display, args: &[&str]) -> Output {
         .expect("xdotool")
 }
 
+/// Starts `toonvk view ARGS` in the background with its output captured.
+fn spawn_view(display: &Display, dir: &Path, args: &[&str]) -> std::process::Child {
+    toonvk(display, dir)
+        .arg("view")
+        .args(args)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap()
+}
+
+/// The id of the (only) toonvk window on the display, waiting for it to appear.
+fn window_id(display: &Display) -> String {
+    let o = xdotool(display, &["search", "--sync", "--name", "^toonvk"]);
+    String::from_utf8_lossy(&o.stdout)
+        .lines()
+        .next()
+        .unwrap_or("")
+        .trim()
+        .to_owned()
+}
+
+/// Waits up to `limit` for `child` to exit; kills it and panics with `what` otherwise.
+fn wait_exit(
+    child: &mut std::process::Child,
+    limit: Duration,
+    what: &str,
+) -> std::process::ExitStatus {
+    let start = Instant::now();
+    loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            return s;
+        }
+        if start.elapsed() > limit {
+            let _ = child.kill();
+            panic!("{what}");
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    }
+}
+
 /// Focuses the window and types `keys` as real (XTEST) key events; synthetic events sent
 /// to a window are ignored by X clients.
 fn keys(display: &Display, wid: &str, keys: &[&str]) {
@@ -170,9 +211,10 @@ fn resize_storm_keys_and_drags() {
         return;
     }
     let dir = temp_dir("storm");
-    let mut child = toonvk(&d, &dir)
-        .args([
-            "view",
+    let mut child = spawn_view(
+        &d,
+        &dir,
+        &[
             "builtin:torus:20000",
             "--size",
             "400x300",
@@ -180,18 +222,9 @@ fn resize_storm_keys_and_drags() {
             "400",
             "--screenshot",
             "last.png",
-        ])
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let o = xdotool(&d, &["search", "--sync", "--name", "^toonvk"]);
-    let wid = String::from_utf8_lossy(&o.stdout)
-        .lines()
-        .next()
-        .unwrap_or("")
-        .trim()
-        .to_owned();
+        ],
+    );
+    let wid = window_id(&d);
     assert!(!wid.is_empty(), "no toonvk window appeared");
     for i in 0..60u32 {
         let (w, h) = (100 + (i * 37) % 420, 80 + (i * 53) % 320);
@@ -257,17 +290,11 @@ fn resize_storm_keys_and_drags() {
     );
     std::thread::sleep(Duration::from_millis(300));
     let title = String::from_utf8_lossy(&xdotool(&d, &["getwindowname", &wid]).stdout).into_owned();
-    let start = Instant::now();
-    let status = loop {
-        if let Some(s) = child.try_wait().unwrap() {
-            break s;
-        }
-        if start.elapsed() > Duration::from_secs(240) {
-            let _ = child.kill();
-            panic!("the viewer did not finish its frames");
-        }
-        std::thread::sleep(Duration::from_millis(100));
-    };
+    let status = wait_exit(
+        &mut child,
+        Duration::from_secs(240),
+        "the viewer did not finish its frames",
+    );
     let o = child.wait_with_output().unwrap();
     let out = Output { status, ..o };
     check(&out);
@@ -335,26 +362,18 @@ fn a_style_file_is_reloaded_when_it_changes() {
     let dir = temp_dir("reload");
     let style = dir.join("live.toml");
     std::fs::write(&style, "background = [1.0, 1.0, 1.0]\n").unwrap();
-    let mut child = toonvk(&d, &dir)
-        .args([
-            "view",
+    let mut child = spawn_view(
+        &d,
+        &dir,
+        &[
             "builtin:sphere:2000",
             "--size",
             "200x150",
             "--style",
             "live.toml",
-        ])
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let o = xdotool(&d, &["search", "--sync", "--name", "^toonvk"]);
-    let wid = String::from_utf8_lossy(&o.stdout)
-        .lines()
-        .next()
-        .unwrap_or("")
-        .trim()
-        .to_owned();
+        ],
+    );
+    let wid = window_id(&d);
     std::thread::sleep(Duration::from_millis(800));
     // A broken edit is reported and the previous style stays; a good edit is picked up.
     std::fs::write(&style, "background = \"blue\"\n").unwrap();
@@ -364,15 +383,15 @@ fn a_style_file_is_reloaded_when_it_changes() {
     keys(&d, &wid, &["s"]);
     std::thread::sleep(Duration::from_millis(800));
     keys(&d, &wid, &["q"]);
-    let start = Instant::now();
-    while child.try_wait().unwrap().is_none() {
-        if start.elapsed() > Duration::from_secs(60) {
-            let _ = child.kill();
-            panic!("the viewer did not quit on q");
-        }
-        std::thread::sleep(Duration::from_millis(100));
-    }
-    let o = child.wait_with_output().unwrap();
+    let status = wait_exit(
+        &mut child,
+        Duration::from_secs(60),
+        "the viewer did not quit on q",
+    );
+    let o = Output {
+        status,
+        ..child.wait_with_output().unwrap()
+    };
     check(&o);
     let err = String::from_utf8_lossy(&o.stderr);
     let out = String::from_utf8_lossy(&o.stdout);

@@ -214,6 +214,35 @@ pub struct ImageBarrier {
     pub dst_access: vk::AccessFlags2,
 }
 
+impl ImageBarrier {
+    /// A rendered colour image becomes a copy source (screenshots, read-back).
+    pub const RENDERED_TO_TRANSFER_SRC: Self = Self {
+        old_layout: vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
+        new_layout: vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
+        src_stage: vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT,
+        src_access: vk::AccessFlags2::COLOR_ATTACHMENT_WRITE,
+        dst_stage: vk::PipelineStageFlags2::COPY,
+        dst_access: vk::AccessFlags2::TRANSFER_READ,
+    };
+
+    /// An image in `old` layout, last used by `src_stage`/`src_access`, goes to the
+    /// presentation engine.
+    pub fn to_present(
+        old: vk::ImageLayout,
+        src_stage: vk::PipelineStageFlags2,
+        src_access: vk::AccessFlags2,
+    ) -> Self {
+        Self {
+            old_layout: old,
+            new_layout: vk::ImageLayout::PRESENT_SRC_KHR,
+            src_stage,
+            src_access,
+            dst_stage: vk::PipelineStageFlags2::NONE,
+            dst_access: vk::AccessFlags2::NONE,
+        }
+    }
+}
+
 /// Records `barrier` for all mips and layers of `image` with `aspect`.
 pub fn image_barrier(
     device: &Device,

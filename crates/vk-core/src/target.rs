@@ -176,14 +176,7 @@ pub fn read_back_image(
         cmd,
         image,
         vk::ImageAspectFlags::COLOR,
-        ImageBarrier {
-            old_layout: vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
-            new_layout: vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
-            src_stage: vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT,
-            src_access: vk::AccessFlags2::COLOR_ATTACHMENT_WRITE,
-            dst_stage: vk::PipelineStageFlags2::COPY,
-            dst_access: vk::AccessFlags2::TRANSFER_READ,
-        },
+        ImageBarrier::RENDERED_TO_TRANSFER_SRC,
     );
     crate::record::Recorder::new(device, cmd).copy_image_to_buffer(
         image,

@@ -170,14 +170,7 @@ impl WindowRenderer {
         rec.begin()?;
         renderer.record(&rec, slot_index, &views, scene);
 
-        let to_present = |old, src_stage, src_access| ImageBarrier {
-            old_layout: old,
-            new_layout: vk::ImageLayout::PRESENT_SRC_KHR,
-            src_stage,
-            src_access,
-            dst_stage: vk::PipelineStageFlags2::NONE,
-            dst_access: vk::AccessFlags2::NONE,
-        };
+        let to_present = ImageBarrier::to_present;
         let mut readback = None;
         if screenshot.is_some() {
             image_barrier(
@@ -185,14 +178,7 @@ impl WindowRenderer {
                 slot.cmd,
                 image,
                 vk::ImageAspectFlags::COLOR,
-                ImageBarrier {
-                    old_layout: vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
-                    new_layout: vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
-                    src_stage: vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT,
-                    src_access: vk::AccessFlags2::COLOR_ATTACHMENT_WRITE,
-                    dst_stage: vk::PipelineStageFlags2::COPY,
-                    dst_access: vk::AccessFlags2::TRANSFER_READ,
-                },
+                ImageBarrier::RENDERED_TO_TRANSFER_SRC,
             );
             let buffer = Buffer::new(
                 &self.device,
