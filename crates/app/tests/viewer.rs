@@ -26,7 +26,7 @@ impl Drop for Display {
 /// A display: `$DISPLAY` if set (unless `own`), else an Xvfb of our own. Tests that type
 /// keys and search windows by name take their own display (`own`), so that tests running
 /// in parallel cannot steal each other's focus or windows.
-fn display(tag: u32, own: bool) -> Option<Display> {
+fn display(own: bool) -> Option<Display> {
     if let Ok(d) = std::env::var("DISPLAY") {
         let have_xvfb = Command::new("Xvfb")
             .arg("-help")
@@ -42,25 +42,35 @@ fn display(tag: u32, own: bool) -> Option<Display> {
             });
         }
     }
-    let n = 200 + (std::process::id() % 300) * 3 + tag;
-    let name = format!(":{n}");
+    // -displayfd: Xvfb picks a free display number and writes it to our pipe once it
+    // accepts connections, so there is neither a collision nor a start-up race.
     match Command::new("Xvfb")
         .args([
-            name.as_str(),
+            "-displayfd",
+            "1",
             "-screen",
             "0",
             "1600x1200x24",
             "-nolisten",
             "tcp",
         ])
-        .stdout(Stdio::null())
+        .stdout(Stdio::piped())
         .stderr(Stdio::null())
         .spawn()
     {
-        Ok(child) => {
-            std::thread::sleep(Duration::from_millis(700));
+        Ok(mut child) => {
+            use std::io::BufRead;
+            let mut line = String::new();
+            let stdout = child.stdout.take().expect("piped");
+            std::io::BufReader::new(stdout).read_line(&mut line).ok()?;
+            let number = line.trim();
+            if number.is_empty() {
+                let _ = child.kill();
+                println!("skipped: Xvfb did not start");
+                return None;
+            }
             Some(Display {
-                name,
+                name: format!(":{number}"),
                 xvfb: Some(child),
             })
         }
@@ -118,7 +128,7 @@ fn flip_mean(reference: &Path, test: &Path) -> f32 {
 
 #[test]
 fn screenshot_matches_the_headless_render() {
-    let Some(d) = display(0, false) else { return };
+    let Some(d) = display(false) else { return };
     let dir = temp_dir("screenshot");
     let o = toonvk(&d, &dir)
         .args([
@@ -205,7 +215,7 @@ fn keys(display: &Display, wid: &str, keys: &[&str]) {
 
 #[test]
 fn resize_storm_keys_and_drags() {
-    let Some(d) = display(1, true) else { return };
+    let Some(d) = display(true) else { return };
     if Command::new("xdotool").arg("version").output().is_err() {
         println!("skipped: no xdotool (scripts/setup.sh installs it)");
         return;
@@ -288,8 +298,15 @@ fn resize_storm_keys_and_drags() {
             "5",
         ],
     );
-    std::thread::sleep(Duration::from_millis(300));
-    let title = String::from_utf8_lossy(&xdotool(&d, &["getwindowname", &wid]).stdout).into_owned();
+    // The viewer handles the keys between frames: wait (up to 20 s) for the title to show them.
+    let start = Instant::now();
+    let title = loop {
+        let t = String::from_utf8_lossy(&xdotool(&d, &["getwindowname", &wid]).stdout).into_owned();
+        if (t.contains("flat") && t.contains("tf2")) || start.elapsed() > Duration::from_secs(20) {
+            break t;
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    };
     let status = wait_exit(
         &mut child,
         Duration::from_secs(240),
@@ -317,7 +334,7 @@ fn resize_storm_keys_and_drags() {
 
 #[test]
 fn a_broken_dropped_model_keeps_the_previous_one() {
-    let Some(d) = display(2, false) else { return };
+    let Some(d) = display(false) else { return };
     let dir = temp_dir("drop");
     std::fs::write(dir.join("broken.obj"), "v 0 0 0\nv 1 x 0\nf 1 2 3\n").unwrap();
     let o = toonvk(&d, &dir)
@@ -354,7 +371,7 @@ fn a_broken_dropped_model_keeps_the_previous_one() {
 
 #[test]
 fn a_style_file_is_reloaded_when_it_changes() {
-    let Some(d) = display(3, true) else { return };
+    let Some(d) = display(true) else { return };
     if Command::new("xdotool").arg("version").output().is_err() {
         println!("skipped: no xdotool (scripts/setup.sh installs it)");
         return;
