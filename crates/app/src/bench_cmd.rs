@@ -65,6 +65,12 @@ pub fn run(args: &BenchArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
             gpu.device.info().name,
             args.frames
         );
+        let (allocated, reserved) = gpu.device.memory_in_use();
+        println!(
+            "  GPU memory: {:.1} MiB allocated in {:.1} MiB of blocks (mesh, curvature, line buffers, targets)",
+            allocated as f64 / 1048576.0,
+            reserved as f64 / 1048576.0
+        );
         let mut results = Vec::new();
         let mut base = None;
         for (name, style) in &configs {
@@ -90,7 +96,7 @@ pub fn run(args: &BenchArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
             std::fs::write(
                 path,
                 format!(
-                    "{{\"model\":\"{}\",\"triangles\":{},\"size\":[{w},{h}],\"device\":\"{}\",\"results\":[{}]}}\n",
+                    "{{\"model\":\"{}\",\"triangles\":{},\"size\":[{w},{h}],\"device\":\"{}\",\"gpu_allocated_bytes\":{allocated},\"results\":[{}]}}\n",
                     mesh.name.replace('\\', "/").replace('"', "'"),
                     mesh.triangle_count(),
                     gpu.device.info().name,

@@ -408,6 +408,13 @@ impl Device {
         (lo + ((w - lo) / g).round() * g).clamp(lo, hi)
     }
 
+    /// GPU memory in use: (bytes allocated, bytes reserved in memory blocks), from
+    /// gpu-allocator's report.
+    pub fn memory_in_use(&self) -> (u64, u64) {
+        let r = self.allocator().generate_report();
+        (r.total_allocated_bytes, r.total_capacity_bytes)
+    }
+
     /// Waits until the device is idle.
     pub fn wait_idle(&self) -> Result<()> {
         let _queue = self.queue();
