@@ -184,7 +184,7 @@ fn artifact_count(
     camera: Camera,
     constant: f32,
     slope: f32,
-) -> usize {
+) -> (usize, usize) {
     let mut style: Style = lit(builtin("report").unwrap(), "dir:0.3,-0.4,-1");
     style.bands.count = 0;
     style.outline.depth_bias_constant = constant;
@@ -193,8 +193,78 @@ fn artifact_count(
     let with = render_samples(gpu, mesh, camera, &style, (SIZE, SIZE), s1);
     style.outline.enabled = false;
     let without = render_samples(gpu, mesh, camera, &style, (SIZE, SIZE), s1);
-    let mask = silhouette_mask(mesh, &camera, style.outline.width / 2.0 + 1.0);
-    artifacts(&with, &without, &mask)
+    let radius = style.outline.width / 2.0 + 1.0;
+    let lenient = artifacts(&with, &without, &silhouette_mask(mesh, &camera, radius));
+    let strict = artifacts(
+        &with,
+        &without,
+        &visible_silhouette_mask(gpu, mesh, camera, &without, radius),
+    );
+    (lenient, strict)
+}
+
+/// A mask of the pixels within `radius` of the visible silhouette: the outer boundary of the
+/// model's coverage in `without`, and the visible contours as the exact extraction draws
+/// them (segments method, contours only, 1 px, depth-tested).
+fn visible_silhouette_mask(
+    gpu: &Gpu,
+    mesh: &mesh::Mesh,
+    camera: Camera,
+    without: &RgbaImage,
+    radius: f32,
+) -> Vec<bool> {
+    let mut lines = builtin("ink").unwrap();
+    lines.outline.enabled = false;
+    lines.lines.suggestive = false;
+    lines.lines.method = toonvk::style::LineMethod::Segments;
+    lines.lines.width = 1.0;
+    lines.lines.fade = 0.0;
+    let contours = render_samples(
+        gpu,
+        mesh,
+        camera,
+        &lines,
+        (SIZE, SIZE),
+        vk::SampleCountFlags::TYPE_1,
+    );
+    let covered = |x: i32, y: i32| {
+        x >= 0
+            && y >= 0
+            && x < SIZE as i32
+            && y < SIZE as i32
+            && without.pixel(x as u32, y as u32)[0] < 250
+    };
+    let mut seeds = Vec::new();
+    for y in 0..SIZE as i32 {
+        for x in 0..SIZE as i32 {
+            let on_contour = lum(contours.pixel(x as u32, y as u32)) < 128.0;
+            let on_boundary = covered(x, y)
+                && [(1, 0), (-1, 0), (0, 1), (0, -1)]
+                    .iter()
+                    .any(|(dx, dy)| !covered(x + dx, y + dy));
+            if on_contour || on_boundary {
+                seeds.push((x, y));
+            }
+        }
+    }
+    let mut mask = vec![false; (SIZE * SIZE) as usize];
+    let r = radius.ceil() as i32;
+    for (x, y) in seeds {
+        for dy in -r..=r {
+            for dx in -r..=r {
+                let (px, py) = (x + dx, y + dy);
+                if px >= 0
+                    && py >= 0
+                    && px < SIZE as i32
+                    && py < SIZE as i32
+                    && ((dx * dx + dy * dy) as f32).sqrt() <= radius
+                {
+                    mask[(py as u32 * SIZE + px as u32) as usize] = true;
+                }
+            }
+        }
+    }
+    mask
 }
 
 /// The report's outline: back-face lines pushed back by a constant offset only ("the
@@ -211,19 +281,24 @@ fn new_depth_bias_removes_interior_outline_artifacts() {
         let cam = Camera::parse("30,40").unwrap();
         let report = artifact_count(gpu, &torus, cam, REPORT_BIAS.0, REPORT_BIAS.1);
         let new = artifact_count(gpu, &torus, cam, new_bias.0, new_bias.1);
-        println!("torus: interior outline pixels, report bias {REPORT_BIAS:?}: {report}; new default {new_bias:?}: {new}");
+        println!(
+            "torus: interior outline pixels (any silhouette edge, visible silhouette): report bias {REPORT_BIAS:?}: {report:?}; new default {new_bias:?}: {new:?}"
+        );
         assert_eq!(
-            new, 0,
+            new,
+            (0, 0),
             "the new default must show no interior outline pixels on the torus"
         );
         if let Some(skull) = &skull {
             let cam = Camera::default();
             let report = artifact_count(gpu, skull, cam, REPORT_BIAS.0, REPORT_BIAS.1);
             let new = artifact_count(gpu, skull, cam, new_bias.0, new_bias.1);
-            println!("skull: interior outline pixels, report bias {REPORT_BIAS:?}: {report}; new default {new_bias:?}: {new}");
+            println!(
+                "skull: interior outline pixels (any silhouette edge, visible silhouette): report bias {REPORT_BIAS:?}: {report:?}; new default {new_bias:?}: {new:?}"
+            );
             assert!(
-                new * 4 <= report.max(1),
-                "the new default should cut the skull's artifacts: {new} vs {report}"
+                new.1 * 10 <= report.1,
+                "the new default should remove the report's jaw artifacts: {new:?} vs {report:?}"
             );
         }
     });
@@ -247,7 +322,7 @@ fn depth_bias_sweep() {
         ] {
             let t = artifact_count(gpu, &torus, Camera::parse("30,40").unwrap(), c, s);
             let k = artifact_count(gpu, &skull, Camera::default(), c, s);
-            println!("bias constant {c:>5} slope {s:>5}: torus {t:>6}, skull {k:>6}");
+            println!("bias constant {c:>5} slope {s:>5}: torus {t:?}, skull {k:?} (any edge, visible silhouette)");
         }
     });
 }

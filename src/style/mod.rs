@@ -228,9 +228,10 @@ pub struct Outline {
     pub width: f32,
     /// Colour, linear RGBA (default black).
     pub color: [f32; 4],
-    /// Depth bias constant factor (default 1).
+    /// Depth bias constant factor (default 8; with the slope factor this removes the
+    /// report's interior z-fighting lines, see `tests/outlines.rs`).
     pub depth_bias_constant: f32,
-    /// Depth bias slope factor (default 1).
+    /// Depth bias slope factor (default 4).
     pub depth_bias_slope: f32,
 }
 
@@ -483,8 +484,8 @@ impl Default for Outline {
             width_mode: WidthMode::Px,
             width: 5.0,
             color: [0.0, 0.0, 0.0, 1.0],
-            depth_bias_constant: 1.0,
-            depth_bias_slope: 1.0,
+            depth_bias_constant: 8.0,
+            depth_bias_slope: 4.0,
         }
     }
 }
