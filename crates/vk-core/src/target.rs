@@ -26,6 +26,28 @@ pub const DEPTH_FORMATS: [vk::Format; 3] = [
     vk::Format::D16_UNORM,
 ];
 
+/// A depth attachment (GL: `glRenderbufferStorageMultisample(GL_DEPTH_COMPONENT32F)`).
+fn depth_image(
+    device: &Arc<Device>,
+    name: &str,
+    extent: vk::Extent2D,
+    format: vk::Format,
+    samples: vk::SampleCountFlags,
+) -> Result<Image> {
+    Image::new(
+        device,
+        name,
+        ImageDesc {
+            extent,
+            format,
+            usage: vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT,
+            samples,
+            aspect: vk::ImageAspectFlags::DEPTH,
+            mip_levels: 1,
+        },
+    )
+}
+
 /// The image views and formats a frame is rendered into, whatever owns them (an
 /// [`OffscreenTarget`] or a swapchain).
 #[derive(Clone, Copy, Debug)]
@@ -89,18 +111,7 @@ impl OffscreenTarget {
                 mip_levels: 1,
             },
         )?;
-        let depth = Image::new(
-            device,
-            "offscreen depth",
-            ImageDesc {
-                extent,
-                format: depth_format,
-                usage: vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT,
-                samples,
-                aspect: vk::ImageAspectFlags::DEPTH,
-                mip_levels: 1,
-            },
-        )?;
+        let depth = depth_image(device, "offscreen depth", extent, depth_format, samples)?;
         let resolve = if msaa {
             Some(Image::new(
                 device,
@@ -229,18 +240,7 @@ impl Attachments {
         } else {
             None
         };
-        let depth = Image::new(
-            device,
-            "window depth",
-            ImageDesc {
-                extent,
-                format: depth_format,
-                usage: vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT,
-                samples,
-                aspect: vk::ImageAspectFlags::DEPTH,
-                mip_levels: 1,
-            },
-        )?;
+        let depth = depth_image(device, "window depth", extent, depth_format, samples)?;
         Ok(Self {
             color,
             depth,

@@ -189,30 +189,28 @@ impl WindowRenderer {
             )?;
             rec.copy_image_to_buffer(image, &buffer, extent, extent.width);
             readback = Some(buffer);
-            image_barrier(
-                &self.device,
-                slot.cmd,
-                image,
-                vk::ImageAspectFlags::COLOR,
-                to_present(
-                    vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
-                    vk::PipelineStageFlags2::COPY,
-                    vk::AccessFlags2::NONE,
-                ),
-            );
-        } else {
-            image_barrier(
-                &self.device,
-                slot.cmd,
-                image,
-                vk::ImageAspectFlags::COLOR,
-                to_present(
-                    vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
-                    vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT,
-                    vk::AccessFlags2::COLOR_ATTACHMENT_WRITE,
-                ),
-            );
         }
+        // To the presentation engine, from wherever the image is now.
+        let present = if readback.is_some() {
+            to_present(
+                vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
+                vk::PipelineStageFlags2::COPY,
+                vk::AccessFlags2::NONE,
+            )
+        } else {
+            to_present(
+                vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
+                vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT,
+                vk::AccessFlags2::COLOR_ATTACHMENT_WRITE,
+            )
+        };
+        image_barrier(
+            &self.device,
+            slot.cmd,
+            image,
+            vk::ImageAspectFlags::COLOR,
+            present,
+        );
         let finished = &self.render_finished[index as usize];
         submit_frame(
             &self.device,
