@@ -21,6 +21,15 @@ vec3 cel_even(vec3 x, float n, float lo, float hi, bool aa) {
     return lo + (hi - lo) * i / (n - 1.0);
 }
 
+// "even" mode on one value (grey light: every channel is the same).
+float cel_even1(float x, float n, float lo, float hi, bool aa) {
+    if (n < 1.5) {
+        return hi;
+    }
+    float i = band_index((x - lo) / max(hi - lo, 1e-6), n, aa);
+    return lo + (hi - lo) * i / (n - 1.0);
+}
+
 // "report" mode: the report's per-channel formula, floor(c n) / n.
 vec3 cel_report(vec3 x, float n) {
     return floor(x * n) / n;

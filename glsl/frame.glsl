@@ -7,14 +7,8 @@
 #define MAX_PALETTE 16
 #define MAX_RAMP 8
 
-#define MODEL_PHONG 0
-#define MODEL_GOOCH 1
-#define MODEL_TF2 2
-#define MODEL_MTOON 3
-#define MODEL_UNLIT 4
-
 struct LightData {
-    vec4 vector; // view space; w = 0: xyz is the direction the light travels; w = 1: position
+    vec4 vector; // view space: the direction the light travels, or (point lights) its position
     vec4 color;  // rgb: colour x intensity
 };
 
@@ -24,34 +18,29 @@ layout(set = 0, binding = 0, std140) uniform Frame {
     mat4 model;         // object -> world
     mat4 normal_matrix; // object -> view, for normals (inverse transpose of view * model)
     vec4 viewport;      // x, y: size in pixels; z, w: 1 / size
-    ivec4 modes;        // x: shading model; y: 1 = flat; z: light count; w: band mode (0 even, 1 report)
     vec4 ambient;       // rgb: ambient light
     vec4 specular;      // rgb: specular light colour; w: shininess
-    vec4 terminator;    // the report's rim: x, y: n.l range; z: grey added; w: 1 = on
-    vec4 bands;         // x: band count (0 = off); y, z: lighting clamp low, high; w: 1 = fwidth AA
+    vec4 terminator;    // the report's rim: x, y: n.l range; z: grey added
+    vec4 bands;         // x: band count; y, z: lighting clamp low, high
     vec4 outline_color; // rgba of the outline pass
-    vec4 rim_color;     // rgb; w: 1 = on
+    vec4 rim_color;     // rgb
     vec4 rim;           // x: power; y: lift; z: light mask; w: up bias
     vec4 up;            // xyz: world up in view space
     vec4 gooch;         // x: b; y: y; z: alpha; w: beta
-    vec4 tf2;           // x: alpha; y: beta; z: gamma; w: ramp stop count
+    vec4 tf2;           // x: alpha; y: beta; z: gamma
     vec4 ramp[MAX_RAMP];// rgb: colour; w: position
     vec4 mtoon;         // x: shift; y: toony
     vec4 mtoon_shade;   // rgb: shade colour
-    vec4 texture_mode;  // x: 1 = textures on; y: cel levels (0 off); z: palette size (0 off)
+    vec4 texture_levels;// x: per-channel cel levels of texels
     vec4 palette[MAX_PALETTE]; // rgb, sRGB-encoded
     LightData lights[MAX_LIGHTS];
     vec4 eye;           // xyz: the camera position in object space
-    vec4 lines;         // x: contours on; y: suggestive on; z: width px; w: method (0 band, 1 segments, 2 report)
-    vec4 line_tests;    // x: SC threshold / fs^2; y: fade / fs^2; z: report ratio; w: 1 = hidden lines
+    vec4 lines;         // x: line width px
+    vec4 line_tests;    // x: SC threshold / fs^2; y: fade / fs^2; z: report ratio
     vec4 line_color;    // rgb
     vec4 hidden_color;  // rgb
-    vec4 outline;       // x: hull offset px; y: hull offset in model units; z: 1 = world width; w: line width px
+    vec4 outline;       // x: hull offset px; y: hull offset in model units
 } frame;
-
-#define LINE_BAND 0
-#define LINE_SEGMENTS 1
-#define LINE_REPORT 2
 
 layout(push_constant, std430) uniform Material {
     vec4 diffuse;  // rgb: Kd; w: 1 = the material has a texture

@@ -5,12 +5,15 @@
 // the offset is made in object space, so a far model gets a thinner outline.
 #include "frame.glsl"
 
+// Fixed per pipeline (src/passes/outline.rs): offset in model units, else in pixels.
+layout(constant_id = 0) const bool WORLD_WIDTH = false;
+
 layout(location = 0) in vec3 in_position;
 layout(location = 3) in vec3 in_smooth_normal;
 
 void main() {
     vec3 n = normalize(in_smooth_normal);
-    if (frame.outline.z > 0.5) {
+    if (WORLD_WIDTH) {
         gl_Position = frame.proj * frame.view * frame.model * vec4(in_position + n * frame.outline.y, 1.0);
         return;
     }

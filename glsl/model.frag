@@ -1,9 +1,11 @@
 #version 450
-// Model pass, fragment stage. One shader for every shading model; the uniform block says
-// which (frame.modes.x). The report's model (MODEL_PHONG) is its figure 3: ambient +
+// Model pass, fragment stage. One source for every shading model; the specialization
+// constants of model_variant.glsl say which, and which effects, so each style's pipeline
+// holds only its own code. The report's model (MODEL_PHONG) is its figure 3: ambient +
 // diffuse + Blinn-Phong specular + the terminator rim, then the clamp and the cel bands.
 // Bands quantise the summed light of all lights, not each light.
 #include "frame.glsl"
+#include "model_variant.glsl"
 #include "color.glsl"
 #include "cel.glsl"
 
@@ -20,16 +22,15 @@ layout(location = 0) out vec4 out_color;
 // Kd times the texture colour (cel-levelled and palette-mapped if asked for).
 vec3 base_color() {
     vec3 c = material.diffuse.rgb;
-    if (frame.texture_mode.x > 0.5 && material.diffuse.w > 0.5) {
+    if (TEXTURE && material.diffuse.w > 0.5) {
         vec3 s = linear_to_srgb(texture(material_texture, v_uv).rgb);
-        if (frame.texture_mode.y >= 1.0) {
-            s = cel_levels(s, frame.texture_mode.y);
+        if (TEXTURE_LEVELS) {
+            s = cel_levels(s, frame.texture_levels.x);
         }
-        int k = int(frame.texture_mode.z);
-        if (k > 0) {
+        if (PALETTE_SIZE > 0) {
             vec3 best = frame.palette[0].rgb;
             float best_d = 1e9;
-            for (int i = 0; i < k; i++) {
+            for (int i = 0; i < PALETTE_SIZE; i++) {
                 vec3 d = s - frame.palette[i].rgb;
                 float dd = dot(d, d);
                 if (dd < best_d) {
@@ -45,8 +46,8 @@ vec3 base_color() {
 }
 
 vec3 light_dir(int i) {
-    vec4 l = frame.lights[i].vector;
-    return l.w == 0.0 ? normalize(-l.xyz) : normalize(l.xyz - v_position);
+    vec3 l = frame.lights[i].vector.xyz;
+    return ((POINT_LIGHTS >> i) & 1) == 0 ? normalize(-l) : normalize(l - v_position);
 }
 
 float shininess() {
@@ -54,8 +55,11 @@ float shininess() {
 }
 
 vec3 specular_term(vec3 n, vec3 v) {
+    if (!SPECULAR) {
+        return vec3(0.0);
+    }
     vec3 s = vec3(0.0);
-    for (int i = 0; i < frame.modes.z; i++) {
+    for (int i = 0; i < LIGHT_COUNT; i++) {
         vec3 l = light_dir(i);
         if (dot(n, l) > 0.0) {
             vec3 h = normalize(l + v);
@@ -67,27 +71,30 @@ vec3 specular_term(vec3 n, vec3 v) {
 
 vec3 band(vec3 x) {
     x = clamp(x, vec3(frame.bands.y), vec3(frame.bands.z));
-    if (frame.bands.x < 1.0) {
+    if (BAND_MODE == BANDS_OFF) {
         return x;
     }
-    if (frame.modes.w == 1) {
+    if (BAND_MODE == BANDS_REPORT) {
         return cel_report(x, frame.bands.x);
     }
-    return cel_even(x, frame.bands.x, frame.bands.y, frame.bands.z, frame.bands.w > 0.5);
+    if (GREY_LIGHT) {
+        // Every channel holds the same value: band it once.
+        return vec3(cel_even1(x.r, frame.bands.x, frame.bands.y, frame.bands.z, BAND_AA));
+    }
+    return cel_even(x, frame.bands.x, frame.bands.y, frame.bands.z, BAND_AA);
 }
 
 // A scalar 0..1 through the bands (Gooch, MToon): n levels from 0 to 1.
 float band_scalar(float t) {
-    if (frame.bands.x < 1.0) {
+    if (BAND_MODE == BANDS_OFF) {
         return t;
     }
-    return cel_even(vec3(t), frame.bands.x, 0.0, 1.0, frame.bands.w > 0.5).x;
+    return cel_even1(t, frame.bands.x, 0.0, 1.0, BAND_AA);
 }
 
 vec3 ramp(float x) {
-    int count = int(frame.tf2.w);
     vec3 c = frame.ramp[0].rgb;
-    for (int i = 1; i < count; i++) {
+    for (int i = 1; i < RAMP_STOPS; i++) {
         vec4 a = frame.ramp[i - 1];
         vec4 b = frame.ramp[i];
         if (x >= a.w) {
@@ -101,7 +108,7 @@ vec3 ramp(float x) {
 float mean_ndotl(vec3 n) {
     float sum = 0.0;
     float weight = 0.0;
-    for (int i = 0; i < frame.modes.z; i++) {
+    for (int i = 0; i < LIGHT_COUNT; i++) {
         float w = luminance(frame.lights[i].color.rgb);
         sum += w * dot(n, light_dir(i));
         weight += w;
@@ -121,12 +128,12 @@ float band(float f, float w) {
 // above the threshold, faded as rtsc fades them. Only one side of a contour is ever
 // visible (the other faces away), so its band is twice as wide: w pixels show.
 float line_band_coverage() {
-    float w = frame.lines.z;
+    float w = frame.lines.x;
     float c = 0.0;
-    if (frame.lines.x > 0.5 && v_lines.y > 0.0) {
+    if (BAND_CONTOURS && v_lines.y > 0.0) {
         c = band(v_lines.x, 2.0 * w);
     }
-    if (frame.lines.y > 0.5 && gl_FrontFacing && v_lines.w > 0.0 && v_lines.z > 0.0) {
+    if (BAND_SUGGESTIVE && gl_FrontFacing && v_lines.w > 0.0 && v_lines.z > 0.0) {
         float fade = frame.line_tests.y > 0.0 ? v_lines.z / (v_lines.z + frame.line_tests.y * v_lines.w) : 1.0;
         c = max(c, band(v_lines.y, w) * fade);
     }
@@ -134,7 +141,7 @@ float line_band_coverage() {
 }
 
 void main() {
-    vec3 n = normalize(frame.modes.y == 1 ? v_flat_normal : v_normal);
+    vec3 n = normalize(FLAT ? v_flat_normal : v_normal);
     if (!gl_FrontFacing) {
         n = -n; // open meshes: light the inside as a surface of its own
     }
@@ -142,33 +149,33 @@ void main() {
     vec3 base = base_color();
     vec3 color;
 
-    if (frame.modes.x == MODEL_PHONG) {
+    if (SHADING_MODEL == MODEL_PHONG) {
         vec3 lighting = frame.ambient.rgb;
-        for (int i = 0; i < frame.modes.z; i++) {
+        for (int i = 0; i < LIGHT_COUNT; i++) {
             float d = dot(n, light_dir(i));
             lighting += frame.lights[i].color.rgb * max(d, 0.0);
             // The report's rim: grey where the light grazes the surface (0 < n.l < 0.16).
-            if (frame.terminator.w > 0.5 && d > frame.terminator.x && d < frame.terminator.y) {
+            if (TERMINATOR && d > frame.terminator.x && d < frame.terminator.y) {
                 lighting += vec3(frame.terminator.z);
             }
         }
         lighting += specular_term(n, v);
         color = base * band(lighting);
-    } else if (frame.modes.x == MODEL_GOOCH) {
+    } else if (SHADING_MODEL == MODEL_GOOCH) {
         // Gooch et al.: blend from cool to warm by (1 + n.l) / 2.
         float t = band_scalar((1.0 + mean_ndotl(n)) * 0.5);
         vec3 cool = vec3(0.0, 0.0, frame.gooch.x) + frame.gooch.z * base;
         vec3 warm = vec3(frame.gooch.y, frame.gooch.y, 0.0) + frame.gooch.w * base;
         color = mix(cool, warm, t) + specular_term(n, v);
-    } else if (frame.modes.x == MODEL_TF2) {
+    } else if (SHADING_MODEL == MODEL_TF2) {
         // Mitchell et al.: ambient + sum of c_i * warp((alpha n.l + beta)^gamma).
         vec3 lighting = frame.ambient.rgb;
-        for (int i = 0; i < frame.modes.z; i++) {
+        for (int i = 0; i < LIGHT_COUNT; i++) {
             float hl = pow(clamp(frame.tf2.x * dot(n, light_dir(i)) + frame.tf2.y, 0.0, 1.0), frame.tf2.z);
             lighting += frame.lights[i].color.rgb * ramp(hl);
         }
         color = base * band(lighting) + specular_term(n, v);
-    } else if (frame.modes.x == MODEL_MTOON) {
+    } else if (SHADING_MODEL == MODEL_MTOON) {
         // MToon: shade = linearstep(-1 + toony, 1 - toony, n.l + shift); lit/shade blend.
         float lo = -1.0 + frame.mtoon.y;
         float hi = 1.0 - frame.mtoon.y;
@@ -179,18 +186,23 @@ void main() {
         color = base;
     }
 
-    if (frame.rim_color.w > 0.5) {
+    if (RIM) {
         // Fresnel rim: pow(saturate(1 - n.v + lift), power), masked by light and by "up".
         float f = pow(clamp(1.0 - dot(n, v) + frame.rim.y, 0.0, 1.0), frame.rim.x);
-        float lit = 0.0;
-        for (int i = 0; i < frame.modes.z; i++) {
-            lit += max(dot(n, light_dir(i)), 0.0);
+        float mask = 1.0;
+        if (RIM_LIGHT_MASK) {
+            float lit = 0.0;
+            for (int i = 0; i < LIGHT_COUNT; i++) {
+                lit += max(dot(n, light_dir(i)), 0.0);
+            }
+            mask = mix(1.0, clamp(lit, 0.0, 1.0), frame.rim.z);
         }
-        float mask = mix(1.0, clamp(lit, 0.0, 1.0), frame.rim.z);
-        mask *= mix(1.0, max(dot(n, frame.up.xyz), 0.0), frame.rim.w);
+        if (RIM_UP_BIAS) {
+            mask *= mix(1.0, max(dot(n, frame.up.xyz), 0.0), frame.rim.w);
+        }
         color += frame.rim_color.rgb * f * mask;
     }
-    if (frame.lines.w == float(LINE_BAND)) {
+    if (BAND_CONTOURS || BAND_SUGGESTIVE) {
         color = mix(color, frame.line_color.rgb, line_band_coverage());
     }
     out_color = vec4(color, 1.0);

@@ -3,6 +3,7 @@
 // view-space position and normal (lighting is per fragment, as in the report), the normal
 // once more without interpolation (flat shading), and the texture coordinate.
 #include "frame.glsl"
+#include "model_variant.glsl"
 #include "lines.glsl"
 
 layout(location = 0) in vec3 in_position;
@@ -27,6 +28,9 @@ void main() {
     // OBJ's v axis points up, Vulkan's image rows go down.
     v_uv = vec2(in_uvw.x, 1.0 - in_uvw.y);
     gl_Position = frame.proj * view_pos;
-    PerView q = per_view(in_position, normalize(in_smooth_normal), in_pdir1, in_k, in_dcurv, frame.eye.xyz);
-    v_lines = vec4(q.ndotv, q.kr, q.num - frame.line_tests.x * q.ndotv, q.ndotv);
+    v_lines = vec4(0.0);
+    if (BAND_CONTOURS || BAND_SUGGESTIVE) {
+        PerView q = per_view(in_position, normalize(in_smooth_normal), in_pdir1, in_k, in_dcurv, frame.eye.xyz);
+        v_lines = vec4(q.ndotv, q.kr, q.num - frame.line_tests.x * q.ndotv, q.ndotv);
+    }
 }

@@ -6,6 +6,7 @@
 // segment across it between the midpoints of the edges to its two brightest neighbours.
 #include "frame.glsl"
 #include "line_buffers.glsl"
+#include "line_variant.glsl"
 
 layout(local_size_x = 64) in;
 
@@ -51,7 +52,7 @@ void main() {
     for (int k = 0; k < 3; k++) {
         int g = adjacency[3 * f + uint(k)];
         nd[k] = g >= 0 ? facing(uint(g)) : -1.0;
-        if (frame.lines.x > 0.5 && nd[k] <= 0.0) {
+        if (CONTOURS && nd[k] <= 0.0) {
             emit(corner(f, k), corner(f, (k + 1) % 3));
         }
         if (g >= 0) {
@@ -59,7 +60,7 @@ void main() {
             count++;
         }
     }
-    if (frame.lines.y > 0.5 && count == 3 && d < frame.line_tests.z * (sum / 3.0)) {
+    if (SUGGESTIVE && count == 3 && d < frame.line_tests.z * (sum / 3.0)) {
         int low = nd[0] < nd[1] ? (nd[0] < nd[2] ? 0 : 2) : (nd[1] < nd[2] ? 1 : 2);
         int e1 = (low + 1) % 3, e2 = (low + 2) % 3;
         vec3 m1 = 0.5 * (corner(f, e1) + corner(f, (e1 + 1) % 3));

@@ -7,6 +7,7 @@
 #include "frame.glsl"
 #include "lines.glsl"
 #include "line_buffers.glsl"
+#include "line_variant.glsl"
 
 layout(local_size_x = 64) in;
 
@@ -82,7 +83,7 @@ void main() {
     int odd;
     float w1, w2;
 
-    if (frame.lines.x > 0.5 && isoline(ndotv, odd, w1, w2)) {
+    if (CONTOURS && isoline(ndotv, odd, w1, w2)) {
         int j = (odd + 1) % 3, k = (odd + 2) % 3;
         vec3 a = mix(p[odd], p[j], w1);
         vec3 b = mix(p[odd], p[k], w2);
@@ -90,7 +91,7 @@ void main() {
         emit_clipped(a, b, mix(kr[odd], kr[j], w1), mix(kr[odd], kr[k], w2), 1.0, 1.0);
     }
 
-    if (frame.lines.y > 0.5 && any(greaterThan(ndotv, vec3(0.0))) && isoline(kr, odd, w1, w2)) {
+    if (SUGGESTIVE && any(greaterThan(ndotv, vec3(0.0))) && isoline(kr, odd, w1, w2)) {
         int j = (odd + 1) % 3, k = (odd + 2) % 3;
         float t = frame.line_tests.x;
         vec3 s = vec3(q[0].num - t * q[0].ndotv, q[1].num - t * q[1].ndotv, q[2].num - t * q[2].ndotv);

@@ -28,7 +28,7 @@ void main() {
     dir = len > 1e-6 ? dir / len : vec2(1.0, 0.0);
     vec2 normal = vec2(-dir.y, dir.x);
     vec4 c = corner.x < 0.5 ? ca : cb;
-    float w = 0.5 * frame.lines.z;
+    float w = 0.5 * frame.lines.x;
     vec2 offset_px = normal * corner.y * w + dir * (corner.x < 0.5 ? -w : w);
     c.xy += offset_px / half_size * c.w;
     gl_Position = c;

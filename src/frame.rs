@@ -1,20 +1,77 @@
 //! The per-frame uniform block (`glsl/frame.glsl`'s `Frame`) and the per-draw material
-//! push constants, written byte for byte in the order and layout (std140 / std430) the
-//! shaders declare. Every member is a mat4, vec4 or ivec4, so std140 adds no padding.
+//! push constants, as `#[repr(C)]` structs in the order and layout (std140 / std430) the
+//! shaders declare. Every member is a mat4 or vec4, so std140 adds no padding.
 
 use glam::{Mat4, Vec3};
 
 use crate::camera::Camera;
-use crate::light::Light;
-use crate::style::{
-    BandMode, Interpolation, LineMethod, ShadingModel, Style, WidthMode, MAX_LIGHTS, MAX_PALETTE,
-    MAX_RAMP_STOPS,
-};
+use crate::style::{Style, WidthMode, MAX_LIGHTS, MAX_PALETTE, MAX_RAMP_STOPS};
 
-/// Size of the uniform block in bytes: 4 mat4, 21 vec4, 8 ramp stops, 16 palette colours,
-/// 2 vec4 per light.
-pub const FRAME_UNIFORMS_SIZE: usize =
-    4 * 64 + (21 + MAX_RAMP_STOPS + MAX_PALETTE + 2 * MAX_LIGHTS) * 16;
+/// `glsl/frame.glsl`'s `Frame` block, member for member. Every member is a mat4 or a
+/// vec4 (or an array of them), so the std140 layout is the C layout of this struct: no
+/// padding anywhere. What a style switches on or off is not here: it is fixed per pipeline
+/// by specialization constants (`passes::model::ModelVariant`).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct FrameUniforms {
+    /// World to view.
+    pub view: [[f32; 4]; 4],
+    /// View to clip (depth 0..1, +Y up; the viewport flips it).
+    pub proj: [[f32; 4]; 4],
+    /// Object to world.
+    pub model: [[f32; 4]; 4],
+    /// Object to view for normals (inverse transpose of view · model).
+    pub normal_matrix: [[f32; 4]; 4],
+    /// Size in pixels, then 1 / size.
+    pub viewport: [f32; 4],
+    /// Ambient light (rgb).
+    pub ambient: [f32; 4],
+    /// Specular light colour (rgb) and shininess.
+    pub specular: [f32; 4],
+    /// The report's rim: n·l range (low, high) and the grey added.
+    pub terminator: [f32; 4],
+    /// Band count, lighting clamp low and high.
+    pub bands: [f32; 4],
+    /// The outline's colour.
+    pub outline_color: [f32; 4],
+    /// The Fresnel rim's colour (rgb).
+    pub rim_color: [f32; 4],
+    /// Rim power, lift, light mask, up bias.
+    pub rim: [f32; 4],
+    /// World up in view space.
+    pub up: [f32; 4],
+    /// Gooch b, y, alpha, beta.
+    pub gooch: [f32; 4],
+    /// TF2 half-Lambert alpha, beta, gamma.
+    pub tf2: [f32; 4],
+    /// TF2 warp ramp: rgb colour and position per stop.
+    pub ramp: [[f32; 4]; MAX_RAMP_STOPS],
+    /// MToon shift and toony.
+    pub mtoon: [f32; 4],
+    /// MToon shade colour (rgb).
+    pub mtoon_shade: [f32; 4],
+    /// Per-channel cel levels of texels.
+    pub texture_levels: [f32; 4],
+    /// Texture palette, sRGB.
+    pub palette: [[f32; 4]; MAX_PALETTE],
+    /// Lights: view-space vector, then colour × intensity.
+    pub lights: [[[f32; 4]; 2]; MAX_LIGHTS],
+    /// The camera position in object space.
+    pub eye: [f32; 4],
+    /// Line width in pixels.
+    pub lines: [f32; 4],
+    /// Suggestive-contour threshold / fs², fade / fs², the report method's ratio.
+    pub line_tests: [f32; 4],
+    /// Line colour (rgb).
+    pub line_color: [f32; 4],
+    /// Hidden-line colour (rgb).
+    pub hidden_color: [f32; 4],
+    /// Hull offset in pixels, hull offset in model units.
+    pub outline: [f32; 4],
+}
+
+/// Size of the uniform block in bytes.
+pub const FRAME_UNIFORMS_SIZE: usize = std::mem::size_of::<FrameUniforms>();
 
 /// The outline's widths this frame: (line width px, hull offset px, hull offset in model
 /// units). In `world` mode the style's width holds at the distance that fits the model and
@@ -41,155 +98,84 @@ pub fn outline_widths(
     }
 }
 
-/// Appends std140 members.
-#[derive(Default)]
-struct Std140(Vec<u8>);
-
-impl Std140 {
-    fn mat4(&mut self, m: Mat4) {
-        for f in m.to_cols_array() {
-            self.0.extend_from_slice(&f.to_le_bytes());
-        }
-    }
-    fn vec4(&mut self, v: [f32; 4]) {
-        for f in v {
-            self.0.extend_from_slice(&f.to_le_bytes());
-        }
-    }
-    fn ivec4(&mut self, v: [i32; 4]) {
-        for i in v {
-            self.0.extend_from_slice(&i.to_le_bytes());
-        }
-    }
+fn v3(v: [f32; 3], w: f32) -> [f32; 4] {
+    [v[0], v[1], v[2], w]
 }
 
-fn on(b: bool) -> f32 {
-    if b {
-        1.0
-    } else {
-        0.0
+impl FrameUniforms {
+    /// The block for one picture of `size` pixels. `palette` holds the texture palette
+    /// (sRGB, at most 16 colours; empty = off). Allocates nothing.
+    pub fn new(
+        camera: &Camera,
+        style: &Style,
+        bounds: &mesh::Bounds,
+        size: [u32; 2],
+        palette: &[[f32; 3]],
+        feature_size: f32,
+    ) -> Self {
+        let aspect = size[0] as f32 / size[1].max(1) as f32;
+        let (view, proj) = camera.matrices(bounds, aspect);
+        let model = Mat4::IDENTITY;
+        let normal_matrix = (view * model).inverse().transpose();
+        let l = &style.lighting;
+        let t = &style.terminator;
+        let r = &style.rim;
+        let g = &style.gooch;
+        let tf = &style.tf2;
+        let li = &style.lines;
+        let up = view.transform_vector3(Vec3::Y).normalize_or(Vec3::Y);
+        let mut u = Self {
+            view: view.to_cols_array_2d(),
+            proj: proj.to_cols_array_2d(),
+            model: model.to_cols_array_2d(),
+            normal_matrix: normal_matrix.to_cols_array_2d(),
+            viewport: [
+                size[0] as f32,
+                size[1] as f32,
+                1.0 / size[0].max(1) as f32,
+                1.0 / size[1].max(1) as f32,
+            ],
+            ambient: v3(l.ambient, 0.0),
+            specular: v3(l.specular, l.shininess),
+            terminator: [t.low, t.high, t.amount, 0.0],
+            bands: [style.bands.count as f32, l.clamp[0], l.clamp[1], 0.0],
+            outline_color: style.outline.color,
+            rim_color: v3(r.color, 0.0),
+            rim: [r.power, r.lift, r.light_mask, r.up_bias],
+            up: [up.x, up.y, up.z, 0.0],
+            gooch: [g.blue, g.yellow, g.alpha, g.beta],
+            tf2: [tf.alpha, tf.beta, tf.gamma, 0.0],
+            mtoon: [style.mtoon.shift, style.mtoon.toony, 0.0, 0.0],
+            mtoon_shade: v3(style.mtoon.shade_color, 0.0),
+            texture_levels: [style.texture.levels as f32, 0.0, 0.0, 0.0],
+            line_color: v3(li.color, 1.0),
+            hidden_color: v3(li.hidden_color, 1.0),
+            ..Self::default()
+        };
+        for (slot, stop) in u.ramp.iter_mut().zip(&tf.ramp) {
+            *slot = v3(stop.color, stop.at);
+        }
+        for (slot, &c) in u.palette.iter_mut().zip(palette) {
+            *slot = v3(c, 1.0);
+        }
+        for (slot, light) in u.lights.iter_mut().zip(&l.lights) {
+            let c = light.color * light.intensity;
+            *slot = [light.as_vec4(), [c.x, c.y, c.z, 1.0]];
+        }
+        let eye = camera.eye(bounds, aspect);
+        u.eye = [eye.x, eye.y, eye.z, 1.0];
+        u.lines = [li.width, 0.0, 0.0, 0.0];
+        let fs2 = (feature_size * feature_size).max(1e-12);
+        u.line_tests = [li.threshold / fs2, li.fade / fs2, li.report_ratio, 0.0];
+        let (_, hull_px, hull_world) = outline_widths(camera, style, bounds, size);
+        u.outline = [hull_px, hull_world, 0.0, 0.0];
+        u
     }
-}
 
-/// The bytes of `Frame` for one picture of `size` pixels. `palette` holds the texture
-/// palette (sRGB, at most 16 colours; empty = off).
-pub fn frame_bytes(
-    camera: &Camera,
-    style: &Style,
-    bounds: &mesh::Bounds,
-    size: [u32; 2],
-    palette: &[[f32; 3]],
-    feature_size: f32,
-) -> Vec<u8> {
-    let aspect = size[0] as f32 / size[1].max(1) as f32;
-    let (view, proj) = camera.matrices(bounds, aspect);
-    let model = Mat4::IDENTITY;
-    let normal_matrix = (view * model).inverse().transpose();
-    let mut w = Std140::default();
-    w.mat4(view);
-    w.mat4(proj);
-    w.mat4(model);
-    w.mat4(normal_matrix);
-    w.vec4([
-        size[0] as f32,
-        size[1] as f32,
-        1.0 / size[0].max(1) as f32,
-        1.0 / size[1].max(1) as f32,
-    ]);
-    let lights: Vec<&Light> = style.lighting.lights.iter().take(MAX_LIGHTS).collect();
-    w.ivec4([
-        match style.shading.model {
-            ShadingModel::Phong => 0,
-            ShadingModel::Gooch => 1,
-            ShadingModel::Tf2 => 2,
-            ShadingModel::Mtoon => 3,
-            ShadingModel::Unlit => 4,
-        },
-        (style.shading.interpolation == Interpolation::Flat) as i32,
-        lights.len() as i32,
-        (style.bands.mode == BandMode::Report) as i32,
-    ]);
-    let l = &style.lighting;
-    let v3 = |v: [f32; 3], x: f32| [v[0], v[1], v[2], x];
-    w.vec4(v3(l.ambient, 0.0));
-    w.vec4(v3(l.specular, l.shininess));
-    let t = &style.terminator;
-    w.vec4([t.low, t.high, t.amount, on(t.enabled)]);
-    w.vec4([
-        style.bands.count as f32,
-        l.clamp[0],
-        l.clamp[1],
-        on(style.bands.antialias),
-    ]);
-    w.vec4(style.outline.color);
-    let r = &style.rim;
-    w.vec4(v3(r.color, on(r.enabled)));
-    w.vec4([r.power, r.lift, r.light_mask, r.up_bias]);
-    let up = view.transform_vector3(Vec3::Y).normalize_or(Vec3::Y);
-    w.vec4([up.x, up.y, up.z, 0.0]);
-    let g = &style.gooch;
-    w.vec4([g.blue, g.yellow, g.alpha, g.beta]);
-    let tf = &style.tf2;
-    let stops = &tf.ramp[..tf.ramp.len().min(MAX_RAMP_STOPS)];
-    w.vec4([tf.alpha, tf.beta, tf.gamma, stops.len() as f32]);
-    for i in 0..MAX_RAMP_STOPS {
-        match stops.get(i) {
-            Some(s) => w.vec4(v3(s.color, s.at)),
-            None => w.vec4([0.0; 4]),
-        }
+    /// The bytes as the shaders read them.
+    pub fn as_bytes(&self) -> &[u8] {
+        bytemuck::bytes_of(self)
     }
-    w.vec4([style.mtoon.shift, style.mtoon.toony, 0.0, 0.0]);
-    w.vec4(v3(style.mtoon.shade_color, 0.0));
-    let palette = &palette[..palette.len().min(MAX_PALETTE)];
-    w.vec4([
-        on(style.texture.enabled),
-        style.texture.levels as f32,
-        palette.len() as f32,
-        0.0,
-    ]);
-    for i in 0..MAX_PALETTE {
-        w.vec4(palette.get(i).map(|&c| v3(c, 1.0)).unwrap_or([0.0; 4]));
-    }
-    for i in 0..MAX_LIGHTS {
-        match lights.get(i) {
-            Some(light) => {
-                w.vec4(light.as_vec4());
-                let c = light.color * light.intensity;
-                w.vec4([c.x, c.y, c.z, 1.0]);
-            }
-            None => {
-                w.vec4([0.0; 4]);
-                w.vec4([0.0; 4]);
-            }
-        }
-    }
-    let eye = camera.eye(bounds, aspect);
-    w.vec4([eye.x, eye.y, eye.z, 1.0]);
-    let li = &style.lines;
-    let method = match li.method {
-        LineMethod::Band => 0.0,
-        LineMethod::Segments => 1.0,
-        LineMethod::Report => 2.0,
-    };
-    w.vec4([on(li.contours), on(li.suggestive), li.width, method]);
-    let fs2 = (feature_size * feature_size).max(1e-12);
-    w.vec4([
-        li.threshold / fs2,
-        li.fade / fs2,
-        li.report_ratio,
-        on(li.hidden),
-    ]);
-    w.vec4(v3(li.color, 1.0));
-    w.vec4(v3(li.hidden_color, 1.0));
-    let (line_px, hull_px, hull_world) = outline_widths(camera, style, bounds, size);
-    w.vec4([
-        hull_px,
-        hull_world,
-        on(style.outline.width_mode == WidthMode::World),
-        line_px,
-    ]);
-    debug_assert_eq!(w.0.len(), FRAME_UNIFORMS_SIZE);
-    w.0
 }
 
 /// CPU copy of the `Material` push constants.
@@ -199,6 +185,14 @@ pub struct MaterialConstants {
     pub diffuse: [f32; 4],
     /// Ks; w = Ns (negative: the style's shininess).
     pub specular: [f32; 4],
+}
+
+fn on(b: bool) -> f32 {
+    if b {
+        1.0
+    } else {
+        0.0
+    }
 }
 
 impl MaterialConstants {
@@ -236,7 +230,9 @@ mod tests {
 
     #[test]
     fn block_size_matches_the_layout() {
-        let bytes = frame_bytes(
+        // 4 mat4, 20 vec4, 8 ramp stops, 16 palette colours, 2 vec4 per light.
+        assert_eq!(FRAME_UNIFORMS_SIZE, 4 * 64 + (20 + 8 + 16 + 2 * 4) * 16);
+        let u = FrameUniforms::new(
             &Camera::default(),
             &Style::report(),
             &mesh::Bounds::of([[0.0; 3], [1.0; 3]]),
@@ -244,7 +240,7 @@ mod tests {
             &[[1.0, 0.0, 0.0]],
             0.01,
         );
-        assert_eq!(bytes.len(), FRAME_UNIFORMS_SIZE);
-        assert_eq!(FRAME_UNIFORMS_SIZE, 1104);
+        assert_eq!(u.as_bytes().len(), FRAME_UNIFORMS_SIZE);
+        assert_eq!(u.palette[0], [1.0, 0.0, 0.0, 1.0]);
     }
 }

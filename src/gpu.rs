@@ -17,6 +17,8 @@ pub struct GpuOptions {
     pub instance_extensions: Vec<&'static std::ffi::CStr>,
     /// Extra device extensions (swapchain).
     pub device_extensions: Vec<&'static std::ffi::CStr>,
+    /// A saved pipeline cache to start from (empty: cold).
+    pub pipeline_cache: Vec<u8>,
 }
 
 /// An instance and a device.
@@ -39,6 +41,7 @@ impl Gpu {
                 choice: options.device.clone(),
                 extensions: options.device_extensions.clone(),
                 present_to: None,
+                pipeline_cache: options.pipeline_cache.clone(),
             },
         )?;
         Ok(Self { device })

@@ -11,25 +11,15 @@ use std::sync::Arc;
 
 use vk_core::buffer::Buffer;
 use vk_core::descriptors::{DescriptorPool, DescriptorSetLayout};
+use std::sync::atomic::{AtomicU64, Ordering};
 use vk_core::device::Device;
 use vk_core::texture::{Sampler, Texture};
 use vk_core::vk;
 
 use crate::palette;
+use crate::passes::layouts::material_set_layout;
 use crate::style::{PaletteMode, TextureStyle};
 use crate::{Error, Result};
-
-/// The layout of set 1: the material's texture (binding 0, fragment stage).
-pub fn material_set_layout(device: &Arc<Device>) -> Result<DescriptorSetLayout> {
-    Ok(DescriptorSetLayout::new(
-        device,
-        &[vk::DescriptorSetLayoutBinding::default()
-            .binding(0)
-            .descriptor_type(vk::DescriptorType::COMBINED_IMAGE_SAMPLER)
-            .descriptor_count(1)
-            .stage_flags(vk::ShaderStageFlags::FRAGMENT)],
-    )?)
-}
 
 /// Bytes per vertex of the surface stream (binding 1): smoothed normal 3, first principal
 /// direction 3, principal curvatures 2, curvature derivative 4 (floats).
@@ -55,123 +45,36 @@ pub fn surface_bytes(mesh: &mesh::Mesh) -> (Vec<u8>, f32) {
     (out, c.feature_size)
 }
 
-/// The layout of the line-extraction set: vertices, surface, indices, segments, the
-/// indirect draw, adjacency (storage buffers 0–5, compute and vertex stages).
-pub fn line_set_layout(device: &Arc<Device>) -> Result<DescriptorSetLayout> {
-    let bindings: Vec<_> = (0..6)
-        .map(|b| {
-            vk::DescriptorSetLayoutBinding::default()
-                .binding(b)
-                .descriptor_type(vk::DescriptorType::STORAGE_BUFFER)
-                .descriptor_count(1)
-                .stage_flags(vk::ShaderStageFlags::COMPUTE | vk::ShaderStageFlags::VERTEX)
-        })
-        .collect();
-    Ok(DescriptorSetLayout::new(device, &bindings)?)
-}
-
 /// For each face, the faces across its edges (corner k to k+1), −1 on a border or a
-/// non-manifold edge; computed on welded positions so UV seams are not borders.
+/// non-manifold edge; computed on welded positions so UV seams are not borders. Sorts the
+/// half-edges by their welded end points (no hash map of vectors: 12 bytes per half-edge).
 pub fn face_adjacency(mesh: &mesh::Mesh) -> Vec<i32> {
     let welded = mesh::weld::weld_positions(mesh.vertices.iter().map(|v| v.position));
-    let mut edges: HashMap<(u32, u32), Vec<(usize, usize)>> = HashMap::new();
+    let mut half: Vec<(u64, u32)> = Vec::with_capacity(mesh.indices.len());
     for (f, t) in mesh.indices.chunks_exact(3).enumerate() {
         for k in 0..3 {
             let (a, b) = (welded.id[t[k] as usize], welded.id[t[(k + 1) % 3] as usize]);
-            edges.entry((a.min(b), a.max(b))).or_default().push((f, k));
+            let key = (a.min(b) as u64) << 32 | a.max(b) as u64;
+            half.push((key, (3 * f + k) as u32));
         }
     }
+    half.sort_unstable();
     let mut adjacency = vec![-1i32; mesh.indices.len()];
-    for sides in edges.values() {
-        if let [(f, k), (g, l)] = sides[..] {
-            adjacency[3 * f + k] = g as i32;
-            adjacency[3 * g + l] = f as i32;
+    let mut i = 0;
+    while i < half.len() {
+        let mut j = i + 1;
+        while j < half.len() && half[j].0 == half[i].0 {
+            j += 1;
         }
+        // Exactly two sides: a manifold edge; one or more than two: no neighbour.
+        if j - i == 2 {
+            let (x, y) = (half[i].1 as usize, half[i + 1].1 as usize);
+            adjacency[x] = (y / 3) as i32;
+            adjacency[y] = (x / 3) as i32;
+        }
+        i = j;
     }
     adjacency
-}
-
-/// Buffers of GPU line extraction for one mesh.
-pub struct LineBuffers {
-    /// Extracted segments (two vec4 each), at most 2 per face.
-    pub segments: Buffer,
-    /// The indirect draw command, then the face count and segment capacity.
-    pub draw: Buffer,
-    /// Face adjacency (the report's method).
-    pub adjacency: Buffer,
-    /// Set 1 of the compute and segment pipelines.
-    pub set: vk::DescriptorSet,
-    /// Faces.
-    pub faces: u32,
-    /// Segment capacity.
-    pub capacity: u32,
-    _pool: DescriptorPool,
-    _layout: DescriptorSetLayout,
-}
-
-impl LineBuffers {
-    fn new(
-        device: &Arc<Device>,
-        mesh: &mesh::Mesh,
-        vertices: &Buffer,
-        surface: &Buffer,
-        indices: &Buffer,
-    ) -> Result<Self> {
-        let faces = mesh.triangle_count() as u32;
-        let capacity = 2 * faces.max(1);
-        let segments = Buffer::new(
-            device,
-            "segments",
-            capacity as u64 * 32,
-            vk::BufferUsageFlags::STORAGE_BUFFER,
-            vk_core::MemoryLocation::GpuOnly,
-        )?;
-        let draw = Buffer::new(
-            device,
-            "line draw",
-            32,
-            vk::BufferUsageFlags::STORAGE_BUFFER
-                | vk::BufferUsageFlags::INDIRECT_BUFFER
-                | vk::BufferUsageFlags::TRANSFER_DST,
-            vk_core::MemoryLocation::GpuOnly,
-        )?;
-        let adjacency_data: Vec<u8> = face_adjacency(mesh)
-            .iter()
-            .flat_map(|a| a.to_le_bytes())
-            .collect();
-        let adjacency = Buffer::with_data(
-            device,
-            "adjacency",
-            &adjacency_data,
-            vk::BufferUsageFlags::STORAGE_BUFFER,
-        )?;
-        let layout = line_set_layout(device)?;
-        let pool = DescriptorPool::new(
-            device,
-            1,
-            &[vk::DescriptorPoolSize {
-                ty: vk::DescriptorType::STORAGE_BUFFER,
-                descriptor_count: 6,
-            }],
-        )?;
-        let set = pool.allocate(&layout)?;
-        for (b, buf) in [vertices, surface, indices, &segments, &draw, &adjacency]
-            .iter()
-            .enumerate()
-        {
-            pool.write_storage_buffer(set, b as u32, buf.raw());
-        }
-        Ok(Self {
-            segments,
-            draw,
-            adjacency,
-            set,
-            faces,
-            capacity,
-            _pool: pool,
-            _layout: layout,
-        })
-    }
 }
 
 /// One `vkCmdDrawIndexed` with its material.
@@ -221,10 +124,17 @@ pub struct GpuMesh {
     pub indices: Buffer,
     /// Surface stream: smoothed normals, principal directions, curvatures, derivatives.
     pub surface: Buffer,
+    /// For each face, the faces across its three edges (−1: none), for the report's line
+    /// method.
+    pub adjacency: Buffer,
+    /// Whether every edge has exactly two faces (no border, manifold): seen from outside,
+    /// its back faces never show.
+    pub closed: bool,
     /// rtsc's feature size (line thresholds are divided by its square).
     pub feature_size: f32,
-    /// Buffers for extracting lines on the GPU.
-    pub lines: LineBuffers,
+    /// Unique in the process: passes that keep per-mesh state (the line buffers) tell
+    /// meshes apart by it.
+    pub uid: u64,
     /// Draws, one per material.
     pub ranges: Vec<DrawRange>,
     /// The mesh's materials.
@@ -367,13 +277,27 @@ impl GpuMesh {
                 set,
             });
         }
-        let lines = LineBuffers::new(device, mesh, &vertices, &surface, &indices)?;
+        let adjacency_faces = face_adjacency(mesh);
+        let closed = adjacency_faces.iter().all(|&g| g >= 0);
+        let adjacency_data: Vec<u8> = adjacency_faces
+            .iter()
+            .flat_map(|a| a.to_le_bytes())
+            .collect();
+        let adjacency = Buffer::with_data(
+            device,
+            "adjacency",
+            &adjacency_data,
+            vk::BufferUsageFlags::STORAGE_BUFFER,
+        )?;
+        static NEXT_UID: AtomicU64 = AtomicU64::new(1);
         Ok(Self {
             vertices,
             indices,
             surface,
+            adjacency,
+            closed,
             feature_size,
-            lines,
+            uid: NEXT_UID.fetch_add(1, Ordering::Relaxed),
             ranges,
             materials: mesh.materials.clone(),
             palette,
@@ -385,5 +309,34 @@ impl GpuMesh {
             _textures: textures,
             _sampler: sampler,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Each neighbour shares the edge's two welded end points, and the relation is
+    /// symmetric; a closed generated model has no border.
+    #[test]
+    fn adjacency_is_symmetric_and_shares_edges() {
+        let mesh = mesh::Mesh::load("builtin:blob:5000").unwrap();
+        let adj = face_adjacency(&mesh);
+        let welded = mesh::weld::weld_positions(mesh.vertices.iter().map(|v| v.position));
+        let corners = |f: usize| -> Vec<u32> {
+            (0..3)
+                .map(|k| welded.id[mesh.indices[3 * f + k] as usize])
+                .collect()
+        };
+        for f in 0..mesh.triangle_count() {
+            for k in 0..3 {
+                let g = adj[3 * f + k];
+                assert!(g >= 0, "face {f} edge {k} has no neighbour");
+                let g = g as usize;
+                assert!(adj[3 * g..3 * g + 3].contains(&(f as i32)));
+                let (a, b) = (corners(f)[k], corners(f)[(k + 1) % 3]);
+                assert!(corners(g).contains(&a) && corners(g).contains(&b));
+            }
+        }
     }
 }

@@ -80,6 +80,52 @@ pub fn check_size(device: &Device, width: u32, height: u32) -> Result<vk::Extent
     Ok(vk::Extent2D { width, height })
 }
 
+/// Checks a sample count against the device: a power of two it supports for colour and
+/// depth attachments together.
+pub fn check_samples(device: &Device, samples: vk::SampleCountFlags) -> Result<()> {
+    if device.supports_samples(samples) {
+        return Ok(());
+    }
+    let supported: Vec<String> = (0..7)
+        .map(|i| 1u32 << i)
+        .filter(|&n| {
+            device
+                .info()
+                .sample_counts
+                .contains(vk::SampleCountFlags::from_raw(n))
+        })
+        .map(|n| n.to_string())
+        .collect();
+    Err(Error::Invalid(format!(
+        "{} MSAA samples: '{}' supports {}",
+        samples.as_raw(),
+        device.info().name,
+        supported.join(", ")
+    )))
+}
+
+/// The sample count to render with: `requested` (from `--msaa` or the style's
+/// `passes.msaa`) if non-zero and supported, else the device's default.
+pub fn sample_count(device: &Device, requested: u32) -> Result<vk::SampleCountFlags> {
+    if requested == 0 {
+        return Ok(device.info().msaa_samples);
+    }
+    let samples = samples_flag(requested)?;
+    check_samples(device, samples)?;
+    Ok(samples)
+}
+
+/// The sample-count flag for `n` samples (1, 2, 4, 8, 16, 32, 64), or an error.
+pub fn samples_flag(n: u32) -> Result<vk::SampleCountFlags> {
+    if n.is_power_of_two() && n <= 64 {
+        Ok(vk::SampleCountFlags::from_raw(n))
+    } else {
+        Err(Error::Invalid(format!(
+            "{n} MSAA samples: the sample count must be 1, 2, 4, 8, 16, 32 or 64"
+        )))
+    }
+}
+
 /// A renderer bound to one offscreen target, for rendering many pictures of one size.
 pub struct Headless {
     device: Arc<Device>,
@@ -92,13 +138,15 @@ pub struct Headless {
 }
 
 impl Headless {
-    /// Creates the target (4× MSAA where available) and the pipelines.
+    /// Creates the target with the device's default sample count (4 on GPUs, 1 on CPU
+    /// devices: see `PhysicalDeviceInfo::msaa_samples`).
     pub fn new(device: &Arc<Device>, width: u32, height: u32) -> Result<Self> {
         Self::with_samples(device, width, height, device.info().msaa_samples)
     }
 
     /// Like [`Headless::new`] with a chosen sample count (1 = no MSAA: every pixel is one
-    /// fragment's colour, which exact colour-counting tests need).
+    /// fragment's colour, which exact colour-counting tests need). Fails with a clear
+    /// message if the device cannot render with that many samples.
     pub fn with_samples(
         device: &Arc<Device>,
         width: u32,
@@ -106,6 +154,7 @@ impl Headless {
         samples: vk::SampleCountFlags,
     ) -> Result<Self> {
         let extent = check_size(device, width, height)?;
+        check_samples(device, samples)?;
         let target = OffscreenTarget::new(device, extent, samples)?;
         let views = target.views();
         let renderer = Renderer::new(
@@ -134,13 +183,65 @@ impl Headless {
         &self.renderer
     }
 
+    /// The renderer (for its pipelines and plans).
+    pub fn renderer_mut(&mut self) -> &mut Renderer {
+        &mut self.renderer
+    }
+
+    /// Draws `scene` once and waits for it; with `timer`, writes its timestamps. Draws again
+    /// if the line buffer turned out too small for the view (it grows in between). Returns
+    /// the CPU time of the last attempt's `prepare` and `record`.
+    pub fn draw(
+        &mut self,
+        scene: &Scene<'_>,
+        timer: Option<crate::renderer::Timing<'_>>,
+    ) -> Result<std::time::Duration> {
+        self.draw_plan(scene, timer, false)
+    }
+
+    /// Draws the benchmark floor of `scene` (one depth-only draw of its mesh) and waits.
+    pub fn draw_floor(
+        &mut self,
+        scene: &Scene<'_>,
+        timer: Option<crate::renderer::Timing<'_>>,
+    ) -> Result<std::time::Duration> {
+        self.draw_plan(scene, timer, true)
+    }
+
+    fn draw_plan(
+        &mut self,
+        scene: &Scene<'_>,
+        timer: Option<crate::renderer::Timing<'_>>,
+        floor: bool,
+    ) -> Result<std::time::Duration> {
+        let mut cpu = std::time::Duration::ZERO;
+        // The buffer grows to the most any view can need, so a second draw always fits.
+        for _ in 0..3 {
+            let start = std::time::Instant::now();
+            let plan = if floor {
+                self.renderer.prepare_floor(0, scene, self.extent)?
+            } else {
+                self.renderer.prepare(0, scene, self.extent)?
+            };
+            let rec = Recorder::new(&self.device, self.cmd);
+            rec.begin()?;
+            if let Some(t) = timer {
+                t.queries.reset(self.cmd);
+            }
+            self.renderer
+                .record(&rec, &plan, &self.target.views(), scene, timer);
+            cpu = start.elapsed();
+            submit_and_wait(&self.device, self.cmd)?;
+            if !self.renderer.frame_incomplete(0) {
+                break;
+            }
+        }
+        Ok(cpu)
+    }
+
     /// Renders `scene` and reads the picture back.
     pub fn render(&mut self, scene: &Scene<'_>) -> Result<RgbaImage> {
-        self.renderer.prepare(0, scene, self.extent)?;
-        let rec = Recorder::new(&self.device, self.cmd);
-        rec.begin()?;
-        self.renderer.record(&rec, 0, &self.target.views(), scene);
-        submit_and_wait(&self.device, self.cmd)?;
+        self.draw(scene, None)?;
         let pixels = self.target.read_back()?;
         Ok(RgbaImage {
             width: self.extent.width,
@@ -151,24 +252,14 @@ impl Headless {
 }
 
 impl Headless {
-    /// Renders `scene` `frames` times and returns each frame's GPU time in milliseconds,
-    /// from timestamps written before and after the frame's commands (no read-back).
-    pub fn time_frames(&mut self, scene: &Scene<'_>, frames: usize) -> Result<Vec<f64>> {
-        let queries = vk_core::query::TimestampQueries::new(&self.device, 2)?;
-        let mut out = Vec::with_capacity(frames);
-        self.renderer.prepare(0, scene, self.extent)?;
-        for _ in 0..frames {
-            let rec = Recorder::new(&self.device, self.cmd);
-            rec.begin()?;
-            queries.reset(self.cmd);
-            queries.write(self.cmd, vk::PipelineStageFlags2::TOP_OF_PIPE, 0);
-            self.renderer.record(&rec, 0, &self.target.views(), scene);
-            queries.write(self.cmd, vk::PipelineStageFlags2::BOTTOM_OF_PIPE, 1);
-            submit_and_wait(&self.device, self.cmd)?;
-            let t = queries.results_ns()?;
-            out.push((t[1] - t[0]) / 1e6);
-        }
-        Ok(out)
+    /// The target's size.
+    pub fn extent(&self) -> vk::Extent2D {
+        self.extent
+    }
+
+    /// The target's sample count.
+    pub fn samples(&self) -> vk::SampleCountFlags {
+        self.renderer.target().samples
     }
 }
 

@@ -1,24 +1,32 @@
-//! The renderer: pipelines, the uniform block, and the one `record` that draws a scene
-//! into any target — an offscreen image (headless, tests) or a swapchain image (window).
+//! The renderer: the passes in order, the frame's uniform block, and the one `record` that
+//! draws a scene into any target — an offscreen image (headless, tests) or a swapchain
+//! image (window).
+//!
+//! A frame is two calls: [`Renderer::prepare`] writes the uniforms and makes sure every
+//! pipeline and buffer the style needs exists (building a style's pipelines the first time
+//! it is drawn), and returns a [`FramePlan`]; [`Renderer::record`] records the plan.
 
 use std::sync::Arc;
 
 use vk_core::buffer::Buffer;
-use vk_core::compute::ComputePipeline;
-use vk_core::descriptors::{DescriptorPool, DescriptorSetLayout};
+use vk_core::descriptors::DescriptorPool;
 use vk_core::device::Device;
-use vk_core::pipeline::{Pipeline, PipelineDesc, PipelineLayout};
+use vk_core::pipeline::PipelineDesc;
+use vk_core::query::TimestampQueries;
+
 use vk_core::record::Recorder;
-use vk_core::shader::ShaderModule;
 use vk_core::target::TargetViews;
 use vk_core::{vk, MemoryLocation};
 
 use crate::camera::Camera;
-use crate::frame::{frame_bytes, outline_widths, FRAME_UNIFORMS_SIZE};
-use crate::gpu_mesh::{line_set_layout, material_set_layout, GpuMesh};
-use crate::passes::{self, TargetFormat};
-use crate::shaders;
-use crate::style::{LineMethod, OutlineMethod, Style};
+use crate::frame::{outline_widths, FrameUniforms, FRAME_UNIFORMS_SIZE};
+use crate::gpu_mesh::GpuMesh;
+use crate::passes::floor::FloorPass;
+use crate::passes::lines::{LinePass, LinePlan};
+use crate::passes::model::{ModelPass, ModelVariant};
+use crate::passes::outline::{OutlineDraw, OutlinePass};
+use crate::passes::{Layouts, PassContext, TargetFormat};
+use crate::style::Style;
 
 /// What to draw: a mesh seen by a camera, in a style (which holds the lights).
 #[derive(Clone, Copy)]
@@ -31,55 +39,63 @@ pub struct Scene<'a> {
     pub style: &'a Style,
 }
 
+/// The passes a frame records, as timed by [`Renderer::record`]'s timestamps (query i + 1
+/// is written after pass i; query 0 before the first).
+pub const PASS_NAMES: [&str; 4] = ["compute (lines, silhouette)", "model", "outline", "line drawing"];
+
+/// How [`Renderer::record`] times a frame with timestamps (query i + 1 after pass i of
+/// [`PASS_NAMES`], query 0 before the first; the caller resets the queries).
+#[derive(Clone, Copy)]
+pub struct Timing<'a> {
+    /// At least 5 timestamp queries.
+    pub queries: &'a TimestampQueries,
+    /// Ends and resumes rendering between passes so that each pass's timestamp is taken
+    /// when its drawing is done. A tiled or deferred rasterizer (lavapipe included) runs a
+    /// render pass's draws only when the pass ends, so timestamps inside one pass all read
+    /// the same; split, each pass pays a store and a load of the attachments.
+    pub per_pass: bool,
+}
+
+/// What [`Renderer::record`] draws for one frame, decided by [`Renderer::prepare`].
+#[derive(Clone, Copy, Debug)]
+pub struct FramePlan {
+    /// The frame-in-flight slot whose uniforms were written.
+    pub slot: usize,
+    /// The model pass's pipeline (None: the pass is off).
+    pub model: Option<ModelVariant>,
+    /// The outline (None: off).
+    pub outline: Option<OutlineDraw>,
+    /// Extracted lines (None: no extracted lines).
+    pub lines: Option<LinePlan>,
+    /// Only the benchmark floor: one depth-only draw (nothing else is drawn).
+    pub floor: bool,
+}
+
 /// Per-frame-in-flight resources: a uniform buffer and the descriptor set pointing at it.
 struct FrameSlot {
     ubo: Buffer,
     set: vk::DescriptorSet,
 }
 
-/// Pipelines and per-frame resources for one target format.
+/// The passes and per-frame resources for one target format.
 pub struct Renderer {
     device: Arc<Device>,
     target: TargetFormat,
-    // Declaration order is drop order: pipelines before their layout, sets' pool before
-    // the set layout.
-    outline: Option<Pipeline>,
-    hull: Pipeline,
-    model: Pipeline,
-    segments_compute: ComputePipeline,
-    report_compute: ComputePipeline,
-    segments: Pipeline,
-    segments_hidden: Pipeline,
+    // Declaration order is drop order: pipelines, then the sets' pool, then the layouts.
+    model: ModelPass,
+    outline: OutlinePass,
+    lines: LinePass,
+    floor: FloorPass,
     slots: Vec<FrameSlot>,
     _pool: DescriptorPool,
-    layout: PipelineLayout,
-    line_layout: PipelineLayout,
-    _line_set_layout: DescriptorSetLayout,
-    _set_layout: DescriptorSetLayout,
-    _material_layout: DescriptorSetLayout,
+    layouts: Layouts,
 }
 
 impl Renderer {
-    /// Builds the pipelines for `target` and `frames` frames in flight.
+    /// Sets up the passes for `target` and `frames` frames in flight. No pipeline is built
+    /// yet: each is built the first time a frame needs it.
     pub fn new(device: &Arc<Device>, target: TargetFormat, frames: usize) -> crate::Result<Self> {
-        let set_layout = DescriptorSetLayout::new(
-            device,
-            &[vk::DescriptorSetLayoutBinding::default()
-                .binding(0)
-                .descriptor_type(vk::DescriptorType::UNIFORM_BUFFER)
-                .descriptor_count(1)
-                .stage_flags(
-                    vk::ShaderStageFlags::VERTEX
-                        | vk::ShaderStageFlags::FRAGMENT
-                        | vk::ShaderStageFlags::COMPUTE,
-                )],
-        )?;
-        let push = [vk::PushConstantRange::default()
-            .stage_flags(vk::ShaderStageFlags::VERTEX | vk::ShaderStageFlags::FRAGMENT)
-            .offset(0)
-            .size(32)];
-        let material_layout = material_set_layout(device)?;
-        let layout = PipelineLayout::new(device, &[&set_layout, &material_layout], &push)?;
+        let layouts = Layouts::new(device)?;
         let pool = DescriptorPool::new(
             device,
             frames as u32,
@@ -97,184 +113,224 @@ impl Renderer {
                 vk::BufferUsageFlags::UNIFORM_BUFFER,
                 MemoryLocation::CpuToGpu,
             )?;
-            let set = pool.allocate(&set_layout)?;
+            let set = pool.allocate(&layouts.frame_set)?;
             pool.write_uniform_buffer(set, 0, ubo.raw(), FRAME_UNIFORMS_SIZE as u64);
             slots.push(FrameSlot { ubo, set });
         }
-
-        let model = Pipeline::new(
-            device,
-            &layout,
-            &passes::model::pipeline_desc(target),
-            &ShaderModule::new(device, shaders::MODEL_VERT)?,
-            &ShaderModule::new(device, shaders::MODEL_FRAG)?,
-        )?;
-        let outline = if device.features().fill_mode_non_solid {
-            Some(Pipeline::new(
-                device,
-                &layout,
-                &passes::outline::pipeline_desc(target),
-                &ShaderModule::new(device, shaders::OUTLINE_VERT)?,
-                &ShaderModule::new(device, shaders::OUTLINE_FRAG)?,
-            )?)
-        } else {
-            log::warn!("no fillModeNonSolid: the outline pass is skipped");
-            None
-        };
-        let line_set_layout = line_set_layout(device)?;
-        let line_layout = PipelineLayout::new(device, &[&set_layout, &line_set_layout], &push)?;
-        let segments_compute = ComputePipeline::new(
-            device,
-            &line_layout,
-            &ShaderModule::new(device, shaders::SEGMENTS_COMP)?,
-        )?;
-        let report_compute = ComputePipeline::new(
-            device,
-            &line_layout,
-            &ShaderModule::new(device, shaders::REPORT_LINES_COMP)?,
-        )?;
-        let segments_vert = ShaderModule::new(device, shaders::SEGMENTS_VERT)?;
-        let segments = Pipeline::new(
-            device,
-            &line_layout,
-            &passes::lines::pipeline_desc(target, false),
-            &segments_vert,
-            &ShaderModule::new(device, shaders::SEGMENTS_FRAG)?,
-        )?;
-        let segments_hidden = Pipeline::new(
-            device,
-            &line_layout,
-            &passes::lines::pipeline_desc(target, true),
-            &segments_vert,
-            &ShaderModule::new(device, shaders::SEGMENTS_HIDDEN_FRAG)?,
-        )?;
-        let hull = Pipeline::new(
-            device,
-            &layout,
-            &passes::outline::hull_pipeline_desc(target),
-            &ShaderModule::new(device, shaders::HULL_VERT)?,
-            &ShaderModule::new(device, shaders::OUTLINE_FRAG)?,
-        )?;
         Ok(Self {
             device: device.clone(),
             target,
-            outline,
-            hull,
-            model,
-            segments_compute,
-            report_compute,
-            segments,
-            segments_hidden,
+            model: ModelPass::new(device)?,
+            outline: OutlinePass::new(device, frames)?,
+            lines: LinePass::new(device, frames)?,
+            floor: FloorPass::new(device)?,
             slots,
             _pool: pool,
-            layout,
-            line_layout,
-            _line_set_layout: line_set_layout,
-            _set_layout: set_layout,
-            _material_layout: material_layout,
+            layouts,
         })
     }
 
-    /// The target format the pipelines were built for.
+    /// The target format the pipelines are built for.
     pub fn target(&self) -> TargetFormat {
         self.target
     }
 
-    /// The state of every pipeline, in drawing order.
+    /// The state of every pipeline built so far, in drawing order (model variants in no
+    /// particular order).
     pub fn pipeline_descs(&self) -> Vec<&PipelineDesc> {
-        self.outline
-            .iter()
-            .chain([
-                &self.hull,
-                &self.model,
-                &self.segments_hidden,
-                &self.segments,
-            ])
-            .map(Pipeline::desc)
-            .collect()
+        let mut out: Vec<&PipelineDesc> = self.model.pipelines().map(|(_, p)| p.desc()).collect();
+        out.extend(self.outline.pipelines().map(|p| p.desc()));
+        out.extend(self.lines.pipelines().map(|p| p.desc()));
+        out.extend(self.floor.pipeline().map(|p| p.desc()));
+        out
     }
 
-    /// Writes the uniform block of frame `slot` for `scene` at `extent`. The caller makes
-    /// sure the GPU no longer reads that slot (a fence per frame in flight).
+    /// The model pipelines built so far: how many shader variants the styles drawn needed.
+    pub fn model_variants(&self) -> Vec<ModelVariant> {
+        self.model.pipelines().map(|(v, _)| *v).collect()
+    }
+
+    /// How many compute pipelines (line extraction, silhouette faces) were built.
+    pub fn compute_pipelines(&self) -> usize {
+        self.lines.compute_pipelines() + self.outline.compute_pipeline().iter().count()
+    }
+
+    /// Segment capacity of the line buffers (0 before lines were first extracted).
+    pub fn line_capacity(&self) -> u32 {
+        self.lines.capacity()
+    }
+
+    /// Face capacity of the silhouette outline's list (0 before its first search).
+    pub fn silhouette_capacity(&self) -> u32 {
+        self.outline.silhouette.capacity()
+    }
+
+    /// Starts the GPU-filled lists (line segments, silhouette faces) at `n` items instead
+    /// of the size estimated from the mesh, for tests of their growth; applies to buffers
+    /// made from now on.
+    pub fn set_first_list_capacity(&mut self, n: Option<u32>) {
+        self.lines.first_capacity = n;
+        self.outline.silhouette.first_capacity = n;
+    }
+
+    /// Writes the uniform block of frame `slot` for `scene` at `extent`, builds whatever
+    /// pipeline or buffer the frame needs, and plans it. The caller makes sure the GPU no
+    /// longer uses that slot (a fence per frame in flight).
     pub fn prepare(
         &mut self,
         slot: usize,
         scene: &Scene<'_>,
         extent: vk::Extent2D,
-    ) -> crate::Result<()> {
-        let bytes = frame_bytes(
+    ) -> crate::Result<FramePlan> {
+        let size = [extent.width, extent.height];
+        let mesh = scene.mesh;
+        let style = scene.style;
+        let uniforms = FrameUniforms::new(
             &scene.camera,
-            scene.style,
-            &scene.mesh.bounds,
-            [extent.width, extent.height],
-            &scene.mesh.palette,
-            scene.mesh.feature_size,
+            style,
+            &mesh.bounds,
+            size,
+            &mesh.palette,
+            mesh.feature_size,
         );
-        self.slots[slot].ubo.write(0, &bytes)?;
-        Ok(())
+        self.slots[slot].ubo.write(0, uniforms.as_bytes())?;
+        let cx = PassContext {
+            device: &self.device,
+            layouts: &self.layouts,
+            target: self.target,
+        };
+        let model = if style.passes.model {
+            let v = ModelVariant::of(style, mesh);
+            self.model.prepare(&cx, &v)?;
+            Some(v)
+        } else {
+            None
+        };
+        let e = uniforms.eye;
+        let (line_width, _, _) = outline_widths(&scene.camera, style, &mesh.bounds, size);
+        let outline = match OutlineDraw::of(&style.outline, &self.device, line_width) {
+            Some(draw) => Some(self.outline.prepare(&cx, draw, slot, mesh, [e[0], e[1], e[2]])?),
+            None => None,
+        };
+        let t = uniforms.line_tests;
+        let lines =
+            self.lines
+                .prepare(&cx, slot, mesh, style, [e[0], e[1], e[2]], [t[0], t[1], t[2]])?;
+        Ok(FramePlan {
+            slot,
+            model,
+            outline,
+            lines,
+            floor: false,
+        })
     }
 
-    /// Records the whole frame into `rec`: clear, outline pass, model pass. The final image
-    /// is left in `COLOR_ATTACHMENT_OPTIMAL`.
-    pub fn record(&self, rec: &Recorder<'_>, slot: usize, views: &TargetViews, scene: &Scene<'_>) {
-        let extracted = passes::lines::uses_segments(scene.style);
-        if extracted {
-            let compute = match scene.style.lines.method {
-                LineMethod::Report => &self.report_compute,
-                _ => &self.segments_compute,
-            };
-            passes::lines::extract(
-                rec,
-                compute,
-                &self.line_layout,
-                self.slots[slot].set,
-                scene.mesh,
-            );
-        }
-        let bg = scene.style.background;
-        rec.begin_rendering(views, [bg[0], bg[1], bg[2], 1.0]);
-        rec.set_viewport_gl(views.extent);
-        rec.bind_vertex_buffers(&[&scene.mesh.vertices, &scene.mesh.surface]);
-        rec.bind_index_buffer(&scene.mesh.indices);
-        let set = self.slots[slot].set;
-        let o = &scene.style.outline;
-        if o.enabled {
-            match (o.method, &self.outline) {
-                (OutlineMethod::Lines, Some(outline)) => {
-                    let (width, _, _) = outline_widths(
-                        &scene.camera,
-                        scene.style,
-                        &scene.mesh.bounds,
-                        [views.extent.width, views.extent.height],
-                    );
-                    rec.bind_pipeline(outline);
-                    rec.bind_descriptor_set(&self.layout, 0, set);
-                    passes::outline::record(rec, scene.mesh, o, width);
+    /// Like [`Renderer::prepare`], for the benchmark floor: one depth-only draw of the mesh.
+    pub fn prepare_floor(
+        &mut self,
+        slot: usize,
+        scene: &Scene<'_>,
+        extent: vk::Extent2D,
+    ) -> crate::Result<FramePlan> {
+        let mesh = scene.mesh;
+        let uniforms = FrameUniforms::new(
+            &scene.camera,
+            scene.style,
+            &mesh.bounds,
+            [extent.width, extent.height],
+            &mesh.palette,
+            mesh.feature_size,
+        );
+        self.slots[slot].ubo.write(0, uniforms.as_bytes())?;
+        let cx = PassContext {
+            device: &self.device,
+            layouts: &self.layouts,
+            target: self.target,
+        };
+        self.floor.prepare(&cx)?;
+        Ok(FramePlan {
+            slot,
+            model: None,
+            outline: None,
+            lines: None,
+            floor: true,
+        })
+    }
+
+    /// After the frame of `slot` has completed: whether it must be drawn again because the
+    /// line buffer was too small for its view (the next `prepare` makes it larger).
+    pub fn frame_incomplete(&mut self, slot: usize) -> bool {
+        // Both lists are checked (each keeps its own growth for the next prepare).
+        let lines = self.lines.overflowed(slot);
+        let outline = self.outline.frame_incomplete(slot);
+        lines || outline
+    }
+
+    /// Records `plan` for `scene` into `rec`: line extraction and the silhouette search,
+    /// then rendering (clear, model pass, outline pass, lines). The final image is left in
+    /// `COLOR_ATTACHMENT_OPTIMAL`. With `timing`, timestamps are written between passes.
+    pub fn record(
+        &self,
+        rec: &Recorder<'_>,
+        plan: &FramePlan,
+        views: &TargetViews,
+        scene: &Scene<'_>,
+        timing: Option<Timing<'_>>,
+    ) {
+        let split = timing.is_some_and(|t| t.per_pass);
+        let mark = |i: u32, inside: bool| {
+            if let Some(t) = timing {
+                if inside && split {
+                    rec.end_rendering();
                 }
-                _ => {
-                    // The hull also serves where the device cannot draw lines.
-                    rec.bind_pipeline(&self.hull);
-                    rec.bind_descriptor_set(&self.layout, 0, set);
-                    passes::outline::record_hull(rec, scene.mesh);
+                t.queries
+                    .write(rec.cmd(), vk::PipelineStageFlags2::ALL_COMMANDS, i);
+                if inside && split {
+                    rec.begin_rendering(views, None, true);
                 }
             }
+        };
+        let set = self.slots[plan.slot].set;
+        let mesh = scene.mesh;
+        mark(0, false);
+        if let Some(lines) = &plan.lines {
+            self.lines
+                .extract(rec, lines, plan.slot, set, &self.layouts);
         }
-        if scene.style.passes.model {
-            rec.bind_pipeline(&self.model);
-            rec.bind_descriptor_set(&self.layout, 0, set);
-            passes::model::record(rec, &self.layout, scene.mesh, scene.style, extracted);
+        if let Some(draw) = plan.outline {
+            self.outline
+                .record_search(rec, draw, plan.slot, set, &self.layouts);
         }
-        if extracted {
-            passes::lines::draw(
+        mark(1, false);
+        let bg = scene.style.background;
+        rec.begin_rendering(views, Some([bg[0], bg[1], bg[2], 1.0]), split);
+        rec.set_viewport_gl(views.extent);
+        rec.bind_vertex_buffers(&[&mesh.vertices, &mesh.surface]);
+        rec.bind_index_buffer(&mesh.indices);
+        rec.bind_descriptor_set(&self.layouts.model, 0, set);
+        if plan.floor {
+            self.floor.record(rec, mesh);
+        }
+        if let Some(variant) = &plan.model {
+            self.model.record(
                 rec,
-                &self.segments,
-                scene.style.lines.hidden.then_some(&self.segments_hidden),
-                &self.line_layout,
-                set,
-                scene.mesh,
+                &self.layouts,
+                variant,
+                mesh,
+                scene.style,
+                plan.lines.is_some(),
             );
         }
+        mark(2, true);
+        if let Some(draw) = plan.outline {
+            self.outline.record(rec, draw, mesh, &scene.style.outline);
+        }
+        mark(3, true);
+        if let Some(lines) = &plan.lines {
+            self.lines.draw(rec, lines, set, &self.layouts);
+        }
         rec.end_rendering();
+        mark(4, false);
     }
 
     /// The device.

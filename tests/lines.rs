@@ -11,7 +11,7 @@
 
 mod common;
 
-use common::{render_samples, with_gpu};
+use common::{render_samples, sample_counts, with_gpu};
 use toonvk::style::{builtin, LineMethod, Style};
 use toonvk::{Camera, RgbaImage};
 use vk_core::vk;
@@ -77,45 +77,58 @@ fn score(img: &RgbaImage, radii: &[f32]) -> (f32, f32, usize) {
 fn check(name: &str, img: &RgbaImage, radii: &[f32]) {
     let (p, r, n) = score(img, radii);
     println!("{name}: {n} line pixels, precision {p:.3}, recall {r:.3} (radii {radii:?})");
-    assert!(p >= 0.95 && r >= 0.95, "{name}: precision {p}, recall {r}");
+    // The band method draws a silhouette's contour inside the surface only, so with MSAA
+    // the resolve blends its outermost pixels with the background: a few fall below the
+    // darkness the oracle counts (sphere: recall 0.945 at 4 samples, 1.000 at 1).
+    let least = if name.contains("Band") && !name.contains("at 1 sample") {
+        0.93
+    } else {
+        0.95
+    };
+    assert!(p >= least && r >= least, "{name}: precision {p}, recall {r}");
 }
 
-fn render(mesh: &mesh::Mesh, camera: Camera, style: &Style) -> RgbaImage {
+/// The picture at each sample count the device has of 1 and 4, with its name suffix.
+fn render(mesh: &mesh::Mesh, camera: Camera, style: &Style) -> Vec<(String, RgbaImage)> {
     with_gpu(|gpu| {
-        render_samples(
-            gpu,
-            mesh,
-            camera,
-            style,
-            (SIZE, SIZE),
-            vk::SampleCountFlags::TYPE_1,
-        )
+        sample_counts(gpu)
+            .into_iter()
+            .map(|s| {
+                (
+                    format!(" at {} sample(s)", s.as_raw()),
+                    render_samples(gpu, mesh, camera, style, (SIZE, SIZE), s),
+                )
+            })
+            .collect()
     })
 }
 
 fn sphere_case(method: LineMethod) {
     let mesh = mesh::Mesh::load("builtin:sphere:100000").unwrap();
     let d = 4.0f32;
-    let img = render(&mesh, camera(&format!("0,0,{d}")), &lines_only(method));
-    check(
-        &format!("sphere {method:?}"),
-        &img,
-        &[focal() / (d * d - 1.0).sqrt()],
-    );
+    for (at, img) in render(&mesh, camera(&format!("0,0,{d}")), &lines_only(method)) {
+        check(
+            &format!("sphere {method:?}{at}"),
+            &img,
+            &[focal() / (d * d - 1.0).sqrt()],
+        );
+    }
 }
 
 fn torus_case(method: LineMethod) {
     let mesh = mesh::Mesh::load("builtin:torus:100000").unwrap();
     let (big, small, h) = (1.0f32, 0.4f32, 4.0f32);
     // Bounds centre is the torus centre; the camera looks straight down the axis.
-    let img = render(&mesh, camera(&format!("0,90,{h}")), &lines_only(method));
+    let images = render(&mesh, camera(&format!("0,90,{h}")), &lines_only(method));
     let phi = big.atan2(h);
     let a = (small / (h * h + big * big).sqrt()).asin();
     let radii: Vec<f32> = [phi + a, phi + std::f32::consts::PI - a]
         .iter()
         .map(|&v| focal() * (big + small * v.cos()) / (h - small * v.sin()))
         .collect();
-    check(&format!("torus {method:?}"), &img, &radii);
+    for (at, img) in images {
+        check(&format!("torus {method:?}{at}"), &img, &radii);
+    }
 }
 
 fn bump_case(method: LineMethod) {
@@ -124,9 +137,10 @@ fn bump_case(method: LineMethod) {
     // The camera orbits the bounds' centre, at z = height / 2 above the plate.
     let d = 3.0f32;
     let h = d + height / 2.0;
-    let img = render(&mesh, camera(&format!("0,0,{d}")), &lines_only(method));
     let r = focal() * sigma / (h - height * (-0.5f32).exp());
-    check(&format!("bump {method:?}"), &img, &[r]);
+    for (at, img) in render(&mesh, camera(&format!("0,0,{d}")), &lines_only(method)) {
+        check(&format!("bump {method:?}{at}"), &img, &[r]);
+    }
 }
 
 #[test]
@@ -166,14 +180,16 @@ fn segments_bump_has_a_suggestive_contour_at_sigma() {
 fn report_method_finds_the_sphere_contour() {
     let mesh = mesh::Mesh::load("builtin:sphere:100000").unwrap();
     let d = 4.0f32;
-    let img = render(
+    let images = render(
         &mesh,
         camera(&format!("0,0,{d}")),
         &lines_only(LineMethod::Report),
     );
-    let (p, r, n) = score(&img, &[focal() / (d * d - 1.0).sqrt()]);
-    println!("sphere Report: {n} line pixels, precision {p:.3}, recall {r:.3}");
-    assert!(p >= 0.9 && r >= 0.9, "precision {p}, recall {r}");
+    for (at, img) in images {
+        let (p, r, n) = score(&img, &[focal() / (d * d - 1.0).sqrt()]);
+        println!("sphere Report{at}: {n} line pixels, precision {p:.3}, recall {r:.3}");
+        assert!(p >= 0.9 && r >= 0.9, "{at}: precision {p}, recall {r}");
+    }
 }
 
 /// Hidden lines: with `lines.hidden`, the torus's far contour (behind the near tube) shows
@@ -183,9 +199,9 @@ fn hidden_lines_are_drawn_faintly_when_asked() {
     let mesh = mesh::Mesh::load("builtin:torus:40000").unwrap();
     let cam = camera("0,20,4");
     let mut style = lines_only(LineMethod::Segments);
-    let plain = render(&mesh, cam, &style);
+    let plain = render(&mesh, cam, &style).remove(0).1;
     style.lines.hidden = true;
-    let hidden = render(&mesh, cam, &style);
+    let hidden = render(&mesh, cam, &style).remove(0).1;
     let faint = |img: &RgbaImage| {
         img.pixels
             .chunks_exact(4)

@@ -7,7 +7,7 @@
 
 mod common;
 
-use common::{compare_with_reference, lit, render, shared_model, with_gpu, Tolerance};
+use common::{compare_with_reference, lit, render, render_samples, shared_model, with_gpu, Tolerance};
 use toonvk::style::{builtin, BUILTIN_STYLES};
 use toonvk::Camera;
 
@@ -85,5 +85,38 @@ fn line_drawings_of_real_models() {
         let camera = Camera::parse(cam).unwrap();
         let img = with_gpu(|gpu| render(gpu, &mesh, camera, &builtin("ink").unwrap(), (400, 400)));
         compare_with_reference(&format!("lines-{name}"), &img, TOL);
+    }
+}
+
+/// Every built-in style at the device's default sample count (1 on CPU devices such as
+/// lavapipe, 4 on GPUs), against references made at that count; the FLIP difference from
+/// the 4× references is printed: what the CPU default gives up for its speed.
+#[test]
+fn default_model_at_the_default_sample_count() {
+    let mesh = mesh::Mesh::load(mesh::DEFAULT_MODEL).unwrap();
+    let (samples, images) = with_gpu(|gpu| {
+        let samples = gpu.device.info().msaa_samples;
+        let images: Vec<_> = BUILTIN_STYLES
+            .iter()
+            .map(|&name| {
+                let style = builtin(name).unwrap();
+                let img = render_samples(gpu, &mesh, Camera::default(), &style, SIZE, samples);
+                (name, img)
+            })
+            .collect();
+        (samples.as_raw(), images)
+    });
+    for (name, img) in images {
+        let four = format!("default_model-{name}");
+        if samples == 4 {
+            compare_with_reference(&four, &img, TOL);
+            continue;
+        }
+        let reference = common::reference_dir().join(format!("{four}.png"));
+        if let Ok(r) = toonvk::RgbaImage::load_png(&reference) {
+            let (mean, p99, _) = common::flip(&r, &img);
+            println!("{name}: {samples} sample(s) against 4 samples: FLIP mean {mean:.5}, p99 {p99:.5}");
+        }
+        compare_with_reference(&format!("{four}-msaa{samples}"), &img, TOL);
     }
 }

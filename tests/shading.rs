@@ -165,13 +165,26 @@ fn terminator_rim_lies_where_n_dot_l_is_below_0_16() {
     off = lit(off, "dir:1,0,-0.3");
     on = lit(on, "dir:1,0,-0.3");
     let l = -Vec3::new(1.0, 0.0, -0.3).normalize();
-    let (a, b) = with_gpu(|gpu| {
-        let s1 = vk::SampleCountFlags::TYPE_1;
-        (
-            render_samples(gpu, &mesh, camera(), &off, (SIZE, SIZE), s1),
-            render_samples(gpu, &mesh, camera(), &on, (SIZE, SIZE), s1),
-        )
+    // At every sample count: MSAA changes only pixels on a polygon's edge, and the
+    // comparison is of whole pictures with and without the rim.
+    let pairs = with_gpu(|gpu| {
+        common::sample_counts(gpu)
+            .into_iter()
+            .map(|s| {
+                (
+                    s.as_raw(),
+                    render_samples(gpu, &mesh, camera(), &off, (SIZE, SIZE), s),
+                    render_samples(gpu, &mesh, camera(), &on, (SIZE, SIZE), s),
+                )
+            })
+            .collect::<Vec<_>>()
     });
+    for (samples, a, b) in pairs {
+        terminator_agrees(samples, &a, &b, l);
+    }
+}
+
+fn terminator_agrees(samples: u32, a: &RgbaImage, b: &RgbaImage, l: Vec3) {
     let (mut expected, mut actual) = (Vec::new(), Vec::new());
     for y in 0..SIZE {
         for x in 0..SIZE {
@@ -189,10 +202,10 @@ fn terminator_rim_lies_where_n_dot_l_is_below_0_16() {
         }
     }
     let (recall, precision) = agreement(&expected, &actual);
-    println!("terminator rim: recall {recall:.3}, precision {precision:.3}");
+    println!("terminator rim, {samples} sample(s): recall {recall:.3}, precision {precision:.3}");
     assert!(
         recall >= 0.95 && precision >= 0.95,
-        "recall {recall}, precision {precision}"
+        "{samples} sample(s): recall {recall}, precision {precision}"
     );
 }
 

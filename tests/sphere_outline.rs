@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::{classify, lit, render, with_gpu, Class};
+use common::{classify, lit, render_samples, sample_counts, with_gpu, Class};
 use toonvk::{Camera, Style};
 
 const SIZE: u32 = 512;
@@ -62,32 +62,42 @@ fn outline_radius_matches_the_analytic_silhouette() {
     let mesh = sphere();
     let style = Style::report();
     let w = style.outline.width;
-    let img = with_gpu(|gpu| {
-        render(
-            gpu,
-            &mesh,
-            camera(),
-            &lit(style.clone(), "dir:0,0,-1"),
-            (SIZE, SIZE),
-        )
-    });
+    for (samples, img) in renders(&mesh, &lit(style.clone(), "dir:0,0,-1")) {
+        check_outline(samples, w, &img);
+    }
+}
+
+/// The sphere at each sample count of 1 and 4 the device has.
+fn renders(mesh: &mesh::Mesh, style: &Style) -> Vec<(u32, toonvk::RgbaImage)> {
+    with_gpu(|gpu| {
+        sample_counts(gpu)
+            .into_iter()
+            .map(|s| {
+                let img = render_samples(gpu, mesh, camera(), style, (SIZE, SIZE), s);
+                (s.as_raw(), img)
+            })
+            .collect()
+    })
+}
+
+fn check_outline(samples: u32, w: f32, img: &toonvk::RgbaImage) {
     let r = expected_radius();
     let tol = 1.5;
-    let e = edges(&img);
+    let e = edges(img);
     let worst_outer = e
         .iter()
         .map(|(o, _)| (o - (r + w / 2.0)).abs())
         .fold(0.0, f32::max);
     let worst_inner = e.iter().map(|(_, i)| (i - r).abs()).fold(0.0, f32::max);
-    println!("r = {r:.2} px; worst outer error {worst_outer:.2} px, worst surface error {worst_inner:.2} px");
+    println!("{samples} sample(s): r = {r:.2} px; worst outer error {worst_outer:.2} px, worst surface error {worst_inner:.2} px");
     assert!(
         worst_outer <= tol,
-        "outline edge off by {worst_outer} px (r + w/2 = {})",
+        "{samples} sample(s): outline edge off by {worst_outer} px (r + w/2 = {})",
         r + w / 2.0
     );
     assert!(
         worst_inner <= tol,
-        "surface edge off by {worst_inner} px (r = {r})"
+        "{samples} sample(s): surface edge off by {worst_inner} px (r = {r})"
     );
 }
 
@@ -96,24 +106,17 @@ fn without_outline_the_surface_ends_at_the_silhouette() {
     let mesh = sphere();
     let mut style = Style::report();
     style.outline.enabled = false;
-    let img = with_gpu(|gpu| {
-        render(
-            gpu,
-            &mesh,
-            camera(),
-            &lit(style.clone(), "dir:0,0,-1"),
-            (SIZE, SIZE),
-        )
-    });
-    let r = expected_radius();
-    let e = edges(&img);
-    let worst = e.iter().map(|(o, _)| (o - r).abs()).fold(0.0, f32::max);
-    println!("r = {r:.2} px; worst edge error {worst:.2} px");
-    assert!(worst <= 1.5, "silhouette off by {worst} px");
-    assert!(
-        img.pixels
-            .chunks_exact(4)
-            .all(|p| classify([p[0], p[1], p[2], p[3]]) != Class::Line),
-        "no outline pixels expected"
-    );
+    for (samples, img) in renders(&mesh, &lit(style.clone(), "dir:0,0,-1")) {
+        let r = expected_radius();
+        let e = edges(&img);
+        let worst = e.iter().map(|(o, _)| (o - r).abs()).fold(0.0, f32::max);
+        println!("{samples} sample(s): r = {r:.2} px; worst edge error {worst:.2} px");
+        assert!(worst <= 1.5, "{samples} sample(s): silhouette off by {worst} px");
+        assert!(
+            img.pixels
+                .chunks_exact(4)
+                .all(|p| classify([p[0], p[1], p[2], p[3]]) != Class::Line),
+            "no outline pixels expected"
+        );
+    }
 }

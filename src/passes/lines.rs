@@ -3,6 +3,12 @@
 //! pass expands every segment into a screen-aligned quad, depth-tested against the surface
 //! (which the model pass pushes back with a depth bias, as rtsc does).
 //!
+//! Extraction runs only when what it depends on changes (the mesh, the eye in object space,
+//! the line switches and thresholds); a frame that only moves the light, or redraws the same
+//! view, draws the segments already extracted. The segment buffer is sized from the mesh
+//! and grows when a view needs more (the shader counts past the end; the count is read
+//! back once the frame is done and the view is extracted again into a larger buffer).
+//!
 //! | GL (rtsc, the report)                               | Vulkan (this file)                              |
 //! |-----------------------------------------------------|-------------------------------------------------|
 //! | CPU loop over faces, `glBegin(GL_LINES)`            | `segments.comp`: one invocation per face, `atomicAdd` into a segment buffer |
@@ -12,16 +18,24 @@
 //! | `glDisable(GL_DEPTH_TEST)` (hidden lines pass)      | a second pipeline with the depth test off       |
 //! | `glDrawArrays(GL_LINES, 0, n)` with n from the CPU  | `vkCmdDrawIndirect`: the GPU wrote the count    |
 
+use std::collections::HashMap;
+use std::sync::Arc;
+
 use vk_core::compute::ComputePipeline;
+use vk_core::descriptors::DescriptorPool;
+use vk_core::device::Device;
 use vk_core::pipeline::{
-    BlendState, DepthBias, DepthState, Pipeline, PipelineDesc, PipelineLayout, RasterState,
+    BlendState, DepthBias, DepthState, Pipeline, PipelineDesc, RasterState, SpecConstant,
     VertexInput,
 };
 use vk_core::record::Recorder;
+use vk_core::shader::ShaderModule;
 use vk_core::vk;
 
-use super::TargetFormat;
+use super::append::{grown, AppendBuffer};
+use super::{PassContext, TargetFormat};
 use crate::gpu_mesh::GpuMesh;
+use crate::shaders;
 use crate::style::{LineMethod, Style};
 
 /// The model pass's depth bias while extracted lines are drawn (rtsc: glPolygonOffset(5, 30)).
@@ -31,9 +45,21 @@ pub const SURFACE_BIAS: DepthBias = DepthBias {
     clamp: 0.0,
 };
 
+/// Bytes per extracted segment: two vec4 (object-space end points with rtsc's fade).
+pub const SEGMENT_BYTES: u64 = 32;
+
 /// Whether `style` draws extracted segments (not the fragment band).
 pub fn uses_segments(style: &Style) -> bool {
     (style.lines.contours || style.lines.suggestive) && style.lines.method != LineMethod::Band
+}
+
+/// The first capacity of a mesh's segment buffer: contours and suggestive contours are
+/// curves, so a view crosses about √faces of the faces; 64 √faces leaves room for noisy
+/// meshes, and the buffer grows when a view needs more. At most 4 per face (the report's
+/// method emits up to three contour edges and one suggestive segment per face).
+pub fn initial_capacity(faces: u32) -> u32 {
+    let estimate = (64.0 * (faces as f64).sqrt()) as u32;
+    estimate.max(4096).min(4 * faces.max(1))
 }
 
 /// The segment pipeline's state; `hidden` draws through the surface.
@@ -62,68 +88,302 @@ pub fn pipeline_desc(target: TargetFormat, hidden: bool) -> PipelineDesc {
             write: false,
             compare: vk::CompareOp::LESS_OR_EQUAL,
         },
-        blend: BlendState { alpha_blend: true },
+        blend: BlendState {
+            alpha_blend: true,
+            color_writes: true,
+        },
         dynamic: vec![],
         samples: target.samples,
         color_format: target.color,
         depth_format: target.depth,
+        specialization: vec![],
     }
 }
 
-/// Records the extraction (outside rendering): reset the draw command, run the compute
-/// shader over the faces, and make its writes visible to the draw.
-pub fn extract(
-    rec: &Recorder<'_>,
-    compute: &ComputePipeline,
-    layout: &PipelineLayout,
-    frame_set: vk::DescriptorSet,
-    mesh: &GpuMesh,
-) {
-    let lines = &mesh.lines;
-    // The previous frame's draw may still read these buffers (write-after-read).
-    rec.memory_barrier(
-        vk::PipelineStageFlags2::VERTEX_SHADER | vk::PipelineStageFlags2::DRAW_INDIRECT,
-        vk::AccessFlags2::NONE,
-        vk::PipelineStageFlags2::COPY | vk::PipelineStageFlags2::COMPUTE_SHADER,
-        vk::AccessFlags2::NONE,
-    );
-    let header: Vec<u8> = [6u32, 0, 0, 0, lines.faces, lines.capacity]
-        .iter()
-        .flat_map(|x| x.to_le_bytes())
-        .collect();
-    rec.update_buffer(&lines.draw, 0, &header);
-    rec.memory_barrier(
-        vk::PipelineStageFlags2::COPY,
-        vk::AccessFlags2::TRANSFER_WRITE,
-        vk::PipelineStageFlags2::COMPUTE_SHADER,
-        vk::AccessFlags2::SHADER_STORAGE_READ | vk::AccessFlags2::SHADER_STORAGE_WRITE,
-    );
-    rec.bind_compute_pipeline(compute);
-    rec.bind_compute_descriptor_set(layout, 0, frame_set);
-    rec.bind_compute_descriptor_set(layout, 1, lines.set);
-    rec.dispatch(lines.faces.div_ceil(64));
-    rec.memory_barrier(
-        vk::PipelineStageFlags2::COMPUTE_SHADER,
-        vk::AccessFlags2::SHADER_STORAGE_WRITE,
-        vk::PipelineStageFlags2::VERTEX_SHADER | vk::PipelineStageFlags2::DRAW_INDIRECT,
-        vk::AccessFlags2::SHADER_STORAGE_READ | vk::AccessFlags2::INDIRECT_COMMAND_READ,
-    );
+/// Which extraction shader, and which lines it looks for (its specialization constants).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct ExtractVariant {
+    /// `report` (per-face n·v against the neighbours) or `segments` (exact zero crossings).
+    pub report: bool,
+    /// `CONTOURS`.
+    pub contours: bool,
+    /// `SUGGESTIVE`.
+    pub suggestive: bool,
 }
 
-/// Draws the extracted segments (inside rendering, after the model pass): hidden ones
-/// first if asked for, then the visible ones.
-pub fn draw(
-    rec: &Recorder<'_>,
-    visible: &Pipeline,
-    hidden: Option<&Pipeline>,
-    layout: &PipelineLayout,
-    frame_set: vk::DescriptorSet,
-    mesh: &GpuMesh,
-) {
-    for pipeline in hidden.into_iter().chain(std::iter::once(visible)) {
-        rec.bind_pipeline(pipeline);
-        rec.bind_descriptor_set(layout, 0, frame_set);
-        rec.bind_descriptor_set(layout, 1, mesh.lines.set);
-        rec.draw_indirect(&mesh.lines.draw);
+impl ExtractVariant {
+    /// The constants of `line_variant.glsl`.
+    pub fn constants(&self) -> Vec<SpecConstant> {
+        vec![
+            SpecConstant {
+                id: 0,
+                name: "CONTOURS",
+                value: self.contours as u32,
+            },
+            SpecConstant {
+                id: 1,
+                name: "SUGGESTIVE",
+                value: self.suggestive as u32,
+            },
+        ]
+    }
+}
+
+/// What extraction depends on: when it is unchanged, the segments already in the buffer
+/// are right for this frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct ExtractKey {
+    variant: ExtractVariant,
+    eye: [f32; 3],
+    tests: [f32; 3],
+}
+
+/// The line pass's plan for one frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LinePlan {
+    /// The extraction pipeline.
+    pub variant: ExtractVariant,
+    /// Whether this frame extracts (else it draws what an earlier frame extracted).
+    pub extract: bool,
+    /// Whether hidden lines are drawn too.
+    pub hidden: bool,
+}
+
+/// The buffers of GPU line extraction for one mesh.
+struct LineBuffers {
+    mesh: u64,
+    faces: u32,
+    /// Segments; the header is a `VkDrawIndirectCommand` (6 vertices, one instance per
+    /// segment), then the face count and the capacity.
+    list: AppendBuffer,
+    extracted: Option<ExtractKey>,
+    set: vk::DescriptorSet,
+    // After `set`: the pool frees it.
+    _pool: DescriptorPool,
+}
+
+impl LineBuffers {
+    fn new(
+        cx: &PassContext<'_>,
+        mesh: &GpuMesh,
+        frames: usize,
+        capacity: u32,
+    ) -> crate::Result<Self> {
+        // instance_count (offset 4) counts every segment found, kept or not.
+        let list = AppendBuffer::new(
+            cx.device,
+            "segments",
+            capacity,
+            SEGMENT_BYTES,
+            vk::BufferUsageFlags::empty(),
+            32,
+            4,
+            frames,
+        )?;
+        let (pool, set) = super::mesh_set(
+            cx,
+            mesh,
+            [&list.items, &list.header],
+        )?;
+        log::info!(
+            "line buffers for '{}': {capacity} segments ({:.1} KiB)",
+            mesh.name,
+            (capacity as u64 * SEGMENT_BYTES) as f64 / 1024.0
+        );
+        Ok(Self {
+            mesh: mesh.uid,
+            faces: mesh.triangles as u32,
+            list,
+            extracted: None,
+            set,
+            _pool: pool,
+        })
+    }
+}
+
+/// The line pass: extraction and drawing pipelines, and the current mesh's line buffers.
+pub struct LinePass {
+    /// Overrides [`initial_capacity`] (tests of the growth path).
+    pub first_capacity: Option<u32>,
+    compute: HashMap<ExtractVariant, ComputePipeline>,
+    visible: Option<Pipeline>,
+    hidden: Option<Pipeline>,
+    buffers: Option<LineBuffers>,
+    frames: usize,
+    segments_shader: ShaderModule,
+    report_shader: ShaderModule,
+    vertex: ShaderModule,
+    fragment: ShaderModule,
+    hidden_fragment: ShaderModule,
+    device: Arc<Device>,
+}
+
+impl LinePass {
+    /// Loads the shaders, for `frames` frames in flight.
+    pub fn new(device: &Arc<Device>, frames: usize) -> crate::Result<Self> {
+        Ok(Self {
+            first_capacity: None,
+            compute: HashMap::new(),
+            visible: None,
+            hidden: None,
+            buffers: None,
+            frames,
+            segments_shader: ShaderModule::new(device, shaders::SEGMENTS_COMP)?,
+            report_shader: ShaderModule::new(device, shaders::REPORT_LINES_COMP)?,
+            vertex: ShaderModule::new(device, shaders::SEGMENTS_VERT)?,
+            fragment: ShaderModule::new(device, shaders::SEGMENTS_FRAG)?,
+            hidden_fragment: ShaderModule::new(device, shaders::SEGMENTS_HIDDEN_FRAG)?,
+            device: device.clone(),
+        })
+    }
+
+    /// Plans frame `slot`: builds the pipelines and buffers the style needs, grows the
+    /// segment buffer if the slot's last extraction ran out of room, and decides whether to
+    /// extract. The caller has waited for the slot's previous frame. `eye` is the camera in
+    /// object space, `tests` the threshold uniforms (`frame.line_tests`).
+    pub fn prepare(
+        &mut self,
+        cx: &PassContext<'_>,
+        slot: usize,
+        mesh: &GpuMesh,
+        style: &Style,
+        eye: [f32; 3],
+        tests: [f32; 3],
+    ) -> crate::Result<Option<LinePlan>> {
+        if !uses_segments(style) {
+            return Ok(None);
+        }
+        let variant = ExtractVariant {
+            report: style.lines.method == LineMethod::Report,
+            contours: style.lines.contours,
+            suggestive: style.lines.suggestive,
+        };
+        if !self.compute.contains_key(&variant) {
+            let shader = if variant.report {
+                &self.report_shader
+            } else {
+                &self.segments_shader
+            };
+            let pipeline =
+                ComputePipeline::new(cx.device, &cx.layouts.lines, shader, &variant.constants())?;
+            self.compute.insert(variant, pipeline);
+        }
+        let hidden = style.lines.hidden;
+        for (built, is_hidden, fragment) in [
+            (&mut self.visible, false, &self.fragment),
+            (&mut self.hidden, true, &self.hidden_fragment),
+        ] {
+            if built.is_none() && (!is_hidden || hidden) {
+                *built = Some(Pipeline::new(
+                    cx.device,
+                    &cx.layouts.lines,
+                    &pipeline_desc(cx.target, is_hidden),
+                    &self.vertex,
+                    Some(fragment),
+                )?);
+            }
+        }
+        let wanted = self.buffers.as_mut().and_then(|b| b.list.take_count(slot));
+        let stale_mesh = self.buffers.as_ref().map(|b| b.mesh) != Some(mesh.uid);
+        let capacity = self.capacity();
+        if stale_mesh || wanted.is_some_and(|n| n > capacity) {
+            // Frames in flight may still read the old buffers.
+            self.device.wait_idle()?;
+            let capacity = match wanted {
+                Some(n) if !stale_mesh => {
+                    log::info!("{n} segments did not fit in {capacity}: growing the line buffer");
+                    grown(n, 4 * mesh.triangles.max(1) as u32)
+                }
+                _ => self
+                    .first_capacity
+                    .unwrap_or_else(|| initial_capacity(mesh.triangles as u32)),
+            };
+            self.buffers = None;
+            self.buffers = Some(LineBuffers::new(cx, mesh, self.frames, capacity)?);
+        }
+        let buffers = self.buffers.as_mut().expect("made above");
+        let key = ExtractKey {
+            variant,
+            eye,
+            tests,
+        };
+        let extract = buffers.extracted != Some(key);
+        if extract {
+            buffers.extracted = Some(key);
+            buffers.list.will_count(slot);
+        }
+        Ok(Some(LinePlan {
+            variant,
+            extract,
+            hidden,
+        }))
+    }
+
+    /// After frame `slot` has completed: whether its extraction ran out of room (the next
+    /// [`LinePass::prepare`] grows the buffer and extracts again).
+    pub fn overflowed(&mut self, slot: usize) -> bool {
+        let Some(b) = self.buffers.as_mut() else {
+            return false;
+        };
+        match b.list.take_count(slot) {
+            Some(n) if n > b.list.capacity => {
+                b.extracted = None;
+                // Kept for the next prepare, which grows the buffer.
+                b.list.will_count(slot);
+                true
+            }
+            _ => false,
+        }
+    }
+
+    /// Segment capacity of the current buffers (0 before the first extraction).
+    pub fn capacity(&self) -> u32 {
+        self.buffers.as_ref().map_or(0, |b| b.list.capacity)
+    }
+
+    /// The drawing pipelines built so far.
+    pub fn pipelines(&self) -> impl Iterator<Item = &Pipeline> {
+        self.hidden.iter().chain(self.visible.iter())
+    }
+
+    /// How many extraction pipelines were built.
+    pub fn compute_pipelines(&self) -> usize {
+        self.compute.len()
+    }
+
+    /// Records the extraction (outside rendering) if `plan` asks for it: reset the draw
+    /// command, run the compute shader over the faces, copy the count for the host, and
+    /// make the writes visible to the draw.
+    pub fn extract(&self, rec: &Recorder<'_>, plan: &LinePlan, slot: usize, frame_set: vk::DescriptorSet, layouts: &super::Layouts) {
+        if !plan.extract {
+            return;
+        }
+        let b = self.buffers.as_ref().expect("prepared");
+        b.list
+            .record_reset(rec, &[6, 0, 0, 0, b.faces, b.list.capacity]);
+        rec.bind_compute_pipeline(&self.compute[&plan.variant]);
+        rec.bind_compute_descriptor_set(&layouts.lines, 0, frame_set);
+        rec.bind_compute_descriptor_set(&layouts.lines, 1, b.set);
+        rec.dispatch(b.faces.div_ceil(64));
+        b.list.record_done(
+            rec,
+            slot,
+            vk::PipelineStageFlags2::VERTEX_SHADER,
+            vk::AccessFlags2::SHADER_STORAGE_READ,
+        );
+    }
+
+    /// Draws the extracted segments (inside rendering, after the model pass): hidden ones
+    /// first if asked for, then the visible ones.
+    pub fn draw(&self, rec: &Recorder<'_>, plan: &LinePlan, frame_set: vk::DescriptorSet, layouts: &super::Layouts) {
+        let b = self.buffers.as_ref().expect("prepared");
+        let hidden = if plan.hidden { self.hidden.as_ref() } else { None };
+        let visible = self.visible.as_ref().expect("prepared");
+        for pipeline in hidden.into_iter().chain(std::iter::once(visible)) {
+            rec.bind_pipeline(pipeline);
+            rec.bind_descriptor_set(&layouts.lines, 0, frame_set);
+            rec.bind_descriptor_set(&layouts.lines, 1, b.set);
+            rec.draw_indirect(&b.list.header);
+        }
     }
 }

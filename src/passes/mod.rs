@@ -1,17 +1,62 @@
-//! The render passes, in drawing order. Each file holds one pass: its pipeline state as
-//! data and the commands it records, with the GL 3 calls it replaces.
+//! The render passes, in drawing order. Each module owns its pass: the pipelines (built
+//! lazily, one per variant the styles drawn so far need), their state as data, and the
+//! commands the pass records, with the GL 3 calls it replaces. The renderer
+//! (`renderer.rs`) only orders them.
 //!
-//! 1. [`outline`]: back faces as wide black lines (the report's outline render loop)
+//! 1. [`lines`] (extraction): a compute pass before rendering finds contour segments
 //! 2. [`model`]: the lit, cel-banded model (the report's model render loop), with the
 //!    band-method lines
-//! 3. [`lines`]: lines extracted per face in a compute shader, drawn as quads
+//! 3. [`outline`]: back faces as wide black lines (the report's outline render loop), drawn
+//!    after the model so that hidden outline fragments fail the depth test before shading
+//! 4. [`lines`] (drawing): the extracted segments as quads
 
+pub mod append;
+pub mod floor;
+pub mod layouts;
 pub mod lines;
 pub mod model;
 pub mod outline;
 
+use std::sync::Arc;
+
+use vk_core::device::Device;
 use vk_core::pipeline::{VertexAttribute, VertexInput};
 use vk_core::vk;
+
+pub use layouts::Layouts;
+
+/// A descriptor set of the line layout for `mesh`: its vertices, surface stream and
+/// indices, `outputs` (what a compute pass appends to, and its header) and the face
+/// adjacency, at bindings 0–5 as `glsl/line_buffers.glsl` declares them.
+pub fn mesh_set(
+    cx: &PassContext<'_>,
+    mesh: &crate::gpu_mesh::GpuMesh,
+    outputs: [&vk_core::buffer::Buffer; 2],
+) -> crate::Result<(vk_core::descriptors::DescriptorPool, vk::DescriptorSet)> {
+    let pool = vk_core::descriptors::DescriptorPool::new(
+        cx.device,
+        1,
+        &[vk::DescriptorPoolSize {
+            ty: vk::DescriptorType::STORAGE_BUFFER,
+            descriptor_count: 6,
+        }],
+    )?;
+    let set = pool.allocate(&cx.layouts.line_set)?;
+    for (b, buf) in [
+        &mesh.vertices,
+        &mesh.surface,
+        &mesh.indices,
+        outputs[0],
+        outputs[1],
+        &mesh.adjacency,
+    ]
+    .iter()
+    .enumerate()
+    {
+        pool.write_storage_buffer(set, b as u32, buf.raw());
+    }
+    Ok((pool, set))
+}
 
 /// Formats and sample count of the target the pipelines draw into.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -22,6 +67,17 @@ pub struct TargetFormat {
     pub depth: vk::Format,
     /// MSAA samples.
     pub samples: vk::SampleCountFlags,
+}
+
+/// What a pass needs to build its pipelines.
+#[derive(Clone, Copy)]
+pub struct PassContext<'a> {
+    /// The device.
+    pub device: &'a Arc<Device>,
+    /// The shared set and pipeline layouts.
+    pub layouts: &'a Layouts,
+    /// The target's formats and samples.
+    pub target: TargetFormat,
 }
 
 /// The vertex streams; `locations` picks which attributes a pass's vertex shader reads.

@@ -18,7 +18,7 @@ pub use overrides::{apply_set, load_style};
 use crate::light::Light;
 
 /// How the lit colour is computed.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum ShadingModel {
     /// The report: ambient + diffuse + Blinn-Phong specular (+ terminator rim), banded.
@@ -34,7 +34,7 @@ pub enum ShadingModel {
 }
 
 /// How normals are interpolated across a triangle.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Interpolation {
     /// Per fragment (smooth).
@@ -45,7 +45,7 @@ pub enum Interpolation {
 }
 
 /// How lighting is quantised into bands.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum BandMode {
     /// `count` levels spread evenly from the clamp's low to its high value.
@@ -55,7 +55,7 @@ pub enum BandMode {
 }
 
 /// Where a texture palette comes from.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum PaletteMode {
     /// No palette.
@@ -236,7 +236,7 @@ pub struct Outline {
 }
 
 /// How view-dependent lines are drawn.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum LineMethod {
     /// A band around each zero set in the model pass's fragment shader, normalised by
@@ -250,17 +250,22 @@ pub enum LineMethod {
 }
 
 /// How the outline is drawn.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum OutlineMethod {
-    /// The report's: back faces as wide lines.
+    /// The report's: every back face as wide lines.
     Lines,
+    /// The report's wide lines, drawn only for the back faces within three faces of a
+    /// front face (found per view by a compute pass): a subset of `lines` that looks
+    /// almost the same (FLIP mean 0.00001–0.008 on the reference scenes) at a quarter of
+    /// its cost.
+    Silhouette,
     /// An inverted hull: back faces pushed out along smoothed normals, filled.
     Hull,
 }
 
 /// Whether the outline width is in pixels or in model units.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum WidthMode {
     /// Constant on screen at any distance.
@@ -320,6 +325,9 @@ impl Default for Lines {
 pub struct Passes {
     /// The model pass (default true).
     pub model: bool,
+    /// Samples per pixel of the passes' target, 1 to 64 (a power of two the device
+    /// supports); 0 (the default) takes the device's default: 4 on GPUs, 1 on CPU devices.
+    pub msaa: u32,
 }
 
 /// All parameters of a picture apart from the camera.
@@ -492,7 +500,10 @@ impl Default for Outline {
 
 impl Default for Passes {
     fn default() -> Self {
-        Self { model: true }
+        Self {
+            model: true,
+            msaa: 0,
+        }
     }
 }
 
@@ -576,6 +587,13 @@ impl Style {
                 range(key, v, 0.0, 16.0)?;
             }
             Ok(())
+        }
+        if self.passes.msaa != 0 && !(self.passes.msaa.is_power_of_two() && self.passes.msaa <= 64)
+        {
+            return Err(format!(
+                "passes.msaa = {}: allowed 0 (the device's default), 1, 2, 4, 8, 16, 32, 64",
+                self.passes.msaa
+            ));
         }
         if self.bands.count > 64 {
             return Err(format!(

@@ -44,7 +44,8 @@ pub fn with_gpu<T>(f: impl FnOnce(&Gpu) -> T) -> T {
     out
 }
 
-/// Renders `mesh` headless with 4× MSAA.
+/// Renders `mesh` headless with 4× MSAA (the quality the reference images keep, whatever
+/// the device's default).
 pub fn render(
     gpu: &Gpu,
     mesh: &mesh::Mesh,
@@ -52,14 +53,7 @@ pub fn render(
     style: &Style,
     size: (u32, u32),
 ) -> RgbaImage {
-    render_samples(
-        gpu,
-        mesh,
-        camera,
-        style,
-        size,
-        gpu.device.info().msaa_samples,
-    )
+    render_samples(gpu, mesh, camera, style, size, vk::SampleCountFlags::TYPE_4)
 }
 
 /// Renders `mesh` headless with the given MSAA sample count.
@@ -81,6 +75,14 @@ pub fn render_samples(
         .expect("headless target")
         .render(&scene)
         .expect("render")
+}
+
+/// The sample counts the analytic tests run at: 1 and 4, where the device supports them.
+pub fn sample_counts(gpu: &Gpu) -> Vec<vk::SampleCountFlags> {
+    [vk::SampleCountFlags::TYPE_1, vk::SampleCountFlags::TYPE_4]
+        .into_iter()
+        .filter(|s| gpu.device.supports_samples(*s))
+        .collect()
 }
 
 /// `style` with its lights replaced by one light.

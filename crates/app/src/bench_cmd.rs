@@ -1,24 +1,260 @@
-//! `toonvk bench`: GPU frame times (timestamp queries) of the model pass alone, the
-//! report's outline, and each line method, on one model, in one run.
+//! `toonvk bench`: what a frame costs, pass by pass, in one run: GPU time per pass
+//! (timestamps), CPU time to plan and record, wall-clock frame time and frame rate, medians
+//! and 95th percentiles, host and device memory; `--floor` adds the cheapest frame of the
+//! same mesh (one depth-only draw) and prints every configuration as a multiple of it;
+//! `--scale` repeats the report's frame on generated models from 1k to 1M triangles.
 
-use anyhow::Result;
+use std::time::{Duration, Instant};
+
+use anyhow::{Context, Result};
+use serde_json::{json, Value};
 use toonvk::gpu_mesh::GpuMesh;
-use toonvk::headless::Headless;
-use toonvk::style::{builtin, LineMethod, Style};
+use toonvk::headless::{sample_count, Headless};
+use toonvk::renderer::{Timing, PASS_NAMES};
+use toonvk::style::{LineMethod, Style};
 use toonvk::{Camera, Gpu, GpuOptions, Scene};
-use vk_core::device::DeviceChoice;
+use vk_core::device::{Device, DeviceChoice};
+use vk_core::query::TimestampQueries;
 use vk_core::validation::ValidationMessage;
 
 use crate::cli::BenchArgs;
+use crate::heap;
 
-fn median(v: &mut [f64]) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
+/// Median and 95th percentile of a sample.
+#[derive(Clone, Copy, Debug)]
+struct Stats {
+    median: f64,
+    p95: f64,
+}
+
+impl Stats {
+    fn of(v: &[f64]) -> Self {
+        let mut s = v.to_vec();
+        s.sort_by(f64::total_cmp);
+        let at = |q: f64| s[((q * s.len() as f64).ceil() as usize).clamp(1, s.len()) - 1];
+        Self {
+            median: at(0.5),
+            p95: at(0.95),
+        }
+    }
+
+    fn json(&self) -> Value {
+        json!({ "median": self.median, "p95": self.p95 })
+    }
+}
+
+/// One configuration's measurements.
+struct Measured {
+    name: String,
+    gpu: Stats,
+    cpu: Stats,
+    wall: Stats,
+    passes: Vec<(&'static str, f64)>,
+}
+
+impl Measured {
+    fn fps(&self) -> f64 {
+        1000.0 / self.wall.median
+    }
+}
+
+fn ms(d: Duration) -> f64 {
+    d.as_secs_f64() * 1e3
+}
+
+const MIB: f64 = 1024.0 * 1024.0;
+
+/// Draws `scene` `frames` times after two warm-up frames (which also build the pipelines),
+/// timing whole frames; then `frames` more with rendering split between passes, for the
+/// time of each pass. The camera turns 1° about the model every frame, as while orbiting
+/// in the viewer, so view-dependent work (line extraction, the silhouette search) runs
+/// every frame.
+fn measure(
+    headless: &mut Headless,
+    queries: &TimestampQueries,
+    scene: &Scene<'_>,
+    name: &str,
+    frames: usize,
+    floor: bool,
+) -> Result<Measured> {
+    let mut gpu = Vec::with_capacity(frames);
+    let mut cpu = Vec::with_capacity(frames);
+    let mut wall = Vec::with_capacity(frames);
+    let mut passes = vec![Vec::with_capacity(frames); PASS_NAMES.len()];
+    let draw = |headless: &mut Headless, per_pass, i: usize| {
+        let timing = Some(Timing { queries, per_pass });
+        let mut scene = *scene;
+        scene.camera.yaw_deg += i as f32;
+        if floor {
+            headless.draw_floor(&scene, timing)
+        } else {
+            headless.draw(&scene, timing)
+        }
+    };
+    for i in 0..frames + 2 {
+        let start = Instant::now();
+        let recorded = draw(headless, false, i)?;
+        let elapsed = start.elapsed();
+        let t = queries.results_ns()?;
+        if i < 2 {
+            continue;
+        }
+        gpu.push((t[PASS_NAMES.len()] - t[0]) / 1e6);
+        cpu.push(ms(recorded));
+        wall.push(ms(elapsed));
+    }
+    for i in 0..frames {
+        draw(headless, true, i)?;
+        let t = queries.results_ns()?;
+        for (p, times) in passes.iter_mut().enumerate() {
+            times.push((t[p + 1] - t[p]) / 1e6);
+        }
+    }
+    Ok(Measured {
+        name: name.to_owned(),
+        gpu: Stats::of(&gpu),
+        cpu: Stats::of(&cpu),
+        wall: Stats::of(&wall),
+        passes: PASS_NAMES
+            .iter()
+            .zip(&passes)
+            .map(|(n, t)| (*n, Stats::of(t).median))
+            .collect(),
+    })
+}
+
+/// The configurations measured, from the base style.
+fn configurations(base: &Style) -> Vec<(String, Style)> {
+    let model_only = {
+        let mut s = base.clone();
+        s.outline.enabled = false;
+        s.lines.contours = false;
+        s.lines.suggestive = false;
+        s
+    };
+    let outline = |method| {
+        let mut s = model_only.clone();
+        s.outline.enabled = true;
+        s.outline.method = method;
+        s
+    };
+    let with_lines = |method: LineMethod| {
+        let mut s = outline(base.outline.method);
+        s.lines.contours = true;
+        s.lines.suggestive = true;
+        s.lines.method = method;
+        s
+    };
+    use toonvk::style::OutlineMethod::{Hull, Lines, Silhouette};
+    vec![
+        ("model pass only".into(), model_only.clone()),
+        ("model + outline (silhouette lines)".into(), outline(Silhouette)),
+        ("model + outline (all back-face lines)".into(), outline(Lines)),
+        ("model + outline (inverted hull)".into(), outline(Hull)),
+        ("model + outline + band lines".into(), with_lines(LineMethod::Band)),
+        (
+            "model + outline + segment lines".into(),
+            with_lines(LineMethod::Segments),
+        ),
+        (
+            "model + outline + report lines".into(),
+            with_lines(LineMethod::Report),
+        ),
+    ]
+}
+
+fn print_row(m: &Measured, base: f64, floor: Option<f64>) {
+    let passes: Vec<String> = m
+        .passes
+        .iter()
+        .filter(|(_, t)| *t >= 0.005)
+        .map(|(n, t)| format!("{n} {t:.2}"))
+        .collect();
+    let vs_floor = floor
+        .map(|f| format!("  x{:.2} of the floor", m.gpu.median / f))
+        .unwrap_or_default();
+    println!(
+        "  {:<38} GPU {:8.2} ms (p95 {:8.2})  CPU {:6.3} ms (p95 {:6.3})  {:7.1} fps  x{:.2} of the model pass{vs_floor}",
+        m.name,
+        m.gpu.median,
+        m.gpu.p95,
+        m.cpu.median,
+        m.cpu.p95,
+        m.fps(),
+        m.gpu.median / base
+    );
+    if !passes.is_empty() {
+        println!("  {:<38} per pass (split rendering, ms): {}", "", passes.join(", "));
+    }
+}
+
+fn measured_json(m: &Measured, base: f64, floor: Option<f64>) -> Value {
+    json!({
+        "config": m.name,
+        "gpu_ms": m.gpu.json(),
+        "cpu_ms": m.cpu.json(),
+        "wall_ms": m.wall.json(),
+        "fps": m.fps(),
+        "passes_split_ms": m.passes.iter().map(|(n, t)| (n.to_string(), json!(t))).collect::<serde_json::Map<_, _>>(),
+        "ratio_to_model_pass": m.gpu.median / base,
+        "ratio_to_floor": floor.map(|f| m.gpu.median / f),
+    })
+}
+
+/// GPU memory now, and the allocations of at least 1 MiB by name.
+fn device_memory(device: &Device) -> (u64, u64, Vec<(String, u64)>) {
+    let (allocated, reserved) = device.memory_in_use();
+    let mut big = device.big_allocations(1 << 20);
+    big.sort_by_key(|(_, size)| std::cmp::Reverse(*size));
+    (allocated, reserved, big)
+}
+
+/// Loads `model` and uploads it, timing both and the heap they used.
+fn load(device: &std::sync::Arc<Device>, model: &str, style: &Style) -> Result<(mesh::Mesh, GpuMesh, Value)> {
+    heap::reset_peak();
+    let before = heap::current();
+    let t = Instant::now();
+    let mesh = mesh::Mesh::load(model)?;
+    let load_ms = ms(t.elapsed());
+    let load_peak = heap::peak().saturating_sub(before);
+    heap::reset_peak();
+    let before = heap::current();
+    let t = Instant::now();
+    let gpu_mesh = GpuMesh::upload(device, &mesh, &style.texture)?;
+    let upload_ms = ms(t.elapsed());
+    let upload_peak = heap::peak().saturating_sub(before);
+    Ok((
+        mesh,
+        gpu_mesh,
+        json!({
+            "load_ms": load_ms,
+            "load_heap_peak_bytes": load_peak,
+            "upload_ms": upload_ms,
+            "upload_heap_peak_bytes": upload_peak,
+        }),
+    ))
 }
 
 /// Runs the benchmark; returns the validation messages.
 pub fn run(args: &BenchArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
-    let mesh = mesh::Mesh::load(&args.model)?;
+    let base_style = toonvk::load_style(&args.style).map_err(anyhow::Error::msg)?;
+    if let Some(path) = &args.json {
+        // Fail before measuring, not after, and leave no empty file behind: the folder
+        // must exist, and an existing file must be writable.
+        let parent = match path.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p,
+            _ => std::path::Path::new("."),
+        };
+        if !parent.is_dir() {
+            anyhow::bail!("--json {}: the folder {} does not exist", path.display(), parent.display());
+        }
+        if path.exists() {
+            std::fs::OpenOptions::new()
+                .append(true)
+                .open(path)
+                .with_context(|| format!("--json {}: cannot write there", path.display()))?;
+        }
+    }
     let gpu = Gpu::new(&GpuOptions {
         validation: validate,
         device: DeviceChoice::from_name_or_env(args.device.as_deref()),
@@ -26,85 +262,156 @@ pub fn run(args: &BenchArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
     })?;
     let sink = gpu.device.instance().sink().clone();
     {
-        let report = builtin("report").expect("built-in");
-        let model_only = Style {
-            outline: toonvk::style::Outline {
-                enabled: false,
-                ..report.outline.clone()
-            },
-            ..report.clone()
-        };
-        let with_lines = |method: LineMethod| {
-            let mut s = report.clone();
-            s.lines.contours = true;
-            s.lines.suggestive = true;
-            s.lines.method = method;
-            s
-        };
-        let configs: Vec<(&str, Style)> = vec![
-            ("model pass only", model_only),
-            ("model + outline (report)", report.clone()),
-            ("model + outline + band lines", with_lines(LineMethod::Band)),
-            (
-                "model + outline + segment lines",
-                with_lines(LineMethod::Segments),
-            ),
-            (
-                "model + outline + report lines",
-                with_lines(LineMethod::Report),
-            ),
-        ];
-        let texture = report.texture.clone();
-        let gpu_mesh = GpuMesh::upload(&gpu.device, &mesh, &texture)?;
+        let device = &gpu.device;
+        let samples = sample_count(device, args.msaa.unwrap_or(base_style.passes.msaa))?;
+        let frames = args.frames.max(1) as usize;
         let (w, h) = args.size;
-        let mut headless = Headless::new(&gpu.device, w, h)?;
+        let (mesh, gpu_mesh, load) = load(device, &args.model, &base_style)?;
         println!(
-            "toonvk bench: {} ({} triangles) at {w}x{h} on {}, {} frames each (GPU time, timestamps)",
+            "toonvk bench: {} ({} triangles) at {w}x{h}, {} sample(s), on {} ({}); {frames} frames per configuration after 2 warm-up frames",
             mesh.name,
             mesh.triangle_count(),
-            gpu.device.info().name,
-            args.frames
+            samples.as_raw(),
+            device.info().name,
+            device.info().driver,
         );
-        let (allocated, reserved) = gpu.device.memory_in_use();
         println!(
-            "  GPU memory: {:.1} MiB allocated in {:.1} MiB of blocks (mesh, curvature, line buffers, targets)",
-            allocated as f64 / 1048576.0,
-            reserved as f64 / 1048576.0
+            "  load {:.1} ms (heap peak {:.1} MiB), upload with curvature {:.1} ms (heap peak {:.1} MiB)",
+            load["load_ms"].as_f64().unwrap_or(0.0),
+            load["load_heap_peak_bytes"].as_f64().unwrap_or(0.0) / MIB,
+            load["upload_ms"].as_f64().unwrap_or(0.0),
+            load["upload_heap_peak_bytes"].as_f64().unwrap_or(0.0) / MIB,
         );
+        let mut headless = Headless::with_samples(device, w, h, samples)?;
+        let queries = TimestampQueries::new(device, PASS_NAMES.len() as u32 + 1)?;
+        let camera = Camera::default();
+        let floor = if args.floor {
+            Some(measure(
+                &mut headless,
+                &queries,
+                &Scene {
+                    mesh: &gpu_mesh,
+                    camera,
+                    style: &base_style,
+                },
+                "floor (depth only, one pass)",
+                frames,
+                true,
+            )?)
+        } else {
+            None
+        };
         let mut results = Vec::new();
-        let mut base = None;
-        for (name, style) in &configs {
+        for (name, style) in configurations(&base_style) {
             let scene = Scene {
                 mesh: &gpu_mesh,
-                camera: Camera::default(),
-                style,
+                camera,
+                style: &style,
             };
-            headless.time_frames(&scene, 2)?;
-            let mut times = headless.time_frames(&scene, args.frames.max(1))?;
-            let m = median(&mut times);
-            let b = *base.get_or_insert(m);
-            println!(
-                "  {name:<34} median {m:9.2} ms   x{:.2} of the model pass",
-                m / b
-            );
-            results.push(format!(
-                "{{\"config\":\"{name}\",\"median_ms\":{m:.4},\"ratio\":{:.4}}}",
-                m / b
-            ));
+            results.push(measure(&mut headless, &queries, &scene, &name, frames, false)?);
         }
+        let base = results[0].gpu.median;
+        let floor_ms = floor.as_ref().map(|f| f.gpu.median);
+        for m in floor.iter().chain(&results) {
+            print_row(m, base, floor_ms);
+        }
+        let (allocated, reserved, big) = device_memory(device);
+        let peak_heap = heap::peak();
+        let resident = heap::peak_resident();
+        println!(
+            "  memory: GPU {:.1} MiB allocated in {:.1} MiB of blocks; host heap peak {:.1} MiB; peak resident {}",
+            allocated as f64 / MIB,
+            reserved as f64 / MIB,
+            peak_heap as f64 / MIB,
+            resident
+                .map(|r| format!("{:.1} MiB", r as f64 / MIB))
+                .unwrap_or_else(|| "unknown".into())
+        );
+        if !big.is_empty() {
+            let list: Vec<String> = big
+                .iter()
+                .map(|(n, s)| format!("{n} {:.1} MiB", *s as f64 / MIB))
+                .collect();
+            println!("  GPU allocations of 1 MiB or more: {}", list.join(", "));
+        }
+        let scale = if args.scale {
+            scale(device, &base_style, args, samples, frames)?
+        } else {
+            Vec::new()
+        };
         if let Some(path) = &args.json {
-            std::fs::write(
-                path,
-                format!(
-                    "{{\"model\":\"{}\",\"triangles\":{},\"size\":[{w},{h}],\"device\":\"{}\",\"gpu_allocated_bytes\":{allocated},\"results\":[{}]}}\n",
-                    mesh.name.replace('\\', "/").replace('"', "'"),
-                    mesh.triangle_count(),
-                    gpu.device.info().name,
-                    results.join(",")
-                ),
-            )?;
+            let out = json!({
+                "model": mesh.name,
+                "triangles": mesh.triangle_count(),
+                "size": [w, h],
+                "samples": samples.as_raw(),
+                "device": device.info().name,
+                "driver": device.info().driver,
+                "frames": frames,
+                "load": load,
+                "floor": floor.as_ref().map(|f| measured_json(f, base, floor_ms)),
+                "results": results.iter().map(|m| measured_json(m, base, floor_ms)).collect::<Vec<_>>(),
+                "memory": {
+                    "gpu_allocated_bytes": allocated,
+                    "gpu_reserved_bytes": reserved,
+                    "gpu_big_allocations": big.iter().map(|(n, s)| json!({"name": n, "bytes": s})).collect::<Vec<_>>(),
+                    "host_heap_peak_bytes": peak_heap,
+                    "peak_resident_bytes": resident,
+                },
+                "scale": scale,
+            });
+            std::fs::write(path, serde_json::to_string_pretty(&out)? + "\n")
+                .with_context(|| format!("writing {}", path.display()))?;
+            println!("  wrote {}", path.display());
         }
     }
     drop(gpu);
     Ok(sink.take())
+}
+
+/// The report's frame and the floor on generated models of 1k to 1M triangles.
+fn scale(
+    device: &std::sync::Arc<Device>,
+    style: &Style,
+    args: &BenchArgs,
+    samples: vk_core::vk::SampleCountFlags,
+    frames: usize,
+) -> Result<Vec<Value>> {
+    let (w, h) = args.size;
+    println!("  scale (builtin:blob, the style's frame against the floor):");
+    let mut out = Vec::new();
+    for n in [1_000u32, 10_000, 100_000, 1_000_000] {
+        let model = format!("builtin:blob:{n}");
+        let (mesh, gpu_mesh, load) = load(device, &model, style)?;
+        let mut headless = Headless::with_samples(device, w, h, samples)?;
+        let queries = TimestampQueries::new(device, PASS_NAMES.len() as u32 + 1)?;
+        let scene = Scene {
+            mesh: &gpu_mesh,
+            camera: Camera::default(),
+            style,
+        };
+        let floor = measure(&mut headless, &queries, &scene, "floor", frames, true)?;
+        let frame = measure(&mut headless, &queries, &scene, "frame", frames, false)?;
+        println!(
+            "    {:>8} triangles: load {:7.1} ms, upload {:7.1} ms; floor {:8.2} ms, frame {:8.2} ms (x{:.2}), {:7.1} fps",
+            mesh.triangle_count(),
+            load["load_ms"].as_f64().unwrap_or(0.0),
+            load["upload_ms"].as_f64().unwrap_or(0.0),
+            floor.gpu.median,
+            frame.gpu.median,
+            frame.gpu.median / floor.gpu.median,
+            frame.fps()
+        );
+        out.push(json!({
+            "model": model,
+            "triangles": mesh.triangle_count(),
+            "load": load,
+            "floor_gpu_ms": floor.gpu.json(),
+            "frame_gpu_ms": frame.gpu.json(),
+            "frame_cpu_ms": frame.cpu.json(),
+            "fps": frame.fps(),
+            "ratio_to_floor": frame.gpu.median / floor.gpu.median,
+        }));
+    }
+    Ok(out)
 }

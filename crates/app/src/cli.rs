@@ -30,8 +30,9 @@ pub enum Command {
     Style(StyleArgs),
     /// Examine a model in a window: orbit camera, every effect on a key (H lists them).
     View(ViewArgs),
-    /// Measure GPU frame times of the passes (timestamps): the model pass alone against the
-    /// outline and each line method, medians and ratios from one run.
+    /// Measure what a frame costs: GPU time per pass (timestamps), CPU time, frame rate and
+    /// memory of the model pass alone, each outline and each line method, medians, 95th
+    /// percentiles and ratios from one run; `--floor` and `--scale` for context.
     Bench(BenchArgs),
 }
 
@@ -46,11 +47,29 @@ pub struct BenchArgs {
     #[arg(long, default_value = "1280x720", value_name = "WxH", value_parser = parse_size)]
     pub size: (u32, u32),
 
-    /// Frames measured per configuration (after 2 warm-up frames).
-    #[arg(long, default_value_t = 15, value_name = "N")]
-    pub frames: usize,
+    /// Frames measured per configuration (after 2 warm-up frames); at least 1.
+    #[arg(long, default_value_t = 15, value_name = "N", value_parser = clap::value_parser!(u64).range(1..))]
+    pub frames: u64,
 
-    /// Write the results as JSON here too.
+    /// The style the configurations start from (a built-in name or a TOML file).
+    #[arg(long, default_value = "report", value_name = "NAME|FILE")]
+    pub style: String,
+
+    /// MSAA samples [default: the style's, else the device's: 4 on GPUs, 1 on CPU devices].
+    #[arg(long, value_name = "N")]
+    pub msaa: Option<u32>,
+
+    /// Also time the floor: one depth-only draw of the same mesh, and print every
+    /// configuration as a multiple of it.
+    #[arg(long)]
+    pub floor: bool,
+
+    /// Also run the style's frame and the floor on generated models of 1k, 10k, 100k and
+    /// 1M triangles.
+    #[arg(long)]
+    pub scale: bool,
+
+    /// Write every result as JSON here too (the path is checked before measuring).
     #[arg(long, value_name = "FILE")]
     pub json: Option<std::path::PathBuf>,
 
@@ -141,6 +160,12 @@ pub struct SceneArgs {
     /// Replace every material's texture with this image.
     #[arg(long, value_name = "FILE")]
     pub texture: Option<std::path::PathBuf>,
+
+    /// MSAA samples per pixel: 1, 2, 4, 8 (what the device supports; `toonvk devices` lists
+    /// them) [default: the style's passes.msaa, else 4 on GPUs and 1 on CPU devices such
+    /// as lavapipe].
+    #[arg(long, value_name = "N")]
+    pub msaa: Option<u32>,
 
     /// Use the first device whose name contains NAME, or `driver:lavapipe` (see `toonvk devices`).
     #[arg(long, value_name = "NAME")]

@@ -4,12 +4,16 @@
 mod bench_cmd;
 mod cli;
 mod devices_cmd;
+mod heap;
 mod render_cmd;
 mod viewer;
 
 use std::process::ExitCode;
 
 use clap::Parser;
+
+#[global_allocator]
+static HEAP: heap::Counting = heap::Counting;
 
 fn main() -> ExitCode {
     env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("warn"))

@@ -2,7 +2,7 @@
 
 use anyhow::{bail, Context, Result};
 use toonvk::gpu_mesh::GpuMesh;
-use toonvk::headless::Headless;
+use toonvk::headless::{sample_count, Headless};
 use toonvk::sheet;
 use toonvk::style::apply_set;
 use toonvk::{load_style, Camera, Gpu, GpuOptions, Light, Scene, Style};
@@ -71,6 +71,9 @@ pub fn build_style(args: &SceneArgs) -> Result<Style> {
         style.texture.file = Some(t.clone());
         style.texture.enabled = true;
     }
+    if let Some(n) = args.msaa {
+        style.passes.msaa = n;
+    }
     style.resolve_files().map_err(anyhow::Error::msg)?;
     style
         .validate()
@@ -114,7 +117,8 @@ pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> 
             style: &style,
         };
         let (w, h) = args.size;
-        let image = Headless::new(&gpu.device, w, h)?.render(&scene)?;
+        let samples = sample_count(&gpu.device, style.passes.msaa)?;
+        let image = Headless::with_samples(&gpu.device, w, h, samples)?.render(&scene)?;
         image
             .save_png(&args.output)
             .with_context(|| format!("rendering {}", args.model))?;
@@ -157,7 +161,8 @@ pub fn sheet(args: &SheetArgs, validate: bool) -> Result<Vec<ValidationMessage>>
     let sink = gpu.device.instance().sink().clone();
     {
         let (w, h) = args.tile;
-        let mut headless = Headless::new(&gpu.device, w, h)?;
+        let samples = sample_count(&gpu.device, base.passes.msaa)?;
+        let mut headless = Headless::with_samples(&gpu.device, w, h, samples)?;
         let mut tiles = Vec::new();
         for (label, style) in sheet::variants(kind, &base) {
             // Textures and palettes are made at upload, so each tile uploads its own.
@@ -197,7 +202,27 @@ pub fn print_passes(args: &DeviceArgs, validate: bool) -> Result<Vec<ValidationM
     let gpu = gpu(args.device.as_deref(), validate)?;
     let sink = gpu.device.instance().sink().clone();
     {
-        let headless = Headless::new(&gpu.device, 64, 64)?;
+        // Pipelines are built for the styles a frame draws: draw the report's frame, and one
+        // with extracted and hidden lines, so that every pass has its pipeline.
+        let mesh = mesh::Mesh::load(mesh::DEFAULT_MODEL)?;
+        let report = toonvk::style::builtin("report").expect("built-in");
+        let mut lines = report.clone();
+        lines.lines.contours = true;
+        lines.lines.suggestive = true;
+        lines.lines.method = toonvk::style::LineMethod::Segments;
+        lines.lines.hidden = true;
+        let gpu_mesh = GpuMesh::upload(&gpu.device, &mesh, &report.texture)?;
+        let mut headless = Headless::new(&gpu.device, 64, 64)?;
+        for style in [&report, &lines] {
+            headless.draw(
+                &Scene {
+                    mesh: &gpu_mesh,
+                    camera: Camera::default(),
+                    style,
+                },
+                None,
+            )?;
+        }
         println!("device: {}", gpu.device.info().name);
         for desc in headless.renderer().pipeline_descs() {
             println!("{desc}");

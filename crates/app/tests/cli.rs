@@ -435,7 +435,8 @@ fn bench_reports_medians_and_ratios() {
             "--size",
             "96x64",
             "--frames",
-            "2",
+            "3",
+            "--floor",
             "--json",
             "b.json",
         ],
@@ -443,12 +444,66 @@ fn bench_reports_medians_and_ratios() {
     assert!(o.status.success(), "{}", stderr(&o));
     let out = String::from_utf8_lossy(&o.stdout);
     assert!(
-        out.contains("model pass only") && out.contains("segment lines") && out.contains("x1.00"),
+        out.contains("model pass only")
+            && out.contains("segment lines")
+            && out.contains("x1.00 of the model pass")
+            && out.contains("of the floor")
+            && out.contains("per pass (split rendering, ms)")
+            && out.contains("memory: GPU"),
         "{out}"
     );
-    let json = std::fs::read_to_string(dir.join("b.json")).unwrap();
-    assert!(
-        json.contains("\"median_ms\"") && json.contains("\"ratio\""),
-        "{json}"
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("b.json")).unwrap()).unwrap();
+    for key in [
+        "model", "triangles", "size", "samples", "device", "driver", "frames", "load", "floor",
+        "results", "memory", "scale",
+    ] {
+        assert!(!json[key].is_null(), "no '{key}' in {json}");
+    }
+    for key in [
+        "gpu_allocated_bytes",
+        "gpu_reserved_bytes",
+        "host_heap_peak_bytes",
+        "peak_resident_bytes",
+    ] {
+        assert!(json["memory"][key].as_u64().is_some(), "memory.{key} in {json}");
+    }
+    let results = json["results"].as_array().unwrap();
+    assert_eq!(results.len(), 7, "{json}");
+    for r in results.iter().chain([&json["floor"]]) {
+        for stat in ["gpu_ms", "cpu_ms", "wall_ms"] {
+            let (m, p) = (
+                r[stat]["median"].as_f64().unwrap(),
+                r[stat]["p95"].as_f64().unwrap(),
+            );
+            assert!(m > 0.0 && p >= m, "{stat} of {r}");
+        }
+        assert!(r["fps"].as_f64().unwrap() > 0.0, "{r}");
+        assert!(r["ratio_to_floor"].as_f64().unwrap() > 0.0, "{r}");
+        let passes = r["passes_split_ms"].as_object().unwrap();
+        assert_eq!(passes.len(), 4, "{r}");
+    }
+    assert_eq!(results[0]["ratio_to_model_pass"].as_f64(), Some(1.0));
+}
+
+#[test]
+fn bench_checks_its_arguments_before_measuring() {
+    let dir = temp_dir("bench-args");
+    let o = toonvk(&dir, &["bench", "--frames", "0"]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("--frames"), "{}", stderr(&o));
+    let o = toonvk(
+        &dir,
+        &["bench", "builtin:cube", "--json", "/nonexistent/dir/b.json"],
     );
+    assert!(!o.status.success());
+    let e = stderr(&o);
+    assert!(e.contains("/nonexistent/dir/b.json") && !String::from_utf8_lossy(&o.stdout).contains("model pass only"), "{e}");
+    let o = toonvk(&dir, &["render", "--msaa", "3", "-o", "m.png"]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("3 MSAA samples"), "{}", stderr(&o));
+    let o = toonvk(&dir, &["render", "--msaa", "64", "-o", "m.png"]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("supports 1, 4"), "{}", stderr(&o));
+    assert!(!dir.join("m.png").exists());
 }

@@ -10,7 +10,7 @@ use ash::vk;
 
 use crate::device::Device;
 use crate::error::{Result, VkError};
-use crate::pipeline::PipelineLayout;
+use crate::pipeline::{PipelineLayout, SpecConstant, SpecializationData};
 use crate::shader::ShaderModule;
 
 /// A compute `VkPipeline`.
@@ -22,24 +22,29 @@ pub struct ComputePipeline {
 const ENTRY: &CStr = c"main";
 
 impl ComputePipeline {
-    /// Builds a compute pipeline from one shader.
+    /// Builds a compute pipeline from one shader with `specialization` constants.
     pub fn new(
         device: &Arc<Device>,
         layout: &PipelineLayout,
         shader: &ShaderModule,
+        specialization: &[SpecConstant],
     ) -> Result<Self> {
+        let spec = SpecializationData::new(specialization);
+        let spec_info = spec.info();
         let stage = vk::PipelineShaderStageCreateInfo::default()
             .stage(vk::ShaderStageFlags::COMPUTE)
             .module(shader.raw())
-            .name(ENTRY);
+            .name(ENTRY)
+            .specialization_info(&spec_info);
         let info = vk::ComputePipelineCreateInfo::default()
             .stage(stage)
             .layout(layout.raw());
-        // SAFETY: valid device, layout and module; pointers refer to locals.
+        // SAFETY: the device (which owns the pipeline cache), layout and module are alive;
+        // the pointers in `info` refer to locals that outlive the call.
         let pipelines = unsafe {
             device
                 .raw()
-                .create_compute_pipelines(vk::PipelineCache::null(), &[info], None)
+                .create_compute_pipelines(device.pipeline_cache(), &[info], None)
         }
         .map_err(|(_, result)| VkError::Call {
             call: "vkCreateComputePipelines",

@@ -101,7 +101,11 @@ pub struct PhysicalDeviceInfo {
     pub timestamp_period: f32,
     /// Whether the graphics queue supports timestamps.
     pub timestamps: bool,
-    /// Highest MSAA sample count usable for colour and depth together, capped at 4.
+    /// The sample counts usable for colour and depth attachments together.
+    pub sample_counts: vk::SampleCountFlags,
+    /// The default sample count: 4 on GPUs (where it is cheap), 1 on CPU devices such as
+    /// lavapipe, where every sample is rasterized and resolved in software (see the README's
+    /// performance section for the measured cost and the FLIP difference).
     pub msaa_samples: vk::SampleCountFlags,
     /// Maximum sampler anisotropy.
     pub max_anisotropy: f32,
@@ -173,7 +177,9 @@ pub fn enumerate(instance: &Instance) -> Result<Vec<PhysicalDeviceInfo>> {
             .unwrap_or(false);
         let counts = props.limits.framebuffer_color_sample_counts
             & props.limits.framebuffer_depth_sample_counts;
-        let msaa_samples = if counts.contains(vk::SampleCountFlags::TYPE_4) {
+        let msaa_samples = if counts.contains(vk::SampleCountFlags::TYPE_4)
+            && props.device_type != vk::PhysicalDeviceType::CPU
+        {
             vk::SampleCountFlags::TYPE_4
         } else {
             vk::SampleCountFlags::TYPE_1
@@ -202,6 +208,7 @@ pub fn enumerate(instance: &Instance) -> Result<Vec<PhysicalDeviceInfo>> {
             line_width_granularity: props.limits.line_width_granularity,
             timestamp_period: props.limits.timestamp_period,
             timestamps: timestamps && props.limits.timestamp_compute_and_graphics == vk::TRUE,
+            sample_counts: counts,
             msaa_samples,
             max_anisotropy: props.limits.max_sampler_anisotropy,
             row_pitch_alignment: props.limits.optimal_buffer_copy_row_pitch_alignment.max(1),
@@ -209,6 +216,23 @@ pub fn enumerate(instance: &Instance) -> Result<Vec<PhysicalDeviceInfo>> {
         });
     }
     Ok(out)
+}
+
+/// Creates the pipeline cache, seeded with `data` when the driver accepts it.
+fn create_pipeline_cache(device: &ash::Device, data: &[u8]) -> Result<vk::PipelineCache> {
+    let info = vk::PipelineCacheCreateInfo::default().initial_data(data);
+    // SAFETY: valid device; `data` outlives the call. The driver validates the header
+    // (vendor, device, cache UUID) and starts empty on a mismatch.
+    match unsafe { device.create_pipeline_cache(&info, None) } {
+        Ok(cache) => Ok(cache),
+        Err(e) if !data.is_empty() => {
+            log::warn!("the saved pipeline cache was refused ({e}); starting cold");
+            // SAFETY: as above, with no initial data.
+            unsafe { device.create_pipeline_cache(&vk::PipelineCacheCreateInfo::default(), None) }
+                .check("vkCreatePipelineCache")
+        }
+        Err(e) => Err(e).check("vkCreatePipelineCache"),
+    }
 }
 
 /// A fixed-size string field of a Vulkan struct, as text.
@@ -270,6 +294,10 @@ pub struct DeviceDesc {
     pub extensions: Vec<&'static CStr>,
     /// A surface the device must be able to present to (devices that cannot are skipped).
     pub present_to: Option<Arc<crate::surface::Surface>>,
+    /// What an earlier run's [`Device::pipeline_cache_data`] returned, to seed the pipeline
+    /// cache (empty: start cold). The driver checks the header and ignores data from another
+    /// device or driver version.
+    pub pipeline_cache: Vec<u8>,
 }
 
 /// The logical device with one graphics+compute queue and the memory allocator.
@@ -280,6 +308,7 @@ pub struct Device {
     queue: Mutex<vk::Queue>,
     queue_family: u32,
     enabled: RendererFeatures,
+    pipeline_cache: vk::PipelineCache,
     allocator: ManuallyDrop<Mutex<Allocator>>,
 }
 
@@ -349,6 +378,7 @@ impl Device {
             buffer_device_address: false,
             allocation_sizes: Default::default(),
         })?;
+        let pipeline_cache = create_pipeline_cache(&device, &desc.pipeline_cache)?;
         log::info!("device: {} ({})", info.name, info.driver);
         Ok(Arc::new(Self {
             instance,
@@ -357,6 +387,7 @@ impl Device {
             queue: Mutex::new(queue),
             queue_family,
             enabled,
+            pipeline_cache,
             allocator: ManuallyDrop::new(Mutex::new(allocator)),
         }))
     }
@@ -374,6 +405,25 @@ impl Device {
     /// Facts about the physical device.
     pub fn info(&self) -> &PhysicalDeviceInfo {
         &self.info
+    }
+
+    /// The device's pipeline cache (GL has none in the API: drivers cache compiled programs
+    /// behind the application's back). Every pipeline of this crate is created through it.
+    pub fn pipeline_cache(&self) -> vk::PipelineCache {
+        self.pipeline_cache
+    }
+
+    /// The pipeline cache's contents, to save and pass back as
+    /// [`DeviceDesc::pipeline_cache`] in a later run.
+    pub fn pipeline_cache_data(&self) -> Result<Vec<u8>> {
+        // SAFETY: the cache belongs to this device and is internally synchronized.
+        unsafe { self.device.get_pipeline_cache_data(self.pipeline_cache) }
+            .check("vkGetPipelineCacheData")
+    }
+
+    /// Whether `samples` can be used for a colour + depth target on this device.
+    pub fn supports_samples(&self, samples: vk::SampleCountFlags) -> bool {
+        samples.as_raw().is_power_of_two() && self.info.sample_counts.contains(samples)
     }
 
     /// The optional features that were enabled.
@@ -415,6 +465,17 @@ impl Device {
         (r.total_allocated_bytes, r.total_capacity_bytes)
     }
 
+    /// The allocations of at least `min_bytes`, by the name they were made with.
+    pub fn big_allocations(&self, min_bytes: u64) -> Vec<(String, u64)> {
+        self.allocator()
+            .generate_report()
+            .allocations
+            .into_iter()
+            .filter(|a| a.size >= min_bytes)
+            .map(|a| (a.name, a.size))
+            .collect()
+    }
+
     /// Waits until the device is idle.
     pub fn wait_idle(&self) -> Result<()> {
         let _queue = self.queue();
@@ -449,6 +510,8 @@ impl Drop for Device {
         // its memory blocks before the device is destroyed.
         unsafe {
             let _ = self.device.device_wait_idle();
+            self.device
+                .destroy_pipeline_cache(self.pipeline_cache, None);
             ManuallyDrop::drop(&mut self.allocator);
             self.device.destroy_device(None);
         }

@@ -60,6 +60,8 @@ pub struct DepthState {
 pub struct BlendState {
     /// Straight-alpha "over" blending on.
     pub alpha_blend: bool,
+    /// Colour writes on (GL: `glColorMask(GL_TRUE, ...)`); off for depth-only passes.
+    pub color_writes: bool,
 }
 
 /// One vertex attribute (GL: `glVertexAttribPointer(location, …, offset)`).
@@ -82,6 +84,23 @@ pub struct VertexInput {
     pub strides: Vec<u32>,
     /// The attributes the vertex shader consumes.
     pub attributes: Vec<VertexAttribute>,
+}
+
+/// One specialization constant: a value fixed when the pipeline is built
+/// (`layout(constant_id = ID) const ...` in GLSL).
+///
+/// GL 3 has no equivalent: a GL program keeps every branch and a uniform picks one per draw
+/// (`glUniform1i(u_model, ...)`). A Vulkan pipeline can fix such values at creation, and the
+/// driver's compiler then drops the code the value turns off: a style's pipeline runs only
+/// the code that style uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct SpecConstant {
+    /// `constant_id` in the shader.
+    pub id: u32,
+    /// The GLSL name, for printing.
+    pub name: &'static str,
+    /// The value: a 32-bit int, uint or bool (`VkBool32`: 0 or 1).
+    pub value: u32,
 }
 
 /// Everything needed to build one graphics pipeline.
@@ -107,6 +126,9 @@ pub struct PipelineDesc {
     pub color_format: vk::Format,
     /// Depth attachment format.
     pub depth_format: vk::Format,
+    /// Specialization constants, given to both stages (a stage ignores ids it does not
+    /// declare).
+    pub specialization: Vec<SpecConstant>,
 }
 
 impl fmt::Display for PipelineDesc {
@@ -160,8 +182,20 @@ impl fmt::Display for PipelineDesc {
             "  colorBlend.alphaBlend      = {}",
             self.blend.alpha_blend
         )?;
+        writeln!(
+            f,
+            "  colorBlend.writeMask       = {}",
+            if self.blend.color_writes { "RGBA" } else { "none" }
+        )?;
         writeln!(f, "  multisample.samples        = {:?}", self.samples)?;
         writeln!(f, "  dynamic                    = {:?}", self.dynamic)?;
+        for c in &self.specialization {
+            writeln!(
+                f,
+                "  specialization[{:>2}]        = {} = {}",
+                c.id, c.name, c.value
+            )?;
+        }
         write!(
             f,
             "  rendering                  = colour {:?}, depth {:?}",
@@ -226,7 +260,7 @@ impl Pipeline {
         layout: &PipelineLayout,
         desc: &PipelineDesc,
         vertex: &ShaderModule,
-        fragment: &ShaderModule,
+        fragment: Option<&ShaderModule>,
     ) -> Result<Self> {
         let features = device.features();
         let r = &desc.raster;
@@ -236,16 +270,24 @@ impl Pipeline {
                 desc.name, r.polygon_mode
             )));
         }
-        let stages = [
-            vk::PipelineShaderStageCreateInfo::default()
-                .stage(vk::ShaderStageFlags::VERTEX)
-                .module(vertex.raw())
-                .name(ENTRY),
-            vk::PipelineShaderStageCreateInfo::default()
-                .stage(vk::ShaderStageFlags::FRAGMENT)
-                .module(fragment.raw())
-                .name(ENTRY),
-        ];
+        let spec = SpecializationData::new(&desc.specialization);
+        let spec_info = spec.info();
+        let mut stages = vec![vk::PipelineShaderStageCreateInfo::default()
+            .stage(vk::ShaderStageFlags::VERTEX)
+            .module(vertex.raw())
+            .name(ENTRY)
+            .specialization_info(&spec_info)];
+        // No fragment shader: a depth-only pipeline (legal in Vulkan; GL needs a program
+        // with an empty fragment stage and glColorMask(GL_FALSE, ...)).
+        if let Some(fragment) = fragment {
+            stages.push(
+                vk::PipelineShaderStageCreateInfo::default()
+                    .stage(vk::ShaderStageFlags::FRAGMENT)
+                    .module(fragment.raw())
+                    .name(ENTRY)
+                    .specialization_info(&spec_info),
+            );
+        }
         let bindings: Vec<_> = desc
             .vertex_input
             .strides
@@ -317,7 +359,11 @@ impl Pipeline {
             .src_alpha_blend_factor(vk::BlendFactor::ONE)
             .dst_alpha_blend_factor(vk::BlendFactor::ONE_MINUS_SRC_ALPHA)
             .alpha_blend_op(vk::BlendOp::ADD)
-            .color_write_mask(vk::ColorComponentFlags::RGBA)];
+            .color_write_mask(if desc.blend.color_writes {
+                vk::ColorComponentFlags::RGBA
+            } else {
+                vk::ColorComponentFlags::empty()
+            })];
         let blend = vk::PipelineColorBlendStateCreateInfo::default().attachments(&blend_attachment);
         let mut dynamic_states = vec![vk::DynamicState::VIEWPORT, vk::DynamicState::SCISSOR];
         dynamic_states.extend(desc.dynamic.iter().copied());
@@ -338,12 +384,14 @@ impl Pipeline {
             .dynamic_state(&dynamic)
             .layout(layout.raw())
             .push_next(&mut rendering);
-        // SAFETY: valid device, layout and modules; every pointer refers to locals alive for
-        // the call.
+        // SAFETY: the device, layout, modules and the device's pipeline cache are alive
+        // (`device` owns the cache; the caller's borrows keep the rest); every pointer in
+        // `info` refers to locals that outlive the call; the cache is internally synchronized
+        // (no EXTERNALLY_SYNCHRONIZED flag), so concurrent creation is allowed.
         let pipelines = unsafe {
             device
                 .raw()
-                .create_graphics_pipelines(vk::PipelineCache::null(), &[info], None)
+                .create_graphics_pipelines(device.pipeline_cache(), &[info], None)
         }
         .map_err(|(_, result)| VkError::Call {
             call: "vkCreateGraphicsPipelines",
@@ -364,6 +412,40 @@ impl Pipeline {
     /// The description it was built from.
     pub fn desc(&self) -> &PipelineDesc {
         &self.desc
+    }
+}
+
+/// The bytes and map entries of a `VkSpecializationInfo`, kept together so the info's
+/// pointers stay valid while it is used.
+pub(crate) struct SpecializationData {
+    entries: Vec<vk::SpecializationMapEntry>,
+    data: Vec<u8>,
+}
+
+impl SpecializationData {
+    /// Packs `constants` as consecutive 32-bit values.
+    pub(crate) fn new(constants: &[SpecConstant]) -> Self {
+        let entries = constants
+            .iter()
+            .enumerate()
+            .map(|(i, c)| vk::SpecializationMapEntry {
+                constant_id: c.id,
+                offset: 4 * i as u32,
+                size: 4,
+            })
+            .collect();
+        let data = constants
+            .iter()
+            .flat_map(|c| c.value.to_ne_bytes())
+            .collect();
+        Self { entries, data }
+    }
+
+    /// The create-info, borrowing `self`.
+    pub(crate) fn info(&self) -> vk::SpecializationInfo<'_> {
+        vk::SpecializationInfo::default()
+            .map_entries(&self.entries)
+            .data(&self.data)
     }
 }
 

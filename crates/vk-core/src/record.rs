@@ -51,8 +51,34 @@ impl<'a> Recorder<'a> {
 
     /// Transitions the target's images for drawing and begins dynamic rendering with the
     /// colour cleared to `clear` and depth to 1 (GL: `glBindFramebuffer` + `glClearColor` +
-    /// `glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)`).
-    pub fn begin_rendering(&self, views: &TargetViews, clear: [f32; 4]) {
+    /// `glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)`). With `clear` None, rendering
+    /// resumes on what an earlier rendering scope of this frame left (loaded, not
+    /// cleared). `keep` stores the multisampled colour and the depth at the end, so that a
+    /// later scope can resume (otherwise they are discarded after the resolve).
+    pub fn begin_rendering(&self, views: &TargetViews, clear: Option<[f32; 4]>, keep: bool) {
+        if clear.is_none() {
+            // The previous scope's attachment writes before this scope's loads and writes.
+            let stages = vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT
+                | vk::PipelineStageFlags2::EARLY_FRAGMENT_TESTS
+                | vk::PipelineStageFlags2::LATE_FRAGMENT_TESTS;
+            let access = vk::AccessFlags2::COLOR_ATTACHMENT_WRITE
+                | vk::AccessFlags2::DEPTH_STENCIL_ATTACHMENT_WRITE;
+            self.memory_barrier(
+                stages,
+                access,
+                stages,
+                access
+                    | vk::AccessFlags2::COLOR_ATTACHMENT_READ
+                    | vk::AccessFlags2::DEPTH_STENCIL_ATTACHMENT_READ,
+            );
+            self.begin_rendering_scope(views, None, keep);
+            return;
+        }
+        self.transition_for_rendering(views);
+        self.begin_rendering_scope(views, clear, keep);
+    }
+
+    fn transition_for_rendering(&self, views: &TargetViews) {
         let color_barrier = ImageBarrier {
             old_layout: vk::ImageLayout::UNDEFINED,
             new_layout: vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
@@ -94,19 +120,34 @@ impl<'a> Recorder<'a> {
                     | vk::AccessFlags2::DEPTH_STENCIL_ATTACHMENT_READ,
             },
         );
+    }
+
+    fn begin_rendering_scope(&self, views: &TargetViews, clear: Option<[f32; 4]>, keep: bool) {
+        let load = if clear.is_some() {
+            vk::AttachmentLoadOp::CLEAR
+        } else {
+            vk::AttachmentLoadOp::LOAD
+        };
+        let kept = if keep {
+            vk::AttachmentStoreOp::STORE
+        } else {
+            vk::AttachmentStoreOp::DONT_CARE
+        };
         let mut color = vk::RenderingAttachmentInfo::default()
             .image_view(views.color)
             .image_layout(vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL)
-            .load_op(vk::AttachmentLoadOp::CLEAR)
+            .load_op(load)
             .store_op(vk::AttachmentStoreOp::STORE)
             .clear_value(vk::ClearValue {
-                color: vk::ClearColorValue { float32: clear },
+                color: vk::ClearColorValue {
+                    float32: clear.unwrap_or_default(),
+                },
             });
         if let Some(resolve) = views.resolve {
             // The multisampled image is resolved into the single-sample one at the end of
             // rendering (GL: glBlitFramebuffer from the MSAA FBO), then discarded.
             color = color
-                .store_op(vk::AttachmentStoreOp::DONT_CARE)
+                .store_op(kept)
                 .resolve_mode(vk::ResolveModeFlags::AVERAGE)
                 .resolve_image_view(resolve)
                 .resolve_image_layout(vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL);
@@ -115,8 +156,8 @@ impl<'a> Recorder<'a> {
         let depth = vk::RenderingAttachmentInfo::default()
             .image_view(views.depth)
             .image_layout(vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL)
-            .load_op(vk::AttachmentLoadOp::CLEAR)
-            .store_op(vk::AttachmentStoreOp::DONT_CARE)
+            .load_op(load)
+            .store_op(kept)
             .clear_value(vk::ClearValue {
                 depth_stencil: vk::ClearDepthStencilValue {
                     depth: 1.0,
@@ -207,15 +248,36 @@ impl<'a> Recorder<'a> {
         };
     }
 
-    /// Binds vertex buffers to bindings 0, 1, ... (GL: `glBindVertexArray`).
+    /// Binds vertex buffers to bindings 0, 1, ... (at most 4; GL: `glBindVertexArray`).
     pub fn bind_vertex_buffers(&self, buffers: &[&Buffer]) {
-        let raw: Vec<_> = buffers.iter().map(|b| b.raw()).collect();
-        let offsets = vec![0; raw.len()];
+        let n = buffers.len().min(4);
+        let mut raw = [vk::Buffer::null(); 4];
+        for (r, b) in raw.iter_mut().zip(buffers) {
+            *r = b.raw();
+        }
+        let offsets = [0; 4];
         // SAFETY: recording; the buffers are alive and have VERTEX_BUFFER usage.
         unsafe {
             self.device
                 .raw()
-                .cmd_bind_vertex_buffers(self.cmd, 0, &raw, &offsets)
+                .cmd_bind_vertex_buffers(self.cmd, 0, &raw[..n], &offsets[..n])
+        };
+    }
+
+    /// Copies `size` bytes from `src` at `src_offset` to `dst` at `dst_offset`, outside
+    /// rendering (GL: `glCopyBufferSubData`).
+    pub fn copy_buffer(&self, src: &Buffer, src_offset: u64, dst: &Buffer, dst_offset: u64, size: u64) {
+        let region = vk::BufferCopy {
+            src_offset,
+            dst_offset,
+            size,
+        };
+        // SAFETY: recording outside rendering; both ranges lie inside buffers with
+        // TRANSFER_SRC and TRANSFER_DST usage, alive until the submission completes.
+        unsafe {
+            self.device
+                .raw()
+                .cmd_copy_buffer(self.cmd, src.raw(), dst.raw(), &[region])
         };
     }
 
@@ -318,6 +380,24 @@ impl<'a> Recorder<'a> {
         let dep = vk::DependencyInfo::default().memory_barriers(&b);
         // SAFETY: recording.
         unsafe { self.device.raw().cmd_pipeline_barrier2(self.cmd, &dep) };
+    }
+
+    /// Draws indexed triangles with parameters from `buffer`, which holds one
+    /// `VkDrawIndexedIndirectCommand` (GL: `glDrawElementsIndirect`).
+    pub fn draw_indexed_indirect(&self, buffer: &Buffer) {
+        // SAFETY: recording inside rendering with a pipeline and an index buffer bound;
+        // the buffer has INDIRECT_BUFFER usage and holds the 20-byte command at offset 0.
+        unsafe {
+            self.device
+                .raw()
+                .cmd_draw_indexed_indirect(self.cmd, buffer.raw(), 0, 1, 20)
+        };
+    }
+
+    /// Sets the dynamic cull mode (Vulkan 1.3; GL: `glCullFace`).
+    pub fn set_cull_mode(&self, mode: vk::CullModeFlags) {
+        // SAFETY: recording; the bound pipeline has CULL_MODE dynamic.
+        unsafe { self.device.raw().cmd_set_cull_mode(self.cmd, mode) };
     }
 
     /// Draws with parameters from `buffer` (GL: `glDrawArraysIndirect`).

@@ -18,6 +18,7 @@ fn an_invalid_call_is_reported() {
             choice: DeviceChoice::Driver(vk::DriverId::MESA_LLVMPIPE),
             extensions: vec![],
             present_to: None,
+            pipeline_cache: Vec::new(),
         },
     )
     .expect("lavapipe (is mesa-vulkan-drivers installed?)");

@@ -5,6 +5,7 @@
 //! picture comes from the same `Renderer::record` as `toonvk render`.
 
 pub mod controls;
+mod frame_stats;
 mod window_renderer;
 
 use std::path::PathBuf;
@@ -54,6 +55,10 @@ struct App {
     light: LightControl,
     frames: u64,
     fps: (Instant, u64, f32),
+    stats: frame_stats::FrameStats,
+    /// The style a frame draws (toggles and the light applied), for the camera distance
+    /// it was made at; None when something changed.
+    frame_style: Option<(f32, Style)>,
     last_style_check: Instant,
     status: String,
     screenshot_next: Option<PathBuf>,
@@ -94,6 +99,8 @@ pub fn run(args: ViewArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
         light,
         frames: 0,
         fps: (Instant::now(), 0, 0.0),
+        stats: frame_stats::FrameStats::default(),
+        frame_style: None,
         last_style_check: Instant::now(),
         status: String::new(),
         screenshot_next: None,
@@ -102,6 +109,9 @@ pub fn run(args: ViewArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
         minimized: false,
     };
     event_loop.run_app(&mut app).context("event loop")?;
+    if app.frames > 0 {
+        println!("{}", app.stats.line());
+    }
     if let Some(e) = app.error.take() {
         return Err(e);
     }
@@ -131,10 +141,17 @@ impl App {
                 choice: DeviceChoice::from_name_or_env(self.args.scene.device.as_deref()),
                 extensions: vec![vk_core::swapchain::EXTENSION],
                 present_to: Some(surface.clone()),
+                pipeline_cache: Vec::new(),
             },
         )?;
         let mesh = GpuMesh::upload(&device, &self.mesh_source, &self.style.texture)?;
-        let renderer = WindowRenderer::new(&device, &surface, self.args.present_mode.into())?;
+        let samples = toonvk::headless::sample_count(&device, self.style.passes.msaa)?;
+        let renderer = WindowRenderer::new(
+            &device,
+            &surface,
+            self.args.present_mode.into(),
+            samples,
+        )?;
         println!(
             "toonvk view: {} on {} (H for keys)",
             self.mesh_source.name,
@@ -201,7 +218,15 @@ impl App {
     }
 
     fn set_style(&mut self, style: Style) {
+        self.frame_style = None;
         let textures_changed = style.texture != self.style.texture;
+        let samples = self.live.as_mut().map(|live| {
+            toonvk::headless::sample_count(&live.device, style.passes.msaa)
+                .map(|samples| live.renderer.set_samples(samples))
+        });
+        if let Some(Err(e)) = samples {
+            self.set_status(format!("style error: {e}"));
+        }
         self.style = style;
         self.toggles = Toggles::from_style(&self.style);
         self.light = LightControl::from_light(&self.style.lighting.lights[0]);
@@ -252,6 +277,7 @@ impl App {
     }
 
     fn act(&mut self, action: Action, event_loop: &ActiveEventLoop) {
+        self.frame_style = None;
         let t = &mut self.toggles;
         match action {
             Action::Quit => event_loop.exit(),
@@ -305,10 +331,15 @@ impl App {
         let size = live.window.inner_size();
         let aspect = size.width.max(1) as f32 / size.height.max(1) as f32;
         let distance = self.orbit.camera.distance_for(&live.mesh.bounds, aspect);
-        let style = self.effective_style(distance);
+        // Made again only when a key, the style or the distance changed: nothing is
+        // allocated for a frame that only redraws or orbits.
+        if self.frame_style.as_ref().map(|(d, _)| *d) != Some(distance) {
+            self.frame_style = Some((distance, self.effective_style(distance)));
+        }
         let Some(live) = &mut self.live else {
             return Ok(());
         };
+        let style = &self.frame_style.as_ref().expect("made above").1;
         let last = self.args.frames.is_some_and(|n| self.frames + 1 >= n);
         let shot = if last {
             self.args.screenshot.clone().or(self.screenshot_next.take())
@@ -318,7 +349,7 @@ impl App {
         let scene = Scene {
             mesh: &live.mesh,
             camera: self.orbit.camera,
-            style: &style,
+            style,
         };
         let drawn = live
             .renderer
@@ -333,6 +364,7 @@ impl App {
                 println!("screenshot: {}", p.display());
             }
             self.frames += 1;
+            self.stats.presented();
             self.fps.1 += 1;
             let dt = self.fps.0.elapsed().as_secs_f32();
             if dt >= 1.0 {

@@ -49,17 +49,20 @@ pub struct WindowRenderer {
     _pool: CommandPool,
     frame: usize,
     present_mode: vk::PresentModeKHR,
+    samples: vk::SampleCountFlags,
     stale: bool,
     surface: Arc<Surface>,
     device: Arc<Device>,
 }
 
 impl WindowRenderer {
-    /// Sets up frames in flight; the swapchain is made on the first draw.
+    /// Sets up frames in flight; the swapchain is made on the first draw, with `samples`
+    /// MSAA samples (checked by the caller).
     pub fn new(
         device: &Arc<Device>,
         surface: &Arc<Surface>,
         present_mode: vk::PresentModeKHR,
+        samples: vk::SampleCountFlags,
     ) -> Result<Self> {
         let pool = CommandPool::new(device)?;
         let cmds = pool.allocate(FRAMES_IN_FLIGHT as u32)?;
@@ -82,6 +85,7 @@ impl WindowRenderer {
             _pool: pool,
             frame: 0,
             present_mode,
+            samples,
             stale: true,
             surface: surface.clone(),
             device: device.clone(),
@@ -91,6 +95,15 @@ impl WindowRenderer {
     /// Marks the swapchain for recreation (the window was resized).
     pub fn resized(&mut self) {
         self.stale = true;
+    }
+
+    /// Changes the sample count (a style asked for another): the attachments and
+    /// pipelines are made again before the next frame.
+    pub fn set_samples(&mut self, samples: vk::SampleCountFlags) {
+        if samples != self.samples {
+            self.samples = samples;
+            self.stale = true;
+        }
     }
 
     fn recreate(&mut self, size: (u32, u32)) -> Result<bool> {
@@ -107,7 +120,7 @@ impl WindowRenderer {
         let Some(swapchain) = new else {
             return Ok(false); // zero area: minimised
         };
-        let samples = self.device.info().msaa_samples;
+        let samples = self.samples;
         let attachments = Attachments::new(
             &self.device,
             swapchain.extent(),
@@ -165,10 +178,10 @@ impl WindowRenderer {
             .expect("made with the swapchain")
             .views(image, swapchain.views()[index as usize]);
         let renderer = self.renderer.as_mut().expect("made with the swapchain");
-        renderer.prepare(slot_index, scene, extent)?;
+        let plan = renderer.prepare(slot_index, scene, extent)?;
         let rec = Recorder::new(&self.device, slot.cmd);
         rec.begin()?;
-        renderer.record(&rec, slot_index, &views, scene);
+        renderer.record(&rec, &plan, &views, scene, None);
 
         let to_present = ImageBarrier::to_present;
         let mut readback = None;

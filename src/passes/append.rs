@@ -1,0 +1,148 @@
+//! A list the GPU appends to: a storage buffer of `capacity` items that a compute shader
+//! fills with `atomicAdd` on a counter in a small header buffer (which doubles as the
+//! indirect draw command), and a host-visible copy of that counter per frame in flight, so
+//! the host learns, once a frame is done, whether the list was long enough.
+//!
+//! GL 3 had no equivalent: the report's lines and outlines were drawn from fixed buffers.
+//! With GL 4.3 this would be an SSBO with an atomic counter and `glDrawArraysIndirect`.
+
+use std::sync::Arc;
+
+use vk_core::buffer::Buffer;
+use vk_core::device::Device;
+use vk_core::record::Recorder;
+use vk_core::{vk, MemoryLocation};
+
+/// The items, the header and the per-slot counter copies.
+pub struct AppendBuffer {
+    /// The items (storage buffer, plus `usage`).
+    pub items: Buffer,
+    /// The header: the indirect command the shader fills, then its limits.
+    pub header: Buffer,
+    /// How many items fit.
+    pub capacity: u32,
+    count_offset: u64,
+    counts: Vec<Buffer>,
+    counted: Vec<bool>,
+}
+
+impl AppendBuffer {
+    /// A list of `capacity` items of `item_bytes`, with a `header_bytes` header whose u32 at
+    /// `count_offset` is the counter the host reads back, for `frames` frames in flight.
+    pub fn new(
+        device: &Arc<Device>,
+        name: &str,
+        capacity: u32,
+        item_bytes: u64,
+        usage: vk::BufferUsageFlags,
+        header_bytes: u64,
+        count_offset: u64,
+        frames: usize,
+    ) -> crate::Result<Self> {
+        let items = Buffer::new(
+            device,
+            name,
+            capacity as u64 * item_bytes,
+            vk::BufferUsageFlags::STORAGE_BUFFER | usage,
+            MemoryLocation::GpuOnly,
+        )?;
+        let header = Buffer::new(
+            device,
+            &format!("{name} header"),
+            header_bytes,
+            vk::BufferUsageFlags::STORAGE_BUFFER
+                | vk::BufferUsageFlags::INDIRECT_BUFFER
+                | vk::BufferUsageFlags::TRANSFER_DST
+                | vk::BufferUsageFlags::TRANSFER_SRC,
+            MemoryLocation::GpuOnly,
+        )?;
+        let counts = (0..frames)
+            .map(|_| {
+                Buffer::new(
+                    device,
+                    &format!("{name} count"),
+                    4,
+                    vk::BufferUsageFlags::TRANSFER_DST,
+                    MemoryLocation::GpuToCpu,
+                )
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(Self {
+            items,
+            header,
+            capacity,
+            count_offset,
+            counts,
+            counted: vec![false; frames],
+        })
+    }
+
+    /// Records the header's reset to `words` (outside rendering), made visible to the
+    /// compute shader that appends. The previous frame's draw may still read the list
+    /// (write-after-read), which the first barrier orders.
+    pub fn record_reset(&self, rec: &Recorder<'_>, words: &[u32]) {
+        rec.memory_barrier(
+            vk::PipelineStageFlags2::VERTEX_INPUT
+                | vk::PipelineStageFlags2::VERTEX_SHADER
+                | vk::PipelineStageFlags2::DRAW_INDIRECT,
+            vk::AccessFlags2::NONE,
+            vk::PipelineStageFlags2::COPY | vk::PipelineStageFlags2::COMPUTE_SHADER,
+            vk::AccessFlags2::NONE,
+        );
+        let mut bytes = [0u8; 64];
+        for (i, w) in words.iter().enumerate() {
+            bytes[4 * i..4 * i + 4].copy_from_slice(&w.to_le_bytes());
+        }
+        rec.update_buffer(&self.header, 0, &bytes[..4 * words.len()]);
+        rec.memory_barrier(
+            vk::PipelineStageFlags2::COPY,
+            vk::AccessFlags2::TRANSFER_WRITE,
+            vk::PipelineStageFlags2::COMPUTE_SHADER,
+            vk::AccessFlags2::SHADER_STORAGE_READ | vk::AccessFlags2::SHADER_STORAGE_WRITE,
+        );
+    }
+
+    /// Notes that frame `slot` appends (its counter copy is read after the frame).
+    pub fn will_count(&mut self, slot: usize) {
+        self.counted[slot] = true;
+    }
+
+    /// After the appending dispatch of frame `slot`: makes the list visible to the draw
+    /// (`consumers`) and copies the counter for the host.
+    pub fn record_done(
+        &self,
+        rec: &Recorder<'_>,
+        slot: usize,
+        consumers: vk::PipelineStageFlags2,
+        access: vk::AccessFlags2,
+    ) {
+        rec.memory_barrier(
+            vk::PipelineStageFlags2::COMPUTE_SHADER,
+            vk::AccessFlags2::SHADER_STORAGE_WRITE,
+            consumers | vk::PipelineStageFlags2::DRAW_INDIRECT | vk::PipelineStageFlags2::COPY,
+            access | vk::AccessFlags2::INDIRECT_COMMAND_READ | vk::AccessFlags2::TRANSFER_READ,
+        );
+        rec.copy_buffer(&self.header, self.count_offset, &self.counts[slot], 0, 4);
+        rec.memory_barrier(
+            vk::PipelineStageFlags2::COPY,
+            vk::AccessFlags2::TRANSFER_WRITE,
+            vk::PipelineStageFlags2::HOST,
+            vk::AccessFlags2::HOST_READ,
+        );
+    }
+
+    /// The counter slot `slot`'s last append reached, once, after that frame completed.
+    pub fn take_count(&mut self, slot: usize) -> Option<u32> {
+        if !std::mem::take(&mut self.counted[slot]) {
+            return None;
+        }
+        let bytes = self.counts[slot].mapped().ok()?;
+        Some(u32::from_ne_bytes(bytes[..4].try_into().ok()?))
+    }
+
+}
+
+/// The capacity to grow to when `wanted` items did not fit (at most `most`).
+pub fn grown(wanted: u32, most: u32) -> u32 {
+    ((wanted as u64 * 5 / 4).next_power_of_two().min(most as u64)) as u32
+}

@@ -1,0 +1,96 @@
+//! The benchmark floor: the cheapest frame of a mesh, for `toonvk bench --floor`.
+//!
+//! One depth-only draw of every triangle (no fragment shader, colour writes off): what any
+//! renderer must at least pay to rasterize this mesh at this size and sample count. A
+//! frame's cost as a multiple of this floor says how much the passes add.
+//!
+//! | GL 3                                                | Vulkan (this file)                              |
+//! |-----------------------------------------------------|-------------------------------------------------|
+//! | `glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE)` | `colorWriteMask = 0`, no fragment stage       |
+//! | `glEnable(GL_DEPTH_TEST); glDepthFunc(GL_LESS)`     | `depthTestEnable`, `depthWriteEnable`, `compareOp = LESS` |
+//! | `glDisable(GL_CULL_FACE)`                           | `cullMode = NONE`                               |
+
+use std::sync::Arc;
+
+use vk_core::device::Device;
+use vk_core::pipeline::{BlendState, DepthState, Pipeline, PipelineDesc, RasterState};
+use vk_core::record::Recorder;
+use vk_core::shader::ShaderModule;
+use vk_core::vk;
+
+use super::{PassContext, TargetFormat};
+use crate::gpu_mesh::GpuMesh;
+use crate::shaders;
+
+/// The floor pipeline's state.
+pub fn pipeline_desc(target: TargetFormat) -> PipelineDesc {
+    PipelineDesc {
+        name: "floor (depth only)".into(),
+        topology: vk::PrimitiveTopology::TRIANGLE_LIST,
+        vertex_input: super::vertex_input(&[0]),
+        raster: RasterState {
+            polygon_mode: vk::PolygonMode::FILL,
+            // Both sides, as the model pass draws them: the floor makes no assumption about
+            // the mesh's winding.
+            cull_mode: vk::CullModeFlags::NONE,
+            front_face: vk::FrontFace::COUNTER_CLOCKWISE,
+            line_width: 1.0,
+            depth_bias: None,
+        },
+        depth: DepthState {
+            test: true,
+            write: true,
+            compare: vk::CompareOp::LESS,
+        },
+        blend: BlendState {
+            alpha_blend: false,
+            color_writes: false,
+        },
+        dynamic: vec![],
+        samples: target.samples,
+        color_format: target.color,
+        depth_format: target.depth,
+        specialization: vec![],
+    }
+}
+
+/// The floor pass (built on first use).
+pub struct FloorPass {
+    pipeline: Option<Pipeline>,
+    vertex: ShaderModule,
+}
+
+impl FloorPass {
+    /// Loads the shader.
+    pub fn new(device: &Arc<Device>) -> crate::Result<Self> {
+        Ok(Self {
+            pipeline: None,
+            vertex: ShaderModule::new(device, shaders::OUTLINE_VERT)?,
+        })
+    }
+
+    /// Builds the pipeline unless it exists.
+    pub fn prepare(&mut self, cx: &PassContext<'_>) -> crate::Result<()> {
+        if self.pipeline.is_none() {
+            self.pipeline = Some(Pipeline::new(
+                cx.device,
+                &cx.layouts.model,
+                &pipeline_desc(cx.target),
+                &self.vertex,
+                None,
+            )?);
+        }
+        Ok(())
+    }
+
+    /// The pipeline, once built.
+    pub fn pipeline(&self) -> Option<&Pipeline> {
+        self.pipeline.as_ref()
+    }
+
+    /// Records the draw (set 0 and the vertex buffers are bound by the caller).
+    pub fn record(&self, rec: &Recorder<'_>, mesh: &GpuMesh) {
+        rec.bind_pipeline(self.pipeline.as_ref().expect("prepared"));
+        rec.draw_indexed(3 * mesh.triangles as u32, 0);
+    }
+}

@@ -1,0 +1,85 @@
+//! The descriptor-set and pipeline layouts the passes share.
+//!
+//! GL equivalent: the binding points a program's uniforms and samplers are attached to
+//! (`glUniformBlockBinding`, `glUniform1i(sampler, unit)`). Vulkan declares them up front:
+//! set 0 holds the frame's uniform block for every pass; set 1 the material's texture (model
+//! and outline passes) or the line buffers (line extraction and drawing).
+
+use std::sync::Arc;
+
+use vk_core::descriptors::DescriptorSetLayout;
+use vk_core::device::Device;
+use vk_core::pipeline::PipelineLayout;
+use vk_core::vk;
+
+/// Bytes of the per-draw push constants (`glsl/frame.glsl`'s `Material`).
+pub const PUSH_CONSTANT_BYTES: u32 = 32;
+
+/// The shared layouts. Field order is drop order: pipeline layouts before set layouts.
+pub struct Layouts {
+    /// Set 0 + the material set + push constants: model, outline and hull pipelines.
+    pub model: PipelineLayout,
+    /// Set 0 + the line set + push constants: extraction and segment pipelines.
+    pub lines: PipelineLayout,
+    /// Set 0: the frame's uniform buffer (vertex, fragment and compute stages).
+    pub frame_set: DescriptorSetLayout,
+    /// Set 1 of the model pass: the material's texture.
+    pub material_set: DescriptorSetLayout,
+    /// Set 1 of the line pipelines: vertices, surface, indices, segments, the indirect
+    /// draw, adjacency (storage buffers 0–5).
+    pub line_set: DescriptorSetLayout,
+}
+
+impl Layouts {
+    /// Creates every layout.
+    pub fn new(device: &Arc<Device>) -> crate::Result<Self> {
+        let frame_set = DescriptorSetLayout::new(
+            device,
+            &[vk::DescriptorSetLayoutBinding::default()
+                .binding(0)
+                .descriptor_type(vk::DescriptorType::UNIFORM_BUFFER)
+                .descriptor_count(1)
+                .stage_flags(
+                    vk::ShaderStageFlags::VERTEX
+                        | vk::ShaderStageFlags::FRAGMENT
+                        | vk::ShaderStageFlags::COMPUTE,
+                )],
+        )?;
+        let material_set = material_set_layout(device)?;
+        let bindings: Vec<_> = (0..6)
+            .map(|b| {
+                vk::DescriptorSetLayoutBinding::default()
+                    .binding(b)
+                    .descriptor_type(vk::DescriptorType::STORAGE_BUFFER)
+                    .descriptor_count(1)
+                    .stage_flags(vk::ShaderStageFlags::COMPUTE | vk::ShaderStageFlags::VERTEX)
+            })
+            .collect();
+        let line_set = DescriptorSetLayout::new(device, &bindings)?;
+        let push = [vk::PushConstantRange::default()
+            .stage_flags(vk::ShaderStageFlags::VERTEX | vk::ShaderStageFlags::FRAGMENT)
+            .offset(0)
+            .size(PUSH_CONSTANT_BYTES)];
+        let model = PipelineLayout::new(device, &[&frame_set, &material_set], &push)?;
+        let lines = PipelineLayout::new(device, &[&frame_set, &line_set], &push)?;
+        Ok(Self {
+            model,
+            lines,
+            frame_set,
+            material_set,
+            line_set,
+        })
+    }
+}
+
+/// The layout of the material set: the texture (binding 0, fragment stage).
+pub fn material_set_layout(device: &Arc<Device>) -> crate::Result<DescriptorSetLayout> {
+    Ok(DescriptorSetLayout::new(
+        device,
+        &[vk::DescriptorSetLayoutBinding::default()
+            .binding(0)
+            .descriptor_type(vk::DescriptorType::COMBINED_IMAGE_SAMPLER)
+            .descriptor_count(1)
+            .stage_flags(vk::ShaderStageFlags::FRAGMENT)],
+    )?)
+}

@@ -1,0 +1,175 @@
+//! Model pass: the lit, cel-shaded model.
+//!
+//! The fragment shader (`glsl/model.frag`) does the report's figure 3: ambient, diffuse and
+//! Blinn-Phong specular light, the terminator rim, the clamp of extreme values and the cel
+//! bands. Both faces are drawn (open meshes show their inside) and lit two-sided. Each
+//! style gets its own pipeline, specialised to the code it uses ([`ModelVariant`]), built
+//! the first time the style is drawn and kept.
+//!
+//! | GL 3 (the report)                                   | Vulkan (this file)                              |
+//! |-----------------------------------------------------|-------------------------------------------------|
+//! | `glPolygonMode(GL_FRONT_AND_BACK, GL_FILL)`         | `polygonMode = FILL`                            |
+//! | `glDisable(GL_CULL_FACE)` (both sides lit)          | dynamic `CULL_MODE`: `vkCmdSetCullMode(BACK)`, draw, then `FRONT`, draw (open meshes) |
+//! | `glPolygonOffset(5, 30)` when lines are extracted    | dynamic `DEPTH_BIAS`, `vkCmdSetDepthBias(30, 0, 5)` (else 0) |
+//! | `glEnable(GL_DEPTH_TEST); glDepthFunc(GL_LESS)`     | `depthTestEnable`, `depthWriteEnable`, `compareOp = LESS` |
+//! | `glUniform1i(u_model, ...)` and the other switches   | specialization constants, fixed per pipeline    |
+//! | `glUniform4fv(u_diffuse, Kd)` per material          | `vkCmdPushConstants` (32 bytes: Kd, Ks, Ns)     |
+//! | `glActiveTexture(GL_TEXTURE0); glBindTexture(...)`  | `vkCmdBindDescriptorSets` set 1 per material    |
+//! | `glShadeModel(GL_FLAT)` (the report's flat look)    | a `flat` normal, chosen by the `FLAT` constant  |
+//! | `glUseProgram(model); glDrawElements(...)`          | `vkCmdBindPipeline`, `vkCmdDrawIndexed` per material |
+
+mod variant;
+
+use std::collections::HashMap;
+use std::sync::Arc;
+
+use vk_core::device::Device;
+use vk_core::pipeline::{
+    BlendState, DepthBias, DepthState, Pipeline, PipelineDesc, RasterState,
+};
+use vk_core::record::Recorder;
+use vk_core::shader::ShaderModule;
+use vk_core::vk;
+
+pub use variant::{BandVariant, ModelVariant};
+
+use super::{PassContext, TargetFormat};
+use crate::frame::MaterialConstants;
+use crate::gpu_mesh::GpuMesh;
+use crate::shaders;
+use crate::style::Style;
+
+/// No depth bias (the model pass without extracted lines).
+const NO_BIAS: DepthBias = DepthBias {
+    constant: 0.0,
+    slope: 0.0,
+    clamp: 0.0,
+};
+
+/// The model pipeline's state for `variant`.
+pub fn pipeline_desc(target: TargetFormat, variant: &ModelVariant) -> PipelineDesc {
+    PipelineDesc {
+        name: format!("model ({})", variant.features().join(", ")),
+        topology: vk::PrimitiveTopology::TRIANGLE_LIST,
+        vertex_input: super::vertex_input(&[0, 1, 2, 3, 4, 5, 6]),
+        raster: RasterState {
+            polygon_mode: vk::PolygonMode::FILL,
+            // Set per draw (dynamic): front faces first, then back faces.
+            cull_mode: vk::CullModeFlags::NONE,
+            front_face: vk::FrontFace::COUNTER_CLOCKWISE,
+            line_width: 1.0,
+            // Off (0, 0) unless extracted lines are drawn: then pushed back as rtsc pushes
+            // its mesh (glPolygonOffset(5, 30)) so the lines on the surface win.
+            depth_bias: Some(NO_BIAS),
+        },
+        depth: DepthState {
+            test: true,
+            write: true,
+            compare: vk::CompareOp::LESS,
+        },
+        blend: BlendState {
+            alpha_blend: false,
+            color_writes: true,
+        },
+        dynamic: vec![vk::DynamicState::DEPTH_BIAS, vk::DynamicState::CULL_MODE],
+        samples: target.samples,
+        color_format: target.color,
+        depth_format: target.depth,
+        specialization: variant.constants(),
+    }
+}
+
+/// The model pass: its shaders and one pipeline per variant drawn so far.
+pub struct ModelPass {
+    pipelines: HashMap<ModelVariant, Pipeline>,
+    vertex: ShaderModule,
+    fragment: ShaderModule,
+}
+
+impl ModelPass {
+    /// Loads the shaders; pipelines are built by [`ModelPass::prepare`].
+    pub fn new(device: &Arc<Device>) -> crate::Result<Self> {
+        Ok(Self {
+            pipelines: HashMap::new(),
+            vertex: ShaderModule::new(device, shaders::MODEL_VERT)?,
+            fragment: ShaderModule::new(device, shaders::MODEL_FRAG)?,
+        })
+    }
+
+    /// Builds the pipeline of `variant` unless it exists. Returns whether it was built.
+    pub fn prepare(&mut self, cx: &PassContext<'_>, variant: &ModelVariant) -> crate::Result<bool> {
+        if self.pipelines.contains_key(variant) {
+            return Ok(false);
+        }
+        let t = std::time::Instant::now();
+        let desc = pipeline_desc(cx.target, variant);
+        let pipeline = Pipeline::new(
+            cx.device,
+            &cx.layouts.model,
+            &desc,
+            &self.vertex,
+            Some(&self.fragment),
+        )?;
+        log::info!(
+            "built pipeline '{}' in {:.1} ms",
+            desc.name,
+            t.elapsed().as_secs_f64() * 1e3
+        );
+        self.pipelines.insert(*variant, pipeline);
+        Ok(true)
+    }
+
+    /// The pipelines built so far.
+    pub fn pipelines(&self) -> impl Iterator<Item = (&ModelVariant, &Pipeline)> {
+        self.pipelines.iter()
+    }
+
+    /// Records one draw per material, each with its texture set and push constants; the
+    /// frame's set 0 and the vertex buffers are bound by the caller. `biased` pushes the
+    /// surface back for extracted lines.
+    pub fn record(
+        &self,
+        rec: &Recorder<'_>,
+        cx_layouts: &super::Layouts,
+        variant: &ModelVariant,
+        mesh: &GpuMesh,
+        style: &Style,
+        biased: bool,
+    ) {
+        let pipeline = &self.pipelines[variant];
+        rec.bind_pipeline(pipeline);
+        rec.set_depth_bias(if biased {
+            super::lines::SURFACE_BIAS
+        } else {
+            NO_BIAS
+        });
+        let layout = &cx_layouts.model;
+        // Both sides are drawn (two-sided lighting shows an open mesh's inside), front
+        // faces first: back faces behind them then fail the depth test before shading.
+        // Drawn in index order instead, the hidden back faces are shaded and overwritten,
+        // which costs a CPU rasterizer about twice the whole pass. A closed mesh's back
+        // faces can never show from outside, so only its front faces are drawn.
+        let sides: &[vk::CullModeFlags] = if mesh.closed {
+            &[vk::CullModeFlags::BACK]
+        } else {
+            &[vk::CullModeFlags::BACK, vk::CullModeFlags::FRONT]
+        };
+        for &cull in sides {
+            rec.set_cull_mode(cull);
+            for range in &mesh.ranges {
+                let constants = MaterialConstants::new(
+                    &mesh.materials[range.material],
+                    range.textured,
+                    style,
+                );
+                rec.bind_descriptor_set(layout, 1, range.set);
+                rec.push_constants(
+                    layout,
+                    vk::ShaderStageFlags::VERTEX | vk::ShaderStageFlags::FRAGMENT,
+                    &constants.to_bytes(),
+                );
+                rec.draw_indexed(range.count, range.first);
+            }
+        }
+    }
+}

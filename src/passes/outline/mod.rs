@@ -1,0 +1,251 @@
+//! Outline pass: the model's back faces drawn as wide lines (the report's method), or an
+//! inverted hull.
+//!
+//! Where a back face's edges lie on the silhouette, half of each line sticks out past the
+//! front surface: that half is the outline. Everywhere else the front surface covers the
+//! lines, helped by a depth bias that pushes them back. `lines` (the default) draws every
+//! back face, as the report did. Only back faces near a silhouette can show, so
+//! [`OutlineMethod::Silhouette`] has a compute pass find the back faces within three faces
+//! of a front face for the current view ([`silhouette`]) and draws only those: a strict
+//! subset of the report's lines (it can miss a few pixels, never add one) at a quarter of
+//! the cost (README, performance). The model is drawn first, so the hidden part of every
+//! line fails the depth test before anything is written.
+//!
+//! | GL 3 (the report)                                  | Vulkan (this file)                                   |
+//! |----------------------------------------------------|------------------------------------------------------|
+//! | `glEnable(GL_CULL_FACE); glCullFace(GL_FRONT)`     | `cullMode = FRONT`                                   |
+//! | `glPolygonMode(GL_FRONT_AND_BACK, GL_LINE)`        | `polygonMode = LINE` (device feature `fillModeNonSolid`) |
+//! | `glLineWidth(5.0)`                                 | dynamic `LINE_WIDTH`, `vkCmdSetLineWidth(5.0)` (feature `wideLines`) |
+//! | `glEnable(GL_POLYGON_OFFSET_LINE); glPolygonOffset(slope, units)` | `depthBiasEnable`, dynamic `DEPTH_BIAS`, `vkCmdSetDepthBias(constant, clamp, slope)` |
+//! | `glEnable(GL_DEPTH_TEST); glDepthFunc(GL_LESS)`    | `depthTestEnable`, `depthWriteEnable`, `compareOp = LESS` |
+//! | `glUseProgram(outline); glDrawElements(...)`       | `vkCmdBindPipeline`, `vkCmdDrawIndexed` per material |
+
+pub mod silhouette;
+
+use std::sync::Arc;
+
+use vk_core::device::Device;
+use vk_core::pipeline::{
+    BlendState, DepthBias, DepthState, Pipeline, PipelineDesc, RasterState, SpecConstant,
+};
+use vk_core::record::Recorder;
+use vk_core::shader::ShaderModule;
+use vk_core::vk;
+
+use super::{PassContext, TargetFormat};
+use crate::gpu_mesh::GpuMesh;
+use crate::shaders;
+use crate::style::{Outline, OutlineMethod, WidthMode};
+
+/// The outline pipeline's state.
+pub fn pipeline_desc(target: TargetFormat) -> PipelineDesc {
+    PipelineDesc {
+        name: "outline (back-face lines)".into(),
+        topology: vk::PrimitiveTopology::TRIANGLE_LIST,
+        vertex_input: super::vertex_input(&[0]),
+        raster: RasterState {
+            polygon_mode: vk::PolygonMode::LINE,
+            cull_mode: vk::CullModeFlags::FRONT,
+            front_face: vk::FrontFace::COUNTER_CLOCKWISE,
+            line_width: 1.0,
+            // The values are set per draw (dynamic state); this only enables the bias.
+            depth_bias: Some(DepthBias {
+                constant: 0.0,
+                slope: 0.0,
+                clamp: 0.0,
+            }),
+        },
+        depth: DepthState {
+            test: true,
+            write: true,
+            compare: vk::CompareOp::LESS,
+        },
+        blend: BlendState {
+            alpha_blend: false,
+            color_writes: true,
+        },
+        dynamic: vec![vk::DynamicState::LINE_WIDTH, vk::DynamicState::DEPTH_BIAS],
+        samples: target.samples,
+        color_format: target.color,
+        depth_format: target.depth,
+        specialization: vec![],
+    }
+}
+
+/// The inverted-hull pipeline's state: the hull's back faces, filled (GL: the same
+/// `glCullFace(GL_FRONT)` with `glPolygonMode(GL_FILL)` and a vertex shader that extrudes),
+/// offset in model units (`world`) or in pixels.
+pub fn hull_pipeline_desc(target: TargetFormat, world: bool) -> PipelineDesc {
+    let mut d = pipeline_desc(target);
+    d.name = format!(
+        "outline (inverted hull, width in {})",
+        if world { "model units" } else { "pixels" }
+    );
+    d.vertex_input = super::vertex_input(&[0, 3]);
+    d.raster.polygon_mode = vk::PolygonMode::FILL;
+    d.raster.depth_bias = None;
+    d.dynamic = vec![];
+    d.specialization = vec![SpecConstant {
+        id: 0,
+        name: "WORLD_WIDTH",
+        value: world as u32,
+    }];
+    d
+}
+
+/// Which outline a frame draws.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum OutlineDraw {
+    /// Every back face's edges as lines `width` pixels wide (the report).
+    Lines {
+        /// Line width in pixels.
+        width: f32,
+    },
+    /// The same lines for the back faces next to a front face only.
+    Silhouette {
+        /// Line width in pixels.
+        width: f32,
+        /// Whether this frame finds the faces again (the view changed).
+        find: bool,
+    },
+    /// The inverted hull (also where the device cannot draw lines).
+    Hull {
+        /// Offset in model units instead of pixels.
+        world: bool,
+    },
+}
+
+impl OutlineDraw {
+    /// The outline `outline` asks for on `device`, with lines `width` pixels wide.
+    pub fn of(outline: &Outline, device: &Device, width: f32) -> Option<Self> {
+        if !outline.enabled {
+            return None;
+        }
+        Some(
+            match (outline.method, device.features().fill_mode_non_solid) {
+                (OutlineMethod::Lines, true) => OutlineDraw::Lines { width },
+                (OutlineMethod::Silhouette, true) => OutlineDraw::Silhouette { width, find: false },
+                _ => OutlineDraw::Hull {
+                    world: outline.width_mode == WidthMode::World,
+                },
+            },
+        )
+    }
+}
+
+/// The outline pass: shaders and its three possible pipelines, built when first needed.
+pub struct OutlinePass {
+    /// The per-view silhouette faces.
+    pub silhouette: silhouette::SilhouetteFaces,
+    lines: Option<Pipeline>,
+    hull: [Option<Pipeline>; 2],
+    vertex: ShaderModule,
+    hull_vertex: ShaderModule,
+    fragment: ShaderModule,
+}
+
+impl OutlinePass {
+    /// Loads the shaders, for `frames` frames in flight.
+    pub fn new(device: &Arc<Device>, frames: usize) -> crate::Result<Self> {
+        Ok(Self {
+            silhouette: silhouette::SilhouetteFaces::new(device, frames)?,
+            lines: None,
+            hull: [None, None],
+            vertex: ShaderModule::new(device, shaders::OUTLINE_VERT)?,
+            hull_vertex: ShaderModule::new(device, shaders::HULL_VERT)?,
+            fragment: ShaderModule::new(device, shaders::OUTLINE_FRAG)?,
+        })
+    }
+
+    /// Builds the pipeline `draw` needs unless it exists; for silhouette lines, readies the
+    /// face search of frame `slot` for the camera at `eye` (object space). Returns `draw`
+    /// with what this frame does.
+    pub fn prepare(
+        &mut self,
+        cx: &PassContext<'_>,
+        draw: OutlineDraw,
+        slot: usize,
+        mesh: &GpuMesh,
+        eye: [f32; 3],
+    ) -> crate::Result<OutlineDraw> {
+        let mut draw = draw;
+        if let OutlineDraw::Silhouette { find, .. } = &mut draw {
+            *find = self.silhouette.prepare(cx, slot, mesh, eye)?;
+        }
+        let (built, desc, vertex) = match draw {
+            OutlineDraw::Lines { .. } | OutlineDraw::Silhouette { .. } => {
+                (&mut self.lines, pipeline_desc(cx.target), &self.vertex)
+            }
+            OutlineDraw::Hull { world } => (
+                &mut self.hull[world as usize],
+                hull_pipeline_desc(cx.target, world),
+                &self.hull_vertex,
+            ),
+        };
+        if built.is_none() {
+            *built = Some(Pipeline::new(
+                cx.device,
+                &cx.layouts.model,
+                &desc,
+                vertex,
+                Some(&self.fragment),
+            )?);
+        }
+        Ok(draw)
+    }
+
+    /// After frame `slot` completed: whether its outline was incomplete (the silhouette
+    /// face list was too small; the next `prepare` grows it).
+    pub fn frame_incomplete(&mut self, slot: usize) -> bool {
+        self.silhouette.overflowed(slot)
+    }
+
+    /// Records the silhouette face search (outside rendering) if `draw` asks for it.
+    pub fn record_search(
+        &self,
+        rec: &Recorder<'_>,
+        draw: OutlineDraw,
+        slot: usize,
+        frame_set: vk::DescriptorSet,
+        layouts: &super::Layouts,
+    ) {
+        if let OutlineDraw::Silhouette { find: true, .. } = draw {
+            self.silhouette.record(rec, slot, frame_set, layouts);
+        }
+    }
+
+    /// The search pipeline, once built.
+    pub fn compute_pipeline(&self) -> Option<&vk_core::compute::ComputePipeline> {
+        self.silhouette.pipeline()
+    }
+
+    /// The pipelines built so far.
+    pub fn pipelines(&self) -> impl Iterator<Item = &Pipeline> {
+        self.lines.iter().chain(self.hull.iter().flatten())
+    }
+
+    /// Records the outline draws (set 0 and the vertex buffers are bound by the caller).
+    pub fn record(&self, rec: &Recorder<'_>, draw: OutlineDraw, mesh: &GpuMesh, outline: &Outline) {
+        match draw {
+            OutlineDraw::Lines { width } | OutlineDraw::Silhouette { width, .. } => {
+                rec.bind_pipeline(self.lines.as_ref().expect("prepared"));
+                rec.set_line_width(width);
+                rec.set_depth_bias(DepthBias {
+                    constant: outline.depth_bias_constant,
+                    slope: outline.depth_bias_slope,
+                    clamp: 0.0,
+                });
+            }
+            OutlineDraw::Hull { world } => {
+                rec.bind_pipeline(self.hull[world as usize].as_ref().expect("prepared"));
+            }
+        }
+        if let OutlineDraw::Silhouette { .. } = draw {
+            self.silhouette.draw(rec, mesh);
+            return;
+        }
+        for range in &mesh.ranges {
+            rec.draw_indexed(range.count, range.first);
+        }
+    }
+}
