@@ -9,9 +9,9 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+use std::sync::atomic::{AtomicU64, Ordering};
 use vk_core::buffer::Buffer;
 use vk_core::descriptors::{DescriptorPool, DescriptorSetLayout};
-use std::sync::atomic::{AtomicU64, Ordering};
 use vk_core::device::Device;
 use vk_core::texture::{Sampler, Texture};
 use vk_core::vk;

@@ -41,7 +41,12 @@ pub struct Scene<'a> {
 
 /// The passes a frame records, as timed by [`Renderer::record`]'s timestamps (query i + 1
 /// is written after pass i; query 0 before the first).
-pub const PASS_NAMES: [&str; 4] = ["compute (lines, silhouette)", "model", "outline", "line drawing"];
+pub const PASS_NAMES: [&str; 4] = [
+    "compute (lines, silhouette)",
+    "model",
+    "outline",
+    "line drawing",
+];
 
 /// How [`Renderer::record`] times a frame with timestamps (query i + 1 after pass i of
 /// [`PASS_NAMES`], query 0 before the first; the caller resets the queries).
@@ -209,13 +214,21 @@ impl Renderer {
         let e = uniforms.eye;
         let (line_width, _, _) = outline_widths(&scene.camera, style, &mesh.bounds, size);
         let outline = match OutlineDraw::of(&style.outline, &self.device, line_width) {
-            Some(draw) => Some(self.outline.prepare(&cx, draw, slot, mesh, [e[0], e[1], e[2]])?),
+            Some(draw) => Some(
+                self.outline
+                    .prepare(&cx, draw, slot, mesh, [e[0], e[1], e[2]])?,
+            ),
             None => None,
         };
         let t = uniforms.line_tests;
-        let lines =
-            self.lines
-                .prepare(&cx, slot, mesh, style, [e[0], e[1], e[2]], [t[0], t[1], t[2]])?;
+        let lines = self.lines.prepare(
+            &cx,
+            slot,
+            mesh,
+            style,
+            [e[0], e[1], e[2]],
+            [t[0], t[1], t[2]],
+        )?;
         Ok(FramePlan {
             slot,
             model,

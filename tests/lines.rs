@@ -14,7 +14,6 @@ mod common;
 use common::{render_samples, sample_counts, with_gpu};
 use toonvk::style::{builtin, LineMethod, Style};
 use toonvk::{Camera, RgbaImage};
-use vk_core::vk;
 
 const SIZE: u32 = 400;
 const FOV: f32 = 40.0;
@@ -85,7 +84,10 @@ fn check(name: &str, img: &RgbaImage, radii: &[f32]) {
     } else {
         0.95
     };
-    assert!(p >= least && r >= least, "{name}: precision {p}, recall {r}");
+    assert!(
+        p >= least && r >= least,
+        "{name}: precision {p}, recall {r}"
+    );
 }
 
 /// The picture at each sample count the device has of 1 and 4, with its name suffix.

@@ -70,9 +70,7 @@ fn pixel_width_is_constant_and_world_width_scales_with_distance() {
             for (k, &d) in distances.iter().enumerate() {
                 let expected = match method {
                     // Lines: the line width itself scales as 1/distance.
-                    OutlineMethod::Lines | OutlineMethod::Silhouette => {
-                        world[0] * distances[0] / d
-                    }
+                    OutlineMethod::Lines | OutlineMethod::Silhouette => world[0] * distances[0] / d,
                     // The hull is a fixed offset δ in model units: its image is the sphere of
                     // radius 1 + δ minus the sphere of radius 1, which perspective magnifies
                     // slightly near the limb. Compare with that exact answer.

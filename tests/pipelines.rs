@@ -164,12 +164,27 @@ fn lines_are_extracted_only_when_the_view_changes() {
         // The light is not part of the view.
         let mut lit = style.clone();
         lit.lighting.lights[0].vector = glam::Vec3::new(0.2, 0.1, -1.0);
-        assert!(!extracts(r, &Scene { style: &lit, ..scene }));
+        assert!(!extracts(
+            r,
+            &Scene {
+                style: &lit,
+                ..scene
+            }
+        ));
         scene.camera.yaw_deg += 5.0;
         assert!(extracts(r, &scene), "a new view extracts");
         let mut fewer = style.clone();
         fewer.lines.suggestive = false;
-        assert!(extracts(r, &Scene { style: &fewer, ..scene }), "other lines extract");
+        assert!(
+            extracts(
+                r,
+                &Scene {
+                    style: &fewer,
+                    ..scene
+                }
+            ),
+            "other lines extract"
+        );
         // The buffers are sized from the mesh, not for two segments per face.
         let capacity = r.line_capacity();
         assert!(
@@ -247,8 +262,15 @@ fn silhouette_outline_is_the_report_outline_on_fewer_faces() {
             // Three rings hold the report's outline where faces are large on screen; on
             // the blob at this size a face is under a pixel and some outline pixels come
             // from faces farther back (why `lines` stays the default).
-            let most_missing = if name == "blob" { total / 5 } else { total / 50 };
-            assert!(missing <= most_missing, "{name}: {missing} of {total} missing");
+            let most_missing = if name == "blob" {
+                total / 5
+            } else {
+                total / 50
+            };
+            assert!(
+                missing <= most_missing,
+                "{name}: {missing} of {total} missing"
+            );
             assert!(mean <= 0.01, "{name}: FLIP mean {mean}");
         }
     });

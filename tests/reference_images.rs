@@ -7,7 +7,9 @@
 
 mod common;
 
-use common::{compare_with_reference, lit, render, render_samples, shared_model, with_gpu, Tolerance};
+use common::{
+    compare_with_reference, lit, render, render_samples, shared_model, with_gpu, Tolerance,
+};
 use toonvk::style::{builtin, BUILTIN_STYLES};
 use toonvk::Camera;
 
@@ -115,7 +117,9 @@ fn default_model_at_the_default_sample_count() {
         let reference = common::reference_dir().join(format!("{four}.png"));
         if let Ok(r) = toonvk::RgbaImage::load_png(&reference) {
             let (mean, p99, _) = common::flip(&r, &img);
-            println!("{name}: {samples} sample(s) against 4 samples: FLIP mean {mean:.5}, p99 {p99:.5}");
+            println!(
+                "{name}: {samples} sample(s) against 4 samples: FLIP mean {mean:.5}, p99 {p99:.5}"
+            );
         }
         compare_with_reference(&format!("{four}-msaa{samples}"), &img, TOL);
     }

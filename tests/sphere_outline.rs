@@ -111,7 +111,10 @@ fn without_outline_the_surface_ends_at_the_silhouette() {
         let e = edges(&img);
         let worst = e.iter().map(|(o, _)| (o - r).abs()).fold(0.0, f32::max);
         println!("{samples} sample(s): r = {r:.2} px; worst edge error {worst:.2} px");
-        assert!(worst <= 1.5, "{samples} sample(s): silhouette off by {worst} px");
+        assert!(
+            worst <= 1.5,
+            "{samples} sample(s): silhouette off by {worst} px"
+        );
         assert!(
             img.pixels
                 .chunks_exact(4)

@@ -26,19 +26,34 @@ pub struct AppendBuffer {
     counted: Vec<bool>,
 }
 
+/// The shape of an [`AppendBuffer`].
+#[derive(Clone, Copy, Debug)]
+pub struct AppendDesc<'a> {
+    /// For messages and the allocator's report.
+    pub name: &'a str,
+    /// How many items fit.
+    pub capacity: u32,
+    /// Bytes per item.
+    pub item_bytes: u64,
+    /// Usage of the items besides storage (`INDEX_BUFFER`, …).
+    pub usage: vk::BufferUsageFlags,
+    /// Bytes of the header.
+    pub header_bytes: u64,
+    /// Where in the header the u32 counter the host reads back is.
+    pub count_offset: u64,
+}
+
 impl AppendBuffer {
-    /// A list of `capacity` items of `item_bytes`, with a `header_bytes` header whose u32 at
-    /// `count_offset` is the counter the host reads back, for `frames` frames in flight.
-    pub fn new(
-        device: &Arc<Device>,
-        name: &str,
-        capacity: u32,
-        item_bytes: u64,
-        usage: vk::BufferUsageFlags,
-        header_bytes: u64,
-        count_offset: u64,
-        frames: usize,
-    ) -> crate::Result<Self> {
+    /// A list shaped by `desc`, for `frames` frames in flight.
+    pub fn new(device: &Arc<Device>, desc: &AppendDesc<'_>, frames: usize) -> crate::Result<Self> {
+        let AppendDesc {
+            name,
+            capacity,
+            item_bytes,
+            usage,
+            header_bytes,
+            count_offset,
+        } = *desc;
         let items = Buffer::new(
             device,
             name,
@@ -139,7 +154,6 @@ impl AppendBuffer {
         let bytes = self.counts[slot].mapped().ok()?;
         Some(u32::from_ne_bytes(bytes[..4].try_into().ok()?))
     }
-
 }
 
 /// The capacity to grow to when `wanted` items did not fit (at most `most`).

@@ -32,7 +32,7 @@ use vk_core::record::Recorder;
 use vk_core::shader::ShaderModule;
 use vk_core::vk;
 
-use super::append::{grown, AppendBuffer};
+use super::append::{grown, AppendBuffer, AppendDesc};
 use super::{PassContext, TargetFormat};
 use crate::gpu_mesh::GpuMesh;
 use crate::shaders;
@@ -172,19 +172,17 @@ impl LineBuffers {
         // instance_count (offset 4) counts every segment found, kept or not.
         let list = AppendBuffer::new(
             cx.device,
-            "segments",
-            capacity,
-            SEGMENT_BYTES,
-            vk::BufferUsageFlags::empty(),
-            32,
-            4,
+            &AppendDesc {
+                name: "segments",
+                capacity,
+                item_bytes: SEGMENT_BYTES,
+                usage: vk::BufferUsageFlags::empty(),
+                header_bytes: 32,
+                count_offset: 4,
+            },
             frames,
         )?;
-        let (pool, set) = super::mesh_set(
-            cx,
-            mesh,
-            [&list.items, &list.header],
-        )?;
+        let (pool, set) = super::mesh_set(cx, mesh, [&list.items, &list.header])?;
         log::info!(
             "line buffers for '{}': {capacity} segments ({:.1} KiB)",
             mesh.name,
@@ -354,7 +352,14 @@ impl LinePass {
     /// Records the extraction (outside rendering) if `plan` asks for it: reset the draw
     /// command, run the compute shader over the faces, copy the count for the host, and
     /// make the writes visible to the draw.
-    pub fn extract(&self, rec: &Recorder<'_>, plan: &LinePlan, slot: usize, frame_set: vk::DescriptorSet, layouts: &super::Layouts) {
+    pub fn extract(
+        &self,
+        rec: &Recorder<'_>,
+        plan: &LinePlan,
+        slot: usize,
+        frame_set: vk::DescriptorSet,
+        layouts: &super::Layouts,
+    ) {
         if !plan.extract {
             return;
         }
@@ -375,9 +380,19 @@ impl LinePass {
 
     /// Draws the extracted segments (inside rendering, after the model pass): hidden ones
     /// first if asked for, then the visible ones.
-    pub fn draw(&self, rec: &Recorder<'_>, plan: &LinePlan, frame_set: vk::DescriptorSet, layouts: &super::Layouts) {
+    pub fn draw(
+        &self,
+        rec: &Recorder<'_>,
+        plan: &LinePlan,
+        frame_set: vk::DescriptorSet,
+        layouts: &super::Layouts,
+    ) {
         let b = self.buffers.as_ref().expect("prepared");
-        let hidden = if plan.hidden { self.hidden.as_ref() } else { None };
+        let hidden = if plan.hidden {
+            self.hidden.as_ref()
+        } else {
+            None
+        };
         let visible = self.visible.as_ref().expect("prepared");
         for pipeline in hidden.into_iter().chain(std::iter::once(visible)) {
             rec.bind_pipeline(pipeline);

@@ -148,10 +148,19 @@ fn configurations(base: &Style) -> Vec<(String, Style)> {
     use toonvk::style::OutlineMethod::{Hull, Lines, Silhouette};
     vec![
         ("model pass only".into(), model_only.clone()),
-        ("model + outline (silhouette lines)".into(), outline(Silhouette)),
-        ("model + outline (all back-face lines)".into(), outline(Lines)),
+        (
+            "model + outline (silhouette lines)".into(),
+            outline(Silhouette),
+        ),
+        (
+            "model + outline (all back-face lines)".into(),
+            outline(Lines),
+        ),
         ("model + outline (inverted hull)".into(), outline(Hull)),
-        ("model + outline + band lines".into(), with_lines(LineMethod::Band)),
+        (
+            "model + outline + band lines".into(),
+            with_lines(LineMethod::Band),
+        ),
         (
             "model + outline + segment lines".into(),
             with_lines(LineMethod::Segments),
@@ -184,7 +193,11 @@ fn print_row(m: &Measured, base: f64, floor: Option<f64>) {
         m.gpu.median / base
     );
     if !passes.is_empty() {
-        println!("  {:<38} per pass (split rendering, ms): {}", "", passes.join(", "));
+        println!(
+            "  {:<38} per pass (split rendering, ms): {}",
+            "",
+            passes.join(", ")
+        );
     }
 }
 
@@ -210,7 +223,11 @@ fn device_memory(device: &Device) -> (u64, u64, Vec<(String, u64)>) {
 }
 
 /// Loads `model` and uploads it, timing both and the heap they used.
-fn load(device: &std::sync::Arc<Device>, model: &str, style: &Style) -> Result<(mesh::Mesh, GpuMesh, Value)> {
+fn load(
+    device: &std::sync::Arc<Device>,
+    model: &str,
+    style: &Style,
+) -> Result<(mesh::Mesh, GpuMesh, Value)> {
     heap::reset_peak();
     let before = heap::current();
     let t = Instant::now();
@@ -246,7 +263,11 @@ pub fn run(args: &BenchArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
             _ => std::path::Path::new("."),
         };
         if !parent.is_dir() {
-            anyhow::bail!("--json {}: the folder {} does not exist", path.display(), parent.display());
+            anyhow::bail!(
+                "--json {}: the folder {} does not exist",
+                path.display(),
+                parent.display()
+            );
         }
         if path.exists() {
             std::fs::OpenOptions::new()
@@ -308,7 +329,14 @@ pub fn run(args: &BenchArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
                 camera,
                 style: &style,
             };
-            results.push(measure(&mut headless, &queries, &scene, &name, frames, false)?);
+            results.push(measure(
+                &mut headless,
+                &queries,
+                &scene,
+                &name,
+                frames,
+                false,
+            )?);
         }
         let base = results[0].gpu.median;
         let floor_ms = floor.as_ref().map(|f| f.gpu.median);

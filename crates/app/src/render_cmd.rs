@@ -72,6 +72,7 @@ pub fn build_style(args: &SceneArgs) -> Result<Style> {
         style.texture.enabled = true;
     }
     if let Some(n) = args.msaa {
+        toonvk::headless::samples_flag(n).map_err(|e| anyhow::anyhow!("--msaa: {e}"))?;
         style.passes.msaa = n;
     }
     style.resolve_files().map_err(anyhow::Error::msg)?;

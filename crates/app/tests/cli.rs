@@ -455,8 +455,18 @@ fn bench_reports_medians_and_ratios() {
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("b.json")).unwrap()).unwrap();
     for key in [
-        "model", "triangles", "size", "samples", "device", "driver", "frames", "load", "floor",
-        "results", "memory", "scale",
+        "model",
+        "triangles",
+        "size",
+        "samples",
+        "device",
+        "driver",
+        "frames",
+        "load",
+        "floor",
+        "results",
+        "memory",
+        "scale",
     ] {
         assert!(!json[key].is_null(), "no '{key}' in {json}");
     }
@@ -466,7 +476,10 @@ fn bench_reports_medians_and_ratios() {
         "host_heap_peak_bytes",
         "peak_resident_bytes",
     ] {
-        assert!(json["memory"][key].as_u64().is_some(), "memory.{key} in {json}");
+        assert!(
+            json["memory"][key].as_u64().is_some(),
+            "memory.{key} in {json}"
+        );
     }
     let results = json["results"].as_array().unwrap();
     assert_eq!(results.len(), 7, "{json}");
@@ -498,7 +511,11 @@ fn bench_checks_its_arguments_before_measuring() {
     );
     assert!(!o.status.success());
     let e = stderr(&o);
-    assert!(e.contains("/nonexistent/dir/b.json") && !String::from_utf8_lossy(&o.stdout).contains("model pass only"), "{e}");
+    assert!(
+        e.contains("/nonexistent/dir/b.json")
+            && !String::from_utf8_lossy(&o.stdout).contains("model pass only"),
+        "{e}"
+    );
     let o = toonvk(&dir, &["render", "--msaa", "3", "-o", "m.png"]);
     assert!(!o.status.success());
     assert!(stderr(&o).contains("3 MSAA samples"), "{}", stderr(&o));

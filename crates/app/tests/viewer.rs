@@ -143,6 +143,26 @@ fn screenshot_matches_the_headless_render() {
         .output()
         .unwrap();
     check(&o);
+    // The frame statistics at exit: frames, median and p95 frame time, frame rate.
+    let out = String::from_utf8_lossy(&o.stdout);
+    let line = out
+        .lines()
+        .find(|l| l.starts_with("frames: 10, frame time median "))
+        .unwrap_or_else(|| panic!("no frame statistics in {out}"));
+    let after = |key: &str| -> f64 {
+        let rest = &line[line.find(key).unwrap_or_else(|| panic!("{key} in {line}")) + key.len()..];
+        rest.split_whitespace().next().unwrap().parse().unwrap()
+    };
+    let fps: f64 = line
+        .split(", ")
+        .nth(3)
+        .and_then(|f| f.split(' ').next())
+        .unwrap()
+        .parse()
+        .unwrap();
+    let (median, p95) = (after("median "), after("p95 "));
+    assert!(median > 0.0 && p95 >= median, "{line}");
+    assert!((fps - 1000.0 / median).abs() < 0.1, "{line}");
     let o = toonvk(&d, &dir)
         .args(["render", "--size", "480x320", "-o", "headless.png"])
         .output()
@@ -153,6 +173,25 @@ fn screenshot_matches_the_headless_render() {
     let mean = flip_mean(&dir.join("headless.png"), &dir.join("window.png"));
     println!("viewer vs headless: FLIP mean {mean:.6} (limit 0.001)");
     assert!(mean <= 0.001, "FLIP mean {mean}");
+}
+
+#[test]
+fn five_frames_print_their_statistics() {
+    let Some(d) = display(false) else { return };
+    let dir = temp_dir("stats");
+    let o = toonvk(&d, &dir)
+        .args(["view", "--size", "160x120", "--frames", "5", "--msaa", "4"])
+        .output()
+        .unwrap();
+    check(&o);
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        out.lines()
+            .any(|l| l.starts_with("frames: 5, frame time median ")
+                && l.contains(" ms, p95 ")
+                && l.contains(" fps (wall clock between presents")),
+        "{out}"
+    );
 }
 
 fn xdotool(display: &Display, args: &[&str]) -> Output {

@@ -185,7 +185,11 @@ impl fmt::Display for PipelineDesc {
         writeln!(
             f,
             "  colorBlend.writeMask       = {}",
-            if self.blend.color_writes { "RGBA" } else { "none" }
+            if self.blend.color_writes {
+                "RGBA"
+            } else {
+                "none"
+            }
         )?;
         writeln!(f, "  multisample.samples        = {:?}", self.samples)?;
         writeln!(f, "  dynamic                    = {:?}", self.dynamic)?;

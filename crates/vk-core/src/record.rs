@@ -266,7 +266,14 @@ impl<'a> Recorder<'a> {
 
     /// Copies `size` bytes from `src` at `src_offset` to `dst` at `dst_offset`, outside
     /// rendering (GL: `glCopyBufferSubData`).
-    pub fn copy_buffer(&self, src: &Buffer, src_offset: u64, dst: &Buffer, dst_offset: u64, size: u64) {
+    pub fn copy_buffer(
+        &self,
+        src: &Buffer,
+        src_offset: u64,
+        dst: &Buffer,
+        dst_offset: u64,
+        size: u64,
+    ) {
         let region = vk::BufferCopy {
             src_offset,
             dst_offset,

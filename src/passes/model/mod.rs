@@ -24,9 +24,7 @@ use std::collections::HashMap;
 use std::sync::Arc;
 
 use vk_core::device::Device;
-use vk_core::pipeline::{
-    BlendState, DepthBias, DepthState, Pipeline, PipelineDesc, RasterState,
-};
+use vk_core::pipeline::{BlendState, DepthBias, DepthState, Pipeline, PipelineDesc, RasterState};
 use vk_core::record::Recorder;
 use vk_core::shader::ShaderModule;
 use vk_core::vk;
@@ -157,11 +155,8 @@ impl ModelPass {
         for &cull in sides {
             rec.set_cull_mode(cull);
             for range in &mesh.ranges {
-                let constants = MaterialConstants::new(
-                    &mesh.materials[range.material],
-                    range.textured,
-                    style,
-                );
+                let constants =
+                    MaterialConstants::new(&mesh.materials[range.material], range.textured, style);
                 rec.bind_descriptor_set(layout, 1, range.set);
                 rec.push_constants(
                     layout,

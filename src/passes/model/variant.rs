@@ -118,7 +118,11 @@ impl ModelVariant {
                 && style.lighting.specular.iter().any(|&c| c != 0.0),
             texture,
             texture_levels: texture && style.texture.levels >= 1,
-            palette: if texture { mesh.palette.len() as u32 } else { 0 },
+            palette: if texture {
+                mesh.palette.len() as u32
+            } else {
+                0
+            },
             rim,
             rim_light_mask: rim && style.rim.light_mask != 0.0,
             rim_up_bias: rim && style.rim.up_bias != 0.0,

@@ -14,7 +14,7 @@ use vk_core::shader::ShaderModule;
 use vk_core::vk;
 
 use crate::gpu_mesh::GpuMesh;
-use crate::passes::append::{grown, AppendBuffer};
+use crate::passes::append::{grown, AppendBuffer, AppendDesc};
 use crate::passes::PassContext;
 use crate::shaders;
 
@@ -56,7 +56,10 @@ pub struct SilhouetteFaces {
 
 impl SilhouetteFaces {
     /// Loads the shader, for `frames` frames in flight.
-    pub fn new(device: &std::sync::Arc<vk_core::device::Device>, frames: usize) -> crate::Result<Self> {
+    pub fn new(
+        device: &std::sync::Arc<vk_core::device::Device>,
+        frames: usize,
+    ) -> crate::Result<Self> {
         Ok(Self {
             first_capacity: None,
             pipeline: None,
@@ -96,17 +99,21 @@ impl SilhouetteFaces {
             let faces = mesh.triangles as u32;
             let capacity = match wanted {
                 Some(n) if !stale => grown(n, faces.max(1)),
-                _ => self.first_capacity.unwrap_or_else(|| initial_capacity(faces)),
+                _ => self
+                    .first_capacity
+                    .unwrap_or_else(|| initial_capacity(faces)),
             };
             self.buffers = None;
             let list = AppendBuffer::new(
                 cx.device,
-                "silhouette faces",
-                capacity,
-                12,
-                vk::BufferUsageFlags::INDEX_BUFFER,
-                32,
-                28,
+                &AppendDesc {
+                    name: "silhouette faces",
+                    capacity,
+                    item_bytes: 12,
+                    usage: vk::BufferUsageFlags::INDEX_BUFFER,
+                    header_bytes: 32,
+                    count_offset: 28,
+                },
                 self.frames,
             )?;
             let (pool, set) = crate::passes::mesh_set(cx, mesh, [&list.items, &list.header])?;

@@ -146,12 +146,8 @@ impl App {
         )?;
         let mesh = GpuMesh::upload(&device, &self.mesh_source, &self.style.texture)?;
         let samples = toonvk::headless::sample_count(&device, self.style.passes.msaa)?;
-        let renderer = WindowRenderer::new(
-            &device,
-            &surface,
-            self.args.present_mode.into(),
-            samples,
-        )?;
+        let renderer =
+            WindowRenderer::new(&device, &surface, self.args.present_mode.into(), samples)?;
         println!(
             "toonvk view: {} on {} (H for keys)",
             self.mesh_source.name,
