@@ -41,12 +41,7 @@ pub struct Scene<'a> {
 
 /// The passes a frame records, as timed by [`Renderer::record`]'s timestamps (query i + 1
 /// is written after pass i; query 0 before the first).
-pub const PASS_NAMES: [&str; 4] = [
-    "compute (lines, silhouette)",
-    "model",
-    "outline",
-    "line drawing",
-];
+pub const PASS_NAMES: [&str; 4] = ["line extraction", "model", "outline", "line drawing"];
 
 /// How [`Renderer::record`] times a frame with timestamps (query i + 1 after pass i of
 /// [`PASS_NAMES`], query 0 before the first; the caller resets the queries).
@@ -126,7 +121,7 @@ impl Renderer {
             device: device.clone(),
             target,
             model: ModelPass::new(device)?,
-            outline: OutlinePass::new(device, frames)?,
+            outline: OutlinePass::new(device)?,
             lines: LinePass::new(device, frames)?,
             floor: FloorPass::new(device)?,
             slots,
@@ -155,9 +150,9 @@ impl Renderer {
         self.model.pipelines().map(|(v, _)| *v).collect()
     }
 
-    /// How many compute pipelines (line extraction, silhouette faces) were built.
+    /// How many compute pipelines (line extraction) were built.
     pub fn compute_pipelines(&self) -> usize {
-        self.lines.compute_pipelines() + self.outline.compute_pipeline().iter().count()
+        self.lines.compute_pipelines()
     }
 
     /// Segment capacity of the line buffers (0 before lines were first extracted).
@@ -165,17 +160,10 @@ impl Renderer {
         self.lines.capacity()
     }
 
-    /// Face capacity of the silhouette outline's list (0 before its first search).
-    pub fn silhouette_capacity(&self) -> u32 {
-        self.outline.silhouette.capacity()
-    }
-
-    /// Starts the GPU-filled lists (line segments, silhouette faces) at `n` items instead
-    /// of the size estimated from the mesh, for tests of their growth; applies to buffers
-    /// made from now on.
+    /// Starts the line segment list at `n` segments instead of the size estimated from
+    /// the mesh, for tests of its growth; applies to buffers made from now on.
     pub fn set_first_list_capacity(&mut self, n: Option<u32>) {
         self.lines.first_capacity = n;
-        self.outline.silhouette.first_capacity = n;
     }
 
     /// Writes the uniform block of frame `slot` for `scene` at `extent`, builds whatever
@@ -213,13 +201,10 @@ impl Renderer {
         };
         let e = uniforms.eye;
         let (line_width, _, _) = outline_widths(&scene.camera, style, &mesh.bounds, size);
-        let outline = match OutlineDraw::of(&style.outline, &self.device, line_width) {
-            Some(draw) => Some(
-                self.outline
-                    .prepare(&cx, draw, slot, mesh, [e[0], e[1], e[2]])?,
-            ),
-            None => None,
-        };
+        let outline = OutlineDraw::of(&style.outline, &self.device, line_width);
+        if let Some(draw) = outline {
+            self.outline.prepare(&cx, draw)?;
+        }
         let t = uniforms.line_tests;
         let lines = self.lines.prepare(
             &cx,
@@ -273,14 +258,10 @@ impl Renderer {
     /// After the frame of `slot` has completed: whether it must be drawn again because the
     /// line buffer was too small for its view (the next `prepare` makes it larger).
     pub fn frame_incomplete(&mut self, slot: usize) -> bool {
-        // Both lists are checked (each keeps its own growth for the next prepare).
-        let lines = self.lines.overflowed(slot);
-        let outline = self.outline.frame_incomplete(slot);
-        lines || outline
+        self.lines.overflowed(slot)
     }
 
-    /// Records `plan` for `scene` into `rec`: line extraction and the silhouette search,
-    /// then rendering (clear, model pass, outline pass, lines). The final image is left in
+    /// Records `plan` for `scene` into `rec`: line extraction, then rendering (clear, model pass, outline pass, lines). The final image is left in
     /// `COLOR_ATTACHMENT_OPTIMAL`. With `timing`, timestamps are written between passes.
     pub fn record(
         &self,
@@ -309,10 +290,6 @@ impl Renderer {
         if let Some(lines) = &plan.lines {
             self.lines
                 .extract(rec, lines, plan.slot, set, &self.layouts);
-        }
-        if let Some(draw) = plan.outline {
-            self.outline
-                .record_search(rec, draw, plan.slot, set, &self.layouts);
         }
         mark(1, false);
         let bg = scene.style.background;

@@ -26,5 +26,3 @@ pub const SEGMENTS_VERT: &[u8] = spirv!("segments.vert");
 pub const SEGMENTS_FRAG: &[u8] = spirv!("segments.frag");
 /// `glsl/segments_hidden.frag`.
 pub const SEGMENTS_HIDDEN_FRAG: &[u8] = spirv!("segments_hidden.frag");
-/// `glsl/silhouette.comp`.
-pub const SILHOUETTE_COMP: &[u8] = spirv!("silhouette.comp");

@@ -47,11 +47,7 @@ fn thickness(gpu: &Gpu, method: OutlineMethod, mode: WidthMode, d: f32) -> f32 {
 #[test]
 fn pixel_width_is_constant_and_world_width_scales_with_distance() {
     with_gpu(|gpu| {
-        for method in [
-            OutlineMethod::Silhouette,
-            OutlineMethod::Lines,
-            OutlineMethod::Hull,
-        ] {
+        for method in [OutlineMethod::Lines, OutlineMethod::Hull] {
             // 1.5, 2.25 and 3 times the fitting distance: far enough that a hull of constant
             // world thickness is not magnified much by perspective at the limb.
             let distances = [1.5f32, 2.25, 3.0];
@@ -70,7 +66,7 @@ fn pixel_width_is_constant_and_world_width_scales_with_distance() {
             for (k, &d) in distances.iter().enumerate() {
                 let expected = match method {
                     // Lines: the line width itself scales as 1/distance.
-                    OutlineMethod::Lines | OutlineMethod::Silhouette => world[0] * distances[0] / d,
+                    OutlineMethod::Lines => world[0] * distances[0] / d,
                     // The hull is a fixed offset δ in model units: its image is the sphere of
                     // radius 1 + δ minus the sphere of radius 1, which perspective magnifies
                     // slightly near the limb. Compare with that exact answer.
@@ -190,9 +186,6 @@ fn artifact_count(
     slope: f32,
 ) -> (usize, usize) {
     let mut style: Style = lit(builtin("report").unwrap(), "dir:0.3,-0.4,-1");
-    // The report's method: every back face (the silhouette method draws fewer faces, so it
-    // can only have fewer artifacts; `silhouette_lines_look_like_all_back_face_lines`).
-    style.outline.method = OutlineMethod::Lines;
     style.bands.count = 0;
     style.outline.depth_bias_constant = constant;
     style.outline.depth_bias_slope = slope;

@@ -3,11 +3,11 @@
 
 mod common;
 
-use common::{flip, render_samples, with_gpu};
+use common::with_gpu;
 use toonvk::gpu_mesh::GpuMesh;
 use toonvk::headless::Headless;
 use toonvk::passes::model::ModelVariant;
-use toonvk::style::{builtin, LineMethod, OutlineMethod, Style, BUILTIN_STYLES};
+use toonvk::style::{builtin, LineMethod, Style, BUILTIN_STYLES};
 use toonvk::{Camera, RgbaImage, Scene};
 use vk_core::pipeline::SpecConstant;
 use vk_core::vk;
@@ -206,8 +206,7 @@ fn dark(img: &RgbaImage) -> Vec<bool> {
 fn full_lists_grow_and_the_frame_is_drawn_whole() {
     let mesh = mesh::Mesh::load("builtin:torus:20000").unwrap();
     with_gpu(|gpu| {
-        let mut style = segments_style();
-        style.outline.method = OutlineMethod::Silhouette;
+        let style = segments_style();
         let gpu_mesh = GpuMesh::upload(&gpu.device, &mesh, &style.texture).unwrap();
         let scene = Scene {
             mesh: &gpu_mesh,
@@ -222,57 +221,11 @@ fn full_lists_grow_and_the_frame_is_drawn_whole() {
         let mut tight = Headless::with_samples(&gpu.device, 200, 150, s1).unwrap();
         tight.renderer_mut().set_first_list_capacity(Some(16));
         let grown = tight.render(&scene).unwrap();
-        let (lines, faces) = (
-            tight.renderer().line_capacity(),
-            tight.renderer().silhouette_capacity(),
-        );
-        println!("grown from 16 to {lines} segments and {faces} silhouette faces");
-        assert!(lines > 16 && faces > 16);
+        let lines = tight.renderer().line_capacity();
+        println!("grown from 16 to {lines} segments");
+        assert!(lines > 16);
         assert_eq!(grown, roomy, "the grown lists draw the same picture");
         assert!(dark(&grown).iter().filter(|&&d| d).count() > 500);
-    });
-}
-
-#[test]
-fn silhouette_outline_is_the_report_outline_on_fewer_faces() {
-    let cases = [
-        ("torus", "builtin:torus:40000", "30,40"),
-        ("sphere", "builtin:sphere:20000", "0,0"),
-        ("blob", "builtin:blob", "25,15"),
-    ];
-    with_gpu(|gpu| {
-        for (name, model, cam) in cases {
-            let mesh = mesh::Mesh::load(model).unwrap();
-            let camera = Camera::parse(cam).unwrap();
-            let mut lines = Style::report();
-            lines.outline.method = OutlineMethod::Lines;
-            let mut silhouette = lines.clone();
-            silhouette.outline.method = OutlineMethod::Silhouette;
-            let s1 = vk::SampleCountFlags::TYPE_1;
-            let a = render_samples(gpu, &mesh, camera, &lines, (320, 240), s1);
-            let b = render_samples(gpu, &mesh, camera, &silhouette, (320, 240), s1);
-            let (da, db) = (dark(&a), dark(&b));
-            // A subset of the report's faces: it adds no outline pixel.
-            let extra = da.iter().zip(&db).filter(|(a, b)| **b && !**a).count();
-            let missing = da.iter().zip(&db).filter(|(a, b)| **a && !**b).count();
-            let total = da.iter().filter(|&&d| d).count();
-            let (mean, _, _) = flip(&a, &b);
-            println!("{name}: silhouette vs every back face: FLIP mean {mean:.5}, outline pixels {total}, missing {missing}, extra {extra}");
-            assert_eq!(extra, 0, "{name}: the silhouette outline added pixels");
-            // Three rings hold the report's outline where faces are large on screen; on
-            // the blob at this size a face is under a pixel and some outline pixels come
-            // from faces farther back (why `lines` stays the default).
-            let most_missing = if name == "blob" {
-                total / 5
-            } else {
-                total / 50
-            };
-            assert!(
-                missing <= most_missing,
-                "{name}: {missing} of {total} missing"
-            );
-            assert!(mean <= 0.01, "{name}: FLIP mean {mean}");
-        }
     });
 }
 

@@ -8,7 +8,7 @@
 //! |-----------------------------------------------------|-------------------------------------------------|
 //! | `glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE)` | `colorWriteMask = 0`, no fragment stage       |
 //! | `glEnable(GL_DEPTH_TEST); glDepthFunc(GL_LESS)`     | `depthTestEnable`, `depthWriteEnable`, `compareOp = LESS` |
-//! | `glDisable(GL_CULL_FACE)`                           | `cullMode = NONE`                               |
+//! | `glDisable(GL_CULL_FACE)`, or `glCullFace(GL_BACK)` for a closed mesh | dynamic `CULL_MODE`: `NONE`, or `BACK` when the mesh is closed (the sides the model pass draws) |
 
 use std::sync::Arc;
 
@@ -30,8 +30,7 @@ pub fn pipeline_desc(target: TargetFormat) -> PipelineDesc {
         vertex_input: super::vertex_input(&[0]),
         raster: RasterState {
             polygon_mode: vk::PolygonMode::FILL,
-            // Both sides, as the model pass draws them: the floor makes no assumption about
-            // the mesh's winding.
+            // Set per mesh (dynamic): the sides the model pass draws.
             cull_mode: vk::CullModeFlags::NONE,
             front_face: vk::FrontFace::COUNTER_CLOCKWISE,
             line_width: 1.0,
@@ -46,7 +45,7 @@ pub fn pipeline_desc(target: TargetFormat) -> PipelineDesc {
             alpha_blend: false,
             color_writes: false,
         },
-        dynamic: vec![],
+        dynamic: vec![vk::DynamicState::CULL_MODE],
         samples: target.samples,
         color_format: target.color,
         depth_format: target.depth,
@@ -91,6 +90,11 @@ impl FloorPass {
     /// Records the draw (set 0 and the vertex buffers are bound by the caller).
     pub fn record(&self, rec: &Recorder<'_>, mesh: &GpuMesh) {
         rec.bind_pipeline(self.pipeline.as_ref().expect("prepared"));
+        rec.set_cull_mode(if mesh.closed {
+            vk::CullModeFlags::BACK
+        } else {
+            vk::CullModeFlags::NONE
+        });
         rec.draw_indexed(3 * mesh.triangles as u32, 0);
     }
 }

@@ -255,11 +255,6 @@ pub enum LineMethod {
 pub enum OutlineMethod {
     /// The report's: every back face as wide lines.
     Lines,
-    /// The report's wide lines, drawn only for the back faces within three faces of a
-    /// front face (found per view by a compute pass): a subset of `lines` that looks
-    /// almost the same (FLIP mean 0.00001–0.008 on the reference scenes) at a quarter of
-    /// its cost.
-    Silhouette,
     /// An inverted hull: back faces pushed out along smoothed normals, filled.
     Hull,
 }

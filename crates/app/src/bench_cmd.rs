@@ -67,8 +67,7 @@ const MIB: f64 = 1024.0 * 1024.0;
 /// Draws `scene` `frames` times after two warm-up frames (which also build the pipelines),
 /// timing whole frames; then `frames` more with rendering split between passes, for the
 /// time of each pass. The camera turns 1° about the model every frame, as while orbiting
-/// in the viewer, so view-dependent work (line extraction, the silhouette search) runs
-/// every frame.
+/// in the viewer, so view-dependent work (line extraction) runs every frame.
 fn measure(
     headless: &mut Headless,
     queries: &TimestampQueries,
@@ -145,17 +144,10 @@ fn configurations(base: &Style) -> Vec<(String, Style)> {
         s.lines.method = method;
         s
     };
-    use toonvk::style::OutlineMethod::{Hull, Lines, Silhouette};
+    use toonvk::style::OutlineMethod::{Hull, Lines};
     vec![
         ("model pass only".into(), model_only.clone()),
-        (
-            "model + outline (silhouette lines)".into(),
-            outline(Silhouette),
-        ),
-        (
-            "model + outline (all back-face lines)".into(),
-            outline(Lines),
-        ),
+        ("model + outline (back-face lines)".into(), outline(Lines)),
         ("model + outline (inverted hull)".into(), outline(Hull)),
         (
             "model + outline + band lines".into(),

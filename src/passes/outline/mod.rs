@@ -3,13 +3,9 @@
 //!
 //! Where a back face's edges lie on the silhouette, half of each line sticks out past the
 //! front surface: that half is the outline. Everywhere else the front surface covers the
-//! lines, helped by a depth bias that pushes them back. `lines` (the default) draws every
-//! back face, as the report did. Only back faces near a silhouette can show, so
-//! [`OutlineMethod::Silhouette`] has a compute pass find the back faces within three faces
-//! of a front face for the current view ([`silhouette`]) and draws only those: a strict
-//! subset of the report's lines (it can miss a few pixels, never add one) at a quarter of
-//! the cost (README, performance). The model is drawn first, so the hidden part of every
-//! line fails the depth test before anything is written.
+//! lines, helped by a depth bias that pushes them back. The model is drawn first, so the
+//! hidden part of every line fails the depth test before anything is written (the report
+//! drew the outline first; the picture is the same, README, performance).
 //!
 //! | GL 3 (the report)                                  | Vulkan (this file)                                   |
 //! |----------------------------------------------------|------------------------------------------------------|
@@ -19,8 +15,6 @@
 //! | `glEnable(GL_POLYGON_OFFSET_LINE); glPolygonOffset(slope, units)` | `depthBiasEnable`, dynamic `DEPTH_BIAS`, `vkCmdSetDepthBias(constant, clamp, slope)` |
 //! | `glEnable(GL_DEPTH_TEST); glDepthFunc(GL_LESS)`    | `depthTestEnable`, `depthWriteEnable`, `compareOp = LESS` |
 //! | `glUseProgram(outline); glDrawElements(...)`       | `vkCmdBindPipeline`, `vkCmdDrawIndexed` per material |
-
-pub mod silhouette;
 
 use std::sync::Arc;
 
@@ -101,13 +95,6 @@ pub enum OutlineDraw {
         /// Line width in pixels.
         width: f32,
     },
-    /// The same lines for the back faces next to a front face only.
-    Silhouette {
-        /// Line width in pixels.
-        width: f32,
-        /// Whether this frame finds the faces again (the view changed).
-        find: bool,
-    },
     /// The inverted hull (also where the device cannot draw lines).
     Hull {
         /// Offset in model units instead of pixels.
@@ -124,7 +111,6 @@ impl OutlineDraw {
         Some(
             match (outline.method, device.features().fill_mode_non_solid) {
                 (OutlineMethod::Lines, true) => OutlineDraw::Lines { width },
-                (OutlineMethod::Silhouette, true) => OutlineDraw::Silhouette { width, find: false },
                 _ => OutlineDraw::Hull {
                     world: outline.width_mode == WidthMode::World,
                 },
@@ -135,8 +121,6 @@ impl OutlineDraw {
 
 /// The outline pass: shaders and its three possible pipelines, built when first needed.
 pub struct OutlinePass {
-    /// The per-view silhouette faces.
-    pub silhouette: silhouette::SilhouetteFaces,
     lines: Option<Pipeline>,
     hull: [Option<Pipeline>; 2],
     vertex: ShaderModule,
@@ -145,10 +129,9 @@ pub struct OutlinePass {
 }
 
 impl OutlinePass {
-    /// Loads the shaders, for `frames` frames in flight.
-    pub fn new(device: &Arc<Device>, frames: usize) -> crate::Result<Self> {
+    /// Loads the shaders.
+    pub fn new(device: &Arc<Device>) -> crate::Result<Self> {
         Ok(Self {
-            silhouette: silhouette::SilhouetteFaces::new(device, frames)?,
             lines: None,
             hull: [None, None],
             vertex: ShaderModule::new(device, shaders::OUTLINE_VERT)?,
@@ -157,25 +140,10 @@ impl OutlinePass {
         })
     }
 
-    /// Builds the pipeline `draw` needs unless it exists; for silhouette lines, readies the
-    /// face search of frame `slot` for the camera at `eye` (object space). Returns `draw`
-    /// with what this frame does.
-    pub fn prepare(
-        &mut self,
-        cx: &PassContext<'_>,
-        draw: OutlineDraw,
-        slot: usize,
-        mesh: &GpuMesh,
-        eye: [f32; 3],
-    ) -> crate::Result<OutlineDraw> {
-        let mut draw = draw;
-        if let OutlineDraw::Silhouette { find, .. } = &mut draw {
-            *find = self.silhouette.prepare(cx, slot, mesh, eye)?;
-        }
+    /// Builds the pipeline `draw` needs unless it exists.
+    pub fn prepare(&mut self, cx: &PassContext<'_>, draw: OutlineDraw) -> crate::Result<()> {
         let (built, desc, vertex) = match draw {
-            OutlineDraw::Lines { .. } | OutlineDraw::Silhouette { .. } => {
-                (&mut self.lines, pipeline_desc(cx.target), &self.vertex)
-            }
+            OutlineDraw::Lines { .. } => (&mut self.lines, pipeline_desc(cx.target), &self.vertex),
             OutlineDraw::Hull { world } => (
                 &mut self.hull[world as usize],
                 hull_pipeline_desc(cx.target, world),
@@ -191,32 +159,7 @@ impl OutlinePass {
                 Some(&self.fragment),
             )?);
         }
-        Ok(draw)
-    }
-
-    /// After frame `slot` completed: whether its outline was incomplete (the silhouette
-    /// face list was too small; the next `prepare` grows it).
-    pub fn frame_incomplete(&mut self, slot: usize) -> bool {
-        self.silhouette.overflowed(slot)
-    }
-
-    /// Records the silhouette face search (outside rendering) if `draw` asks for it.
-    pub fn record_search(
-        &self,
-        rec: &Recorder<'_>,
-        draw: OutlineDraw,
-        slot: usize,
-        frame_set: vk::DescriptorSet,
-        layouts: &super::Layouts,
-    ) {
-        if let OutlineDraw::Silhouette { find: true, .. } = draw {
-            self.silhouette.record(rec, slot, frame_set, layouts);
-        }
-    }
-
-    /// The search pipeline, once built.
-    pub fn compute_pipeline(&self) -> Option<&vk_core::compute::ComputePipeline> {
-        self.silhouette.pipeline()
+        Ok(())
     }
 
     /// The pipelines built so far.
@@ -227,7 +170,7 @@ impl OutlinePass {
     /// Records the outline draws (set 0 and the vertex buffers are bound by the caller).
     pub fn record(&self, rec: &Recorder<'_>, draw: OutlineDraw, mesh: &GpuMesh, outline: &Outline) {
         match draw {
-            OutlineDraw::Lines { width } | OutlineDraw::Silhouette { width, .. } => {
+            OutlineDraw::Lines { width } => {
                 rec.bind_pipeline(self.lines.as_ref().expect("prepared"));
                 rec.set_line_width(width);
                 rec.set_depth_bias(DepthBias {
@@ -239,10 +182,6 @@ impl OutlinePass {
             OutlineDraw::Hull { world } => {
                 rec.bind_pipeline(self.hull[world as usize].as_ref().expect("prepared"));
             }
-        }
-        if let OutlineDraw::Silhouette { .. } = draw {
-            self.silhouette.draw(rec, mesh);
-            return;
         }
         for range in &mesh.ranges {
             rec.draw_indexed(range.count, range.first);
