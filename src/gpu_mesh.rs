@@ -25,54 +25,78 @@ use crate::{Error, Result};
 /// direction 3, principal curvatures 2, curvature derivative 4 (floats).
 pub const SURFACE_STRIDE: u32 = 12 * 4;
 
+/// One vertex of the surface stream (binding 1), as the shaders read it.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct SurfaceVertex {
+    /// Smoothed normal (welded across hard edges).
+    pub normal: [f32; 3],
+    /// First principal direction.
+    pub pdir1: [f32; 3],
+    /// Principal curvatures k1, k2.
+    pub k: [f32; 2],
+    /// The curvature derivative tensor.
+    pub dcurv: [f32; 4],
+}
+
 /// The surface stream of `mesh` (binding 1), for lines and the inverted hull, and the
 /// feature size.
-pub fn surface_bytes(mesh: &mesh::Mesh) -> (Vec<u8>, f32) {
+pub fn surface_stream(mesh: &mesh::Mesh) -> (Vec<SurfaceVertex>, f32) {
     let c = mesh::curvature::compute(&mesh.vertices, &mesh.indices);
-    let mut out = Vec::with_capacity(mesh.vertices.len() * SURFACE_STRIDE as usize);
-    for v in &c.vertices {
-        for f in v
-            .normal
-            .to_array()
-            .into_iter()
-            .chain(v.pdir1.to_array())
-            .chain([v.k1, v.k2])
-            .chain(v.dcurv)
-        {
-            out.extend_from_slice(&f.to_le_bytes());
-        }
-    }
+    let out = c
+        .vertices
+        .iter()
+        .map(|v| SurfaceVertex {
+            normal: v.normal.to_array(),
+            pdir1: v.pdir1.to_array(),
+            k: [v.k1, v.k2],
+            dcurv: v.dcurv,
+        })
+        .collect();
     (out, c.feature_size)
 }
 
 /// For each face, the faces across its edges (corner k to k+1), −1 on a border or a
-/// non-manifold edge; computed on welded positions so UV seams are not borders. Sorts the
-/// half-edges by their welded end points (no hash map of vectors: 12 bytes per half-edge).
+/// non-manifold edge; computed on welded positions so UV seams are not borders. Uses the
+/// faces around each welded vertex (compressed rows: 4 bytes per corner), no hash map.
 pub fn face_adjacency(mesh: &mesh::Mesh) -> Vec<i32> {
     let welded = mesh::weld::weld_positions(mesh.vertices.iter().map(|v| v.position));
-    let mut half: Vec<(u64, u32)> = Vec::with_capacity(mesh.indices.len());
-    for (f, t) in mesh.indices.chunks_exact(3).enumerate() {
-        for k in 0..3 {
-            let (a, b) = (welded.id[t[k] as usize], welded.id[t[(k + 1) % 3] as usize]);
-            let key = (a.min(b) as u64) << 32 | a.max(b) as u64;
-            half.push((key, (3 * f + k) as u32));
-        }
+    let corner = |c: usize| welded.id[mesh.indices[c] as usize] as usize;
+    let faces = mesh.indices.len() / 3;
+    // start[v]..start[v + 1] indexes the faces around welded vertex v in `around`.
+    let mut start = vec![0u32; welded.count + 1];
+    for c in 0..3 * faces {
+        start[corner(c) + 1] += 1;
     }
-    half.sort_unstable();
-    let mut adjacency = vec![-1i32; mesh.indices.len()];
-    let mut i = 0;
-    while i < half.len() {
-        let mut j = i + 1;
-        while j < half.len() && half[j].0 == half[i].0 {
-            j += 1;
+    for v in 0..welded.count {
+        start[v + 1] += start[v];
+    }
+    let mut fill = start.clone();
+    let mut around = vec![0u32; 3 * faces];
+    for c in 0..3 * faces {
+        let v = corner(c);
+        around[fill[v] as usize] = (c / 3) as u32;
+        fill[v] += 1;
+    }
+    drop(fill);
+    let mut adjacency = vec![-1i32; 3 * faces];
+    for f in 0..faces {
+        for k in 0..3 {
+            let (a, b) = (corner(3 * f + k), corner(3 * f + (k + 1) % 3));
+            // The other faces around `a` that also have `b`: exactly one is a manifold edge.
+            let mut found = None;
+            let mut count = 0;
+            for &g in &around[start[a] as usize..start[a + 1] as usize] {
+                let g = g as usize;
+                if g != f && (0..3).any(|l| corner(3 * g + l) == b) {
+                    found = Some(g);
+                    count += 1;
+                }
+            }
+            if let (Some(g), 1) = (found, count) {
+                adjacency[3 * f + k] = g as i32;
+            }
         }
-        // Exactly two sides: a manifold edge; one or more than two: no neighbour.
-        if j - i == 2 {
-            let (x, y) = (half[i].1 as usize, half[i + 1].1 as usize);
-            adjacency[x] = (y / 3) as i32;
-            adjacency[y] = (x / 3) as i32;
-        }
-        i = j;
     }
     adjacency
 }
@@ -162,21 +186,20 @@ impl GpuMesh {
         let vertices = Buffer::with_data(
             device,
             "vertices",
-            &mesh::vertex::as_bytes(&mesh.vertices),
+            mesh::vertex::as_bytes(&mesh.vertices),
             vk::BufferUsageFlags::VERTEX_BUFFER | vk::BufferUsageFlags::STORAGE_BUFFER,
         )?;
-        let index_bytes: Vec<u8> = mesh.indices.iter().flat_map(|i| i.to_le_bytes()).collect();
         let indices = Buffer::with_data(
             device,
             "indices",
-            &index_bytes,
+            bytemuck::cast_slice(&mesh.indices),
             vk::BufferUsageFlags::INDEX_BUFFER | vk::BufferUsageFlags::STORAGE_BUFFER,
         )?;
-        let (surface_data, feature_size) = surface_bytes(mesh);
+        let (surface_data, feature_size) = surface_stream(mesh);
         let surface = Buffer::with_data(
             device,
             "surface",
-            &surface_data,
+            bytemuck::cast_slice(&surface_data),
             vk::BufferUsageFlags::VERTEX_BUFFER | vk::BufferUsageFlags::STORAGE_BUFFER,
         )?;
 
@@ -279,14 +302,10 @@ impl GpuMesh {
         }
         let adjacency_faces = face_adjacency(mesh);
         let closed = adjacency_faces.iter().all(|&g| g >= 0);
-        let adjacency_data: Vec<u8> = adjacency_faces
-            .iter()
-            .flat_map(|a| a.to_le_bytes())
-            .collect();
         let adjacency = Buffer::with_data(
             device,
             "adjacency",
-            &adjacency_data,
+            bytemuck::cast_slice(&adjacency_faces),
             vk::BufferUsageFlags::STORAGE_BUFFER,
         )?;
         static NEXT_UID: AtomicU64 = AtomicU64::new(1);

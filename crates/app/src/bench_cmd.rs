@@ -12,8 +12,8 @@ use toonvk::gpu_mesh::GpuMesh;
 use toonvk::headless::{sample_count, Headless};
 use toonvk::renderer::{Timing, PASS_NAMES};
 use toonvk::style::{LineMethod, Style};
-use toonvk::{Camera, Gpu, GpuOptions, Scene};
-use vk_core::device::{Device, DeviceChoice};
+use toonvk::{Camera, Scene};
+use vk_core::device::Device;
 use vk_core::query::TimestampQueries;
 use vk_core::validation::ValidationMessage;
 
@@ -46,6 +46,9 @@ impl Stats {
 /// One configuration's measurements.
 struct Measured {
     name: String,
+    /// The first frame's wall time: it builds the configuration's pipelines (what
+    /// switching to this style costs once in the viewer).
+    first_ms: f64,
     gpu: Stats,
     cpu: Stats,
     wall: Stats,
@@ -80,6 +83,7 @@ fn measure(
     let mut cpu = Vec::with_capacity(frames);
     let mut wall = Vec::with_capacity(frames);
     let mut passes = vec![Vec::with_capacity(frames); PASS_NAMES.len()];
+    let mut first_ms = 0.0;
     let draw = |headless: &mut Headless, per_pass, i: usize| {
         let timing = Some(Timing { queries, per_pass });
         let mut scene = *scene;
@@ -95,6 +99,9 @@ fn measure(
         let recorded = draw(headless, false, i)?;
         let elapsed = start.elapsed();
         let t = queries.results_ns()?;
+        if i == 0 {
+            first_ms = ms(elapsed);
+        }
         if i < 2 {
             continue;
         }
@@ -111,6 +118,7 @@ fn measure(
     }
     Ok(Measured {
         name: name.to_owned(),
+        first_ms,
         gpu: Stats::of(&gpu),
         cpu: Stats::of(&cpu),
         wall: Stats::of(&wall),
@@ -184,13 +192,12 @@ fn print_row(m: &Measured, base: f64, floor: Option<f64>) {
         m.fps(),
         m.gpu.median / base
     );
-    if !passes.is_empty() {
-        println!(
-            "  {:<38} per pass (split rendering, ms): {}",
-            "",
-            passes.join(", ")
-        );
-    }
+    println!(
+        "  {:<38} per pass (split rendering, ms): {}; first frame {:.1} ms",
+        "",
+        passes.join(", "),
+        m.first_ms
+    );
 }
 
 fn measured_json(m: &Measured, base: f64, floor: Option<f64>) -> Value {
@@ -200,6 +207,7 @@ fn measured_json(m: &Measured, base: f64, floor: Option<f64>) -> Value {
         "cpu_ms": m.cpu.json(),
         "wall_ms": m.wall.json(),
         "fps": m.fps(),
+        "first_frame_ms": m.first_ms,
         "passes_split_ms": m.passes.iter().map(|(n, t)| (n.to_string(), json!(t))).collect::<serde_json::Map<_, _>>(),
         "ratio_to_model_pass": m.gpu.median / base,
         "ratio_to_floor": floor.map(|f| m.gpu.median / f),
@@ -268,11 +276,7 @@ pub fn run(args: &BenchArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
                 .with_context(|| format!("--json {}: cannot write there", path.display()))?;
         }
     }
-    let gpu = Gpu::new(&GpuOptions {
-        validation: validate,
-        device: DeviceChoice::from_name_or_env(args.device.as_deref()),
-        ..Default::default()
-    })?;
+    let gpu = crate::render_cmd::gpu(args.device.as_deref(), validate)?;
     let sink = gpu.device.instance().sink().clone();
     {
         let device = &gpu.device;

@@ -5,6 +5,7 @@ mod bench_cmd;
 mod cli;
 mod devices_cmd;
 mod heap;
+mod pipeline_cache;
 mod render_cmd;
 mod viewer;
 

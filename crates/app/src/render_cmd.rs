@@ -94,10 +94,12 @@ pub fn build_camera(args: &SceneArgs) -> Result<Camera> {
     Ok(camera)
 }
 
-fn gpu(device: Option<&str>, validate: bool) -> Result<Gpu> {
+/// The instance and device, with the pipeline cache of earlier runs.
+pub fn gpu(device: Option<&str>, validate: bool) -> Result<Gpu> {
     Ok(Gpu::new(&GpuOptions {
         validation: validate,
         device: DeviceChoice::from_name_or_env(device),
+        pipeline_cache: crate::pipeline_cache::load(),
         ..Default::default()
     })?)
 }
@@ -132,6 +134,7 @@ pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> 
             gpu.device.info().name
         );
     }
+    crate::pipeline_cache::save(&gpu.device);
     // Every Vulkan object is gone after this: destruction-time messages are caught too.
     drop(gpu);
     Ok(sink.take())
@@ -184,6 +187,7 @@ pub fn sheet(args: &SheetArgs, validate: bool) -> Result<Vec<ValidationMessage>>
             mesh.name
         );
     }
+    crate::pipeline_cache::save(&gpu.device);
     drop(gpu);
     Ok(sink.take())
 }

@@ -14,7 +14,7 @@ pub const UVW_OFFSET: u32 = 24;
 
 /// One vertex. `#[repr(C)]` so a slice of them is the vertex buffer's bytes.
 #[repr(C)]
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct Vertex {
     /// Object-space position.
     pub position: [f32; 3],
@@ -34,15 +34,10 @@ impl Vertex {
     }
 }
 
-/// The vertex buffer's bytes: 36 per vertex, little-endian f32s in [`Vertex`] order.
-pub fn as_bytes(vertices: &[Vertex]) -> Vec<u8> {
-    let mut out = Vec::with_capacity(vertices.len() * STRIDE as usize);
-    for v in vertices {
-        for f in v.to_floats() {
-            out.extend_from_slice(&f.to_le_bytes());
-        }
-    }
-    out
+/// The vertex buffer's bytes: 36 per vertex, f32s in [`Vertex`] order (the slice itself,
+/// no copy).
+pub fn as_bytes(vertices: &[Vertex]) -> &[u8] {
+    bytemuck::cast_slice(vertices)
 }
 
 #[cfg(test)]

@@ -69,13 +69,26 @@ impl Buffer {
         Ok(this)
     }
 
-    /// Creates a GPU-only buffer holding `data`, uploaded through a staging buffer.
+    /// Creates a buffer holding `data` for the GPU to read. On a device whose memory is
+    /// the host's (CPU devices such as lavapipe, integrated GPUs) the data is written into
+    /// it directly; elsewhere it goes into device-local memory through a staging buffer.
     pub fn with_data(
         device: &Arc<Device>,
         name: &str,
         data: &[u8],
         usage: vk::BufferUsageFlags,
     ) -> Result<Self> {
+        if device.unified_memory() {
+            let mut buffer = Self::new(
+                device,
+                name,
+                data.len() as u64,
+                usage,
+                MemoryLocation::CpuToGpu,
+            )?;
+            buffer.write(0, data)?;
+            return Ok(buffer);
+        }
         let buffer = Self::new(
             device,
             name,

@@ -421,6 +421,15 @@ impl Device {
             .check("vkGetPipelineCacheData")
     }
 
+    /// Whether the device's memory is the host's: a CPU device (lavapipe) or an integrated
+    /// GPU, where a staging copy only doubles the memory an upload needs.
+    pub fn unified_memory(&self) -> bool {
+        matches!(
+            self.info.device_type,
+            vk::PhysicalDeviceType::CPU | vk::PhysicalDeviceType::INTEGRATED_GPU
+        )
+    }
+
     /// Whether `samples` can be used for a colour + depth target on this device.
     pub fn supports_samples(&self, samples: vk::SampleCountFlags) -> bool {
         samples.as_raw().is_power_of_two() && self.info.sample_counts.contains(samples)

@@ -141,7 +141,7 @@ impl App {
                 choice: DeviceChoice::from_name_or_env(self.args.scene.device.as_deref()),
                 extensions: vec![vk_core::swapchain::EXTENSION],
                 present_to: Some(surface.clone()),
-                pipeline_cache: Vec::new(),
+                pipeline_cache: crate::pipeline_cache::load(),
             },
         )?;
         let mesh = GpuMesh::upload(&device, &self.mesh_source, &self.style.texture)?;
@@ -454,6 +454,7 @@ impl ApplicationHandler for App {
         // Wait for the GPU, then destroy in order (see `Live`).
         if let Some(live) = &self.live {
             let _ = live.device.wait_idle();
+            crate::pipeline_cache::save(&live.device);
         }
         self.live = None;
     }

@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# toonvk beside its peer on the same rasterizer: glmark2's cel scene (GL on llvmpipe) and
+# `toonvk view` (Vulkan on lavapipe) drawing glmark2's own cat model at the same size, in
+# one run, alternating, several rounds. Prints each frame rate and toonvk's ratio.
+#
+#   scripts/bench-peers.sh [ROUNDS] [WxH]        (default: 3 rounds, 800x600)
+#
+# Installs glmark2, its models and assimp-utils (to convert the cat to OBJ) when missing.
+# The cat is glmark2's data: it is converted at run time into a temporary folder and never
+# copied into the repository. With ../shared/models present, the skull (100k triangles)
+# in the ink style at 1280x720 is measured too.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+rounds=${1:-3}
+size=${2:-800x600}
+frames=300
+
+need=()
+for p in glmark2-x11 glmark2-data assimp-utils xvfb; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need+=("$p")
+done
+if [ "${#need[@]}" -gt 0 ]; then
+  sudo=""; [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  echo "bench-peers: installing ${need[*]}"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${need[@]}" >/dev/null
+fi
+
+work=$(mktemp -d)
+xvfb_pid=""
+cleanup() { [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null; rm -rf "$work"; }
+trap cleanup EXIT
+
+assimp export /usr/share/glmark2/models/cat.3ds "$work/cat.obj" >/dev/null
+cargo build --release -q -p toonvk-app
+toonvk=target/release/toonvk
+
+# A virtual display: glmark2 needs one even off-screen, the viewer draws into it.
+exec 3<> "$work/display"
+Xvfb -displayfd 3 -screen 0 1600x1200x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
+xvfb_pid=$!
+for _ in $(seq 100); do [ -s "$work/display" ] && break; sleep 0.1; done
+export DISPLAY=":$(head -n1 "$work/display")"
+export MESA_VK_IGNORE_CONFORMANCE_WARNING=1
+
+glmark() {
+  glmark2 --off-screen -s "$size" -b shading:shading=cel:duration=5 2>&1 |
+    sed -n 's/.*FPS: \([0-9.]*\).*/\1/p' | head -n1
+}
+view() { # MODEL SIZE [options...]: the frame rate toonvk view prints at exit
+  local model=$1 sz=$2; shift 2
+  "$toonvk" view "$model" --size "$sz" --frames "$frames" --present-mode immediate "$@" 2>&1 |
+    sed -n 's/^frames: .*ms, \([0-9.]*\) fps.*/\1/p'
+}
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (b > 0) printf "%.2f", a / b; else print "-" }'; }
+
+echo "bench-peers: cat (14,348 triangles) at $size, $rounds rounds, $("$toonvk" devices 2>/dev/null | grep -m1 -o 'llvmpipe[^)]*)' || echo lavapipe)"
+printf '%-6s %12s %14s %8s %22s %8s\n' round "glmark2 cel" "toonvk report" ratio "report + lines (segm.)" ratio
+for r in $(seq "$rounds"); do
+  g=$(glmark)
+  t=$(view "$work/cat.obj" "$size")
+  l=$(view "$work/cat.obj" "$size" --lines contours,suggestive --line-method segments)
+  printf '%-6s %12s %14s %8s %22s %8s\n' "$r" "$g" "$t" "$(ratio "$t" "$g")" "$l" "$(ratio "$l" "$g")"
+done
+
+skull=../shared/models/skull/skull.obj
+if [ -f "$skull" ]; then
+  for r in $(seq "$rounds"); do
+    echo "skull (100k triangles), ink style, 1280x720, round $r: $(view "$skull" 1280x720 --style ink) fps"
+  done
+fi
