@@ -53,7 +53,8 @@ mod tests {
             normal: [4.0, 5.0, 6.0],
             uvw: [7.0, 8.0, 9.0],
         };
-        let bytes = as_bytes(&[v]);
+        let one = [v];
+        let bytes = as_bytes(&one);
         let floats: Vec<f32> = bytes
             .chunks(4)
             .map(|c| f32::from_le_bytes(c.try_into().unwrap()))
