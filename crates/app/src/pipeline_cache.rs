@@ -29,7 +29,11 @@ pub fn load() -> Vec<u8> {
     };
     match std::fs::read(&path) {
         Ok(data) => {
-            log::info!("pipeline cache: {} bytes from {}", data.len(), path.display());
+            log::info!(
+                "pipeline cache: {} bytes from {}",
+                data.len(),
+                path.display()
+            );
             data
         }
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => Vec::new(),

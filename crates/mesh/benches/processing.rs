@@ -30,7 +30,9 @@ fn files() -> &'static [(String, PathBuf)] {
         }
         let models = std::env::var_os("TOONVK_MODELS")
             .map(PathBuf::from)
-            .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models"));
+            .unwrap_or_else(|| {
+                PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models")
+            });
         let skull = models.join("skull/skull.obj");
         if skull.is_file() {
             out.push(("skull 100k".into(), skull));
@@ -74,7 +76,8 @@ fn tobj(name: &str) {
         ignore_points: true,
         ignore_lines: true,
     };
-    divan::black_box(tobj::load_obj(path(name), &options).unwrap());
+    let (models, materials) = tobj::load_obj(path(name), &options).unwrap();
+    divan::black_box((models, materials.ok()));
 }
 
 #[divan::bench(args = names(), sample_count = 5, sample_size = 1)]

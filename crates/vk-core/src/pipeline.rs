@@ -147,7 +147,16 @@ impl fmt::Display for PipelineDesc {
             )?;
         }
         writeln!(f, "  rasterization.polygonMode  = {:?}", r.polygon_mode)?;
-        writeln!(f, "  rasterization.cullMode     = {:?}", r.cull_mode)?;
+        if self.dynamic.contains(&vk::DynamicState::CULL_MODE) {
+            writeln!(
+                f,
+                "  rasterization.cullMode     = dynamic (vkCmdSetCullMode)"
+            )?;
+        } else if r.cull_mode.is_empty() {
+            writeln!(f, "  rasterization.cullMode     = NONE")?;
+        } else {
+            writeln!(f, "  rasterization.cullMode     = {:?}", r.cull_mode)?;
+        }
         writeln!(f, "  rasterization.frontFace    = {:?}", r.front_face)?;
         if self.dynamic.contains(&vk::DynamicState::LINE_WIDTH) {
             writeln!(
