@@ -178,15 +178,7 @@ impl Renderer {
         let size = [extent.width, extent.height];
         let mesh = scene.mesh;
         let style = scene.style;
-        let uniforms = FrameUniforms::new(
-            &scene.camera,
-            style,
-            &mesh.bounds,
-            size,
-            &mesh.palette,
-            mesh.feature_size,
-        );
-        self.slots[slot].ubo.write(0, uniforms.as_bytes())?;
+        let uniforms = self.write_uniforms(slot, scene, extent)?;
         let cx = PassContext {
             device: &self.device,
             layouts: &self.layouts,
@@ -230,16 +222,7 @@ impl Renderer {
         scene: &Scene<'_>,
         extent: vk::Extent2D,
     ) -> crate::Result<FramePlan> {
-        let mesh = scene.mesh;
-        let uniforms = FrameUniforms::new(
-            &scene.camera,
-            scene.style,
-            &mesh.bounds,
-            [extent.width, extent.height],
-            &mesh.palette,
-            mesh.feature_size,
-        );
-        self.slots[slot].ubo.write(0, uniforms.as_bytes())?;
+        self.write_uniforms(slot, scene, extent)?;
         let cx = PassContext {
             device: &self.device,
             layouts: &self.layouts,
@@ -253,6 +236,26 @@ impl Renderer {
             lines: None,
             floor: true,
         })
+    }
+
+    /// Writes frame `slot`'s uniform block for `scene` at `extent` and returns it.
+    fn write_uniforms(
+        &mut self,
+        slot: usize,
+        scene: &Scene<'_>,
+        extent: vk::Extent2D,
+    ) -> crate::Result<FrameUniforms> {
+        let mesh = scene.mesh;
+        let uniforms = FrameUniforms::new(
+            &scene.camera,
+            scene.style,
+            &mesh.bounds,
+            [extent.width, extent.height],
+            &mesh.palette,
+            mesh.feature_size,
+        );
+        self.slots[slot].ubo.write(0, uniforms.as_bytes())?;
+        Ok(uniforms)
     }
 
     /// After the frame of `slot` has completed: whether it must be drawn again because the
