@@ -28,19 +28,9 @@ pub fn pipeline_desc(target: TargetFormat) -> PipelineDesc {
         name: "floor (depth only)".into(),
         topology: vk::PrimitiveTopology::TRIANGLE_LIST,
         vertex_input: super::vertex_input(&[0]),
-        raster: RasterState {
-            polygon_mode: vk::PolygonMode::FILL,
-            // Set per mesh (dynamic): the sides the model pass draws.
-            cull_mode: vk::CullModeFlags::NONE,
-            front_face: vk::FrontFace::COUNTER_CLOCKWISE,
-            line_width: 1.0,
-            depth_bias: None,
-        },
-        depth: DepthState {
-            test: true,
-            write: true,
-            compare: vk::CompareOp::LESS,
-        },
+        // Cull mode set per mesh (dynamic): the sides the model pass draws.
+        raster: RasterState::FILL,
+        depth: DepthState::LESS,
         blend: BlendState {
             alpha_blend: false,
             color_writes: false,

@@ -76,13 +76,7 @@ pub fn pipeline_desc(target: TargetFormat, hidden: bool) -> PipelineDesc {
             strides: vec![],
             attributes: vec![],
         },
-        raster: RasterState {
-            polygon_mode: vk::PolygonMode::FILL,
-            cull_mode: vk::CullModeFlags::NONE,
-            front_face: vk::FrontFace::COUNTER_CLOCKWISE,
-            line_width: 1.0,
-            depth_bias: None,
-        },
+        raster: RasterState::FILL,
         depth: DepthState {
             test: !hidden,
             write: false,

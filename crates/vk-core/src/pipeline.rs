@@ -55,6 +55,27 @@ pub struct DepthState {
     pub compare: vk::CompareOp,
 }
 
+impl DepthState {
+    /// GL's `glEnable(GL_DEPTH_TEST); glDepthFunc(GL_LESS); glDepthMask(GL_TRUE)`.
+    pub const LESS: Self = Self {
+        test: true,
+        write: true,
+        compare: vk::CompareOp::LESS,
+    };
+}
+
+impl RasterState {
+    /// Filled triangles, no culling, counter-clockwise front faces, 1-px lines, no depth
+    /// bias: GL's defaults after `glFrontFace(GL_CCW)`.
+    pub const FILL: Self = Self {
+        polygon_mode: vk::PolygonMode::FILL,
+        cull_mode: vk::CullModeFlags::NONE,
+        front_face: vk::FrontFace::COUNTER_CLOCKWISE,
+        line_width: 1.0,
+        depth_bias: None,
+    };
+}
+
 /// Colour blending (GL: `glEnable(GL_BLEND)` + `glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct BlendState {
@@ -62,6 +83,14 @@ pub struct BlendState {
     pub alpha_blend: bool,
     /// Colour writes on (GL: `glColorMask(GL_TRUE, ...)`); off for depth-only passes.
     pub color_writes: bool,
+}
+
+impl BlendState {
+    /// Colour written as it is (GL: `glDisable(GL_BLEND)`).
+    pub const OPAQUE: Self = Self {
+        alpha_blend: false,
+        color_writes: true,
+    };
 }
 
 /// One vertex attribute (GL: `glVertexAttribPointer(location, …, offset)`).

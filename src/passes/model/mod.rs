@@ -60,15 +60,8 @@ pub fn pipeline_desc(target: TargetFormat, variant: &ModelVariant) -> PipelineDe
             // its mesh (glPolygonOffset(5, 30)) so the lines on the surface win.
             depth_bias: Some(NO_BIAS),
         },
-        depth: DepthState {
-            test: true,
-            write: true,
-            compare: vk::CompareOp::LESS,
-        },
-        blend: BlendState {
-            alpha_blend: false,
-            color_writes: true,
-        },
+        depth: DepthState::LESS,
+        blend: BlendState::OPAQUE,
         dynamic: vec![vk::DynamicState::DEPTH_BIAS, vk::DynamicState::CULL_MODE],
         samples: target.samples,
         color_format: target.color,

@@ -49,15 +49,8 @@ pub fn pipeline_desc(target: TargetFormat) -> PipelineDesc {
                 clamp: 0.0,
             }),
         },
-        depth: DepthState {
-            test: true,
-            write: true,
-            compare: vk::CompareOp::LESS,
-        },
-        blend: BlendState {
-            alpha_blend: false,
-            color_writes: true,
-        },
+        depth: DepthState::LESS,
+        blend: BlendState::OPAQUE,
         dynamic: vec![vk::DynamicState::LINE_WIDTH, vk::DynamicState::DEPTH_BIAS],
         samples: target.samples,
         color_format: target.color,
