@@ -68,6 +68,12 @@ pub fn face_adjacency(mesh: &mesh::Mesh) -> Vec<i32> {
     for c in 0..3 * faces {
         start[corner(c) + 1] += 1;
     }
+    // Scanning the faces around a vertex per edge is quadratic in the vertex's valence:
+    // where one vertex has hundreds of faces (a fan's centre, a hostile file), sort the
+    // edges instead.
+    if start.iter().any(|&n| n as usize > mesh::normals::MAX_RING) {
+        return adjacency_by_sorting(faces, corner);
+    }
     for v in 0..welded.count {
         start[v + 1] += start[v];
     }
@@ -101,6 +107,36 @@ pub fn face_adjacency(mesh: &mesh::Mesh) -> Vec<i32> {
     adjacency
 }
 
+/// [`face_adjacency`] by sorting all edges by their welded end points: O(n log n) whatever
+/// the valences.
+fn adjacency_by_sorting(faces: usize, corner: impl Fn(usize) -> usize) -> Vec<i32> {
+    let mut edges: Vec<(u32, u32, u32)> = (0..3 * faces)
+        .map(|c| {
+            let (a, b) = (corner(c), corner(c - c % 3 + (c + 1) % 3));
+            (a.min(b) as u32, a.max(b) as u32, c as u32)
+        })
+        .collect();
+    edges.sort_unstable();
+    let mut adjacency = vec![-1i32; 3 * faces];
+    let mut i = 0;
+    while i < edges.len() {
+        let mut j = i + 1;
+        while j < edges.len() && edges[j].0 == edges[i].0 && edges[j].1 == edges[i].1 {
+            j += 1;
+        }
+        // Exactly two corners on this edge, of different faces: a manifold edge.
+        if j - i == 2 && edges[i].0 != edges[i].1 {
+            let (c, d) = (edges[i].2 as usize, edges[i + 1].2 as usize);
+            if c / 3 != d / 3 {
+                adjacency[c] = (d / 3) as i32;
+                adjacency[d] = (c / 3) as i32;
+            }
+        }
+        i = j;
+    }
+    adjacency
+}
+
 /// One `vkCmdDrawIndexed` with its material.
 #[derive(Clone, Copy, Debug)]
 pub struct DrawRange {
@@ -126,18 +162,80 @@ pub struct LoadedImage {
     pub pixels: Vec<u8>,
 }
 
-/// Loads an image file as RGBA8.
+/// Refuses a mesh whose storage buffers one descriptor could not cover on `device`
+/// (`maxStorageBufferRange`, 128 MiB on lavapipe), naming the buffer and the limit.
+fn check_buffer_limits(device: &Device, mesh: &mesh::Mesh) -> Result<()> {
+    let limit = device.info().max_storage_buffer_range as u64;
+    let faces = mesh.triangle_count() as u64;
+    let vertices = mesh.vertices.len() as u64;
+    for (name, bytes) in [
+        (
+            "vertex",
+            vertices * std::mem::size_of::<mesh::Vertex>() as u64,
+        ),
+        ("surface", vertices * SURFACE_STRIDE as u64),
+        ("index", faces * 12),
+        ("adjacency", faces * 12),
+    ] {
+        if bytes > limit {
+            return Err(Error::Invalid(format!(
+                "{}: {} triangles and {} vertices need a {bytes}-byte {name} storage buffer, more than {}'s maxStorageBufferRange ({limit} bytes); use a smaller model",
+                mesh.name,
+                faces,
+                vertices,
+                device.info().name
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// Largest width or height of an image toonvk decodes (the decoder refuses larger ones
+/// before allocating); textures larger than the device allows are scaled down at upload.
+pub const MAX_IMAGE_SIDE: u32 = 65_536;
+
+/// Loads an image file as RGBA8: a regular file under the file-size cap
+/// ([`mesh::files::read_file`]), decoded with the dimensions capped.
 pub fn load_image(path: &Path) -> Result<LoadedImage> {
-    let img = image::open(path).map_err(|e| Error::Image {
+    let err = |message: String| Error::Image {
         path: path.display().to_string(),
-        message: format!("cannot read image: {e}"),
-    })?;
+        message,
+    };
+    let bytes =
+        mesh::files::read_file(path, "image", mesh::files::file_limit()).map_err(Error::Mesh)?;
+    let mut reader = image::ImageReader::new(std::io::Cursor::new(bytes))
+        .with_guessed_format()
+        .map_err(|e| err(format!("cannot read image: {e}")))?;
+    let mut limits = image::Limits::default();
+    limits.max_image_width = Some(MAX_IMAGE_SIDE);
+    limits.max_image_height = Some(MAX_IMAGE_SIDE);
+    reader.limits(limits);
+    let img = reader
+        .decode()
+        .map_err(|e| err(format!("cannot read image: {e}")))?;
     let rgba = img.to_rgba8();
     Ok(LoadedImage {
         width: rgba.width(),
         height: rgba.height(),
         pixels: rgba.into_raw(),
     })
+}
+
+impl LoadedImage {
+    /// The image scaled down (aspect kept) so that neither side exceeds `max`.
+    pub fn fit(&self, max: u32) -> LoadedImage {
+        let scale = max as f64 / self.width.max(self.height) as f64;
+        let w = ((self.width as f64 * scale).floor() as u32).clamp(1, max);
+        let h = ((self.height as f64 * scale).floor() as u32).clamp(1, max);
+        let src = image::RgbaImage::from_raw(self.width, self.height, self.pixels.clone())
+            .expect("width * height * 4 bytes");
+        let out = image::imageops::resize(&src, w, h, image::imageops::FilterType::Triangle);
+        LoadedImage {
+            width: w,
+            height: h,
+            pixels: out.into_raw(),
+        }
+    }
 }
 
 /// Buffers, textures and draw ranges of one mesh.
@@ -183,6 +281,7 @@ impl GpuMesh {
     /// extracting the palette `style` asks for. A material texture that cannot be read is a
     /// warning and the diffuse colour; a replacement texture that cannot be read is an error.
     pub fn upload(device: &Arc<Device>, mesh: &mesh::Mesh, style: &TextureStyle) -> Result<Self> {
+        check_buffer_limits(device, mesh)?;
         let vertices = Buffer::with_data(
             device,
             "vertices",
@@ -272,6 +371,23 @@ impl GpuMesh {
             }
         };
 
+        let max_side = device.info().max_image_dimension_2d;
+        for (k, img) in images.iter_mut().enumerate() {
+            if img.width > max_side || img.height > max_side {
+                let name = by_path
+                    .iter()
+                    .find(|(_, &i)| i == k)
+                    .map(|(p, _)| p.display().to_string())
+                    .unwrap_or_default();
+                let (w, h) = (img.width, img.height);
+                *img = img.fit(max_side);
+                log::warn!(
+                    "{name}: {w}x{h} is larger than this device's maxImageDimension2D ({max_side}); scaled down to {}x{}",
+                    img.width,
+                    img.height
+                );
+            }
+        }
         let textures = images
             .iter()
             .map(|i| Texture::from_rgba8(device, i.width, i.height, &i.pixels, true))
@@ -334,6 +450,23 @@ impl GpuMesh {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The sorting fallback (for high valences) gives the same neighbours as the
+    /// compressed-row scan, also on a mesh with borders (a torus cut open is not needed:
+    /// the report-style cube of 24 vertices has welded seams).
+    #[test]
+    fn both_adjacency_methods_agree() {
+        for source in ["builtin:blob:5000", "builtin:cube", "builtin:torus:2000"] {
+            let mesh = mesh::Mesh::load(source).unwrap();
+            let welded = mesh::weld::weld_positions(mesh.vertices.iter().map(|v| v.position));
+            let corner = |c: usize| welded.id[mesh.indices[c] as usize] as usize;
+            assert_eq!(
+                face_adjacency(&mesh),
+                adjacency_by_sorting(mesh.triangle_count(), corner),
+                "{source}"
+            );
+        }
+    }
 
     /// Each neighbour shares the edge's two welded end points, and the relation is
     /// symmetric; a closed generated model has no border.

@@ -38,19 +38,25 @@ impl RgbaImage {
         ]
     }
 
-    /// Writes a PNG.
+    /// The image encoded as PNG.
+    pub fn png_bytes(&self) -> Result<Vec<u8>> {
+        use image::ImageEncoder;
+        let mut out = Vec::new();
+        image::codecs::png::PngEncoder::new(&mut out)
+            .write_image(
+                &self.pixels,
+                self.width,
+                self.height,
+                image::ExtendedColorType::Rgba8,
+            )
+            .map_err(|e| Error::Invalid(format!("cannot encode PNG: {e}")))?;
+        Ok(out)
+    }
+
+    /// Writes a PNG atomically ([`crate::output::write_atomic`]): an existing file is
+    /// replaced only by a complete one.
     pub fn save_png(&self, path: &Path) -> Result<()> {
-        image::save_buffer(
-            path,
-            &self.pixels,
-            self.width,
-            self.height,
-            image::ColorType::Rgba8,
-        )
-        .map_err(|e| Error::Image {
-            path: path.display().to_string(),
-            message: format!("cannot write PNG: {e}"),
-        })
+        crate::output::write_atomic(path, &self.png_bytes()?)
     }
 
     /// Reads a PNG (any colour type; converted to RGBA8).
@@ -70,11 +76,15 @@ impl RgbaImage {
 
 /// Checks an image size against the device's limits.
 pub fn check_size(device: &Device, width: u32, height: u32) -> Result<vk::Extent2D> {
-    let max = 16384;
+    let info = device.info();
+    let max = info
+        .max_image_dimension_2d
+        .min(info.max_framebuffer[0])
+        .min(info.max_framebuffer[1]);
     if width == 0 || height == 0 || width > max || height > max {
-        let _ = device;
         return Err(Error::Invalid(format!(
-            "image size {width}x{height}: width and height must be 1 to {max}"
+            "image size {width}x{height}: width and height must be 1 to {max} on {} (maxImageDimension2D / maxFramebufferWidth)",
+            info.name
         )));
     }
     Ok(vk::Extent2D { width, height })

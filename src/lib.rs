@@ -18,6 +18,7 @@ pub mod gpu;
 pub mod gpu_mesh;
 pub mod headless;
 pub mod light;
+pub mod output;
 pub mod palette;
 pub mod passes;
 pub mod renderer;
@@ -47,6 +48,14 @@ pub enum Error {
         /// The file.
         path: String,
         /// What went wrong.
+        message: String,
+    },
+    /// An output file cannot be written there (checked before rendering).
+    #[error("output {path}: {message}")]
+    Output {
+        /// The file.
+        path: String,
+        /// What is wrong.
         message: String,
     },
     /// A parameter is out of range.

@@ -59,15 +59,31 @@ impl Light {
             .collect::<Option<_>>()
             .filter(|v: &Vec<f32>| v.len() == 3)
             .ok_or_else(|| format!("--light '{spec}': X,Y,Z must be three numbers"))?;
-        let vector = Vec3::new(v[0], v[1], v[2]);
-        if kind == LightKind::Directional && vector.length() < 1e-6 {
-            return Err(format!("--light '{spec}': a direction cannot be zero"));
-        }
-        Ok(Self {
+        let light = Self {
             kind,
-            vector,
+            vector: Vec3::new(v[0], v[1], v[2]),
             ..Self::default()
-        })
+        };
+        light
+            .check()
+            .map_err(|e| format!("--light '{spec}': {e}"))?;
+        Ok(light)
+    }
+
+    /// Checks the vector: finite, and a direction must have one (any non-zero length,
+    /// as long as it can be normalised).
+    pub fn check(&self) -> Result<(), String> {
+        if !self.vector.is_finite() {
+            return Err("every component must be a finite number".into());
+        }
+        if self.kind == LightKind::Directional && self.vector.normalize_or_zero() == Vec3::ZERO {
+            return Err(if self.vector == Vec3::ZERO {
+                "a direction cannot be zero".into()
+            } else {
+                "too short to give a direction".into()
+            });
+        }
+        Ok(())
     }
 
     /// The uniform-block form: xyz and w = 0 (direction) or 1 (position).
@@ -99,5 +115,10 @@ mod tests {
         assert!(Light::parse("spot:1,2,3").is_err());
         assert!(Light::parse("dir:1,2").is_err());
         assert!(Light::parse("dir:0,0,0").is_err());
+        // Any length that can be normalised is a direction.
+        assert_eq!(
+            Light::parse("dir:1e-7,0,0").unwrap().as_vec4(),
+            [1.0, 0.0, 0.0, 0.0]
+        );
     }
 }

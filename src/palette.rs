@@ -94,6 +94,20 @@ pub fn kmeans(colors: &[[f32; 3]], k: usize, iterations: usize) -> Vec<[f32; 3]>
             sums[i][3] += 1.0;
         }
         let mut moved = 0.0f32;
+        // An empty cluster is re-seeded at the colour worst served by the others (the
+        // usual remedy; left alone it would stay where median cut put it, unused).
+        for i in 0..centers.len() {
+            if sums[i][3] == 0.0 {
+                let worst = colors
+                    .iter()
+                    .max_by(|a, b| distance(&centers, a).total_cmp(&distance(&centers, b)))
+                    .copied();
+                if let Some(w) = worst {
+                    centers[i] = w;
+                    moved = f32::INFINITY;
+                }
+            }
+        }
         for (center, s) in centers.iter_mut().zip(&sums) {
             if s[3] > 0.0 {
                 let new = [
@@ -114,6 +128,14 @@ pub fn kmeans(colors: &[[f32; 3]], k: usize, iterations: usize) -> Vec<[f32; 3]>
         }
     }
     centers
+}
+
+/// Squared distance from `c` to its nearest centre.
+fn distance(centers: &[[f32; 3]], c: &[f32; 3]) -> f32 {
+    centers
+        .iter()
+        .map(|q| (0..3).map(|k| (q[k] - c[k]).powi(2)).sum::<f32>())
+        .fold(f32::INFINITY, f32::min)
 }
 
 /// Maps every pixel of RGBA8 `pixels` to its nearest palette colour (alpha kept).

@@ -271,6 +271,9 @@ fn visible_silhouette_mask(
 /// polygons are drawn slightly offset"), which is what a bare glPolygonOffset(0, 1) does.
 const REPORT_BIAS: (f32, f32) = (1.0, 0.0);
 
+/// A depth bias of the wrong sign: back-face lines drawn in front of the model.
+const PULLED_BIAS: (f32, f32) = (-2000.0, -8.0);
+
 #[test]
 fn new_depth_bias_removes_interior_outline_artifacts() {
     let torus = mesh::Mesh::load("builtin:torus:40000").unwrap();
@@ -288,6 +291,15 @@ fn new_depth_bias_removes_interior_outline_artifacts() {
             new,
             (0, 0),
             "the new default must show no interior outline pixels on the torus"
+        );
+        // The positive control: a bias that pulls the back-face lines towards the camera
+        // puts them over the front surface, and the counter must see it (so the zeros
+        // above are measured, not a counter that cannot count).
+        let pulled = artifact_count(gpu, &torus, cam, PULLED_BIAS.0, PULLED_BIAS.1);
+        println!("torus: bias {PULLED_BIAS:?} (lines pulled forward): {pulled:?}");
+        assert!(
+            pulled.0 >= 100 && pulled.1 >= 10,
+            "lines pulled over the surface must count as artifacts: {pulled:?}"
         );
         if let Some(skull) = &skull {
             let cam = Camera::default();

@@ -39,7 +39,86 @@ fn spot_palette_mapping_has_at_most_k_colours() {
             let mapped = palette::map_image(&img.pixels, &p);
             let n = distinct(&mapped);
             assert!(n <= k, "{name} with K = {k}: {n} distinct texel colours");
+            // And not fewer: every k-means colour is the mean of the texels nearest to it, so
+            // each is used; a median-cut box mean can lose its texels to a neighbour's.
+            let least = if name == "kmeans" {
+                p.len()
+            } else {
+                p.len() * 3 / 4
+            };
+            assert!(
+                n >= least,
+                "{name} with K = {k}: only {n} of {} colours used",
+                p.len()
+            );
         }
+    }
+}
+
+/// Squared error of `colors` against their nearest palette colour.
+fn error(colors: &[[f32; 3]], p: &[[f32; 3]]) -> f64 {
+    colors
+        .iter()
+        .map(|c| {
+            p.iter()
+                .map(|q| (0..3).map(|k| ((c[k] - q[k]) as f64).powi(2)).sum::<f64>())
+                .fold(f64::INFINITY, f64::min)
+        })
+        .sum()
+}
+
+/// k-means on a generated texture (no model files needed): the result is a fixed point
+/// (each colour the mean of the texels nearest to it), it is no worse than its median-cut
+/// start, and it finds the gradient's k strata, not k of its first texels.
+#[test]
+fn kmeans_converges_to_the_means_of_its_clusters() {
+    // A 64x64 texture: four colour regions, each a small gradient.
+    let bases = [
+        [0.9, 0.1, 0.1],
+        [0.1, 0.7, 0.2],
+        [0.2, 0.2, 0.9],
+        [0.95, 0.9, 0.3],
+    ];
+    let mut pixels = Vec::new();
+    for y in 0..64u32 {
+        for x in 0..64u32 {
+            let b = bases[((y / 32) * 2 + x / 32) as usize];
+            let e = (x % 32) as f32 / 32.0 * 0.08;
+            pixels.extend([b[0] - e, b[1] + e, b[2]].map(|c| (c.clamp(0.0, 1.0) * 255.0) as u8));
+            pixels.push(255);
+        }
+    }
+    let texels = palette::sample_texels(&pixels);
+    let k = 4;
+    let p = palette::kmeans(&texels, k, 50);
+    assert_eq!(p.len(), k);
+    for (i, c) in p.iter().enumerate() {
+        let members: Vec<&[f32; 3]> = texels
+            .iter()
+            .filter(|t| {
+                let d = |q: &[f32; 3]| (0..3).map(|k| (t[k] - q[k]).powi(2)).sum::<f32>();
+                p.iter().enumerate().all(|(j, q)| j == i || d(c) <= d(q))
+            })
+            .collect();
+        assert!(!members.is_empty(), "colour {i} {c:?} has no texels");
+        for ch in 0..3 {
+            let mean = members.iter().map(|m| m[ch]).sum::<f32>() / members.len() as f32;
+            assert!(
+                (mean - c[ch]).abs() < 2e-3,
+                "colour {i}: {c:?}, mean of its texels {mean} on channel {ch}"
+            );
+        }
+    }
+    let start = palette::median_cut(&texels, k);
+    assert!(error(&texels, &p) <= error(&texels, &start) + 1e-9);
+    // Each region's mean colour is found.
+    for b in bases {
+        let mean = [b[0] - 0.04, b[1] + 0.04, b[2]];
+        assert!(
+            p.iter()
+                .any(|q| (0..3).all(|ch| (q[ch] - mean[ch]).abs() < 0.02)),
+            "{mean:?} not in {p:?}"
+        );
     }
 }
 
@@ -80,6 +159,8 @@ fn rendered_palette_has_at_most_k_colours() {
     let n = distinct(&object);
     println!("rendered colours with a {k}-colour palette: {n}");
     assert!(n <= k as usize, "{n} colours with a palette of {k}");
+    // The lower bound: this view of spot shows most of the palette, not one flat colour.
+    assert!(n >= k as usize - 1, "{n} colours with a palette of {k}");
 }
 
 #[test]

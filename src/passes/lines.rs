@@ -48,6 +48,15 @@ pub const SURFACE_BIAS: DepthBias = DepthBias {
 /// Bytes per extracted segment: two vec4 (object-space end points with rtsc's fade).
 pub const SEGMENT_BYTES: u64 = 32;
 
+/// The most segments the list may hold: 4 per face, and no more than one storage-buffer
+/// descriptor can cover on `device` (`maxStorageBufferRange`).
+fn max_segments(device: &vk_core::device::Device, triangles: usize) -> u32 {
+    let by_device = device.info().max_storage_buffer_range as u64 / SEGMENT_BYTES;
+    (4 * triangles.max(1) as u64)
+        .min(by_device)
+        .min(u32::MAX as u64) as u32
+}
+
 /// Whether `style` draws extracted segments (not the fragment band).
 pub fn uses_segments(style: &Style) -> bool {
     (style.lines.contours || style.lines.suggestive) && style.lines.method != LineMethod::Band
@@ -284,11 +293,12 @@ impl LinePass {
             let capacity = match wanted {
                 Some(n) if !stale_mesh => {
                     log::info!("{n} segments did not fit in {capacity}: growing the line buffer");
-                    grown(n, 4 * mesh.triangles.max(1) as u32)
+                    grown(n, max_segments(cx.device, mesh.triangles))
                 }
                 _ => self
                     .first_capacity
-                    .unwrap_or_else(|| initial_capacity(mesh.triangles as u32)),
+                    .unwrap_or_else(|| initial_capacity(mesh.triangles as u32))
+                    .min(max_segments(cx.device, mesh.triangles)),
             };
             self.buffers = None;
             self.buffers = Some(LineBuffers::new(cx, mesh, self.frames, capacity)?);

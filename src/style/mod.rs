@@ -78,6 +78,10 @@ pub struct Shading {
     pub interpolation: Interpolation,
     /// Base colour for `unlit` and for models without material colours; `None` uses Kd.
     pub base_color: Option<[f32; 3]>,
+    /// Where a model file has neither normals nor smoothing groups, faces meeting at more
+    /// than this angle (degrees) get a hard edge; 180 smooths everything (default 60).
+    /// The inverted hull and the lines keep fully smoothed normals.
+    pub crease_angle: f32,
 }
 
 /// Light terms of the Phong model, and the clamp.
@@ -365,6 +369,7 @@ impl Default for Shading {
             model: ShadingModel::Phong,
             interpolation: Interpolation::Smooth,
             base_color: None,
+            crease_angle: mesh::DEFAULT_CREASE_DEGREES,
         }
     }
 }
@@ -596,6 +601,12 @@ impl Style {
                 self.bands.count
             ));
         }
+        range(
+            "shading.crease_angle",
+            self.shading.crease_angle,
+            0.0,
+            180.0,
+        )?;
         let [lo, hi] = self.lighting.clamp;
         range("lighting.clamp[0]", lo, 0.0, 16.0)?;
         range("lighting.clamp[1]", hi, 0.0, 16.0)?;
@@ -614,6 +625,8 @@ impl Style {
             ));
         }
         for (i, l) in self.lighting.lights.iter().enumerate() {
+            l.check()
+                .map_err(|e| format!("lighting.lights[{i}].vector = {}: {e}", l.vector))?;
             color(&format!("lighting.lights[{i}].color"), &l.color.to_array())?;
             range(
                 &format!("lighting.lights[{i}].intensity"),

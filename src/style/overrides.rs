@@ -16,7 +16,14 @@ pub fn load_style(spec: &str) -> Result<Style, String> {
             BUILTIN_STYLES.join(", ")
         ));
     }
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{spec}: cannot read: {e}"))?;
+    let bytes = mesh::files::read_file(path, "style", mesh::files::file_limit())
+        .map_err(|e| e.to_string())?;
+    let text = String::from_utf8(bytes).map_err(|e| {
+        format!(
+            "{spec}: not UTF-8 text (byte {} is not valid UTF-8): a style is a TOML file",
+            e.utf8_error().valid_up_to()
+        )
+    })?;
     let mut style: Style = toml::from_str(&text).map_err(|e| {
         // toml's message names the key, the line and what is allowed; keep it on one line.
         let msg = e.message().to_owned();

@@ -92,13 +92,19 @@ pub fn lit(mut style: Style, light: &str) -> Style {
 }
 
 /// `TOONVK_MODELS`, else `../shared/models` beside the repository; `None` (with a printed
-/// reason) when absent.
+/// reason) when absent, or a failure when `TOONVK_REQUIRE_MODELS` is set (CI sets it, so
+/// that model tests cannot pass by skipping).
 pub fn models_dir() -> Option<PathBuf> {
     let dir = std::env::var_os("TOONVK_MODELS")
         .map(PathBuf::from)
         .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/models"));
     if dir.is_dir() {
         Some(dir)
+    } else if std::env::var_os("TOONVK_REQUIRE_MODELS").is_some() {
+        panic!(
+            "TOONVK_REQUIRE_MODELS is set but the model folder {} is absent",
+            dir.display()
+        );
     } else {
         println!("skipped: model folder {} is absent", dir.display());
         None

@@ -231,7 +231,11 @@ fn load(
     heap::reset_peak();
     let before = heap::current();
     let t = Instant::now();
-    let mesh = mesh::Mesh::load(model)?;
+    let options = mesh::LoadOptions {
+        crease_degrees: style.shading.crease_angle,
+        ..Default::default()
+    };
+    let mesh = mesh::Mesh::load_with(model, &options)?;
     let load_ms = ms(t.elapsed());
     let load_peak = heap::peak().saturating_sub(before);
     heap::reset_peak();
@@ -256,25 +260,8 @@ fn load(
 pub fn run(args: &BenchArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
     let base_style = toonvk::load_style(&args.style).map_err(anyhow::Error::msg)?;
     if let Some(path) = &args.json {
-        // Fail before measuring, not after, and leave no empty file behind: the folder
-        // must exist, and an existing file must be writable.
-        let parent = match path.parent() {
-            Some(p) if !p.as_os_str().is_empty() => p,
-            _ => std::path::Path::new("."),
-        };
-        if !parent.is_dir() {
-            anyhow::bail!(
-                "--json {}: the folder {} does not exist",
-                path.display(),
-                parent.display()
-            );
-        }
-        if path.exists() {
-            std::fs::OpenOptions::new()
-                .append(true)
-                .open(path)
-                .with_context(|| format!("--json {}: cannot write there", path.display()))?;
-        }
+        // Fail before measuring, not after.
+        toonvk::output::check(path, &["json"]).with_context(|| "--json".to_string())?;
     }
     let gpu = crate::render_cmd::gpu(args.device.as_deref(), validate)?;
     let sink = gpu.device.instance().sink().clone();
@@ -384,8 +371,11 @@ pub fn run(args: &BenchArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
                 },
                 "scale": scale,
             });
-            std::fs::write(path, serde_json::to_string_pretty(&out)? + "\n")
-                .with_context(|| format!("writing {}", path.display()))?;
+            toonvk::output::write_atomic(
+                path,
+                (serde_json::to_string_pretty(&out)? + "\n").as_bytes(),
+            )
+            .with_context(|| format!("writing {}", path.display()))?;
             println!("  wrote {}", path.display());
         }
     }

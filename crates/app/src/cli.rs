@@ -170,6 +170,40 @@ pub struct SceneArgs {
     /// Use the first device whose name contains NAME, or `driver:lavapipe` (see `toonvk devices`).
     #[arg(long, value_name = "NAME")]
     pub device: Option<String>,
+
+    /// Where the model has neither normals nor smoothing groups, faces meeting at more
+    /// than DEG degrees get a hard edge; 180 smooths everything [default: the style's
+    /// shading.crease_angle, 60].
+    #[arg(long, value_name = "DEG")]
+    pub crease: Option<f32>,
+
+    /// Largest file toonvk reads (model, material library, texture, style), e.g. 512M or
+    /// 4G [default: 2G].
+    #[arg(long, value_name = "SIZE", value_parser = parse_bytes)]
+    pub max_file_size: Option<u64>,
+
+    /// Most vertices in one OBJ polygon [default: 65536].
+    #[arg(long, value_name = "N")]
+    pub max_polygon: Option<usize>,
+
+    /// Most triangles in one model [default: 100000000].
+    #[arg(long, value_name = "N")]
+    pub max_triangles: Option<usize>,
+}
+
+impl SceneArgs {
+    /// How the model is read: limits from the flags, the crease angle from `style`.
+    pub fn load_options(&self, style: &toonvk::Style) -> mesh::LoadOptions {
+        let d = mesh::Limits::default();
+        mesh::LoadOptions {
+            limits: mesh::Limits {
+                file_bytes: self.max_file_size.unwrap_or(mesh::files::file_limit()),
+                polygon_vertices: self.max_polygon.unwrap_or(d.polygon_vertices),
+                triangles: self.max_triangles.unwrap_or(d.triangles),
+            },
+            crease_degrees: style.shading.crease_angle,
+        }
+    }
 }
 
 /// Options of `render`.
@@ -312,6 +346,23 @@ fn parse_size(s: &str) -> Result<(u32, u32), String> {
         return Err(format!("'{s}': width and height must be 1 to 16384"));
     }
     Ok((w, h))
+}
+
+/// `1048576`, `512K`, `64M`, `2G` (binary multiples).
+fn parse_bytes(s: &str) -> Result<u64, String> {
+    let t = s.trim();
+    let (digits, shift) = match t.char_indices().last() {
+        Some((i, 'k' | 'K')) => (&t[..i], 10),
+        Some((i, 'm' | 'M')) => (&t[..i], 20),
+        Some((i, 'g' | 'G')) => (&t[..i], 30),
+        _ => (t, 0),
+    };
+    digits
+        .parse::<u64>()
+        .ok()
+        .filter(|&n| n > 0)
+        .and_then(|n| n.checked_mul(1 << shift))
+        .ok_or_else(|| format!("'{s}': expected a size such as 512M or 4G"))
 }
 
 fn parse_rgb(s: &str) -> Result<[f32; 3], String> {

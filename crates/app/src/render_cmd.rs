@@ -13,6 +13,9 @@ use crate::cli::{DeviceArgs, RenderArgs, SceneArgs, SheetArgs, SheetKind, StyleA
 
 /// The style: `--style`, then each `--set`, then the shorthand flags.
 pub fn build_style(args: &SceneArgs) -> Result<Style> {
+    if let Some(n) = args.max_file_size {
+        mesh::files::set_file_limit(n);
+    }
     let mut style = load_style(&args.style).map_err(anyhow::Error::msg)?;
     for s in &args.set {
         style = apply_set(&style, s).map_err(anyhow::Error::msg)?;
@@ -71,6 +74,9 @@ pub fn build_style(args: &SceneArgs) -> Result<Style> {
         style.texture.file = Some(t.clone());
         style.texture.enabled = true;
     }
+    if let Some(c) = args.crease {
+        style.shading.crease_angle = c;
+    }
     if let Some(n) = args.msaa {
         toonvk::headless::samples_flag(n).map_err(|e| anyhow::anyhow!("--msaa: {e}"))?;
         style.passes.msaa = n;
@@ -106,10 +112,12 @@ pub fn gpu(device: Option<&str>, validate: bool) -> Result<Gpu> {
 
 /// Renders the model to a PNG; returns the validation messages (empty when all is well).
 pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
+    // Before any work: a wrong name fails now, not after rendering.
+    toonvk::output::check(&args.output, &["png"])?;
     let style = build_style(&args.scene)?;
     let camera = build_camera(&args.scene)?;
     // Load the model before touching Vulkan: bad input fails fast and clearly.
-    let mesh = mesh::Mesh::load(&args.model)?;
+    let mesh = mesh::Mesh::load_with(&args.model, &args.scene.load_options(&style))?;
     let gpu = gpu(args.scene.device.as_deref(), validate)?;
     let sink = gpu.device.instance().sink().clone();
     {
@@ -142,9 +150,10 @@ pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> 
 
 /// Writes a comparison sheet.
 pub fn sheet(args: &SheetArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
+    toonvk::output::check(&args.output, &["png"])?;
     let base = build_style(&args.scene)?;
     let camera = build_camera(&args.scene)?;
-    let mesh = mesh::Mesh::load(&args.model)?;
+    let mesh = mesh::Mesh::load_with(&args.model, &args.scene.load_options(&base))?;
     let kind = match args.kind {
         SheetKind::Bands => sheet::SheetKind::Bands,
         SheetKind::Stages => sheet::SheetKind::Stages,

@@ -260,30 +260,21 @@ fn resize_storm_keys_and_drags() {
         return;
     }
     let dir = temp_dir("storm");
-    let mut child = spawn_view(
-        &d,
-        &dir,
-        &[
-            "builtin:torus:20000",
-            "--size",
-            "400x300",
-            "--frames",
-            "400",
-            "--screenshot",
-            "last.png",
-        ],
-    );
+    let mut child = spawn_view(&d, &dir, &["builtin:torus:20000", "--size", "400x300"]);
+    // No frame budget to race against: the viewer runs until the test has seen its keys
+    // take effect, saves a screenshot on S and quits on Q.
+    let live = LiveOutput::new(&mut child);
     let wid = window_id(&d);
     assert!(!wid.is_empty(), "no toonvk window appeared");
     for i in 0..60u32 {
         let (w, h) = (100 + (i * 37) % 420, 80 + (i * 53) % 320);
         xdotool(&d, &["windowsize", &wid, &w.to_string(), &h.to_string()]);
+        // Pacing the storm (resizes arrive between frames), not waiting for a result.
         std::thread::sleep(Duration::from_millis(15));
     }
     // Unmap and map again (what minimising does without a window manager).
-    xdotool(&d, &["windowunmap", &wid]);
-    std::thread::sleep(Duration::from_millis(300));
-    xdotool(&d, &["windowmap", &wid]);
+    xdotool(&d, &["windowunmap", "--sync", &wid]);
+    xdotool(&d, &["windowmap", "--sync", &wid]);
     xdotool(&d, &["windowsize", &wid, "500", "380"]);
     // Every toggle, the band count, the light, the style cycle.
     keys(
@@ -337,22 +328,28 @@ fn resize_storm_keys_and_drags() {
             "5",
         ],
     );
-    // The viewer handles the keys between frames: wait (up to 20 s) for the title to show them.
+    // The viewer handles the keys between frames: wait (up to 60 s) for the title to show them.
     let start = Instant::now();
     let title = loop {
         let t = String::from_utf8_lossy(&xdotool(&d, &["getwindowname", &wid]).stdout).into_owned();
-        if (t.contains("flat") && t.contains("tf2")) || start.elapsed() > Duration::from_secs(20) {
+        if (t.contains("flat") && t.contains("tf2")) || start.elapsed() > Duration::from_secs(60) {
             break t;
         }
         std::thread::sleep(Duration::from_millis(100));
     };
+    keys(&d, &wid, &["s"]);
+    let shot = live.wait_for("screenshot: ", false, Duration::from_secs(60));
+    keys(&d, &wid, &["q"]);
     let status = wait_exit(
         &mut child,
-        Duration::from_secs(240),
-        "the viewer did not finish its frames",
+        Duration::from_secs(60),
+        "the viewer did not quit on q",
     );
-    let o = child.wait_with_output().unwrap();
-    let out = Output { status, ..o };
+    let out = Output {
+        status,
+        stdout: live.out.lock().unwrap().clone().into_bytes(),
+        stderr: live.err.lock().unwrap().clone().into_bytes(),
+    };
     check(&out);
     assert!(
         title.contains("toonvk") && title.contains("torus"),
@@ -368,7 +365,11 @@ fn resize_storm_keys_and_drags() {
         out.contains("toonvk view keys:"),
         "H printed the key map: {out}"
     );
-    assert!(dir.join("last.png").exists());
+    let shot = shot
+        .lines()
+        .find_map(|l| l.strip_prefix("screenshot: "))
+        .expect("a screenshot path");
+    assert!(image::open(dir.join(shot.trim())).is_ok(), "{shot}");
 }
 
 #[test]
@@ -408,6 +409,57 @@ fn a_broken_dropped_model_keeps_the_previous_one() {
     );
 }
 
+/// A child's stdout and stderr, read as they come by two threads, for waiting on lines.
+struct LiveOutput {
+    out: std::sync::Arc<std::sync::Mutex<String>>,
+    err: std::sync::Arc<std::sync::Mutex<String>>,
+}
+
+impl LiveOutput {
+    fn new(child: &mut Child) -> Self {
+        fn pump(
+            from: impl std::io::Read + Send + 'static,
+        ) -> std::sync::Arc<std::sync::Mutex<String>> {
+            use std::io::BufRead;
+            let buf = std::sync::Arc::new(std::sync::Mutex::new(String::new()));
+            let to = buf.clone();
+            std::thread::spawn(move || {
+                for line in std::io::BufReader::new(from).lines().map_while(Result::ok) {
+                    let mut b = to.lock().unwrap();
+                    b.push_str(&line);
+                    b.push('\n');
+                }
+            });
+            buf
+        }
+        Self {
+            out: pump(child.stdout.take().unwrap()),
+            err: pump(child.stderr.take().unwrap()),
+        }
+    }
+
+    /// Waits up to `limit` for `needle` on stdout (or stderr with `on_err`).
+    fn wait_for(&self, needle: &str, on_err: bool, limit: Duration) -> String {
+        let start = Instant::now();
+        loop {
+            let text = if on_err { &self.err } else { &self.out }
+                .lock()
+                .unwrap()
+                .clone();
+            if text.contains(needle) {
+                return text;
+            }
+            assert!(
+                start.elapsed() < limit,
+                "no '{needle}' within {limit:?}; stdout: {}; stderr: {}",
+                self.out.lock().unwrap(),
+                self.err.lock().unwrap()
+            );
+            std::thread::sleep(Duration::from_millis(50));
+        }
+    }
+}
+
 #[test]
 fn a_style_file_is_reloaded_when_it_changes() {
     let Some(d) = display(true) else { return };
@@ -429,33 +481,26 @@ fn a_style_file_is_reloaded_when_it_changes() {
             "live.toml",
         ],
     );
+    let live = LiveOutput::new(&mut child);
     let wid = window_id(&d);
-    std::thread::sleep(Duration::from_millis(800));
-    // A broken edit is reported and the previous style stays; a good edit is picked up.
+    // Each step waits for the viewer to report the previous one (deadlines, no sleeps):
+    // a broken edit is reported and the previous style stays; a good edit is picked up.
+    let limit = Duration::from_secs(60);
     std::fs::write(&style, "background = \"blue\"\n").unwrap();
-    std::thread::sleep(Duration::from_millis(1500));
+    let err = live.wait_for("kept the previous style", true, limit);
+    assert!(err.contains("live.toml"), "{err}");
     std::fs::write(&style, "background = [0.0, 0.0, 1.0]\n").unwrap();
-    std::thread::sleep(Duration::from_millis(1500));
+    live.wait_for("reloaded", false, limit);
     keys(&d, &wid, &["s"]);
-    std::thread::sleep(Duration::from_millis(800));
+    let out = live.wait_for("screenshot: ", false, limit);
     keys(&d, &wid, &["q"]);
-    let status = wait_exit(
-        &mut child,
-        Duration::from_secs(60),
-        "the viewer did not quit on q",
-    );
+    let status = wait_exit(&mut child, limit, "the viewer did not quit on q");
     let o = Output {
         status,
-        ..child.wait_with_output().unwrap()
+        stdout: live.out.lock().unwrap().clone().into_bytes(),
+        stderr: live.err.lock().unwrap().clone().into_bytes(),
     };
     check(&o);
-    let err = String::from_utf8_lossy(&o.stderr);
-    let out = String::from_utf8_lossy(&o.stdout);
-    assert!(
-        err.contains("live.toml") && err.contains("kept the previous style"),
-        "{err}"
-    );
-    assert!(out.contains("reloaded"), "{out}");
     let shot = out
         .lines()
         .find_map(|l| l.strip_prefix("screenshot: "))

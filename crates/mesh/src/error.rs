@@ -2,16 +2,39 @@
 
 use std::path::PathBuf;
 
+use crate::files::count;
+
 /// Why a mesh could not be loaded.
 #[derive(Debug, thiserror::Error)]
 pub enum MeshError {
-    /// The file could not be read.
-    #[error("{}: cannot read: {source}", path.display())]
+    /// The file could not be read. (The OS error is part of the message, not a `source`,
+    /// so that error chains do not print it twice.)
+    #[error("{}: cannot read: {error}", path.display())]
     Io {
         /// The file.
         path: PathBuf,
         /// The OS error.
-        source: std::io::Error,
+        error: std::io::Error,
+    },
+    /// The path names a directory, device, FIFO or socket.
+    #[error("{}: is {kind}, not a {what} file", path.display())]
+    NotAFile {
+        /// The path.
+        path: PathBuf,
+        /// The file's role ("model", "material library").
+        what: String,
+        /// What it is instead ("a FIFO").
+        kind: &'static str,
+    },
+    /// The file is larger than [`crate::Limits::file_bytes`].
+    #[error("{}: {what} file larger than {limit} bytes (toonvk's limit; raise it with --max-file-size)", path.display())]
+    TooLarge {
+        /// The file.
+        path: PathBuf,
+        /// The file's role.
+        what: String,
+        /// The limit in bytes.
+        limit: u64,
     },
     /// The file is not valid OBJ.
     #[error("{}{}: {what}", path.display(), line.map(|l| format!(":{l}")).unwrap_or_default())]
@@ -24,10 +47,20 @@ pub enum MeshError {
         what: String,
     },
     /// The file parsed but has no triangles.
-    #[error("{}: contains no faces (nothing to render)", path.display())]
+    #[error("{}: contains no faces (nothing to render){}", path.display(), hint.as_deref().map(|h| format!("; {h}")).unwrap_or_default())]
     Empty {
         /// The file.
         path: PathBuf,
+        /// Why, when known (e.g. the faces that were dropped).
+        hint: Option<String>,
+    },
+    /// Every face has zero area: nothing would be drawn.
+    #[error("{}: degenerate model: all {} have zero area (nothing to render)", path.display(), count(*faces, "triangle", "triangles"))]
+    Degenerate {
+        /// The file.
+        path: PathBuf,
+        /// Number of triangles.
+        faces: usize,
     },
     /// A `builtin:` name or parameter is wrong.
     #[error("{0}")]

@@ -1,7 +1,8 @@
 //! `mesh`: triangle meshes for toonvk, without any Vulkan.
 //!
 //! - [`vertex`]: the interleaved 9-float vertex (position 3, normal 3, texture coordinate 3)
-//! - [`obj`]: Wavefront OBJ + MTL loading through tobj, with errors that name file and line
+//! - [`obj`]: Wavefront OBJ + MTL loading, with errors and warnings that name file and line
+//! - [`files`]: reading only regular files under a size cap; [`Limits`]
 //! - [`material`]: what an MTL material gives the renderer
 //! - [`weld`]: grouping vertices that share a position (UV seams, hard edges)
 //! - [`normals`]: smooth, angle-weighted normals across welded positions
@@ -12,6 +13,7 @@
 pub mod bounds;
 pub mod curvature;
 pub mod error;
+pub mod files;
 pub mod material;
 pub mod normals;
 pub mod obj;
@@ -21,6 +23,7 @@ pub mod weld;
 
 pub use bounds::Bounds;
 pub use error::MeshError;
+pub use files::Limits;
 pub use material::Material;
 pub use vertex::Vertex;
 
@@ -81,11 +84,45 @@ impl Mesh {
         self.indices.len() / 3
     }
 
-    /// Loads `source`: a path to an OBJ file, or `builtin:NAME[:TRIANGLES]`.
+    /// Loads `source` with the default [`LoadOptions`]; warnings go to the log.
     pub fn load(source: &str) -> Result<Self, MeshError> {
+        Self::load_with(source, &LoadOptions::default())
+    }
+
+    /// Loads `source`: a path to an OBJ file, or `builtin:NAME[:TRIANGLES]`. Warnings about
+    /// the files (bad MTL lines, dropped faces, missing textures) go to the log.
+    pub fn load_with(source: &str, options: &LoadOptions) -> Result<Self, MeshError> {
         match source.strip_prefix("builtin:") {
             Some(spec) => shapes::builtin(spec),
-            None => obj::load_obj(std::path::Path::new(source)),
+            None => {
+                let loaded = obj::load(std::path::Path::new(source), options)?;
+                for w in &loaded.warnings {
+                    log::warn!("{w}");
+                }
+                Ok(loaded.mesh)
+            }
+        }
+    }
+}
+
+/// How a model file is read.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LoadOptions {
+    /// Limits on file sizes, polygon sizes and triangle counts.
+    pub limits: Limits,
+    /// Where the file has neither normals nor smoothing groups: faces meeting at more than
+    /// this angle (degrees) get separate normals (a hard edge); 180 smooths everything.
+    pub crease_degrees: f32,
+}
+
+/// Default [`LoadOptions::crease_degrees`].
+pub const DEFAULT_CREASE_DEGREES: f32 = 60.0;
+
+impl Default for LoadOptions {
+    fn default() -> Self {
+        Self {
+            limits: Limits::default(),
+            crease_degrees: DEFAULT_CREASE_DEGREES,
         }
     }
 }

@@ -57,6 +57,146 @@ pub fn fill_missing_normals(vertices: &mut [Vertex], indices: &[u32], missing: &
     }
 }
 
+/// How computed normals are shared between the faces around a position.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Smoothing {
+    /// By the OBJ smoothing group of each face: smooth within a group, split between
+    /// groups (the per-face group keys come with the faces).
+    Groups,
+    /// By angle: a face's corner averages the faces around its position whose normals are
+    /// within this many degrees of its own; sharper edges stay hard (180: smooth everywhere).
+    Crease(f32),
+}
+
+/// Most faces around one position that the crease test compares pairwise.
+pub const MAX_RING: usize = 256;
+
+/// Fills in the normals of the vertices where `missing[i]` is true, per face corner, and
+/// splits a vertex where its corners get different normals. `face_group[f]` is the
+/// smoothing key of face `f` (used with [`Smoothing::Groups`]). Returns the vertices and
+/// indices (unchanged where nothing is missing).
+pub fn corner_normals(
+    mut vertices: Vec<Vertex>,
+    mut indices: Vec<u32>,
+    missing: &[bool],
+    face_group: &[u64],
+    smoothing: Smoothing,
+) -> (Vec<Vertex>, Vec<u32>) {
+    if !missing.iter().any(|&m| m) {
+        return (vertices, indices);
+    }
+    let welded = weld_positions(vertices.iter().map(|v| v.position));
+    let faces = indices.len() / 3;
+    let corner_pos: Vec<u32> = indices.iter().map(|&i| welded.id[i as usize]).collect();
+    let corner_w = |c: usize| corner_pos[c] as usize;
+    // Unit face normals and corner angles (zero for degenerate faces).
+    let mut face_n = vec![Vec3::ZERO; faces];
+    let mut angle = vec![0.0f32; 3 * faces];
+    for f in 0..faces {
+        let p = [0, 1, 2].map(|k| Vec3::from(vertices[indices[3 * f + k] as usize].position));
+        let n = (p[1] - p[0]).cross(p[2] - p[0]);
+        if n.length_squared() <= f32::MIN_POSITIVE || !n.is_finite() {
+            continue;
+        }
+        face_n[f] = n.normalize();
+        for k in 0..3 {
+            let a = (p[(k + 1) % 3] - p[k]).angle_between(p[(k + 2) % 3] - p[k]);
+            angle[3 * f + k] = if a.is_finite() { a } else { 0.0 };
+        }
+    }
+    // The corners around each welded position (compressed rows).
+    let mut start = vec![0u32; welded.count + 1];
+    for c in 0..3 * faces {
+        start[corner_w(c) + 1] += 1;
+    }
+    for w in 0..welded.count {
+        start[w + 1] += start[w];
+    }
+    let mut fill = start.clone();
+    let mut around = vec![0u32; 3 * faces];
+    for c in 0..3 * faces {
+        let w = corner_w(c);
+        around[fill[w] as usize] = c as u32;
+        fill[w] += 1;
+    }
+    drop(fill);
+    let cos_limit = match smoothing {
+        Smoothing::Crease(deg) if deg < 180.0 => deg.max(0.0).to_radians().cos() - 1e-6,
+        _ => -2.0,
+    };
+    // Around a position with very many faces (a fan's centre, or a hostile file with
+    // 100,000 faces on one vertex) comparing every face with every other would be
+    // quadratic: there all corners take the plain smooth sum, computed once.
+    let mut hub_sum: std::collections::HashMap<usize, Vec3> = Default::default();
+    let mut hub_groups: std::collections::HashMap<(usize, u64), Vec3> = Default::default();
+    let mut assigned = vec![false; vertices.len()];
+    let mut splits: std::collections::HashMap<(u32, [u32; 3]), u32> = Default::default();
+    // Corner by corner: `indices` is rewritten where a vertex splits.
+    #[allow(clippy::needless_range_loop)]
+    for c in 0..3 * faces {
+        let i = indices[c] as usize;
+        if !missing[i] {
+            continue;
+        }
+        let f = c / 3;
+        let w = corner_w(c);
+        let share = |g: usize| match smoothing {
+            Smoothing::Groups => face_group[g] == face_group[f],
+            Smoothing::Crease(_) => face_n[g].dot(face_n[f]) >= cos_limit,
+        };
+        let ring = &around[start[w] as usize..start[w + 1] as usize];
+        let mut sum = Vec3::ZERO;
+        if ring.len() > MAX_RING && smoothing != Smoothing::Groups {
+            sum = *hub_sum.entry(w).or_insert_with(|| {
+                ring.iter()
+                    .map(|&o| face_n[o as usize / 3] * angle[o as usize])
+                    .sum()
+            });
+        } else if ring.len() > MAX_RING {
+            // Groups: one pass sums every group around the position.
+            if !hub_groups.contains_key(&(w, face_group[f])) {
+                for &o in ring {
+                    let g = o as usize / 3;
+                    *hub_groups.entry((w, face_group[g])).or_insert(Vec3::ZERO) +=
+                        face_n[g] * angle[o as usize];
+                }
+            }
+            sum = hub_groups[&(w, face_group[f])];
+        } else {
+            for &o in ring {
+                let g = o as usize / 3;
+                if share(g) {
+                    sum += face_n[g] * angle[o as usize];
+                }
+            }
+        }
+        if sum.length_squared() == 0.0 {
+            // A degenerate face: take its neighbours' direction (summed once per position).
+            sum = *hub_sum.entry(w).or_insert_with(|| {
+                ring.iter()
+                    .map(|&o| face_n[o as usize / 3] * angle[o as usize])
+                    .sum()
+            });
+        }
+        let n: [f32; 3] = sum.normalize_or(Vec3::Z).into();
+        if !assigned[i] {
+            assigned[i] = true;
+            vertices[i].normal = n;
+        } else if vertices[i].normal != n {
+            let key = (i as u32, n.map(f32::to_bits));
+            let next = vertices.len() as u32;
+            let j = *splits.entry(key).or_insert_with(|| {
+                let mut v = vertices[i];
+                v.normal = n;
+                vertices.push(v);
+                next
+            });
+            indices[c] = j;
+        }
+    }
+    (vertices, indices)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -94,5 +234,53 @@ mod tests {
             "worst normal error {} degrees",
             worst.to_degrees()
         );
+    }
+
+    /// A cube with shared corners (8 vertices, no normals): at a 60° crease every face is
+    /// flat (24 vertices, normals along the axes); at 180° the corners are smooth.
+    #[test]
+    fn crease_angle_splits_a_cube_into_flat_faces() {
+        let shared = shapes::cube(1.0);
+        let welded = weld_positions(shared.vertices.iter().map(|v| v.position));
+        let mut vertices = vec![Vertex::default(); welded.count];
+        for (k, v) in shared.vertices.iter().enumerate() {
+            vertices[welded.id[k] as usize].position = v.position;
+        }
+        let indices: Vec<u32> = shared
+            .indices
+            .iter()
+            .map(|&i| welded.id[i as usize])
+            .collect();
+        let missing = vec![true; vertices.len()];
+        let groups = vec![0; indices.len() / 3];
+        let (v, i) = corner_normals(
+            vertices.clone(),
+            indices.clone(),
+            &missing,
+            &groups,
+            Smoothing::Crease(60.0),
+        );
+        assert_eq!(v.len(), 24);
+        for t in i.chunks_exact(3) {
+            let p: Vec<Vec3> = t
+                .iter()
+                .map(|&k| Vec3::from(v[k as usize].position))
+                .collect();
+            let face = (p[1] - p[0]).cross(p[2] - p[0]).normalize();
+            for &k in t {
+                assert!(Vec3::from(v[k as usize].normal).dot(face) > 0.9999);
+            }
+        }
+        let (v, _) = corner_normals(
+            vertices,
+            indices,
+            &missing,
+            &groups,
+            Smoothing::Crease(180.0),
+        );
+        assert_eq!(v.len(), 8);
+        for x in &v {
+            assert!(Vec3::from(x.normal).dot(Vec3::from(x.position).normalize()) > 0.9999);
+        }
     }
 }

@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 
 use glam::Vec3;
-use mesh::{Mesh, MeshError};
+use mesh::{LoadOptions, Mesh, MeshError};
 
 /// `TOONVK_MODELS`, else `../shared/models` beside the workspace.
 fn models_dir() -> Option<PathBuf> {
@@ -15,6 +15,11 @@ fn models_dir() -> Option<PathBuf> {
         });
     if dir.is_dir() {
         Some(dir)
+    } else if std::env::var_os("TOONVK_REQUIRE_MODELS").is_some() {
+        panic!(
+            "TOONVK_REQUIRE_MODELS is set but the model folder {} is absent",
+            dir.display()
+        );
     } else {
         println!("skipped: model folder {} is absent", dir.display());
         None
@@ -22,8 +27,12 @@ fn models_dir() -> Option<PathBuf> {
 }
 
 fn load(rel: &str) -> Option<Mesh> {
+    load_with(rel, &LoadOptions::default())
+}
+
+fn load_with(rel: &str, options: &LoadOptions) -> Option<Mesh> {
     let path = models_dir()?.join(rel);
-    Some(Mesh::load(path.to_str().unwrap()).unwrap_or_else(|e| panic!("{e}")))
+    Some(Mesh::load_with(path.to_str().unwrap(), options).unwrap_or_else(|e| panic!("{e}")))
 }
 
 fn write_temp(name: &str, text: &str) -> PathBuf {
@@ -36,7 +45,13 @@ fn write_temp(name: &str, text: &str) -> PathBuf {
 
 #[test]
 fn spot_control_mesh_quads_and_pentagons_are_triangulated() {
-    let Some(m) = load("spot_control_mesh/spot_control_mesh.obj") else {
+    // A subdivision cage: its surface is smooth everywhere, so no crease angle (at the
+    // default 60° its coarse faces would get hard edges).
+    let smooth = LoadOptions {
+        crease_degrees: 180.0,
+        ..Default::default()
+    };
+    let Some(m) = load_with("spot_control_mesh/spot_control_mesh.obj", &smooth) else {
         return;
     };
     // 4 triangles + 160 quads (2 each) + 16 pentagons (3 each), as SOURCE.txt counts.
@@ -185,4 +200,137 @@ fn missing_mtl_and_texture_fall_back() {
         m.materials[m.ranges[0].material].diffuse_or_fallback(),
         mesh::material::FALLBACK_DIFFUSE
     );
+}
+
+/// The Cornell box has no normals and no smoothing groups: at the default crease angle
+/// its walls and boxes are flat (every corner's normal is its face's normal); with the
+/// crease angle at 180° they are not.
+#[test]
+fn cornell_box_is_flat_at_the_default_crease_angle() {
+    let flatness = |m: &Mesh| {
+        m.indices
+            .chunks_exact(3)
+            .flat_map(|t| {
+                let p: Vec<Vec3> = t
+                    .iter()
+                    .map(|&i| Vec3::from(m.vertices[i as usize].position))
+                    .collect();
+                let face = (p[1] - p[0]).cross(p[2] - p[0]).normalize();
+                t.iter()
+                    .map(move |&i| face.dot(Vec3::from(m.vertices[i as usize].normal)))
+            })
+            .fold(1.0f32, f32::min)
+    };
+    let Some(m) = load("cornell_box/CornellBox-Original.obj") else {
+        return;
+    };
+    assert!(flatness(&m) > 0.9999, "worst corner {}", flatness(&m));
+    let smooth = LoadOptions {
+        crease_degrees: 180.0,
+        ..Default::default()
+    };
+    let m = load_with("cornell_box/CornellBox-Original.obj", &smooth).unwrap();
+    assert!(flatness(&m) < 0.9, "worst corner {}", flatness(&m));
+}
+
+/// Smoothing groups decide where the file has them: two faces of one group share normals,
+/// a face in group 0 (`s off`) is flat, whatever the crease angle.
+#[test]
+fn smoothing_groups_are_honoured() {
+    // A roof: two faces at 90° in group 1, and a separate flat-shaded face in group 0.
+    let p = write_temp(
+        "groups.obj",
+        "v 0 0 0\nv 1 0 0\nv 0 1 1\nv 1 1 1\nv 0 2 0\nv 1 2 0\nv 5 0 0\nv 6 0 0\nv 5 1 1\n\
+         s 1\nf 1 2 4 3\nf 3 4 6 5\ns off\nf 7 8 9\n",
+    );
+    let m = Mesh::load(p.to_str().unwrap()).unwrap();
+    // The ridge vertices (y = 1) are shared and their normal points straight up (+z) …
+    let ridge: Vec<_> = m
+        .vertices
+        .iter()
+        .filter(|v| v.position[1] == 1.0 && v.position[0] < 2.0)
+        .collect();
+    assert_eq!(
+        ridge.len(),
+        2,
+        "ridge split although smoothing group 1 joins it"
+    );
+    for v in ridge {
+        assert!(Vec3::from(v.normal).dot(Vec3::Z) > 0.9999, "{:?}", v.normal);
+    }
+    // … and the flat face's normal is its own.
+    let lone = m
+        .vertices
+        .iter()
+        .find(|v| v.position == [5.0, 0.0, 0.0])
+        .unwrap();
+    let face = Vec3::new(1.0, 0.0, 0.0)
+        .cross(Vec3::new(0.0, 1.0, 1.0))
+        .normalize();
+    assert!(Vec3::from(lone.normal).dot(face) > 0.9999);
+}
+
+/// Warnings and errors that name their line, through the loader's own report.
+#[test]
+fn warnings_name_file_line_and_key() {
+    let dir = write_temp("x.txt", "").parent().unwrap().to_owned();
+    std::fs::write(
+        dir.join("max.mtl"),
+        "newmtl a\n\tKa 0.0000 0.0000 0.0000c\n\tKd 1 0 0\nnewmtl b\n\tKd 0 0 1\n",
+    )
+    .unwrap();
+    let p = write_temp(
+        "warn.obj",
+        "\u{feff}mtllib max.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl b\nf 1 2 3\nf 1 2\nusemtl nope\nf 3 2 1\n",
+    );
+    let loaded = mesh::obj::load(&p, &LoadOptions::default()).unwrap();
+    let w = loaded.warnings.join("\n");
+    assert!(
+        w.contains("max.mtl:2: Ka: '0.0000c' is not a number"),
+        "{w}"
+    );
+    assert!(w.contains("warn.obj:7: face 'f 1 2' has 2 vertices"), "{w}");
+    assert!(w.contains("warn.obj:8: usemtl 'nope'"), "{w}");
+    let m = loaded.mesh;
+    let b = m.materials.iter().find(|x| x.name == "b").unwrap();
+    assert_eq!(b.diffuse, Some([0.0, 0.0, 1.0]));
+    let a = m.materials.iter().find(|x| x.name == "a").unwrap();
+    assert_eq!(
+        a.diffuse,
+        Some([1.0, 0.0, 0.0]),
+        "one bad line lost material a"
+    );
+}
+
+/// Loads `text` on a worker thread and waits for it with a deadline: a quadratic step on
+/// a hostile file shows as a hang, not as a slow pass.
+fn load_within_deadline(name: &str, text: String) -> Result<Mesh, String> {
+    let p = write_temp(name, &text);
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let _ = tx.send(Mesh::load(p.to_str().unwrap()).map_err(|e| e.to_string()));
+    });
+    rx.recv_timeout(std::time::Duration::from_secs(60))
+        .unwrap_or_else(|_| panic!("{name}: still loading after 60 s"))
+}
+
+/// Found by `toonvk-fuzz obj`: inputs that made loading quadratic. The same library named
+/// 100,000 times (each read parsed the whole file again), and 100,000 faces on one vertex
+/// (pairwise crease tests, and a per-corner fallback sum for degenerate faces).
+#[test]
+fn fuzzer_findings_load_in_bounded_time() {
+    let square = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\n";
+    let libs = format!("{square}f 1 2 3\n{}", "mtllib libs.obj\n".repeat(100_000));
+    assert!(load_within_deadline("libs.obj", libs).is_ok());
+    let hub = format!("{square}f 1 2 3\n{}", "f 1 2 \\\n 3\n".repeat(100_000));
+    assert!(load_within_deadline("hub.obj", hub).is_ok());
+    let degenerate = format!(
+        "{square}s 61\ns off\nf 3 2 7\n{}",
+        "f 7 7 3\n".repeat(100_000)
+    );
+    let m = load_within_deadline("degenerate.obj", degenerate).unwrap();
+    assert!(m
+        .vertices
+        .iter()
+        .all(|v| v.normal.iter().all(|x| x.is_finite())));
 }

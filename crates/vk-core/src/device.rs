@@ -111,6 +111,12 @@ pub struct PhysicalDeviceInfo {
     pub max_anisotropy: f32,
     /// `optimalBufferCopyRowPitchAlignment`.
     pub row_pitch_alignment: u64,
+    /// `maxStorageBufferRange`: the most bytes one storage-buffer descriptor may cover.
+    pub max_storage_buffer_range: u32,
+    /// `maxImageDimension2D`: the largest width or height of a 2D image.
+    pub max_image_dimension_2d: u32,
+    /// `maxFramebufferWidth` and `maxFramebufferHeight`.
+    pub max_framebuffer: [u32; 2],
     /// A queue family with graphics and compute, if any.
     pub graphics_family: Option<u32>,
 }
@@ -212,6 +218,12 @@ pub fn enumerate(instance: &Instance) -> Result<Vec<PhysicalDeviceInfo>> {
             msaa_samples,
             max_anisotropy: props.limits.max_sampler_anisotropy,
             row_pitch_alignment: props.limits.optimal_buffer_copy_row_pitch_alignment.max(1),
+            max_storage_buffer_range: props.limits.max_storage_buffer_range,
+            max_image_dimension_2d: props.limits.max_image_dimension2_d,
+            max_framebuffer: [
+                props.limits.max_framebuffer_width,
+                props.limits.max_framebuffer_height,
+            ],
             graphics_family,
         });
     }

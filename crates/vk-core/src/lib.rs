@@ -20,6 +20,7 @@
 //! - [`target`]: the offscreen colour + depth target with MSAA resolve, and read-back
 //! - [`record`]: the safe wrapper for recording draw commands (`vkCmd*`)
 //! - [`query`]: GPU timestamp queries
+//! - [`reflect`]: block layouts read back from SPIR-V (member names and offsets)
 
 pub mod buffer;
 pub mod commands;
@@ -32,6 +33,7 @@ pub mod instance;
 pub mod pipeline;
 pub mod query;
 pub mod record;
+pub mod reflect;
 pub mod shader;
 pub mod surface;
 pub mod swapchain;

@@ -69,9 +69,12 @@ struct App {
 
 /// Runs the viewer; returns the validation messages.
 pub fn run(args: ViewArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
+    if let Some(shot) = &args.screenshot {
+        toonvk::output::check(shot, &["png"]).context("--screenshot")?;
+    }
     let style = crate::render_cmd::build_style(&args.scene)?;
     let camera = crate::render_cmd::build_camera(&args.scene)?;
-    let mesh_source = mesh::Mesh::load(&args.model)?;
+    let mesh_source = mesh::Mesh::load_with(&args.model, &args.scene.load_options(&style))?;
     let style_file = {
         let p = PathBuf::from(&args.scene.style);
         p.is_file().then(|| {
@@ -194,7 +197,8 @@ impl App {
 
     fn load_model(&mut self, path: PathBuf) {
         let Some(live) = &mut self.live else { return };
-        let result = mesh::Mesh::load(&path.to_string_lossy())
+        let options = self.args.scene.load_options(&self.style);
+        let result = mesh::Mesh::load_with(&path.to_string_lossy(), &options)
             .map_err(anyhow::Error::from)
             .and_then(|m| {
                 live.device.wait_idle()?;
@@ -216,6 +220,10 @@ impl App {
     fn set_style(&mut self, style: Style) {
         self.frame_style = None;
         let textures_changed = style.texture != self.style.texture;
+        // The crease angle shapes the vertices: the model is read again.
+        let reload = (style.shading.crease_angle != self.style.shading.crease_angle
+            && !self.mesh_source.name.starts_with("builtin:"))
+        .then(|| PathBuf::from(&self.mesh_source.name));
         let samples = self.live.as_mut().map(|live| {
             toonvk::headless::sample_count(&live.device, style.passes.msaa)
                 .map(|samples| live.renderer.set_samples(samples))
@@ -244,6 +252,9 @@ impl App {
                     Err(e) => self.set_status(format!("error: {e:#}")),
                 }
             }
+        }
+        if let Some(path) = reload {
+            self.load_model(path);
         }
         self.update_title();
     }

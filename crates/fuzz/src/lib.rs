@@ -1,0 +1,7 @@
+//! toonvk's fuzzing harness as a library: the grammars ([`gen`]), the generator
+//! ([`rng`]) and the targets ([`targets`]); the `toonvk-fuzz` binary drives them and the
+//! tests replay the corpus.
+
+pub mod gen;
+pub mod rng;
+pub mod targets;

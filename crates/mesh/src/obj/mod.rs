@@ -1,0 +1,298 @@
+//! Wavefront OBJ + MTL loading.
+//!
+//! The files are read through [`crate::files::read_file`] (regular files under a size cap),
+//! parsed line by line ([`parse`], [`mtl`]) so that every error and warning names its file
+//! and line, triangulated as fans, and turned into single-index vertices: each distinct
+//! (position, texture coordinate, normal) triple is one vertex, faces are grouped by
+//! material into index ranges. Where the file has no normals they are computed: smoothing
+//! groups (`s N`) decide where surfaces are smooth when the file uses them, else faces that
+//! meet at more than the crease angle get separate normals ([`crate::normals`]).
+//!
+//! A missing or broken MTL or texture is a warning and the fallback colour; a file that does
+//! not parse is an error naming the file and the line.
+
+pub mod mtl;
+pub mod parse;
+pub mod text;
+
+use std::collections::HashMap;
+use std::path::Path;
+
+use glam::Vec3;
+
+use crate::error::MeshError;
+use crate::files::{outside, read_file};
+use crate::material::Material;
+use crate::normals::{corner_normals, Smoothing};
+use crate::vertex::Vertex;
+use crate::{Bounds, LoadOptions, MaterialRange, Mesh};
+use parse::NONE;
+
+/// A loaded model and the warnings about its files (each "file:line: what").
+pub struct Loaded {
+    /// The mesh.
+    pub mesh: Mesh,
+    /// Problems that did not stop loading, for the user.
+    pub warnings: Vec<String>,
+}
+
+/// Loads an OBJ file and its materials.
+pub fn load(path: &Path, options: &LoadOptions) -> Result<Loaded, MeshError> {
+    let bytes = read_file(path, "model", options.limits.file_bytes)?;
+    let data = parse::parse(&bytes, &options.limits).map_err(|(line, what)| MeshError::Parse {
+        path: path.to_owned(),
+        line,
+        what,
+    })?;
+    drop(bytes);
+    let mut warnings: Vec<String> = data.warnings.iter().map(|w| at(path, w)).collect();
+    let dir = path.parent().map(Path::to_owned).unwrap_or_default();
+
+    // Material libraries, in order; the first definition of a name wins.
+    let mut materials: Vec<Material> = Vec::new();
+    let mut read: std::collections::HashSet<&str> = Default::default();
+    for (name, line) in &data.libraries {
+        // Each library once: a file that names the same one 100,000 times is read once.
+        if !read.insert(name.as_str()) {
+            continue;
+        }
+        let lib = dir.join(name);
+        let here = |w: String| format!("{}:{line}: {w}", path.display());
+        if outside(&dir, Path::new(name)) {
+            warnings.push(here(format!(
+                "material library {} is outside the model's folder",
+                lib.display()
+            )));
+        }
+        let text = match read_file(&lib, "material library", options.limits.file_bytes) {
+            Ok(t) => t,
+            Err(e) => {
+                warnings.push(here(format!(
+                    "material library not loaded ({e}); its materials use the fallback colour"
+                )));
+                continue;
+            }
+        };
+        let (found, lib_warnings) = mtl::parse(&text);
+        warnings.extend(lib_warnings.iter().map(|w| at(&lib, w)));
+        let lib_dir = lib.parent().map(Path::to_owned).unwrap_or_default();
+        for m in found {
+            if materials.iter().any(|k| k.name == m.name) {
+                continue;
+            }
+            materials.push(convert_material(m, &lib, &lib_dir, &dir, &mut warnings));
+        }
+    }
+
+    // Each usemtl name to its material (undefined ones to the fallback).
+    let fallback = materials.len();
+    let lookup: Vec<usize> = data
+        .material_names
+        .iter()
+        .map(|(name, line)| {
+            materials
+                .iter()
+                .position(|m| &m.name == name)
+                .unwrap_or_else(|| {
+                    let libs = if data.libraries.is_empty() {
+                        "the file names no material library".to_owned()
+                    } else {
+                        "no loaded material library defines it".to_owned()
+                    };
+                    warnings.push(format!(
+                        "{}:{line}: usemtl '{name}': {libs}; its faces use the fallback colour",
+                        path.display()
+                    ));
+                    fallback
+                })
+        })
+        .collect();
+    let tri_material: Vec<usize> = data
+        .tri_material
+        .iter()
+        .map(|&m| {
+            if m == NONE {
+                fallback
+            } else {
+                lookup[m as usize]
+            }
+        })
+        .collect();
+    if tri_material.contains(&fallback) {
+        materials.push(Material {
+            name: "(no material)".into(),
+            diffuse: None,
+            specular: None,
+            shininess: None,
+            diffuse_texture: None,
+        });
+    }
+    if data.corners.is_empty() {
+        return Err(MeshError::Empty {
+            path: path.to_owned(),
+            hint: None,
+        });
+    }
+    let mesh = build(path, &data, &tri_material, materials, options)?;
+    Ok(Loaded { mesh, warnings })
+}
+
+/// "file:N: what" from "line N: what"; "file: what" for the others.
+fn at(file: &Path, warning: &str) -> String {
+    match warning.strip_prefix("line ") {
+        Some(rest) => format!("{}:{rest}", file.display()),
+        None => format!("{}: {warning}", file.display()),
+    }
+}
+
+/// Triangles grouped by material, vertices made single-index, normals filled in.
+fn build(
+    path: &Path,
+    data: &parse::ObjData,
+    tri_material: &[usize],
+    materials: Vec<Material>,
+    options: &LoadOptions,
+) -> Result<Mesh, MeshError> {
+    let triangles = tri_material.len();
+    // Stable order by material: one index range per material.
+    let mut order: Vec<u32> = (0..triangles as u32).collect();
+    order.sort_by_key(|&t| tri_material[t as usize]);
+
+    // Where normals must be computed, how faces share them: by smoothing group when the
+    // file uses groups (group 0 is flat: each polygon alone), else by the crease angle.
+    let smoothing = if data.groups_used {
+        Smoothing::Groups
+    } else {
+        Smoothing::Crease(options.crease_degrees)
+    };
+    let key_of = |t: usize| -> u64 {
+        match smoothing {
+            Smoothing::Groups if data.tri_group[t] == 0 => (1 << 32) | data.tri_polygon[t] as u64,
+            Smoothing::Groups => data.tri_group[t] as u64,
+            Smoothing::Crease(_) => 0,
+        }
+    };
+    let mut vertices: Vec<Vertex> = Vec::new();
+    let mut missing: Vec<bool> = Vec::new();
+    let mut indices: Vec<u32> = Vec::with_capacity(3 * triangles);
+    let mut face_group: Vec<u64> = Vec::with_capacity(triangles);
+    let mut seen: HashMap<(parse::Corner, u64), u32> = HashMap::new();
+    for &t in &order {
+        let t = t as usize;
+        let key = key_of(t);
+        face_group.push(key);
+        for c in &data.corners[3 * t..3 * t + 3] {
+            // Corners with a file normal do not depend on the smoothing group.
+            let k = if c.vn == NONE { key } else { 0 };
+            let next = vertices.len() as u32;
+            let i = *seen.entry((*c, k)).or_insert_with(|| {
+                let normal = if c.vn == NONE {
+                    [0.0; 3]
+                } else {
+                    data.normals[c.vn as usize]
+                };
+                let uv = if c.vt == NONE {
+                    [0.0; 2]
+                } else {
+                    data.texcoords[c.vt as usize]
+                };
+                vertices.push(Vertex {
+                    position: data.positions[c.v as usize],
+                    normal,
+                    uvw: [uv[0], uv[1], 0.0],
+                });
+                missing.push(normal.iter().all(|&x| x == 0.0));
+                next
+            });
+            indices.push(i);
+        }
+    }
+    drop(seen);
+
+    // Nothing to draw if every triangle has zero area.
+    let area = |t: &[u32]| {
+        let p = t
+            .iter()
+            .map(|&i| Vec3::from(vertices[i as usize].position))
+            .collect::<Vec<_>>();
+        (p[1] - p[0]).cross(p[2] - p[0]).length_squared()
+    };
+    if !indices.chunks_exact(3).any(|t| area(t) > 0.0) {
+        return Err(MeshError::Degenerate {
+            path: path.to_owned(),
+            faces: triangles,
+        });
+    }
+
+    let (mut vertices, indices) =
+        corner_normals(vertices, indices, &missing, &face_group, smoothing);
+    for v in &mut vertices {
+        v.normal = Vec3::from(v.normal).normalize_or(Vec3::Z).into();
+    }
+
+    let mut ranges = Vec::new();
+    let mut first = 0;
+    for k in 0..=triangles {
+        let boundary = k == triangles
+            || (k > 0 && tri_material[order[k] as usize] != tri_material[order[k - 1] as usize]);
+        if boundary && k > first {
+            ranges.push(MaterialRange {
+                material: tri_material[order[first] as usize],
+                first: 3 * first as u32,
+                count: 3 * (k - first) as u32,
+            });
+            first = k;
+        }
+    }
+    // Bounds over the vertices faces use (files can carry unused vertices).
+    let bounds = Bounds::of(indices.iter().map(|&i| vertices[i as usize].position));
+    Ok(Mesh {
+        name: path.display().to_string(),
+        vertices,
+        indices,
+        materials,
+        ranges,
+        bounds,
+    })
+}
+
+fn convert_material(
+    m: mtl::MtlMaterial,
+    lib: &Path,
+    lib_dir: &Path,
+    obj_dir: &Path,
+    warnings: &mut Vec<String>,
+) -> Material {
+    let diffuse_texture = m.diffuse_map.and_then(|(file, line)| {
+        let here = |w: String| format!("{}:{line}: material '{}': {w}", lib.display(), m.name);
+        // Relative to the MTL's folder, as the format says; exporters that wrote it
+        // relative to the model's folder are honoured too.
+        let candidates = [lib_dir.join(&file), obj_dir.join(&file)];
+        let Some(full) = candidates.iter().find(|p| p.is_file()).cloned() else {
+            let why = if candidates[0].exists() {
+                "is not a regular file"
+            } else {
+                "not found"
+            };
+            warnings.push(here(format!(
+                "texture {} {why}; using the diffuse colour",
+                candidates[0].display()
+            )));
+            return None;
+        };
+        if outside(lib_dir, Path::new(&file)) {
+            warnings.push(here(format!(
+                "texture {} is outside the material library's folder",
+                full.display()
+            )));
+        }
+        Some(full)
+    });
+    Material {
+        name: m.name,
+        diffuse: m.diffuse,
+        specular: m.specular,
+        shininess: m.shininess,
+        diffuse_texture,
+    }
+}

@@ -1,0 +1,288 @@
+//! The OBJ statements toonvk uses, read line by line with errors and warnings that name
+//! the line: `v`, `vt`, `vn`, `f` (triangulated as a fan, indices resolved, negative ones
+//! relative), `s` (smoothing groups), `usemtl` and `mtllib`. Lines and points (`l`, `p`),
+//! groups and object names are skipped; free-form geometry is skipped with a warning.
+
+use std::collections::HashMap;
+
+use super::text::{lines, split_key, Repeated};
+use crate::files::{count, Limits};
+
+/// Marks a corner without a texture coordinate or normal.
+pub const NONE: u32 = u32::MAX;
+
+/// Largest coordinate magnitude accepted: beyond it the f32 camera, bounds and depth
+/// arithmetic lose the model (a model at 1e19 draws nothing). Real models in metres or
+/// millimetres are many orders of magnitude below.
+pub const MAX_COORDINATE: f64 = 1e12;
+
+/// One triangle corner: 0-based position, texture coordinate and normal ([`NONE`] if absent).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Corner {
+    /// Index into [`ObjData::positions`].
+    pub v: u32,
+    /// Index into [`ObjData::texcoords`] or [`NONE`].
+    pub vt: u32,
+    /// Index into [`ObjData::normals`] or [`NONE`].
+    pub vn: u32,
+}
+
+/// What an OBJ file holds, triangulated.
+#[derive(Default)]
+pub struct ObjData {
+    /// `v` lines.
+    pub positions: Vec<[f32; 3]>,
+    /// `vt` lines (u, v).
+    pub texcoords: Vec<[f32; 2]>,
+    /// `vn` lines.
+    pub normals: Vec<[f32; 3]>,
+    /// Three corners per triangle.
+    pub corners: Vec<Corner>,
+    /// Per triangle: index into [`ObjData::material_names`], or [`NONE`] before any `usemtl`.
+    pub tri_material: Vec<u32>,
+    /// Per triangle: its smoothing group (0: none).
+    pub tri_group: Vec<u32>,
+    /// Per triangle: the polygon it came from (triangles of one polygon share it).
+    pub tri_polygon: Vec<u32>,
+    /// Whether any `s` line names a group other than 0 / `off`.
+    pub groups_used: bool,
+    /// `usemtl` names, with the line of their first use.
+    pub material_names: Vec<(String, usize)>,
+    /// `mtllib` names, with their line.
+    pub libraries: Vec<(String, usize)>,
+    /// Warnings, each starting with "line N: ".
+    pub warnings: Vec<String>,
+}
+
+/// A parse error: the line and what is wrong.
+pub type ParseError = (Option<usize>, String);
+
+/// A number of a `v`, `vt` or `vn` line: finite and within [`MAX_COORDINATE`].
+fn coordinate(word: &str, line: &str) -> Result<f32, String> {
+    let x: f64 = word
+        .parse()
+        .map_err(|_| format!("'{line}': '{word}' is not a number"))?;
+    if !x.is_finite() {
+        return Err(format!("'{line}': coordinate '{word}' is not finite"));
+    }
+    if x.abs() > MAX_COORDINATE {
+        return Err(format!(
+            "'{line}': coordinate {word} is beyond ±{MAX_COORDINATE:e} (toonvk's limit: f32 camera and depth arithmetic lose such a model); scale the model down"
+        ));
+    }
+    Ok(x as f32)
+}
+
+/// Reads `n` required and up to `extra` optional coordinates of a statement.
+fn numbers<const N: usize>(rest: &str, line: &str, required: usize) -> Result<[f32; N], String> {
+    let mut out = [0.0; N];
+    let mut words = rest.split_ascii_whitespace();
+    for (k, slot) in out.iter_mut().enumerate() {
+        match words.next() {
+            Some(w) => *slot = coordinate(w, line)?,
+            None if k < required => {
+                return Err(format!(
+                    "'{line}': expected {} numbers, found {k}",
+                    required
+                ))
+            }
+            None => break,
+        }
+    }
+    Ok(out)
+}
+
+/// Parses OBJ `bytes`.
+pub fn parse(bytes: &[u8], limits: &Limits) -> Result<ObjData, ParseError> {
+    let mut d = ObjData::default();
+    let mut material = NONE;
+    let mut group = 0u32;
+    let mut polygons = 0u32;
+    let mut names: HashMap<String, u32> = HashMap::new();
+    // Positive indices past the vertices read so far: checked against the totals at the end.
+    let mut forward: Vec<(usize, u8, i64)> = Vec::new();
+    let mut dropped = Repeated::default();
+    let mut unknown = Repeated::default();
+    let mut bad_s = Repeated::default();
+    let mut freeform: Option<usize> = None;
+    let mut polygon = Vec::new();
+    for line in lines(bytes) {
+        let line = line.map_err(|(n, what)| (Some(n), what))?;
+        let number = line.number;
+        let err = |what: String| (Some(number), what);
+        let text: &str = &line.text;
+        let (key, rest) = split_key(text);
+        match key {
+            "v" => {
+                let p: [f32; 3] =
+                    numbers(rest, text, 3).map_err(|w| err(format!("bad vertex position {w}")))?;
+                d.positions.push(p);
+            }
+            "vt" => {
+                let t: [f32; 2] = numbers(rest, text, 1)
+                    .map_err(|w| err(format!("bad texture coordinate {w}")))?;
+                d.texcoords.push(t);
+            }
+            "vn" => {
+                let n: [f32; 3] =
+                    numbers(rest, text, 3).map_err(|w| err(format!("bad normal {w}")))?;
+                d.normals.push(n);
+            }
+            "f" | "fo" => {
+                let words = rest.split_ascii_whitespace().count();
+                if words < 3 {
+                    dropped.add(
+                        number,
+                        format!(
+                            "face '{text}' has {} (at least 3 needed); dropped",
+                            count(words, "vertex", "vertices")
+                        ),
+                    );
+                    continue;
+                }
+                if words > limits.polygon_vertices {
+                    return Err(err(format!(
+                        "a face with {words} vertices; the limit is {} (raise it with --max-polygon)",
+                        limits.polygon_vertices
+                    )));
+                }
+                polygon.clear();
+                for word in rest.split_ascii_whitespace() {
+                    let mut corner = [NONE; 3];
+                    let parts: Vec<&str> = word.split('/').collect();
+                    if parts.len() > 3 || parts[0].is_empty() {
+                        return Err(err(format!(
+                            "bad face '{text}': '{word}' is not v, v/vt, v//vn or v/vt/vn"
+                        )));
+                    }
+                    for (slot, part) in parts.iter().enumerate() {
+                        if part.is_empty() {
+                            continue;
+                        }
+                        let i: i64 = part.parse().map_err(|_| {
+                            err(format!(
+                                "bad face '{text}': '{part}' is not an integer index"
+                            ))
+                        })?;
+                        let (have, name) = match slot {
+                            0 => (d.positions.len(), "vertex"),
+                            1 => (d.texcoords.len(), "texture coordinate"),
+                            _ => (d.normals.len(), "normal"),
+                        };
+                        let resolved = if i < 0 {
+                            have as i64 + i
+                        } else if i == 0 {
+                            return Err(err(format!(
+                                "face '{text}' refers to {name} 0 (OBJ indices start at 1)"
+                            )));
+                        } else {
+                            i - 1
+                        };
+                        if resolved < 0 {
+                            return Err(err(format!(
+                                "face refers to {name} {i}, but only {} come before this line",
+                                count(have, name, &plural(name))
+                            )));
+                        }
+                        if resolved >= have as i64 {
+                            forward.push((number, slot as u8, i));
+                        }
+                        corner[slot] = resolved.min(u32::MAX as i64 - 1) as u32;
+                    }
+                    polygon.push(Corner {
+                        v: corner[0],
+                        vt: corner[1],
+                        vn: corner[2],
+                    });
+                }
+                for k in 1..polygon.len() - 1 {
+                    d.corners
+                        .extend_from_slice(&[polygon[0], polygon[k], polygon[k + 1]]);
+                    d.tri_material.push(material);
+                    d.tri_group.push(group);
+                    d.tri_polygon.push(polygons);
+                }
+                polygons += 1;
+                if d.tri_material.len() > limits.triangles {
+                    return Err(err(format!(
+                        "more than {} triangles (toonvk's limit; raise it with --max-triangles)",
+                        limits.triangles
+                    )));
+                }
+            }
+            "s" => match rest {
+                "off" | "0" => group = 0,
+                r => match r.parse::<u32>() {
+                    Ok(g) => {
+                        group = g;
+                        d.groups_used = true;
+                    }
+                    Err(_) => bad_s.add(
+                        number,
+                        format!("'{text}': smoothing group must be a number or 'off'; ignored"),
+                    ),
+                },
+            },
+            "usemtl" => {
+                let next = names.len() as u32;
+                material = *names.entry(rest.to_owned()).or_insert_with(|| {
+                    d.material_names.push((rest.to_owned(), number));
+                    next
+                });
+            }
+            "mtllib" => d.libraries.push((rest.to_owned(), number)),
+            // Lines, points, names and groups are not drawn; the rest are attributes of
+            // free-form geometry, rendering and display that toonvk has no use for.
+            "l" | "p" | "o" | "g" | "mg" | "usemap" | "maplib" | "lod" | "bevel" | "c_interp"
+            | "d_interp" | "shadow_obj" | "trace_obj" | "call" | "csh" => {}
+            "vp" | "cstype" | "deg" | "bmat" | "step" | "curv" | "curv2" | "surf" | "parm"
+            | "trim" | "hole" | "scrv" | "sp" | "end" | "con" | "ctech" | "stech" => {
+                freeform.get_or_insert(number);
+            }
+            other => unknown.add(number, format!("unknown statement '{other}'; ignored")),
+        }
+    }
+    for (number, slot, i) in forward {
+        let (have, name) = match slot {
+            0 => (d.positions.len(), "vertex"),
+            1 => (d.texcoords.len(), "texture coordinate"),
+            _ => (d.normals.len(), "normal"),
+        };
+        if i as usize > have {
+            return Err((
+                Some(number),
+                format!(
+                    "face refers to {name} {i}, but the file has {}",
+                    count(have, name, &plural(name))
+                ),
+            ));
+        }
+    }
+    let none = d.tri_material.is_empty();
+    let first_dropped = dropped.first.first().cloned();
+    dropped.flush(&mut d.warnings, "faces with fewer than 3 vertices dropped");
+    unknown.flush(&mut d.warnings, "unknown statements ignored");
+    bad_s.flush(&mut d.warnings, "bad smoothing groups ignored");
+    if let Some(line) = freeform {
+        d.warnings.push(format!(
+            "line {line}: free-form curves and surfaces are not supported; ignored"
+        ));
+    }
+    if none {
+        if let Some(first) = first_dropped {
+            return Err((
+                None,
+                format!("contains no faces: every face has fewer than 3 vertices (first: {first})"),
+            ));
+        }
+    }
+    Ok(d)
+}
+
+fn plural(name: &str) -> String {
+    if name == "vertex" {
+        "vertices".into()
+    } else {
+        format!("{name}s")
+    }
+}

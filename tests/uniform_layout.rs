@@ -1,0 +1,97 @@
+//! The uniform block as the shaders compiled it against `FrameUniforms` as Rust lays it
+//! out: every member of `glsl/frame.glsl`'s `Frame`, read back from the SPIR-V of every
+//! shader that declares it (names and `Offset` decorations), must sit at the byte offset
+//! of the Rust field of the same name, and the sizes must agree. Swapping two members on
+//! one side only fails here. No Vulkan device needed.
+
+use std::mem::offset_of;
+
+use toonvk::frame::FrameUniforms;
+use toonvk::shaders;
+use vk_core::reflect::block_members;
+
+/// (name, byte offset) of every `FrameUniforms` field, in declaration order.
+fn rust_fields() -> Vec<(&'static str, usize)> {
+    macro_rules! fields {
+        ($($f:ident),* $(,)?) => {
+            vec![$((stringify!($f), offset_of!(FrameUniforms, $f))),*]
+        };
+    }
+    fields!(
+        view,
+        proj,
+        model,
+        normal_matrix,
+        viewport,
+        ambient,
+        specular,
+        terminator,
+        bands,
+        outline_color,
+        rim_color,
+        rim,
+        up,
+        gooch,
+        tf2,
+        ramp,
+        mtoon,
+        mtoon_shade,
+        texture_levels,
+        palette,
+        lights,
+        eye,
+        lines,
+        line_tests,
+        line_color,
+        hidden_color,
+        outline,
+    )
+}
+
+#[test]
+fn frame_block_offsets_match_the_rust_struct() {
+    let rust = rust_fields();
+    let modules = [
+        ("model.vert", shaders::MODEL_VERT),
+        ("model.frag", shaders::MODEL_FRAG),
+        ("outline.vert", shaders::OUTLINE_VERT),
+        ("hull.vert", shaders::HULL_VERT),
+        ("segments.comp", shaders::SEGMENTS_COMP),
+        ("report_lines.comp", shaders::REPORT_LINES_COMP),
+        ("segments.vert", shaders::SEGMENTS_VERT),
+    ];
+    let mut checked = 0;
+    for (name, spirv) in modules {
+        let Some(members) = block_members(spirv, "Frame") else {
+            continue; // this shader does not declare the block
+        };
+        checked += 1;
+        let glsl: Vec<(&str, usize)> = members
+            .iter()
+            .map(|m| (m.name.as_str(), m.offset as usize))
+            .collect();
+        assert_eq!(
+            glsl, rust,
+            "{name}: the Frame block (left: GLSL names and offsets from SPIR-V) differs from FrameUniforms (right)"
+        );
+        // The last member is a vec4: the block ends 16 bytes after it.
+        let end = members.last().unwrap().offset as usize + 16;
+        assert_eq!(
+            end,
+            std::mem::size_of::<FrameUniforms>(),
+            "{name}: block size"
+        );
+    }
+    assert!(checked >= 3, "only {checked} shaders declare Frame");
+}
+
+/// The reader itself: a block name that is not there gives None, bad bytes give None.
+#[test]
+fn reflection_reports_absent_blocks() {
+    assert!(block_members(shaders::MODEL_FRAG, "NoSuchBlock").is_none());
+    assert!(block_members(b"not spir-v at all", "Frame").is_none());
+    let material = block_members(shaders::MODEL_FRAG, "Material").expect("push constants");
+    let names: Vec<&str> = material.iter().map(|m| m.name.as_str()).collect();
+    assert_eq!(names, ["diffuse", "specular"]);
+    assert_eq!(material[1].offset, 16);
+}
