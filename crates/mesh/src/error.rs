@@ -47,12 +47,10 @@ pub enum MeshError {
         what: String,
     },
     /// The file parsed but has no triangles.
-    #[error("{}: contains no faces (nothing to render){}", path.display(), hint.as_deref().map(|h| format!("; {h}")).unwrap_or_default())]
+    #[error("{}: contains no faces (nothing to render)", path.display())]
     Empty {
         /// The file.
         path: PathBuf,
-        /// Why, when known (e.g. the faces that were dropped).
-        hint: Option<String>,
     },
     /// Every face has zero area: nothing would be drawn.
     #[error("{}: degenerate model: all {} have zero area (nothing to render)", path.display(), count(*faces, "triangle", "triangles"))]

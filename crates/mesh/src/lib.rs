@@ -14,6 +14,7 @@ pub mod bounds;
 pub mod curvature;
 pub mod error;
 pub mod files;
+pub mod hash;
 pub mod material;
 pub mod normals;
 pub mod obj;

@@ -7,6 +7,7 @@
 
 use glam::Vec3;
 
+use crate::hash::FastMap;
 use crate::vertex::Vertex;
 use crate::weld::weld_positions;
 
@@ -124,74 +125,72 @@ pub fn corner_normals(
         Smoothing::Crease(deg) if deg < 180.0 => deg.max(0.0).to_radians().cos() - 1e-6,
         _ => -2.0,
     };
-    // Around a position with very many faces (a fan's centre, or a hostile file with
-    // 100,000 faces on one vertex) comparing every face with every other would be
-    // quadratic: there all corners take the plain smooth sum, computed once.
-    let mut hub_sum: std::collections::HashMap<usize, Vec3> = Default::default();
-    let mut hub_groups: std::collections::HashMap<(usize, u64), Vec3> = Default::default();
+    // Position by position: the faces around it are gathered once into `local`, then each
+    // corner there sums the ones it shares a surface with. Around a position with very many
+    // faces (a fan's centre, or a hostile file with 100,000 faces on one vertex) that would
+    // be quadratic: there corners take the sum of their group, or of all faces.
+    let mut local: Vec<(Vec3, f32, u64)> = Vec::new();
+    let mut group_sums: FastMap<u64, Vec3> = FastMap::default();
     let mut assigned = vec![false; vertices.len()];
-    let mut splits: std::collections::HashMap<(u32, [u32; 3]), u32> = Default::default();
-    // Corner by corner: `indices` is rewritten where a vertex splits.
-    #[allow(clippy::needless_range_loop)]
-    for c in 0..3 * faces {
-        let i = indices[c] as usize;
-        if !missing[i] {
+    let mut splits: FastMap<(u32, [u32; 3]), u32> = FastMap::default();
+    for w in 0..welded.count {
+        let ring = &around[start[w] as usize..start[w + 1] as usize];
+        if !ring.iter().any(|&o| missing[indices[o as usize] as usize]) {
             continue;
         }
-        let f = c / 3;
-        let w = corner_w(c);
-        let share = |g: usize| match smoothing {
-            Smoothing::Groups => face_group[g] == face_group[f],
-            Smoothing::Crease(_) => face_n[g].dot(face_n[f]) >= cos_limit,
-        };
-        let ring = &around[start[w] as usize..start[w + 1] as usize];
-        let mut sum = Vec3::ZERO;
-        if ring.len() > MAX_RING && smoothing != Smoothing::Groups {
-            sum = *hub_sum.entry(w).or_insert_with(|| {
-                ring.iter()
-                    .map(|&o| face_n[o as usize / 3] * angle[o as usize])
-                    .sum()
-            });
-        } else if ring.len() > MAX_RING {
-            // Groups: one pass sums every group around the position.
-            if !hub_groups.contains_key(&(w, face_group[f])) {
-                for &o in ring {
-                    let g = o as usize / 3;
-                    *hub_groups.entry((w, face_group[g])).or_insert(Vec3::ZERO) +=
-                        face_n[g] * angle[o as usize];
-                }
-            }
-            sum = hub_groups[&(w, face_group[f])];
-        } else {
-            for &o in ring {
-                let g = o as usize / 3;
-                if share(g) {
-                    sum += face_n[g] * angle[o as usize];
-                }
+        local.clear();
+        local.extend(ring.iter().map(|&o| {
+            let f = o as usize / 3;
+            (face_n[f], angle[o as usize], face_group[f])
+        }));
+        let total: Vec3 = local.iter().map(|(n, a, _)| *n * *a).sum();
+        let hub = ring.len() > MAX_RING;
+        if hub && smoothing == Smoothing::Groups {
+            group_sums.clear();
+            for (n, a, g) in &local {
+                *group_sums.entry(*g).or_insert(Vec3::ZERO) += *n * *a;
             }
         }
-        if sum.length_squared() == 0.0 {
-            // A degenerate face: take its neighbours' direction (summed once per position).
-            sum = *hub_sum.entry(w).or_insert_with(|| {
-                ring.iter()
-                    .map(|&o| face_n[o as usize / 3] * angle[o as usize])
-                    .sum()
-            });
-        }
-        let n: [f32; 3] = sum.normalize_or(Vec3::Z).into();
-        if !assigned[i] {
-            assigned[i] = true;
-            vertices[i].normal = n;
-        } else if vertices[i].normal != n {
-            let key = (i as u32, n.map(f32::to_bits));
-            let next = vertices.len() as u32;
-            let j = *splits.entry(key).or_insert_with(|| {
-                let mut v = vertices[i];
-                v.normal = n;
-                vertices.push(v);
-                next
-            });
-            indices[c] = j;
+        for (k, &o) in ring.iter().enumerate() {
+            let c = o as usize;
+            let i = indices[c] as usize;
+            if !missing[i] {
+                continue;
+            }
+            let (nf, _, gf) = local[k];
+            let mut sum = match (hub, smoothing) {
+                (true, Smoothing::Groups) => group_sums[&gf],
+                (true, Smoothing::Crease(_)) => total,
+                (false, Smoothing::Groups) => local
+                    .iter()
+                    .filter(|(_, _, g)| *g == gf)
+                    .map(|(n, a, _)| *n * *a)
+                    .sum(),
+                (false, Smoothing::Crease(_)) => local
+                    .iter()
+                    .filter(|(n, _, _)| n.dot(nf) >= cos_limit)
+                    .map(|(n, a, _)| *n * *a)
+                    .sum(),
+            };
+            if sum.length_squared() == 0.0 {
+                // A degenerate face: take its neighbours' direction.
+                sum = total;
+            }
+            let n: [f32; 3] = sum.normalize_or(Vec3::Z).into();
+            if !assigned[i] {
+                assigned[i] = true;
+                vertices[i].normal = n;
+            } else if vertices[i].normal != n {
+                let key = (i as u32, n.map(f32::to_bits));
+                let next = vertices.len() as u32;
+                let j = *splits.entry(key).or_insert_with(|| {
+                    let mut v = vertices[i];
+                    v.normal = n;
+                    vertices.push(v);
+                    next
+                });
+                indices[c] = j;
+            }
         }
     }
     (vertices, indices)

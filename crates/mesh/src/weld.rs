@@ -6,7 +6,7 @@
 //! surface (smooth normals, curvature) are computed per welded position so that these
 //! splits do not show.
 
-use std::collections::HashMap;
+use crate::hash::FastMap;
 
 /// A welded view of a vertex array: `id[i]` is the position group of vertex `i`.
 #[derive(Clone, Debug)]
@@ -29,7 +29,7 @@ fn key(x: f32) -> u32 {
 /// Groups vertices whose positions are bit-for-bit equal (OBJ vertices that came from the
 /// same `v` line always are).
 pub fn weld_positions(positions: impl IntoIterator<Item = [f32; 3]>) -> Welded {
-    let mut map: HashMap<[u32; 3], u32> = HashMap::new();
+    let mut map: FastMap<[u32; 3], u32> = FastMap::default();
     let mut id = Vec::new();
     for p in positions {
         let k = [key(p[0]), key(p[1]), key(p[2])];

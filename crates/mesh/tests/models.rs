@@ -334,3 +334,25 @@ fn fuzzer_findings_load_in_bounded_time() {
         .iter()
         .all(|v| v.normal.iter().all(|x| x.is_finite())));
 }
+
+/// `mtllib a.mtl b.mtl` reads both libraries; `usemtl` finds materials in either.
+#[test]
+fn one_mtllib_line_can_name_several_libraries() {
+    let dir = write_temp("x.txt", "").parent().unwrap().to_owned();
+    std::fs::write(dir.join("one.mtl"), "newmtl red\nKd 1 0 0\n").unwrap();
+    std::fs::write(dir.join("two.mtl"), "newmtl blue\nKd 0 0 1\n").unwrap();
+    let p = write_temp(
+        "two_libs.obj",
+        "mtllib one.mtl two.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\nf 1 2 3\nusemtl blue\nf 3 2 1\n",
+    );
+    let loaded = mesh::obj::load(&p, &LoadOptions::default()).unwrap();
+    assert!(loaded.warnings.is_empty(), "{:?}", loaded.warnings);
+    let names: Vec<&str> = loaded
+        .mesh
+        .materials
+        .iter()
+        .map(|m| m.name.as_str())
+        .collect();
+    assert_eq!(names, ["red", "blue"]);
+    assert_eq!(loaded.mesh.ranges.len(), 2);
+}

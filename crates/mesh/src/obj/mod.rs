@@ -15,13 +15,13 @@ pub mod mtl;
 pub mod parse;
 pub mod text;
 
-use std::collections::HashMap;
 use std::path::Path;
 
 use glam::Vec3;
 
 use crate::error::MeshError;
 use crate::files::{outside, read_file};
+use crate::hash::FastMap;
 use crate::material::Material;
 use crate::normals::{corner_normals, Smoothing};
 use crate::vertex::Vertex;
@@ -51,9 +51,18 @@ pub fn load(path: &Path, options: &LoadOptions) -> Result<Loaded, MeshError> {
     // Material libraries, in order; the first definition of a name wins.
     let mut materials: Vec<Material> = Vec::new();
     let mut read: std::collections::HashSet<&str> = Default::default();
-    for (name, line) in &data.libraries {
+    // `mtllib a.mtl b.mtl` names two libraries; a file name with spaces is one.
+    let libraries = data.libraries.iter().flat_map(|(rest, line)| {
+        let names: Vec<&str> = if dir.join(rest).exists() || !rest.contains(' ') {
+            vec![rest.as_str()]
+        } else {
+            rest.split_ascii_whitespace().collect()
+        };
+        names.into_iter().map(move |n| (n, line))
+    });
+    for (name, line) in libraries {
         // Each library once: a file that names the same one 100,000 times is read once.
-        if !read.insert(name.as_str()) {
+        if !read.insert(name) {
             continue;
         }
         let lib = dir.join(name);
@@ -130,7 +139,6 @@ pub fn load(path: &Path, options: &LoadOptions) -> Result<Loaded, MeshError> {
     if data.corners.is_empty() {
         return Err(MeshError::Empty {
             path: path.to_owned(),
-            hint: None,
         });
     }
     let mesh = build(path, &data, &tri_material, materials, options)?;
@@ -176,7 +184,7 @@ fn build(
     let mut missing: Vec<bool> = Vec::new();
     let mut indices: Vec<u32> = Vec::with_capacity(3 * triangles);
     let mut face_group: Vec<u64> = Vec::with_capacity(triangles);
-    let mut seen: HashMap<(parse::Corner, u64), u32> = HashMap::new();
+    let mut seen: FastMap<(parse::Corner, u64), u32> = FastMap::default();
     for &t in &order {
         let t = t as usize;
         let key = key_of(t);

@@ -149,13 +149,12 @@ pub fn parse(bytes: &[u8], limits: &Limits) -> Result<ObjData, ParseError> {
                 polygon.clear();
                 for word in rest.split_ascii_whitespace() {
                     let mut corner = [NONE; 3];
-                    let parts: Vec<&str> = word.split('/').collect();
-                    if parts.len() > 3 || parts[0].is_empty() {
+                    if word.bytes().filter(|&b| b == b'/').count() > 2 || word.starts_with('/') {
                         return Err(err(format!(
                             "bad face '{text}': '{word}' is not v, v/vt, v//vn or v/vt/vn"
                         )));
                     }
-                    for (slot, part) in parts.iter().enumerate() {
+                    for (slot, part) in word.split('/').enumerate() {
                         if part.is_empty() {
                             continue;
                         }
