@@ -165,7 +165,7 @@ impl FrameUniforms {
         let eye = camera.eye(bounds, aspect);
         u.eye = [eye.x, eye.y, eye.z, 1.0];
         u.lines = [li.width, 0.0, 0.0, 0.0];
-        let fs2 = (feature_size * feature_size).max(1e-12);
+        let fs2 = (feature_size * feature_size).max(f32::MIN_POSITIVE);
         u.line_tests = [li.threshold / fs2, li.fade / fs2, li.report_ratio, 0.0];
         let (_, hull_px, hull_world) = outline_widths(camera, style, bounds, size);
         u.outline = [hull_px, hull_world, 0.0, 0.0];

@@ -47,9 +47,10 @@ impl Bounds {
         (Vec3::from(self.min) + Vec3::from(self.max)) * 0.5
     }
 
-    /// Radius of the sphere about [`Bounds::center`] that holds every point (never 0).
+    /// Radius of the sphere about [`Bounds::center`] that holds every point (never 0; a
+    /// model of any size the loader accepts keeps its own).
     pub fn radius(&self) -> f32 {
-        self.sphere_radius.max(1e-6)
+        self.sphere_radius.max(1e-30)
     }
 }
 

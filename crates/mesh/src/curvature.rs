@@ -154,6 +154,35 @@ fn corner_areas(p: [Vec3; 3]) -> [f32; 3] {
 
 /// Computes curvature and its derivative for every vertex of `vertices`/`indices`.
 pub fn compute(vertices: &[Vertex], indices: &[u32]) -> Curvature {
+    // Computed on the model moved to the origin and scaled to unit size, then scaled back:
+    // the squared lengths and thresholds below would overflow or vanish in f32 for models
+    // at 1e10 or 1e-9 (curvature scales as 1/size, its derivative as 1/size²).
+    let bounds = crate::Bounds::of(vertices.iter().map(|v| v.position));
+    let (c, r) = (bounds.center(), bounds.radius());
+    if !(r > 0.0 && r.is_finite()) {
+        return compute_unit(vertices, indices);
+    }
+    let unit: Vec<Vertex> = vertices
+        .iter()
+        .map(|v| Vertex {
+            position: ((Vec3::from(v.position) - c) / r).into(),
+            ..*v
+        })
+        .collect();
+    let mut out = compute_unit(&unit, indices);
+    for v in &mut out.vertices {
+        v.k1 /= r;
+        v.k2 /= r;
+        for d in &mut v.dcurv {
+            *d /= r * r;
+        }
+    }
+    out.feature_size *= r;
+    out
+}
+
+/// [`compute`] for a model of about unit size.
+fn compute_unit(vertices: &[Vertex], indices: &[u32]) -> Curvature {
     let welded = weld_positions(vertices.iter().map(|v| v.position));
     let n = welded.count;
     // Welded positions, normals and faces.

@@ -16,16 +16,18 @@ pub fn smooth_normals(vertices: &[Vertex], indices: &[u32]) -> Vec<[f32; 3]> {
     let welded = weld_positions(vertices.iter().map(|v| v.position));
     let mut sums = vec![Vec3::ZERO; welded.count];
     for tri in indices.chunks_exact(3) {
-        let p = [0, 1, 2].map(|k| Vec3::from(vertices[tri[k] as usize].position));
+        // f64, as in `corner_normals`: no overflow or underflow at any model scale.
+        let p =
+            [0, 1, 2].map(|k| glam::DVec3::from(Vec3::from(vertices[tri[k] as usize].position)));
         let face = (p[1] - p[0]).cross(p[2] - p[0]);
-        if face.length_squared() <= f32::MIN_POSITIVE {
+        if face.length_squared() == 0.0 || !face.is_finite() {
             continue; // degenerate triangle: no direction to contribute
         }
-        let face = face.normalize();
+        let face = face.normalize().as_vec3();
         for k in 0..3 {
             let a = p[(k + 1) % 3] - p[k];
             let b = p[(k + 2) % 3] - p[k];
-            let angle = a.angle_between(b);
+            let angle = a.angle_between(b) as f32;
             if angle.is_finite() {
                 sums[welded.id[tri[k] as usize] as usize] += face * angle;
             }
@@ -93,16 +95,19 @@ pub fn corner_normals(
     // Unit face normals and corner angles (zero for degenerate faces).
     let mut face_n = vec![Vec3::ZERO; faces];
     let mut angle = vec![0.0f32; 3 * faces];
+    // In f64: a face of a model at 1e11 has a cross product whose squared length overflows
+    // f32, one at 1e-9 one that underflows.
     for f in 0..faces {
-        let p = [0, 1, 2].map(|k| Vec3::from(vertices[indices[3 * f + k] as usize].position));
+        let p = [0, 1, 2]
+            .map(|k| glam::DVec3::from(Vec3::from(vertices[indices[3 * f + k] as usize].position)));
         let n = (p[1] - p[0]).cross(p[2] - p[0]);
-        if n.length_squared() <= f32::MIN_POSITIVE || !n.is_finite() {
+        if n.length_squared() == 0.0 || !n.is_finite() {
             continue;
         }
-        face_n[f] = n.normalize();
+        face_n[f] = n.normalize().as_vec3();
         for k in 0..3 {
             let a = (p[(k + 1) % 3] - p[k]).angle_between(p[(k + 2) % 3] - p[k]);
-            angle[3 * f + k] = if a.is_finite() { a } else { 0.0 };
+            angle[3 * f + k] = if a.is_finite() { a as f32 } else { 0.0 };
         }
     }
     // The corners around each welded position (compressed rows).
