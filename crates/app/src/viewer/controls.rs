@@ -194,6 +194,19 @@ pub enum Action {
     Help,
 }
 
+impl Action {
+    /// Whether holding the key repeats the action (the light and the band count move in
+    /// steps); toggles, the style cycle and screenshots act once per press, so a key the
+    /// system auto-repeats (a held key, or a slow machine between press and release) does
+    /// not flip them back and forth.
+    pub fn repeats(&self) -> bool {
+        matches!(
+            self,
+            Action::Light(..) | Action::MoreBands | Action::FewerBands
+        )
+    }
+}
+
 /// The action bound to `key`, if any.
 pub fn action(key: &Key) -> Option<Action> {
     Some(match key {
@@ -318,5 +331,19 @@ impl Toggles {
         .map(|(_, name)| *name)
         .collect::<Vec<_>>()
         .join(" ")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn only_stepping_actions_repeat() {
+        assert!(Action::Light(10.0, 0.0).repeats());
+        assert!(Action::MoreBands.repeats());
+        assert!(!Action::NextStyle.repeats());
+        assert!(!Action::Outline.repeats());
+        assert!(!Action::Screenshot.repeats());
     }
 }

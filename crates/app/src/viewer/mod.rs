@@ -415,9 +415,17 @@ impl ApplicationHandler for App {
                     event_loop.exit();
                 }
             }
-            WindowEvent::KeyboardInput { event, .. } if event.state == ElementState::Pressed => {
+            // Synthetic presses (winit sends them for keys already down when the window gains
+            // focus) and auto-repeats of toggles are not actions: one press, one action.
+            WindowEvent::KeyboardInput {
+                event,
+                is_synthetic: false,
+                ..
+            } if event.state == ElementState::Pressed => {
                 if let Some(a) = controls::action(&event.logical_key) {
-                    self.act(a, event_loop);
+                    if !event.repeat || a.repeats() {
+                        self.act(a, event_loop);
+                    }
                 }
             }
             WindowEvent::MouseInput { state, button, .. } => {
