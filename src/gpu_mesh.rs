@@ -190,6 +190,38 @@ fn check_buffer_limits(device: &Device, mesh: &mesh::Mesh) -> Result<()> {
     Ok(())
 }
 
+thread_local! {
+    /// Set while [`quietly`] runs `f` on this thread: its panic is an error, not a message.
+    static QUIET: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Runs `f`, turning a panic into `Err(message)` without printing it. Image decoders are
+/// third-party code fed untrusted files (the `png` crate panics on a palette chunk shorter
+/// than one entry, found by AFL++): a malformed texture must be an error naming the file,
+/// never a crash. The panic hook is wrapped once so that only this thread's panics inside
+/// `f` are silenced.
+fn quietly<T>(f: impl FnOnce() -> T) -> std::result::Result<T, String> {
+    static HOOK: std::sync::Once = std::sync::Once::new();
+    HOOK.call_once(|| {
+        let previous = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            if !QUIET.with(|q| q.get()) {
+                previous(info);
+            }
+        }));
+    });
+    QUIET.with(|q| q.set(true));
+    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(f));
+    QUIET.with(|q| q.set(false));
+    result.map_err(|payload| {
+        payload
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| payload.downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "a panic".into())
+    })
+}
+
 /// Largest width or height of an image toonvk decodes (the decoder refuses larger ones
 /// before allocating); textures larger than the device allows are scaled down at upload.
 pub const MAX_IMAGE_SIDE: u32 = 65_536;
@@ -210,8 +242,12 @@ pub fn load_image(path: &Path) -> Result<LoadedImage> {
     limits.max_image_width = Some(MAX_IMAGE_SIDE);
     limits.max_image_height = Some(MAX_IMAGE_SIDE);
     reader.limits(limits);
-    let img = reader
-        .decode()
+    let img = quietly(|| reader.decode())
+        .map_err(|why| {
+            err(format!(
+                "cannot read image: the decoder failed on this file ({why})"
+            ))
+        })?
         .map_err(|e| err(format!("cannot read image: {e}")))?;
     let rgba = img.to_rgba8();
     Ok(LoadedImage {

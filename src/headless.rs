@@ -59,17 +59,14 @@ impl RgbaImage {
         crate::output::write_atomic(path, &self.png_bytes()?)
     }
 
-    /// Reads a PNG (any colour type; converted to RGBA8).
+    /// Reads a PNG (any colour type; converted to RGBA8), through the one image loader
+    /// ([`crate::gpu_mesh::load_image`]: regular file, size cap, decoder panics caught).
     pub fn load_png(path: &Path) -> Result<Self> {
-        let img = image::open(path).map_err(|e| Error::Image {
-            path: path.display().to_string(),
-            message: format!("cannot read image: {e}"),
-        })?;
-        let rgba = img.to_rgba8();
+        let img = crate::gpu_mesh::load_image(path)?;
         Ok(Self {
-            width: rgba.width(),
-            height: rgba.height(),
-            pixels: rgba.into_raw(),
+            width: img.width,
+            height: img.height,
+            pixels: img.pixels,
         })
     }
 }
