@@ -272,9 +272,9 @@ pub fn run(args: &BenchArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
         let (w, h) = args.size;
         let (mesh, gpu_mesh, load) = load(device, &args.model, &base_style)?;
         println!(
-            "toonvk bench: {} ({} triangles) at {w}x{h}, {} sample(s), on {} ({}); {frames} frames per configuration after 2 warm-up frames",
+            "toonvk bench: {} ({}) at {w}x{h}, {} sample(s), on {} ({}); {frames} frames per configuration after 2 warm-up frames",
             mesh.name,
-            mesh.triangle_count(),
+            mesh::files::count(mesh.triangle_count(), "triangle", "triangles"),
             samples.as_raw(),
             device.info().name,
             device.info().driver,

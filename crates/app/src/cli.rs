@@ -139,18 +139,18 @@ pub struct SceneArgs {
     /// Camera: yaw and pitch in degrees about the model's centre, and the distance from it
     /// in model units. `0,0,D` looks down −Z from +Z with +Y up; yaw turns about +Y, pitch
     /// raises the camera toward +Y [default: 25,15 at the distance that fits the model].
-    #[arg(long, value_name = "YAW,PITCH[,DIST]")]
+    #[arg(long, value_name = "YAW,PITCH[,DIST]", allow_hyphen_values = true, value_parser = check_camera)]
     pub camera: Option<String>,
 
-    /// Vertical field of view in degrees.
-    #[arg(long, default_value_t = 40.0, value_name = "DEG")]
+    /// Vertical field of view in degrees, 1 to 179.
+    #[arg(long, default_value_t = 40.0, value_name = "DEG", value_parser = parse_fov)]
     pub fov: f32,
 
     /// A light, in view space (it follows the camera): dir:X,Y,Z is the direction the light
     /// travels (dir:0,0,-1 lights the model head-on), point:X,Y,Z a position with the camera
     /// at the origin looking down −Z. Repeat for up to 4 lights; replaces the style's lights
     /// [default: the style's, dir:0.45,-0.55,-1 at intensity 0.85].
-    #[arg(long, value_name = "dir:X,Y,Z|point:X,Y,Z")]
+    #[arg(long, value_name = "dir:X,Y,Z|point:X,Y,Z", value_parser = check_light)]
     pub light: Vec<String>,
 
     /// Background colour, linear RGB components from 0 to 1 [default: the style's, white].
@@ -346,6 +346,25 @@ fn parse_size(s: &str) -> Result<(u32, u32), String> {
         return Err(format!("'{s}': width and height must be 1 to 16384"));
     }
     Ok((w, h))
+}
+
+/// A `--camera` value, checked when the command line is read (a usage error, exit 2).
+fn check_camera(s: &str) -> Result<String, String> {
+    toonvk::Camera::parse(s).map(|_| s.to_owned())
+}
+
+/// A `--light` value, checked when the command line is read.
+fn check_light(s: &str) -> Result<String, String> {
+    toonvk::Light::parse(s).map(|_| s.to_owned())
+}
+
+/// `--fov`: degrees, 1 to 179.
+fn parse_fov(s: &str) -> Result<f32, String> {
+    s.trim()
+        .parse::<f32>()
+        .ok()
+        .filter(|f| (1.0..=179.0).contains(f))
+        .ok_or_else(|| format!("'{s}': allowed 1 to 179 degrees"))
 }
 
 /// `1048576`, `512K`, `64M`, `2G` (binary multiples).

@@ -134,9 +134,9 @@ pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> 
             .save_png(&args.output)
             .with_context(|| format!("rendering {}", args.model))?;
         println!(
-            "wrote {} ({w}x{h}, {} triangles of {}, style {}, on {})",
+            "wrote {} ({w}x{h}, {} of {}, style {}, on {})",
             args.output.display(),
-            mesh.triangle_count(),
+            mesh::files::count(mesh.triangle_count(), "triangle", "triangles"),
             mesh.name,
             style.name,
             gpu.device.info().name

@@ -430,8 +430,8 @@ fn cases() -> Vec<Case> {
             "zero light direction",
             obj(TRIANGLE_FACE),
             render(&["--light", "dir:0,0,0"]),
-            1,
-            &["--light 'dir:0,0,0'", "cannot be zero"],
+            2,
+            &["--light", "cannot be zero"],
         ),
         case(
             "style is a FIFO",

@@ -218,6 +218,50 @@ fn bad_options_are_clear_errors() {
     }
 }
 
+/// Values the option parser checks are usage errors: exit 2, naming the option the user
+/// typed; negative numbers are values, not options.
+#[test]
+fn usage_errors_exit_2_and_negative_values_are_accepted() {
+    let dir = temp_dir("usage");
+    for (args, option) in [
+        (vec!["render", "--camera", "30"], "--camera"),
+        (vec!["render", "--camera", "a,b"], "--camera"),
+        (vec!["render", "--fov", "0"], "--fov"),
+        (vec!["render", "--fov", "nan"], "--fov"),
+        (vec!["render", "--light", "dir:0,0,0"], "--light"),
+        (vec!["render", "--light", "point:1,2"], "--light"),
+    ] {
+        let o = toonvk(&dir, &args);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(option), "{args:?} should name {option}: {err}");
+    }
+    let o = toonvk(
+        &dir,
+        &[
+            "render", "--camera", "-30,-10", "--size", "32x32", "-o", "neg.png",
+        ],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = toonvk(
+        &dir,
+        &[
+            "render",
+            "--camera=-30,-10",
+            "--size",
+            "32x32",
+            "-o",
+            "eq.png",
+        ],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    // The same camera as the `=` form, which always worked.
+    assert_eq!(
+        std::fs::read(dir.join("neg.png")).unwrap(),
+        std::fs::read(dir.join("eq.png")).unwrap()
+    );
+}
+
 #[test]
 fn no_vulkan_driver_is_a_clear_error() {
     let dir = temp_dir("nodriver");
@@ -523,4 +567,23 @@ fn bench_checks_its_arguments_before_measuring() {
     assert!(!o.status.success());
     assert!(stderr(&o).contains("supports 1, 4"), "{}", stderr(&o));
     assert!(!dir.join("m.png").exists());
+}
+
+/// Without a display the viewer says so in one line, without winit's source paths.
+#[test]
+fn view_without_a_display_is_one_clear_line() {
+    let dir = temp_dir("nodisplay");
+    let o = Command::new(env!("CARGO_BIN_EXE_toonvk"))
+        .arg("view")
+        .current_dir(&dir)
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .env_remove("WAYLAND_SOCKET")
+        .env("TOONVK_DEVICE", "driver:lavapipe")
+        .env("MESA_VK_IGNORE_CONFORMANCE_WARNING", "1")
+        .output()
+        .unwrap();
+    assert_clean_error(&o, "cannot open a window");
+    let err = stderr(&o);
+    assert!(!err.contains(".rs:") && !err.contains(".cargo"), "{err}");
 }

@@ -67,6 +67,18 @@ struct App {
     minimized: bool,
 }
 
+/// winit's OS errors read "os error at /path/to/winit/src/….rs:765: what": the user needs
+/// only the what.
+fn without_source_path(message: &str) -> &str {
+    match message.find(".rs:") {
+        Some(i) => message[i..]
+            .split_once(": ")
+            .map(|(_, what)| what.trim_end_matches('.'))
+            .unwrap_or(message),
+        None => message,
+    }
+}
+
 /// Runs the viewer; returns the validation messages.
 pub fn run(args: ViewArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
     if let Some(shot) = &args.screenshot {
@@ -82,8 +94,12 @@ pub fn run(args: ViewArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
             (p, t)
         })
     };
-    let event_loop = EventLoop::new()
-        .map_err(|e| anyhow!("cannot open a window: {e} (is DISPLAY or WAYLAND_DISPLAY set?)"))?;
+    let event_loop = EventLoop::new().map_err(|e| {
+        anyhow!(
+            "cannot open a window: {} (is DISPLAY or WAYLAND_DISPLAY set? `toonvk render` needs no display)",
+            without_source_path(&e.to_string())
+        )
+    })?;
     event_loop.set_control_flow(ControlFlow::Poll);
     let light = LightControl::from_light(&style.lighting.lights[0]);
     let mut app = App {
