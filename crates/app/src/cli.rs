@@ -2,17 +2,52 @@
 
 use clap::{Args, Parser, Subcommand};
 
-/// Vulkan non-photorealistic renderer: cel shading, rim light and outlines for OBJ models.
+/// Vulkan non-photorealistic renderer: cel bands, rims, outlines, contours and suggestive
+/// contours for OBJ models, headless or in a window, on any Vulkan device (lavapipe too).
 ///
-/// Set TOONVK_VALIDATE=1 to run any command with the Khronos validation layer; the process
-/// then exits with status 3 if the layer reported anything. TOONVK_DEVICE=NAME picks a
-/// device by name like --device. RUST_LOG=info shows what the renderer does.
+/// Exit status: 0 success, 1 error, 2 usage error, 3 validation messages (with --validate).
+/// --validate (or TOONVK_VALIDATE=1) runs the Khronos validation layer; TOONVK_DEVICE=NAME
+/// picks a device like --device; -v / -vv (or RUST_LOG=info) shows what the renderer does.
 #[derive(Parser, Debug)]
-#[command(name = "toonvk", version, about)]
+#[command(name = "toonvk", version = VERSION, about)]
 pub struct Cli {
     /// What to do (default: `render` with default options).
     #[command(subcommand)]
     pub command: Option<Command>,
+
+    /// Run with the Khronos validation layer; exit 3 if it reports anything (also
+    /// TOONVK_VALIDATE=1).
+    #[arg(long, global = true)]
+    pub validate: bool,
+
+    /// Print errors only (no warnings).
+    #[arg(short, long, global = true, conflicts_with = "verbose")]
+    pub quiet: bool,
+
+    /// More messages: -v what the renderer does, -vv debugging detail (RUST_LOG, when set,
+    /// decides instead).
+    #[arg(short, long, global = true, action = clap::ArgAction::Count)]
+    pub verbose: u8,
+}
+
+/// `toonvk --version`: the package version and the git revision it was built from.
+pub const VERSION: &str = concat!(
+    env!("CARGO_PKG_VERSION"),
+    " (",
+    env!("TOONVK_GIT_REVISION"),
+    ")"
+);
+
+impl Cli {
+    /// The log filter the flags ask for.
+    pub fn log_level(&self) -> &'static str {
+        match (self.quiet, self.verbose) {
+            (true, _) => "error",
+            (false, 0) => "warn",
+            (false, 1) => "info",
+            (false, _) => "debug",
+        }
+    }
 }
 
 /// Subcommands.
@@ -34,6 +69,13 @@ pub enum Command {
     /// memory of the model pass alone, each outline and each line method, medians, 95th
     /// percentiles and ratios from one run; `--floor` and `--scale` for context.
     Bench(BenchArgs),
+    /// Print a shell completion script: `toonvk completions bash > /etc/bash_completion.d/toonvk`.
+    Completions {
+        /// The shell.
+        shell: clap_complete::Shell,
+    },
+    /// Print the manual page (roff): `toonvk man | man -l -`.
+    Man,
 }
 
 /// Options of `bench`.
@@ -56,7 +98,7 @@ pub struct BenchArgs {
     pub style: String,
 
     /// MSAA samples [default: the style's, else the device's: 4 on GPUs, 1 on CPU devices].
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", value_parser = parse_samples)]
     pub msaa: Option<u32>,
 
     /// Also time the floor: one depth-only draw of the same mesh, and print every
@@ -100,12 +142,12 @@ pub struct SceneArgs {
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
 
-    /// Number of cel bands, 0 = smooth [default: the style's, 4 for report].
-    #[arg(long, value_name = "N")]
+    /// Number of cel bands, 0 = smooth, up to 64 [default: the style's, 4 for report].
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(0..=64))]
     pub bands: Option<u32>,
 
-    /// Outline line width in pixels [default: the style's, 5 for report].
-    #[arg(long, value_name = "PX")]
+    /// Outline line width in pixels, 0 to 255 [default: the style's, 5 for report].
+    #[arg(long, value_name = "PX", value_parser = |s: &str| number_in(s, 0.0, 255.0))]
     pub outline_width: Option<f32>,
 
     /// Do not draw the outline pass.
@@ -114,26 +156,27 @@ pub struct SceneArgs {
 
     /// Outline method: `lines` (the report's back-face wide lines) or `hull` (inverted hull on
     /// smoothed normals) [default: the style's, lines].
-    #[arg(long, value_name = "lines|hull")]
+    #[arg(long, value_name = "lines|hull", value_parser = ["lines", "hull"])]
     pub outline_method: Option<String>,
 
     /// Outline width in pixels (`px`, constant on screen) or model units (`world`: the width
     /// holds at the fitting distance and scales as 1/distance) [default: px].
-    #[arg(long, value_name = "px|world")]
+    #[arg(long, value_name = "px|world", value_parser = ["px", "world"])]
     pub outline_width_mode: Option<String>,
 
     /// View-dependent lines: `contours`, `suggestive`, both comma-separated, or `none`
     /// [default: the style's; ink draws both].
-    #[arg(long, value_name = "contours,suggestive|none")]
+    #[arg(long, value_name = "contours,suggestive|none", value_parser = check_lines)]
     pub lines: Option<String>,
 
     /// How lines are drawn: `band` (fwidth band in the model pass), `segments` (compute-shader
-    /// extraction drawn as quads) or `report` (per-face n·v against the neighbours).
-    #[arg(long, value_name = "band|segments|report")]
+    /// extraction drawn as quads) or `report` (per-face n·v against the neighbours)
+    /// [default: the style's, band].
+    #[arg(long, value_name = "band|segments|report", value_parser = ["band", "segments", "report"])]
     pub line_method: Option<String>,
 
-    /// Line width in pixels [default: the style's, 2.5].
-    #[arg(long, value_name = "PX")]
+    /// Line width in pixels, 0.5 to 64 [default: the style's, 2.5].
+    #[arg(long, value_name = "PX", value_parser = |s: &str| number_in(s, 0.5, 64.0))]
     pub line_width: Option<f32>,
 
     /// Camera: yaw and pitch in degrees about the model's centre, and the distance from it
@@ -164,7 +207,7 @@ pub struct SceneArgs {
     /// MSAA samples per pixel: 1, 2, 4, 8 (what the device supports; `toonvk devices` lists
     /// them) [default: the style's passes.msaa, else 4 on GPUs and 1 on CPU devices such
     /// as lavapipe].
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", value_parser = parse_samples)]
     pub msaa: Option<u32>,
 
     /// Use the first device whose name contains NAME, or `driver:lavapipe` (see `toonvk devices`).
@@ -174,7 +217,7 @@ pub struct SceneArgs {
     /// Where the model has neither normals nor smoothing groups, faces meeting at more
     /// than DEG degrees get a hard edge; 180 smooths everything [default: the style's
     /// shading.crease_angle, 60].
-    #[arg(long, value_name = "DEG")]
+    #[arg(long, value_name = "DEG", value_parser = |s: &str| number_in(s, 0.0, 180.0))]
     pub crease: Option<f32>,
 
     /// Largest file toonvk reads (model, material library, texture, style), e.g. 512M or
@@ -346,6 +389,37 @@ fn parse_size(s: &str) -> Result<(u32, u32), String> {
         return Err(format!("'{s}': width and height must be 1 to 16384"));
     }
     Ok((w, h))
+}
+
+/// A finite number from `lo` to `hi`.
+fn number_in(s: &str, lo: f32, hi: f32) -> Result<f32, String> {
+    s.trim()
+        .parse::<f32>()
+        .ok()
+        .filter(|x| (lo..=hi).contains(x))
+        .ok_or_else(|| format!("'{s}': allowed {lo} to {hi}"))
+}
+
+/// `--msaa`: a power of two up to 64 (the device's own limits are checked when it is open).
+fn parse_samples(s: &str) -> Result<u32, String> {
+    let n: u32 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("'{s}': expected 1, 2, 4, 8, 16, 32 or 64"))?;
+    toonvk::headless::samples_flag(n).map_err(|e| e.to_string())?;
+    Ok(n)
+}
+
+/// `--lines`: `contours`, `suggestive` (comma-separated) or `none`.
+fn check_lines(s: &str) -> Result<String, String> {
+    for kind in s.split(',').map(str::trim) {
+        if !matches!(kind, "contours" | "suggestive" | "none") {
+            return Err(format!(
+                "unknown line type '{kind}'; allowed: contours, suggestive, none"
+            ));
+        }
+    }
+    Ok(s.to_owned())
 }
 
 /// A `--camera` value, checked when the command line is read (a usage error, exit 2).

@@ -17,11 +17,11 @@ use clap::Parser;
 static HEAP: heap::Counting = heap::Counting;
 
 fn main() -> ExitCode {
-    env_logger::Builder::from_env(env_logger::Env::default().default_filter_or("warn"))
+    let cli = cli::Cli::parse();
+    env_logger::Builder::from_env(env_logger::Env::default().default_filter_or(cli.log_level()))
         .format_timestamp(None)
         .init();
-    let cli = cli::Cli::parse();
-    let validate = cli::validation_requested();
+    let validate = cli.validate || cli::validation_requested();
     let result = match &cli.command {
         Some(cli::Command::Render(args)) => render_cmd::run(args, validate),
         Some(cli::Command::Devices(args)) => devices_cmd::run(args, validate),
@@ -30,6 +30,23 @@ fn main() -> ExitCode {
         Some(cli::Command::Style(args)) => render_cmd::print_style(args),
         Some(cli::Command::View(args)) => viewer::run(args.clone(), validate),
         Some(cli::Command::Bench(args)) => bench_cmd::run(args, validate),
+        Some(cli::Command::Completions { shell }) => {
+            use clap::CommandFactory;
+            clap_complete::generate(
+                *shell,
+                &mut cli::Cli::command(),
+                "toonvk",
+                &mut std::io::stdout(),
+            );
+            Ok(Vec::new())
+        }
+        Some(cli::Command::Man) => {
+            use clap::CommandFactory;
+            clap_mangen::Man::new(cli::Cli::command())
+                .render(&mut std::io::stdout())
+                .map(|_| Vec::new())
+                .map_err(anyhow::Error::from)
+        }
         None => render_cmd::run(&cli::RenderArgs::default_args(), validate),
     };
     match result {

@@ -457,8 +457,8 @@ fn cases() -> Vec<Case> {
             "crease angle out of range",
             obj(TRIANGLE_FACE),
             render(&["--crease", "200"]),
-            1,
-            &["shading.crease_angle = 200", "0 to 180"],
+            2,
+            &["--crease", "0 to 180"],
         ),
         case(
             "texture wider than the device allows",

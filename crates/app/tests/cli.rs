@@ -587,3 +587,52 @@ fn view_without_a_display_is_one_clear_line() {
     let err = stderr(&o);
     assert!(!err.contains(".rs:") && !err.contains(".cargo"), "{err}");
 }
+
+/// The conventions of a command-line tool: --version names the build's revision, shell
+/// completions and a man page generate, -q silences warnings and -v adds information,
+/// --validate is the flag form of TOONVK_VALIDATE.
+#[test]
+fn version_completions_man_page_and_verbosity() {
+    let dir = temp_dir("conventions");
+    let out = |o: &Output| String::from_utf8_lossy(&o.stdout).into_owned();
+    let o = toonvk(&dir, &["--version"]);
+    assert!(o.status.success());
+    let v = out(&o);
+    assert!(
+        v.starts_with("toonvk 0.") && v.contains('(') && v.contains(')'),
+        "{v}"
+    );
+    for shell in ["bash", "zsh", "fish"] {
+        let o = toonvk(&dir, &["completions", shell]);
+        assert!(o.status.success() && out(&o).contains("toonvk"), "{shell}");
+    }
+    let o = toonvk(&dir, &["man"]);
+    assert!(o.status.success() && out(&o).contains(".TH toonvk 1"));
+    std::fs::write(
+        dir.join("w.obj"),
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2\n",
+    )
+    .unwrap();
+    let run = |extra: &[&str]| {
+        let mut args = vec!["render", "w.obj", "--size", "32x32", "-o", "w.png"];
+        args.extend_from_slice(extra);
+        let o = toonvk(&dir, &args);
+        assert!(o.status.success(), "{}", stderr(&o));
+        stderr(&o)
+    };
+    assert!(run(&[]).contains("w.obj:5: face 'f 1 2'"));
+    assert!(!run(&["-q"]).contains("WARN"));
+    assert!(run(&["-v"]).contains("INFO"));
+    // --validate without the variable: a validation message would exit 3.
+    let o = Command::new(env!("CARGO_BIN_EXE_toonvk"))
+        .args(["render", "--validate", "--size", "32x32", "-o", "v.png"])
+        .current_dir(&dir)
+        .env_remove("TOONVK_VALIDATE")
+        .env("TOONVK_DEVICE", "driver:lavapipe")
+        .env("MESA_VK_IGNORE_CONFORMANCE_WARNING", "1")
+        .env("RUST_LOG", "info")
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("validation"), "{}", stderr(&o));
+}

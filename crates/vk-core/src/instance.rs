@@ -65,6 +65,7 @@ impl Instance {
             }
             layers.push(VALIDATION_LAYER.as_ptr());
             extensions.push(ash::ext::debug_utils::NAME.as_ptr());
+            log::info!("validation layer {} on", VALIDATION_LAYER.to_string_lossy());
         }
 
         let sink = Arc::new(ValidationSink::default());
