@@ -196,8 +196,10 @@ pub struct SceneArgs {
     #[arg(long, value_name = "dir:X,Y,Z|point:X,Y,Z", value_parser = check_light)]
     pub light: Vec<String>,
 
-    /// Background colour, linear RGB components from 0 to 1 [default: the style's, white].
-    #[arg(long, value_name = "R,G,B", value_parser = parse_rgb)]
+    /// Background colour as colour pickers give it: sRGB `#rrggbb`, or R,G,B from 0 to 1
+    /// (sRGB; `--background 0.5,0.5,0.5` is pixel value 127.5). The style key `background`
+    /// stays linear [default: the style's, white].
+    #[arg(long, value_name = "#RRGGBB|R,G,B", value_parser = parse_rgb)]
     pub background: Option<[f32; 3]>,
 
     /// Replace every material's texture with this image.
@@ -458,16 +460,37 @@ fn parse_bytes(s: &str) -> Result<u64, String> {
         .ok_or_else(|| format!("'{s}': expected a size such as 512M or 4G"))
 }
 
+/// An sRGB colour (`#rrggbb` or `R,G,B` from 0 to 1), returned linear (what the
+/// renderer computes in).
 fn parse_rgb(s: &str) -> Result<[f32; 3], String> {
-    let v: Vec<f32> = s
-        .split(',')
-        .map(|c| {
-            c.trim()
-                .parse::<f32>()
-                .ok()
-                .filter(|x| (0.0..=1.0).contains(x))
-        })
-        .collect::<Option<_>>()
-        .ok_or_else(|| format!("'{s}': expected R,G,B with each from 0 to 1"))?;
-    <[f32; 3]>::try_from(v).map_err(|_| format!("'{s}': expected three components R,G,B"))
+    let srgb: [f32; 3] = if let Some(hex) = s.trim().strip_prefix('#') {
+        let byte = |i: usize| {
+            hex.get(i..i + 2)
+                .and_then(|h| u8::from_str_radix(h, 16).ok())
+                .map(|b| b as f32 / 255.0)
+        };
+        match (hex.len(), byte(0), byte(2), byte(4)) {
+            (6, Some(r), Some(g), Some(b)) => [r, g, b],
+            _ => return Err(format!("'{s}': expected #rrggbb, e.g. #ff8800")),
+        }
+    } else {
+        let v: Vec<f32> = s
+            .split(',')
+            .map(|c| {
+                c.trim()
+                    .parse::<f32>()
+                    .ok()
+                    .filter(|x| (0.0..=1.0).contains(x))
+            })
+            .collect::<Option<_>>()
+            .ok_or_else(|| format!("'{s}': expected #rrggbb or R,G,B with each from 0 to 1"))?;
+        <[f32; 3]>::try_from(v).map_err(|_| format!("'{s}': expected three components R,G,B"))?
+    };
+    Ok(srgb.map(|c| {
+        if c <= 0.04045 {
+            c / 12.92
+        } else {
+            ((c + 0.055) / 1.055).powf(2.4)
+        }
+    }))
 }

@@ -94,6 +94,16 @@ fn options_change_the_picture() {
     assert!(dark(&run(&["--outline-width", "9"], "wide.png")) > dark(&plain));
     let bg = run(&["--background", "0,0,1"], "blue.png");
     assert_eq!(bg.get_pixel(0, 0).0, [0, 0, 255, 255]);
+    // sRGB, as colour pickers give it: 0.5 is pixel 127.5 (188 if it were linear), #ff8800
+    // is (255, 136, 0).
+    let grey = run(&["--background", "0.5,0.5,0.5"], "grey.png");
+    let g = grey.get_pixel(0, 0).0;
+    assert!(
+        (127..=128).contains(&g[0]) && g[0] == g[1] && g[1] == g[2],
+        "{g:?}"
+    );
+    let orange = run(&["--background", "#ff8800"], "orange.png");
+    assert_eq!(orange.get_pixel(0, 0).0, [255, 136, 0, 255]);
     let small = run(&["--camera", "0,0,20"], "far.png");
     assert!(
         small.pixels().filter(|p| p[2] < 235).count()
