@@ -528,6 +528,16 @@ impl Default for Style {
     }
 }
 
+/// An sRGB-encoded component (0 to 1) as linear light: what colour pickers, images and
+/// `--background` give, in the space the shaders compute in.
+pub fn srgb_to_linear(c: f32) -> f32 {
+    if c <= 0.04045 {
+        c / 12.92
+    } else {
+        ((c + 0.055) / 1.055).powf(2.4)
+    }
+}
+
 /// Most lights a style may have.
 pub const MAX_LIGHTS: usize = 4;
 /// Most palette colours.
@@ -555,14 +565,7 @@ impl Style {
                     let p =
                         &img.pixels[((row * img.width + x.min(img.width - 1)) * 4) as usize..][..3];
                     // Ramp images are sRGB-encoded; stops are linear.
-                    let lin = |c: u8| {
-                        let c = c as f32 / 255.0;
-                        if c <= 0.04045 {
-                            c / 12.92
-                        } else {
-                            ((c + 0.055) / 1.055).powf(2.4)
-                        }
-                    };
+                    let lin = |c: u8| srgb_to_linear(c as f32 / 255.0);
                     RampStop {
                         at: i as f32 / (n - 1) as f32,
                         color: [lin(p[0]), lin(p[1]), lin(p[2])],

@@ -486,11 +486,5 @@ fn parse_rgb(s: &str) -> Result<[f32; 3], String> {
             .ok_or_else(|| format!("'{s}': expected #rrggbb or R,G,B with each from 0 to 1"))?;
         <[f32; 3]>::try_from(v).map_err(|_| format!("'{s}': expected three components R,G,B"))?
     };
-    Ok(srgb.map(|c| {
-        if c <= 0.04045 {
-            c / 12.92
-        } else {
-            ((c + 0.055) / 1.055).powf(2.4)
-        }
-    }))
+    Ok(srgb.map(toonvk::style::srgb_to_linear))
 }
