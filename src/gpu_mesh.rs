@@ -58,33 +58,23 @@ pub fn surface_stream(mesh: &mesh::Mesh) -> (Vec<SurfaceVertex>, f32) {
 
 /// For each face, the faces across its edges (corner k to k+1), −1 on a border or a
 /// non-manifold edge; computed on welded positions so UV seams are not borders. Uses the
-/// faces around each welded vertex (compressed rows: 4 bytes per corner), no hash map.
+/// corners around each welded vertex ([`mesh::weld::Rings`]), no hash map.
 pub fn face_adjacency(mesh: &mesh::Mesh) -> Vec<i32> {
     let welded = mesh::weld::weld_positions(mesh.vertices.iter().map(|v| v.position));
     let corner = |c: usize| welded.id[mesh.indices[c] as usize] as usize;
     let faces = mesh.indices.len() / 3;
-    // start[v]..start[v + 1] indexes the faces around welded vertex v in `around`.
-    let mut start = vec![0u32; welded.count + 1];
-    for c in 0..3 * faces {
-        start[corner(c) + 1] += 1;
-    }
+    let corner_pos: Vec<u32> = mesh
+        .indices
+        .iter()
+        .map(|&i| welded.id[i as usize])
+        .collect();
+    let rings = mesh::weld::Rings::new(&corner_pos, welded.count);
     // Scanning the faces around a vertex per edge is quadratic in the vertex's valence:
     // where one vertex has hundreds of faces (a fan's centre, a hostile file), sort the
     // edges instead.
-    if start.iter().any(|&n| n as usize > mesh::normals::MAX_RING) {
+    if rings.largest() > mesh::normals::MAX_RING {
         return adjacency_by_sorting(faces, corner);
     }
-    for v in 0..welded.count {
-        start[v + 1] += start[v];
-    }
-    let mut fill = start.clone();
-    let mut around = vec![0u32; 3 * faces];
-    for c in 0..3 * faces {
-        let v = corner(c);
-        around[fill[v] as usize] = (c / 3) as u32;
-        fill[v] += 1;
-    }
-    drop(fill);
     let mut adjacency = vec![-1i32; 3 * faces];
     for f in 0..faces {
         for k in 0..3 {
@@ -92,8 +82,8 @@ pub fn face_adjacency(mesh: &mesh::Mesh) -> Vec<i32> {
             // The other faces around `a` that also have `b`: exactly one is a manifold edge.
             let mut found = None;
             let mut count = 0;
-            for &g in &around[start[a] as usize..start[a + 1] as usize] {
-                let g = g as usize;
+            for &o in rings.at(a) {
+                let g = o as usize / 3;
                 if g != f && (0..3).any(|l| corner(3 * g + l) == b) {
                     found = Some(g);
                     count += 1;

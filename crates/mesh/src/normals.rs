@@ -9,7 +9,7 @@ use glam::Vec3;
 
 use crate::hash::FastMap;
 use crate::vertex::Vertex;
-use crate::weld::weld_positions;
+use crate::weld::{weld_positions, Rings};
 
 /// Angle-weighted face-normal sums per welded position, normalised.
 pub fn smooth_normals(vertices: &[Vertex], indices: &[u32]) -> Vec<[f32; 3]> {
@@ -91,7 +91,6 @@ pub fn corner_normals(
     let welded = weld_positions(vertices.iter().map(|v| v.position));
     let faces = indices.len() / 3;
     let corner_pos: Vec<u32> = indices.iter().map(|&i| welded.id[i as usize]).collect();
-    let corner_w = |c: usize| corner_pos[c] as usize;
     // Unit face normals and corner angles (zero for degenerate faces).
     let mut face_n = vec![Vec3::ZERO; faces];
     let mut angle = vec![0.0f32; 3 * faces];
@@ -110,22 +109,7 @@ pub fn corner_normals(
             angle[3 * f + k] = if a.is_finite() { a as f32 } else { 0.0 };
         }
     }
-    // The corners around each welded position (compressed rows).
-    let mut start = vec![0u32; welded.count + 1];
-    for c in 0..3 * faces {
-        start[corner_w(c) + 1] += 1;
-    }
-    for w in 0..welded.count {
-        start[w + 1] += start[w];
-    }
-    let mut fill = start.clone();
-    let mut around = vec![0u32; 3 * faces];
-    for c in 0..3 * faces {
-        let w = corner_w(c);
-        around[fill[w] as usize] = c as u32;
-        fill[w] += 1;
-    }
-    drop(fill);
+    let rings = Rings::new(&corner_pos, welded.count);
     let cos_limit = match smoothing {
         Smoothing::Crease(deg) if deg < 180.0 => deg.max(0.0).to_radians().cos() - 1e-6,
         _ => -2.0,
@@ -139,7 +123,7 @@ pub fn corner_normals(
     let mut assigned = vec![false; vertices.len()];
     let mut splits: FastMap<(u32, [u32; 3]), u32> = FastMap::default();
     for w in 0..welded.count {
-        let ring = &around[start[w] as usize..start[w + 1] as usize];
+        let ring = rings.at(w);
         if !ring.iter().any(|&o| missing[indices[o as usize] as usize]) {
             continue;
         }

@@ -42,6 +42,52 @@ pub fn weld_positions(positions: impl IntoIterator<Item = [f32; 3]>) -> Welded {
     }
 }
 
+/// The corners of a triangle list around each welded position, as compressed rows:
+/// `corners[start[w]..start[w + 1]]` are the corners (indices into the index list) at
+/// position `w`, in corner order. 4 bytes per corner, no hash map.
+#[derive(Clone, Debug)]
+pub struct Rings {
+    /// Row starts, `count + 1` of them.
+    pub start: Vec<u32>,
+    /// Corner indices, row by row.
+    pub corners: Vec<u32>,
+}
+
+impl Rings {
+    /// The rings of the corners whose welded positions are `corner_pos` (one per corner),
+    /// with `count` positions.
+    pub fn new(corner_pos: &[u32], count: usize) -> Self {
+        let mut start = vec![0u32; count + 1];
+        for &w in corner_pos {
+            start[w as usize + 1] += 1;
+        }
+        for w in 0..count {
+            start[w + 1] += start[w];
+        }
+        let mut fill = start.clone();
+        let mut corners = vec![0u32; corner_pos.len()];
+        for (c, &w) in corner_pos.iter().enumerate() {
+            corners[fill[w as usize] as usize] = c as u32;
+            fill[w as usize] += 1;
+        }
+        Self { start, corners }
+    }
+
+    /// The corners at position `w`.
+    pub fn at(&self, w: usize) -> &[u32] {
+        &self.corners[self.start[w] as usize..self.start[w + 1] as usize]
+    }
+
+    /// The most corners at one position.
+    pub fn largest(&self) -> usize {
+        self.start
+            .windows(2)
+            .map(|p| (p[1] - p[0]) as usize)
+            .max()
+            .unwrap_or(0)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -56,5 +102,15 @@ mod tests {
         ]);
         assert_eq!(w.count, 2);
         assert_eq!(w.id, vec![0, 1, 0, 1]);
+    }
+
+    #[test]
+    fn rings_list_the_corners_at_each_position() {
+        let r = Rings::new(&[0, 1, 2, 2, 1, 3], 4);
+        assert_eq!(r.at(0), &[0]);
+        assert_eq!(r.at(1), &[1, 4]);
+        assert_eq!(r.at(2), &[2, 3]);
+        assert_eq!(r.at(3), &[5]);
+        assert_eq!(r.largest(), 2);
     }
 }
