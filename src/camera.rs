@@ -24,6 +24,70 @@ pub struct Camera {
     pub fov_y_deg: f32,
     /// Offset of the orbit centre from the bounds' centre, in model units (panning).
     pub pan: Vec3,
+    /// The direction that is up on screen (`--camera-up`); +Y unless given. Looking along
+    /// it, the yaw's own direction is up instead.
+    pub up: Vec3,
+}
+
+/// The standard views (`--view`), as orbit angles: front looks down −Z from +Z, right
+/// from +X, top down −Y with −Z at the top of the picture (after `--up`, the model's up
+/// axis is +Y).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ViewPreset {
+    /// From +Z.
+    Front,
+    /// From −Z.
+    Back,
+    /// From −X.
+    Left,
+    /// From +X.
+    Right,
+    /// From +Y, looking down.
+    Top,
+    /// From −Y, looking up.
+    Bottom,
+    /// Isometric: yaw 45°, pitch atan(1/√2) ≈ 35.26° (the cube's diagonal toward the eye).
+    Iso,
+}
+
+impl ViewPreset {
+    /// Every preset, with its name.
+    pub const ALL: [(&'static str, ViewPreset); 7] = [
+        ("front", ViewPreset::Front),
+        ("back", ViewPreset::Back),
+        ("left", ViewPreset::Left),
+        ("right", ViewPreset::Right),
+        ("top", ViewPreset::Top),
+        ("bottom", ViewPreset::Bottom),
+        ("iso", ViewPreset::Iso),
+    ];
+
+    /// Yaw and pitch in degrees.
+    pub fn angles(self) -> (f32, f32) {
+        match self {
+            ViewPreset::Front => (0.0, 0.0),
+            ViewPreset::Back => (180.0, 0.0),
+            ViewPreset::Left => (-90.0, 0.0),
+            ViewPreset::Right => (90.0, 0.0),
+            ViewPreset::Top => (0.0, 90.0),
+            ViewPreset::Bottom => (0.0, -90.0),
+            ViewPreset::Iso => (45.0, (1.0f32 / 2.0f32.sqrt()).atan().to_degrees()),
+        }
+    }
+}
+
+impl std::str::FromStr for ViewPreset {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        Self::ALL
+            .iter()
+            .find(|(n, _)| n.eq_ignore_ascii_case(s.trim()))
+            .map(|&(_, v)| v)
+            .ok_or_else(|| {
+                let names: Vec<&str> = Self::ALL.iter().map(|(n, _)| *n).collect();
+                format!("unknown view '{s}'; allowed: {}", names.join(", "))
+            })
+    }
 }
 
 impl Default for Camera {
@@ -34,6 +98,7 @@ impl Default for Camera {
             distance: None,
             fov_y_deg: 40.0,
             pan: Vec3::ZERO,
+            up: Vec3::Y,
         }
     }
 }
@@ -72,6 +137,53 @@ impl Camera {
             yaw_deg: yaw,
             pitch_deg: pitch,
             distance,
+            ..Self::default()
+        })
+    }
+
+    /// A standard view at the fitting distance.
+    pub fn preset(view: ViewPreset) -> Self {
+        let (yaw_deg, pitch_deg) = view.angles();
+        Self {
+            yaw_deg,
+            pitch_deg,
+            ..Self::default()
+        }
+    }
+
+    /// The camera at `eye` looking at `target` (the bounds' centre when `None`), with `up`
+    /// up on screen: the same orbit camera, its angles and distance computed from the two
+    /// points, so that the viewer can orbit on from it and `matrices` gives the look-at
+    /// view. Errors when the eye is on the target or `up` is along the line of sight.
+    pub fn look_at(
+        eye: Vec3,
+        target: Option<Vec3>,
+        up: Vec3,
+        bounds: &Bounds,
+    ) -> Result<Self, String> {
+        let target = target.unwrap_or_else(|| bounds.center());
+        let offset = eye - target;
+        let distance = offset.length();
+        if !distance.is_finite() || distance <= bounds.radius() * 1e-6 {
+            return Err(format!(
+                "--camera-position {eye} is on the camera target {target}: nothing to look along"
+            ));
+        }
+        let dir = offset / distance;
+        let Some(up) = up.try_normalize() else {
+            return Err("--camera-up: the up direction must not be zero".into());
+        };
+        if dir.cross(up).length() < 1e-4 {
+            return Err(format!(
+                "--camera-up {up} is along the line of sight from {eye} to {target}; give an up direction across it"
+            ));
+        }
+        Ok(Self {
+            yaw_deg: dir.x.atan2(dir.z).to_degrees(),
+            pitch_deg: dir.y.clamp(-1.0, 1.0).asin().to_degrees(),
+            distance: Some(distance),
+            pan: target - bounds.center(),
+            up,
             ..Self::default()
         })
     }
@@ -117,13 +229,14 @@ impl Camera {
     pub fn matrices(&self, bounds: &Bounds, aspect: f32) -> (Mat4, Mat4) {
         let d = self.distance_for(bounds, aspect);
         let eye = self.eye(bounds, aspect);
-        // Screen-up is +Y, except looking straight down or up, where it is the direction the
-        // yaw faces (so `0,90` looks down with −Z at the top of the picture).
-        let up = if self.direction().y.abs() > 0.9999 {
+        // Screen-up is `up` (+Y), except looking straight along it, where it is the
+        // direction the yaw faces (so `0,90` looks down with −Z at the top of the picture).
+        let along = self.direction().dot(self.up);
+        let up = if self.direction().cross(self.up).length() < 1e-4 {
             let yaw = self.yaw_deg.to_radians();
-            -Vec3::new(yaw.sin(), 0.0, yaw.cos()) * self.direction().y.signum()
+            -Vec3::new(yaw.sin(), 0.0, yaw.cos()) * along.signum()
         } else {
-            Vec3::Y
+            self.up
         };
         let view = glam::camera::rh::view::look_at_mat4(eye, self.target(bounds), up);
         let r = bounds.radius() * 1.2 + self.pan.length();
@@ -154,6 +267,27 @@ mod tests {
         assert!((c.eye(&b, 1.0) - Vec3::new(5.0, 0.0, 0.0)).length() < 1e-5);
         let c = Camera::parse("0,30,2").unwrap();
         assert!(c.eye(&b, 1.0).y > 0.99);
+    }
+
+    #[test]
+    fn look_at_is_the_orbit_camera_it_names() {
+        let b = Bounds::of([[-1.0, -1.0, -1.0], [1.0, 1.0, 1.0]]);
+        let orbit = Camera::parse("30,20,6").unwrap();
+        let eye = orbit.eye(&b, 1.5);
+        let look = Camera::look_at(eye, None, Vec3::Y, &b).unwrap();
+        let (v1, p1) = orbit.matrices(&b, 1.5);
+        let (v2, p2) = look.matrices(&b, 1.5);
+        assert!(
+            v1.abs_diff_eq(v2, 1e-5) && p1.abs_diff_eq(p2, 1e-5),
+            "{v1} {v2}"
+        );
+        // Top view: looking down, -Z at the top.
+        let top = Camera::preset(ViewPreset::Top);
+        let (v, _) = top.matrices(&b, 1.0);
+        assert!((v.transform_vector3(-Vec3::Z) - Vec3::Y).length() < 1e-5);
+        assert!(Camera::look_at(Vec3::ZERO, None, Vec3::Y, &b).is_err());
+        assert!(Camera::look_at(Vec3::Y * 5.0, None, Vec3::Y, &b).is_err());
+        assert!("Iso".parse::<ViewPreset>().is_ok() && "diagonal".parse::<ViewPreset>().is_err());
     }
 
     #[test]

@@ -180,38 +180,6 @@ fn check_buffer_limits(device: &Device, mesh: &mesh::Mesh) -> Result<()> {
     Ok(())
 }
 
-thread_local! {
-    /// Set while [`quietly`] runs `f` on this thread: its panic is an error, not a message.
-    static QUIET: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
-}
-
-/// Runs `f`, turning a panic into `Err(message)` without printing it. Image decoders are
-/// third-party code fed untrusted files (the `png` crate panics on a palette chunk shorter
-/// than one entry, found by AFL++): a malformed texture must be an error naming the file,
-/// never a crash. The panic hook is wrapped once so that only this thread's panics inside
-/// `f` are silenced.
-fn quietly<T>(f: impl FnOnce() -> T) -> std::result::Result<T, String> {
-    static HOOK: std::sync::Once = std::sync::Once::new();
-    HOOK.call_once(|| {
-        let previous = std::panic::take_hook();
-        std::panic::set_hook(Box::new(move |info| {
-            if !QUIET.with(|q| q.get()) {
-                previous(info);
-            }
-        }));
-    });
-    QUIET.with(|q| q.set(true));
-    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(f));
-    QUIET.with(|q| q.set(false));
-    result.map_err(|payload| {
-        payload
-            .downcast_ref::<&str>()
-            .map(|s| s.to_string())
-            .or_else(|| payload.downcast_ref::<String>().cloned())
-            .unwrap_or_else(|| "a panic".into())
-    })
-}
-
 /// Largest width or height of an image toonvk decodes (the decoder refuses larger ones
 /// before allocating); textures larger than the device allows are scaled down at upload.
 pub const MAX_IMAGE_SIDE: u32 = 65_536;
@@ -219,12 +187,18 @@ pub const MAX_IMAGE_SIDE: u32 = 65_536;
 /// Loads an image file as RGBA8: a regular file under the file-size cap
 /// ([`mesh::files::read_file`]), decoded with the dimensions capped.
 pub fn load_image(path: &Path) -> Result<LoadedImage> {
+    let bytes =
+        mesh::files::read_file(path, "image", mesh::files::file_limit()).map_err(Error::Mesh)?;
+    decode_image(path, bytes)
+}
+
+/// Decodes an encoded image (PNG, JPEG, GIF) as RGBA8 with the dimensions capped; `path`
+/// names it in errors (for an image inside a GLB, `model.glb#image0`).
+pub fn decode_image(path: &Path, bytes: Vec<u8>) -> Result<LoadedImage> {
     let err = |message: String| Error::Image {
         path: path.display().to_string(),
         message,
     };
-    let bytes =
-        mesh::files::read_file(path, "image", mesh::files::file_limit()).map_err(Error::Mesh)?;
     let mut reader = image::ImageReader::new(std::io::Cursor::new(bytes))
         .with_guessed_format()
         .map_err(|e| err(format!("cannot read image: {e}")))?;
@@ -232,7 +206,7 @@ pub fn load_image(path: &Path) -> Result<LoadedImage> {
     limits.max_image_width = Some(MAX_IMAGE_SIDE);
     limits.max_image_height = Some(MAX_IMAGE_SIDE);
     reader.limits(limits);
-    let img = quietly(|| reader.decode())
+    let img = mesh::files::quietly(|| reader.decode())
         .map_err(|why| {
             err(format!(
                 "cannot read image: the decoder failed on this file ({why})"
@@ -354,7 +328,13 @@ impl GpuMesh {
                 None => 0,
                 Some(p) => match by_path.get(&p) {
                     Some(&i) => i,
-                    None => match load_image(&p) {
+                    // An image inside the model file (GLB) comes with its bytes.
+                    None => match m
+                        .texture_bytes
+                        .as_ref()
+                        .filter(|_| style.file.is_none())
+                        .map_or_else(|| load_image(&p), |b| decode_image(&p, b.to_vec()))
+                    {
                         Ok(img) => {
                             images.push(img);
                             by_path.insert(p, images.len() - 1);

@@ -38,6 +38,23 @@ impl RgbaImage {
         ]
     }
 
+    /// Divides colour by alpha where 0 < alpha < 255 (in linear light: the bytes are sRGB),
+    /// turning a picture drawn over a zero background (premultiplied by coverage) into the
+    /// straight alpha PNG and compositors expect.
+    pub fn unpremultiply(&mut self) {
+        for p in self.pixels.chunks_exact_mut(4) {
+            let a = p[3];
+            if a == 0 || a == 255 {
+                continue;
+            }
+            let a = a as f32 / 255.0;
+            for c in &mut p[..3] {
+                let linear = crate::style::srgb_to_linear(*c as f32 / 255.0) / a;
+                *c = (crate::style::linear_to_srgb(linear.min(1.0)) * 255.0).round() as u8;
+            }
+        }
+    }
+
     /// The image encoded as PNG.
     pub fn png_bytes(&self) -> Result<Vec<u8>> {
         use image::ImageEncoder;
@@ -250,11 +267,15 @@ impl Headless {
     pub fn render(&mut self, scene: &Scene<'_>) -> Result<RgbaImage> {
         self.draw(scene, None)?;
         let pixels = self.target.read_back()?;
-        Ok(RgbaImage {
+        let mut image = RgbaImage {
             width: self.extent.width,
             height: self.extent.height,
             pixels,
-        })
+        };
+        if scene.style.transparent {
+            image.unpremultiply();
+        }
+        Ok(image)
     }
 }
 

@@ -13,6 +13,7 @@
 //! - [`shaders`]: the SPIR-V that `build.rs` compiled from `glsl/`
 
 pub mod camera;
+pub mod camera_file;
 pub mod frame;
 pub mod gpu;
 pub mod gpu_mesh;
@@ -26,7 +27,8 @@ pub mod shaders;
 pub mod sheet;
 pub mod style;
 
-pub use camera::Camera;
+pub use camera::{Camera, ViewPreset};
+pub use camera_file::CameraFile;
 pub use gpu::{Gpu, GpuOptions};
 pub use headless::{render_image, RgbaImage};
 pub use light::Light;

@@ -92,6 +92,79 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     Ok(())
 }
 
+/// An image file format toonvk writes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ImageFormat {
+    /// PNG, RGBA (alpha kept: `--transparent`).
+    Png,
+    /// JPEG (no alpha), quality 0 to 100.
+    Jpeg,
+    /// GIF: a turntable as one animated file (colours quantised per frame).
+    Gif,
+}
+
+/// Extensions of the image formats, for [`check`] (`-o -` is PNG on standard output).
+pub const IMAGE_EXTENSIONS: &[&str] = &["png", "jpg", "jpeg", "gif"];
+
+impl ImageFormat {
+    /// The format `path`'s extension names (PNG for `-`).
+    pub fn of(path: &Path) -> Option<Self> {
+        if path == Path::new("-") {
+            return Some(ImageFormat::Png);
+        }
+        let ext = path.extension()?.to_str()?.to_ascii_lowercase();
+        Some(match ext.as_str() {
+            "png" => ImageFormat::Png,
+            "jpg" | "jpeg" => ImageFormat::Jpeg,
+            "gif" => ImageFormat::Gif,
+            _ => return None,
+        })
+    }
+}
+
+impl crate::RgbaImage {
+    /// The image encoded as JPEG (alpha dropped), `quality` 1 to 100.
+    pub fn jpeg_bytes(&self, quality: u8) -> Result<Vec<u8>> {
+        use image::ImageEncoder;
+        let rgb: Vec<u8> = self
+            .pixels
+            .chunks_exact(4)
+            .flat_map(|p| [p[0], p[1], p[2]])
+            .collect();
+        let mut out = Vec::new();
+        image::codecs::jpeg::JpegEncoder::new_with_quality(&mut out, quality.clamp(1, 100))
+            .write_image(
+                &rgb,
+                self.width,
+                self.height,
+                image::ExtendedColorType::Rgb8,
+            )
+            .map_err(|e| Error::Invalid(format!("cannot encode JPEG: {e}")))?;
+        Ok(out)
+    }
+}
+
+/// Frames as one animated GIF that loops forever, `fps` (1 to 100) frames per second (GIF
+/// counts delays in hundredths of a second). Alpha below 128 is transparent.
+pub fn gif_bytes(frames: &[crate::RgbaImage], fps: u32) -> Result<Vec<u8>> {
+    use image::codecs::gif::{GifEncoder, Repeat};
+    let mut out = Vec::new();
+    {
+        // Speed 10: NeuQuant samples every 10th pixel, good colours at a tenth of the time.
+        let mut enc = GifEncoder::new_with_speed(&mut out, 10);
+        let gif_err = |e: image::ImageError| Error::Invalid(format!("cannot encode GIF: {e}"));
+        enc.set_repeat(Repeat::Infinite).map_err(gif_err)?;
+        let delay = image::Delay::from_numer_denom_ms(1000, fps.clamp(1, 100));
+        for f in frames {
+            let buf = image::RgbaImage::from_raw(f.width, f.height, f.pixels.clone())
+                .expect("width * height * 4 bytes");
+            enc.encode_frame(image::Frame::from_parts(buf, 0, 0, delay))
+                .map_err(gif_err)?;
+        }
+    }
+    Ok(out)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -295,8 +295,15 @@ impl Renderer {
                 .extract(rec, lines, plan.slot, set, &self.layouts);
         }
         mark(1, false);
+        // Transparent: cleared to zero, so that blending leaves colour premultiplied by
+        // coverage (un-premultiplied on read-back, `RgbaImage::unpremultiply`).
         let bg = scene.style.background;
-        rec.begin_rendering(views, Some([bg[0], bg[1], bg[2], 1.0]), split);
+        let clear = if scene.style.transparent {
+            [0.0; 4]
+        } else {
+            [bg[0], bg[1], bg[2], 1.0]
+        };
+        rec.begin_rendering(views, Some(clear), split);
         rec.set_viewport_gl(views.extent);
         rec.bind_vertex_buffers(&[&mesh.vertices, &mesh.surface]);
         rec.bind_index_buffer(&mesh.indices);

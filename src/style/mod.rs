@@ -361,6 +361,9 @@ pub struct Style {
     pub passes: Passes,
     /// Background colour, linear RGB (default white).
     pub background: [f32; 3],
+    /// Clear the background to alpha 0 (`--transparent`): outside the model and its lines
+    /// the picture is transparent, edges keep their coverage as alpha (default false).
+    pub transparent: bool,
 }
 
 impl Default for Shading {
@@ -524,6 +527,7 @@ impl Default for Style {
             lines: Lines::default(),
             passes: Passes::default(),
             background: [1.0; 3],
+            transparent: false,
         }
     }
 }
@@ -535,6 +539,15 @@ pub fn srgb_to_linear(c: f32) -> f32 {
         c / 12.92
     } else {
         ((c + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+/// Linear light (0 to 1) as an sRGB-encoded component: the inverse of [`srgb_to_linear`].
+pub fn linear_to_srgb(c: f32) -> f32 {
+    if c <= 0.0031308 {
+        c * 12.92
+    } else {
+        1.055 * c.powf(1.0 / 2.4) - 0.055
     }
 }
 

@@ -3,7 +3,7 @@
 use clap::{Args, Parser, Subcommand};
 
 /// Vulkan non-photorealistic renderer: cel bands, rims, outlines, contours and suggestive
-/// contours for OBJ models, headless or in a window, on any Vulkan device (lavapipe too).
+/// contours for OBJ, PLY, STL and glTF models, headless or in a window, on any Vulkan device (lavapipe too).
 ///
 /// Exit status: 0 success, 1 error, 2 usage error, 3 validation messages (with --validate).
 /// --validate (or TOONVK_VALIDATE=1) runs the Khronos validation layer; TOONVK_DEVICE=NAME
@@ -53,7 +53,7 @@ impl Cli {
 /// Subcommands.
 #[derive(Subcommand, Debug)]
 pub enum Command {
-    /// Render a model to a PNG file, headless.
+    /// Render models to PNG, JPEG or GIF files (or standard output), headless.
     Render(RenderArgs),
     /// List the Vulkan devices, the features this renderer uses, and which one is picked.
     Devices(DeviceArgs),
@@ -179,15 +179,9 @@ pub struct SceneArgs {
     #[arg(long, value_name = "PX", value_parser = |s: &str| number_in(s, 0.5, 64.0))]
     pub line_width: Option<f32>,
 
-    /// Camera: yaw and pitch in degrees about the model's centre, and the distance from it
-    /// in model units. `0,0,D` looks down −Z from +Z with +Y up; yaw turns about +Y, pitch
-    /// raises the camera toward +Y [default: 25,15 at the distance that fits the model].
-    #[arg(long, value_name = "YAW,PITCH[,DIST]", allow_hyphen_values = true, value_parser = check_camera)]
-    pub camera: Option<String>,
-
-    /// Vertical field of view in degrees, 1 to 179.
-    #[arg(long, default_value_t = 40.0, value_name = "DEG", value_parser = parse_fov)]
-    pub fov: f32,
+    /// Where the camera is.
+    #[command(flatten)]
+    pub view: crate::camera_args::CameraArgs,
 
     /// A light, in view space (it follows the camera): dir:X,Y,Z is the direction the light
     /// travels (dir:0,0,-1 lights the model head-on), point:X,Y,Z a position with the camera
@@ -237,8 +231,9 @@ pub struct SceneArgs {
 }
 
 impl SceneArgs {
-    /// How the model is read: limits from the flags, the crease angle from `style`.
-    pub fn load_options(&self, style: &toonvk::Style) -> mesh::LoadOptions {
+    /// How the model is read: limits from the flags, the crease angle from `style`, the
+    /// up axis from the camera options.
+    pub fn load_options(&self, style: &toonvk::Style, up: mesh::Up) -> mesh::LoadOptions {
         let d = mesh::Limits::default();
         mesh::LoadOptions {
             limits: mesh::Limits {
@@ -247,6 +242,7 @@ impl SceneArgs {
                 triangles: self.max_triangles.unwrap_or(d.triangles),
             },
             crease_degrees: style.shading.crease_angle,
+            up,
         }
     }
 }
@@ -254,17 +250,39 @@ impl SceneArgs {
 /// Options of `render`.
 #[derive(Args, Debug)]
 pub struct RenderArgs {
-    /// OBJ file, or builtin:NAME[:TRIANGLES] with NAME one of blob, sphere, torus, bump, cube.
-    #[arg(default_value = mesh::DEFAULT_MODEL)]
-    pub model: String,
+    /// Model files (OBJ, PLY, STL, glTF, GLB; the format is read from the content), or
+    /// builtin:NAME[:TRIANGLES] with NAME one of blob, sphere, torus, bump, cube. Several
+    /// render one after another, one output each: name them with {name} in --output.
+    #[arg(default_value = mesh::DEFAULT_MODEL, num_args = 1.., value_name = "MODEL")]
+    pub models: Vec<String>,
 
-    /// Output PNG file.
+    /// Output file: .png (RGBA), .jpg, or .gif (with --turntable, one animation); `-` writes
+    /// PNG to standard output. {name} is replaced by the model's file name without its
+    /// extension, {frame} by the turntable frame number (zero-padded).
     #[arg(short, long, default_value = "toon.png", value_name = "FILE")]
     pub output: std::path::PathBuf,
 
     /// Image size in pixels.
     #[arg(long, default_value = "1280x720", value_name = "WxH", value_parser = parse_size)]
     pub size: (u32, u32),
+
+    /// Transparent background: alpha 0 outside the model and its lines (PNG, GIF; JPEG has
+    /// no alpha).
+    #[arg(long)]
+    pub transparent: bool,
+
+    /// Render N frames, the camera turned 360/N degrees about the model's up axis each time,
+    /// the first the plain view: N files with {frame} in --output, or one animated .gif.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=3600))]
+    pub turntable: Option<u32>,
+
+    /// Frames per second of an animated GIF, 1 to 100.
+    #[arg(long, default_value_t = 25, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=100))]
+    pub fps: u32,
+
+    /// JPEG quality, 1 to 100.
+    #[arg(long, default_value_t = 90, value_name = "Q", value_parser = clap::value_parser!(u8).range(1..=100))]
+    pub quality: u8,
 
     /// Model, style, camera and light.
     #[command(flatten)]
@@ -313,7 +331,8 @@ pub struct SheetArgs {
 /// Options of `view`.
 #[derive(Args, Debug, Clone)]
 pub struct ViewArgs {
-    /// OBJ file or builtin:NAME[:TRIANGLES]; drop another OBJ on the window to load it.
+    /// Model file (OBJ, PLY, STL, glTF, GLB) or builtin:NAME[:TRIANGLES]; drop another on
+    /// the window to load it.
     #[arg(default_value = mesh::DEFAULT_MODEL)]
     pub model: String,
 
@@ -332,6 +351,10 @@ pub struct ViewArgs {
     /// With --frames: save the last frame (the exact swapchain image) as a PNG.
     #[arg(long, value_name = "FILE", requires = "frames")]
     pub screenshot: Option<std::path::PathBuf>,
+
+    /// Where the K key saves the camera (a file `render --camera-file` reads).
+    #[arg(long, value_name = "FILE", default_value = "toonvk-camera.toml")]
+    pub save_camera: std::path::PathBuf,
 
     /// After the first frame, load FILE as if it had been dropped on the window (for
     /// scripted tests of the drop path).
@@ -424,23 +447,9 @@ fn check_lines(s: &str) -> Result<String, String> {
     Ok(s.to_owned())
 }
 
-/// A `--camera` value, checked when the command line is read (a usage error, exit 2).
-fn check_camera(s: &str) -> Result<String, String> {
-    toonvk::Camera::parse(s).map(|_| s.to_owned())
-}
-
 /// A `--light` value, checked when the command line is read.
 fn check_light(s: &str) -> Result<String, String> {
     toonvk::Light::parse(s).map(|_| s.to_owned())
-}
-
-/// `--fov`: degrees, 1 to 179.
-fn parse_fov(s: &str) -> Result<f32, String> {
-    s.trim()
-        .parse::<f32>()
-        .ok()
-        .filter(|f| (1.0..=179.0).contains(f))
-        .ok_or_else(|| format!("'{s}': allowed 1 to 179 degrees"))
 }
 
 /// `1048576`, `512K`, `64M`, `2G` (binary multiples).

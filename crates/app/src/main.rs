@@ -2,11 +2,14 @@
 //! device including lavapipe (no GPU, no display).
 
 mod bench_cmd;
+mod camera_args;
 mod cli;
 mod devices_cmd;
 mod heap;
+mod outputs;
 mod pipeline_cache;
 mod render_cmd;
+mod usage;
 mod viewer;
 
 use std::process::ExitCode;
@@ -60,6 +63,10 @@ fn main() -> ExitCode {
                 eprintln!("  {m}");
             }
             ExitCode::from(3)
+        }
+        Err(e) if e.downcast_ref::<usage::Usage>().is_some() => {
+            eprintln!("error: {e:#}\n\nFor more information, try '--help'.");
+            ExitCode::from(2)
         }
         Err(e) => {
             eprintln!("error: {e:#}");

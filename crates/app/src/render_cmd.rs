@@ -3,6 +3,7 @@
 use anyhow::{bail, Context, Result};
 use toonvk::gpu_mesh::GpuMesh;
 use toonvk::headless::{sample_count, Headless};
+use toonvk::output::ImageFormat;
 use toonvk::sheet;
 use toonvk::style::apply_set;
 use toonvk::{load_style, Camera, Gpu, GpuOptions, Light, Scene, Style};
@@ -88,18 +89,6 @@ pub fn build_style(args: &SceneArgs) -> Result<Style> {
     Ok(style)
 }
 
-pub fn build_camera(args: &SceneArgs) -> Result<Camera> {
-    let mut camera = match &args.camera {
-        Some(spec) => Camera::parse(spec).map_err(anyhow::Error::msg)?,
-        None => Camera::default(),
-    };
-    if !(1.0..=179.0).contains(&args.fov) {
-        bail!("--fov {}: allowed 1 to 179 degrees", args.fov);
-    }
-    camera.fov_y_deg = args.fov;
-    Ok(camera)
-}
-
 /// The instance and device, with the pipeline cache of earlier runs.
 pub fn gpu(device: Option<&str>, validate: bool) -> Result<Gpu> {
     Ok(Gpu::new(&GpuOptions {
@@ -110,37 +99,77 @@ pub fn gpu(device: Option<&str>, validate: bool) -> Result<Gpu> {
     })?)
 }
 
-/// Renders the model to a PNG; returns the validation messages (empty when all is well).
+/// Renders each model (each turntable frame) to its output; returns the validation
+/// messages (empty when all is well).
 pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
-    // Before any work: a wrong name fails now, not after rendering.
-    toonvk::output::check(&args.output, &["png"])?;
-    let style = build_style(&args.scene)?;
-    let camera = build_camera(&args.scene)?;
-    // Load the model before touching Vulkan: bad input fails fast and clearly.
-    let mesh = mesh::Mesh::load_with(&args.model, &args.scene.load_options(&style))?;
+    // Before any work: a wrong name or combination fails now, not after rendering.
+    let out = crate::outputs::plan(args)?;
+    let mut style = build_style(&args.scene)?;
+    style.transparent |= args.transparent;
+    let plan = args.scene.view.plan()?;
+    let options = args.scene.load_options(&style, plan.up);
+    // The first model is read before touching Vulkan: bad input fails fast and clearly.
+    let first = mesh::Mesh::load_with(&args.models[0], &options)?;
     let gpu = gpu(args.scene.device.as_deref(), validate)?;
     let sink = gpu.device.instance().sink().clone();
     {
-        let gpu_mesh = GpuMesh::upload(&gpu.device, &mesh, &style.texture)?;
-        let scene = Scene {
-            mesh: &gpu_mesh,
-            camera,
-            style: &style,
-        };
         let (w, h) = args.size;
         let samples = sample_count(&gpu.device, style.passes.msaa)?;
-        let image = Headless::with_samples(&gpu.device, w, h, samples)?.render(&scene)?;
-        image
-            .save_png(&args.output)
-            .with_context(|| format!("rendering {}", args.model))?;
-        println!(
-            "wrote {} ({w}x{h}, {} of {}, style {}, on {})",
-            args.output.display(),
-            mesh::files::count(mesh.triangle_count(), "triangle", "triangles"),
-            mesh.name,
-            style.name,
-            gpu.device.info().name
-        );
+        let mut headless = Headless::with_samples(&gpu.device, w, h, samples)?;
+        let mut next = Some(first);
+        for source in &args.models {
+            let mesh = match next.take() {
+                Some(m) => m,
+                None => mesh::Mesh::load_with(source, &options)?,
+            };
+            let camera = plan.camera(&mesh.bounds)?;
+            let gpu_mesh = GpuMesh::upload(&gpu.device, &mesh, &style.texture)?;
+            let name = crate::outputs::model_name(source);
+            let mut frames = Vec::new();
+            for f in 0..out.frames {
+                let mut camera = camera;
+                camera.yaw_deg += 360.0 * f as f32 / out.frames as f32;
+                let scene = Scene {
+                    mesh: &gpu_mesh,
+                    camera,
+                    style: &style,
+                };
+                let image = headless
+                    .render(&scene)
+                    .with_context(|| format!("rendering {source}"))?;
+                if out.format == ImageFormat::Gif {
+                    frames.push(image);
+                } else {
+                    out.write(&out.path(&name, f), &image, args.quality)?;
+                }
+            }
+            let path = out.path(&name, 0);
+            if out.format == ImageFormat::Gif {
+                out.put(&path, &toonvk::output::gif_bytes(&frames, args.fps)?)?;
+            }
+            let wrote = match (out.frames, out.format) {
+                _ if out.stdout() => "standard output".to_owned(),
+                (1, _) | (_, ImageFormat::Gif) => path.display().to_string(),
+                (n, _) => format!(
+                    "{} ... {} ({n} frames)",
+                    path.display(),
+                    out.path(&name, n - 1).display()
+                ),
+            };
+            // The picture may be on standard output: the report goes to standard error then.
+            let line = format!(
+                "wrote {wrote} ({w}x{h}, {} of {}, style {}, on {})",
+                mesh::files::count(mesh.triangle_count(), "triangle", "triangles"),
+                mesh.name,
+                style.name,
+                gpu.device.info().name
+            );
+            if out.stdout() {
+                eprintln!("{line}");
+            } else {
+                println!("{line}");
+            }
+        }
     }
     crate::pipeline_cache::save(&gpu.device);
     // Every Vulkan object is gone after this: destruction-time messages are caught too.
@@ -152,8 +181,9 @@ pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> 
 pub fn sheet(args: &SheetArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
     toonvk::output::check(&args.output, &["png"])?;
     let base = build_style(&args.scene)?;
-    let camera = build_camera(&args.scene)?;
-    let mesh = mesh::Mesh::load_with(&args.model, &args.scene.load_options(&base))?;
+    let plan = args.scene.view.plan()?;
+    let mesh = mesh::Mesh::load_with(&args.model, &args.scene.load_options(&base, plan.up))?;
+    let camera = plan.camera(&mesh.bounds)?;
     let kind = match args.kind {
         SheetKind::Bands => sheet::SheetKind::Bands,
         SheetKind::Stages => sheet::SheetKind::Stages,

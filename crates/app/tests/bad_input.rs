@@ -486,11 +486,179 @@ fn cases() -> Vec<Case> {
         ),
         // --- Outputs: checked before rendering, never truncated.
         case(
-            "output .jpg",
+            "output .bmp",
             obj(TRIANGLE_FACE),
-            render(&["-o", "out.jpg"]),
+            render(&["-o", "out.bmp"]),
             1,
-            &["out.jpg", "'.jpg' is not a supported output format"],
+            &["out.bmp", "'.bmp' is not a supported output format", ".png, .jpg"],
+        ),
+        // Every format's malformed files: one line naming the file and the problem.
+        case(
+            "ply binary truncated",
+            vec![(
+                "model.ply",
+                Content::Text("ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n\x01\x02"),
+            )],
+            vec!["render".into(), "model.ply".into()],
+            1,
+            &["model.ply", "bad PLY"],
+        ),
+        case(
+            "ply face index out of range",
+            vec![(
+                "model.ply",
+                Content::Text("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"),
+            )],
+            vec!["render".into(), "model.ply".into()],
+            1,
+            &["model.ply", "face 0: vertex index 7 is out of range (the file has 3 vertices)"],
+        ),
+        case(
+            "ply point cloud",
+            vec![(
+                "model.ply",
+                Content::Text("ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n1 0 0\n"),
+            )],
+            vec!["render".into(), "model.ply".into()],
+            1,
+            &["model.ply", "contains no faces"],
+        ),
+        case(
+            "ply bad header",
+            vec![("model.ply", Content::Text("ply\nformat ascii 1.0\nelement vertex two\nend_header\n"))],
+            vec!["render".into(), "model.ply".into()],
+            1,
+            &["model.ply:3", "bad PLY"],
+        ),
+        case(
+            "stl wrong size",
+            vec![("model.stl", Content::Bytes(vec![0; 100]))],
+            vec!["render".into(), "model.stl".into()],
+            1,
+            &["model.stl", "not an STL file", "100 bytes"],
+        ),
+        case(
+            "stl ascii bad number",
+            vec![(
+                "model.stl",
+                Content::Text("solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 zero\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid x\n"),
+            )],
+            vec!["render".into(), "model.stl".into()],
+            1,
+            &["model.stl", "bad STL"],
+        ),
+        case(
+            "gltf not json",
+            vec![("model.gltf", Content::Text("{ \"asset\": nope"))],
+            vec!["render".into(), "model.gltf".into()],
+            1,
+            &["model.gltf", "bad glTF"],
+        ),
+        case(
+            "gltf buffer file missing",
+            vec![(
+                "model.gltf",
+                Content::Text(r#"{"asset":{"version":"2.0"},"buffers":[{"uri":"gone.bin","byteLength":36}],"bufferViews":[{"buffer":0,"byteLength":36}],"accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}]}"#),
+            )],
+            vec!["render".into(), "model.gltf".into()],
+            1,
+            &["gone.bin", "cannot read"],
+        ),
+        case(
+            "glb truncated",
+            vec![("model.glb", Content::Bytes(b"glTF\x02\0\0\0\xe8\x03\0\0".to_vec()))],
+            vec!["render".into(), "model.glb".into()],
+            1,
+            &["model.glb", "bad glTF"],
+        ),
+        case(
+            "unknown model format",
+            vec![("model.xyz", Content::Bytes(vec![0x89, 0x01, 0x02, 0x03]))],
+            vec!["render".into(), "model.xyz".into()],
+            1,
+            &["model.xyz", "unknown model format (extension .xyz)", "PLY (.ply)"],
+        ),
+        // Output and camera combinations the parser cannot see: usage errors, exit 2.
+        case(
+            "two models, one output",
+            obj(TRIANGLE_FACE),
+            vec!["render".into(), "model.obj".into(), "builtin:cube".into()],
+            2,
+            &["{name}"],
+        ),
+        case(
+            "turntable without {frame}",
+            obj(TRIANGLE_FACE),
+            render(&["--turntable", "4"]),
+            2,
+            &["--turntable", "{frame}"],
+        ),
+        case(
+            "transparent jpeg",
+            obj(TRIANGLE_FACE),
+            render(&["--transparent", "-o", "out.jpg"]),
+            2,
+            &["--transparent", "JPEG has no alpha"],
+        ),
+        case(
+            "stdout turntable",
+            obj(TRIANGLE_FACE),
+            render(&["--turntable", "3", "-o", "-"]),
+            2,
+            &["--output -"],
+        ),
+        case(
+            "camera and view",
+            obj(TRIANGLE_FACE),
+            render(&["--camera", "10,10", "--view", "top"]),
+            2,
+            &["--camera", "--view"],
+        ),
+        case(
+            "camera target alone",
+            obj(TRIANGLE_FACE),
+            render(&["--camera-target", "0,0,0"]),
+            2,
+            &["--camera-position"],
+        ),
+        case(
+            "bad up axis",
+            obj(TRIANGLE_FACE),
+            render(&["--up", "w"]),
+            2,
+            &["--up", "+X, -X, +Y, -Y, +Z or -Z"],
+        ),
+        case(
+            "bad view",
+            obj(TRIANGLE_FACE),
+            render(&["--view", "diagonal"]),
+            2,
+            &["--view", "front, back"],
+        ),
+        case(
+            "camera position two numbers",
+            obj(TRIANGLE_FACE),
+            render(&["--camera-position", "0,0"]),
+            2,
+            &["--camera-position", "X,Y,Z"],
+        ),
+        case(
+            "camera on its target",
+            obj(TRIANGLE_FACE),
+            render(&["--camera-position", "0.25,0.25,0", "--camera-target", "0.25,0.25,0"]),
+            1,
+            &["--camera-position", "is on the camera target"],
+        ),
+        case(
+            "camera file broken",
+            {
+                let mut f = obj(TRIANGLE_FACE);
+                f.push(("cam.toml", Content::Text("position = [1, 2]\n")));
+                f
+            },
+            render(&["--camera-file", "cam.toml"]),
+            1,
+            &["cam.toml"],
         ),
         case(
             "output folder missing",

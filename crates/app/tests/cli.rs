@@ -3,30 +3,11 @@
 //! Every run has `TOONVK_VALIDATE=1`, so a validation message fails it (exit 3), and picks
 //! lavapipe by driver id.
 
-use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-fn toonvk(dir: &Path, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_toonvk"))
-        .args(args)
-        .current_dir(dir)
-        .env("TOONVK_VALIDATE", "1")
-        .env("TOONVK_DEVICE", "driver:lavapipe")
-        .env("MESA_VK_IGNORE_CONFORMANCE_WARNING", "1")
-        .env_remove("RUST_LOG")
-        .output()
-        .expect("run toonvk")
-}
+mod common;
 
-fn temp_dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("toonvk-cli-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
+use common::{stderr, temp_dir, toonvk};
 
 /// The command failed cleanly: non-zero, one `error:` line naming `needle`, no panic.
 fn assert_clean_error(o: &Output, needle: &str) {

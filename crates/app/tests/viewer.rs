@@ -512,3 +512,69 @@ fn a_style_file_is_reloaded_when_it_changes() {
         "the reloaded background"
     );
 }
+
+#[test]
+fn a_camera_saved_on_k_renders_the_same_picture() {
+    let Some(d) = display(true) else { return };
+    if Command::new("xdotool").arg("version").output().is_err() {
+        println!("skipped: no xdotool (scripts/setup.sh installs it)");
+        return;
+    }
+    let dir = temp_dir("save-camera");
+    let view = [
+        "builtin:torus:6000",
+        "--size",
+        "320x240",
+        "--camera",
+        "-30,20",
+        "--up",
+        "+Z",
+        "--save-camera",
+        "cam.toml",
+    ];
+    let mut child = spawn_view(&d, &dir, &view);
+    let live = LiveOutput::new(&mut child);
+    let wid = window_id(&d);
+    keys(&d, &wid, &["k"]);
+    let text = live.wait_for("camera saved to cam.toml", false, Duration::from_secs(60));
+    keys(&d, &wid, &["q"]);
+    wait_exit(
+        &mut child,
+        Duration::from_secs(60),
+        "the viewer did not quit on q",
+    );
+    let size = text
+        .split("--size ")
+        .nth(1)
+        .and_then(|s| s.split_whitespace().next())
+        .expect("the saved line names the size")
+        .to_owned();
+    let options = text
+        .lines()
+        .find_map(|l| l.trim().strip_prefix("or: "))
+        .expect("the camera as options")
+        .to_owned();
+    let render = |out: &str, extra: &[&str]| {
+        let o = toonvk(&d, &dir)
+            .args(["render", "builtin:torus:6000", "--size", &size, "-o", out])
+            .args(extra)
+            .output()
+            .unwrap();
+        check(&o);
+        image::open(dir.join(out)).unwrap().to_rgb8()
+    };
+    let orbit = render("orbit.png", &["--camera", "-30,20", "--up", "+Z"]);
+    let file = render("file.png", &["--camera-file", "cam.toml"]);
+    let words: Vec<&str> = options.split_whitespace().collect();
+    let printed = render("printed.png", &words);
+    for (name, img) in [("--camera-file", &file), ("the printed options", &printed)] {
+        let fa = nv_flip::FlipImageRgb8::with_data(orbit.width(), orbit.height(), &orbit);
+        let fb = nv_flip::FlipImageRgb8::with_data(img.width(), img.height(), img);
+        let err = nv_flip::flip(fa, fb, nv_flip::DEFAULT_PIXELS_PER_DEGREE);
+        let mean = nv_flip::FlipPool::from_image(&err).mean();
+        assert!(
+            mean < 1e-3,
+            "{name} gives another picture: FLIP {mean} ({options})"
+        );
+    }
+}

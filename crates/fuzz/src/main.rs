@@ -20,7 +20,7 @@ const PER_INPUT: Duration = Duration::from_secs(10);
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let usage = "usage: toonvk-fuzz obj|style|image [--seconds N] [--seed S]";
+    let usage = "usage: toonvk-fuzz obj|model|style|image [--seconds N] [--seed S]";
     let Some(target) = args.first().cloned() else {
         eprintln!("{usage}");
         std::process::exit(2);
@@ -46,6 +46,7 @@ fn main() {
     targets::prepare(&work);
     let run: fn(&targets::Input, &std::path::Path) = match target.as_str() {
         "obj" => targets::obj,
+        "model" => targets::model,
         "style" => targets::style,
         "image" => targets::image,
         _ => {

@@ -1,4 +1,4 @@
-//! The three targets: how an input is made and what is run on it.
+//! The four targets: how an input is made and what is run on it.
 
 use std::path::Path;
 use std::sync::OnceLock;
@@ -201,6 +201,28 @@ pub fn make(target: &str, rng: &mut Rng, corpus: &[(String, Vec<u8>)]) -> Input 
             }
             vec![("toml".into(), toml), ("sets".into(), sets)]
         }
+        "model" => {
+            // A corpus file of one format (PLY, STL, glTF, GLB) mutated, sometimes spliced
+            // with another format's bytes; or a format's header with random bytes after it.
+            let (name, seed) = &corpus[rng.below(corpus.len())];
+            let ext = name.rsplit('.').next().unwrap_or("ply").to_owned();
+            let bytes = if generated {
+                let heads: &[&[u8]] = &[
+                    b"ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n",
+                    b"ply\nformat ascii 1.0\nelement vertex 2\nproperty double x\nproperty double y\nproperty double z\nelement face 1\nproperty list uint uint vertex_index\nend_header\n",
+                    b"solid x\nfacet normal 0 0 1\nouter loop\n",
+                    b"glTF\x02\0\0\0",
+                ];
+                let mut b = heads[rng.below(heads.len())].to_vec();
+                let n = rng.below(200);
+                b.extend(rng.bytes(n));
+                b
+            } else {
+                let other = &corpus[rng.below(corpus.len())].1;
+                mutate(rng, seed.clone(), other)
+            };
+            vec![(ext, bytes)]
+        }
         _ => {
             let bytes = if generated {
                 // A PNG signature and chunks with random lengths, types and data.
@@ -300,6 +322,37 @@ pub fn obj(input: &Input, work: &Path) {
         ..Default::default()
     };
     if let Ok(loaded) = mesh::obj::load(&model, &options) {
+        let m = loaded.mesh;
+        assert!(
+            m.vertices
+                .iter()
+                .all(|v| v.position.iter().chain(&v.normal).all(|x| x.is_finite())),
+            "non-finite vertex accepted"
+        );
+        assert!(
+            m.indices.iter().all(|&i| (i as usize) < m.vertices.len()),
+            "index past the vertices"
+        );
+        let _ = toonvk::gpu_mesh::surface_stream(&m);
+        let _ = toonvk::gpu_mesh::face_adjacency(&m);
+    }
+}
+
+/// `model`: a PLY, STL, glTF or GLB file through format detection and its reader, then
+/// normals, curvature and adjacency: the third-party readers must not panic or hang.
+pub fn model(input: &Input, work: &Path) {
+    let (ext, bytes) = &input.files[0];
+    let model = work.join(format!("model.{ext}"));
+    std::fs::write(&model, bytes).expect("write");
+    let options = mesh::LoadOptions {
+        limits: mesh::Limits {
+            file_bytes: 4 << 20,
+            polygon_vertices: 4096,
+            triangles: 1_000_000,
+        },
+        ..Default::default()
+    };
+    if let Ok(loaded) = mesh::load_file(&model, &options) {
         let m = loaded.mesh;
         assert!(
             m.vertices

@@ -35,6 +35,11 @@ fn obj_corpus() {
 }
 
 #[test]
+fn model_corpus() {
+    replay("model", targets::model);
+}
+
+#[test]
 fn style_corpus() {
     replay("style", targets::style);
 }

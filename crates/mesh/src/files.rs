@@ -149,6 +149,38 @@ pub fn count(n: usize, one: &str, many: &str) -> String {
     }
 }
 
+thread_local! {
+    /// Set while [`quietly`] runs `f` on this thread: its panic is an error, not a message.
+    static QUIET: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Runs `f`, turning a panic into `Err(message)` without printing it. Image decoders and
+/// the PLY, STL and glTF readers are third-party code fed untrusted files (the `png` crate panics on a palette chunk shorter
+/// than one entry, found by AFL++): a malformed texture must be an error naming the file,
+/// never a crash. The panic hook is wrapped once so that only this thread's panics inside
+/// `f` are silenced.
+pub fn quietly<T>(f: impl FnOnce() -> T) -> std::result::Result<T, String> {
+    static HOOK: std::sync::Once = std::sync::Once::new();
+    HOOK.call_once(|| {
+        let previous = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            if !QUIET.with(|q| q.get()) {
+                previous(info);
+            }
+        }));
+    });
+    QUIET.with(|q| q.set(true));
+    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(f));
+    QUIET.with(|q| q.set(false));
+    result.map_err(|payload| {
+        payload
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| payload.downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "a panic".into())
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

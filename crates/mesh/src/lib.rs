@@ -1,7 +1,11 @@
 //! `mesh`: triangle meshes for toonvk, without any Vulkan.
 //!
 //! - [`vertex`]: the interleaved 9-float vertex (position 3, normal 3, texture coordinate 3)
+//! - [`format`]: which reader a file needs (by content, then extension)
 //! - [`obj`]: Wavefront OBJ + MTL loading, with errors and warnings that name file and line
+//! - [`ply`], [`stl`], [`gltf`]: PLY, STL and glTF 2.0 / GLB, converted to OBJ's parsed form so
+//!   that every format gets the same vertices, normals and material ranges (`assemble`)
+//! - [`orient`]: the model's up axis (`--up +Z`)
 //! - [`files`]: reading only regular files under a size cap; [`Limits`]
 //! - [`material`]: what an MTL material gives the renderer
 //! - [`weld`]: grouping vertices that share a position (UV seams, hard edges)
@@ -10,22 +14,30 @@
 //! - [`bounds`]: axis-aligned bounds and the bounding sphere the camera frames
 //! - [`shapes`]: generated models (`builtin:NAME[:TRIANGLES]`)
 
+mod assemble;
 pub mod bounds;
 pub mod curvature;
 pub mod error;
 pub mod files;
+pub mod format;
+pub mod gltf;
 pub mod hash;
 pub mod material;
 pub mod normals;
 pub mod obj;
+pub mod orient;
+pub mod ply;
 pub mod shapes;
+pub mod stl;
 pub mod vertex;
 pub mod weld;
 
 pub use bounds::Bounds;
 pub use error::MeshError;
 pub use files::Limits;
+pub use format::Format;
 pub use material::Material;
+pub use orient::Up;
 pub use vertex::Vertex;
 
 /// A run of indices drawn with one material.
@@ -90,19 +102,34 @@ impl Mesh {
         Self::load_with(source, &LoadOptions::default())
     }
 
-    /// Loads `source`: a path to an OBJ file, or `builtin:NAME[:TRIANGLES]`. Warnings about
-    /// the files (bad MTL lines, dropped faces, missing textures) go to the log.
+    /// Loads `source`: a model file (OBJ, PLY, STL, glTF, GLB; [`format::detect`]), or
+    /// `builtin:NAME[:TRIANGLES]`, turned so that `options.up` is +Y. Warnings about the
+    /// files (bad MTL lines, dropped faces, missing textures) go to the log.
     pub fn load_with(source: &str, options: &LoadOptions) -> Result<Self, MeshError> {
-        match source.strip_prefix("builtin:") {
-            Some(spec) => shapes::builtin(spec),
+        let mut mesh = match source.strip_prefix("builtin:") {
+            Some(spec) => shapes::builtin(spec)?,
             None => {
-                let loaded = obj::load(std::path::Path::new(source), options)?;
+                let loaded = load_file(std::path::Path::new(source), options)?;
                 for w in &loaded.warnings {
                     log::warn!("{w}");
                 }
-                Ok(loaded.mesh)
+                loaded.mesh
             }
-        }
+        };
+        mesh.reorient(options.up);
+        Ok(mesh)
+    }
+}
+
+/// Reads a model file in whichever format its content (then extension) says, with the
+/// warnings about it. Not turned by [`LoadOptions::up`] ([`Mesh::load_with`] does that).
+pub fn load_file(path: &std::path::Path, options: &LoadOptions) -> Result<obj::Loaded, MeshError> {
+    let bytes = files::read_file(path, "model", options.limits.file_bytes)?;
+    match format::detect(path, &bytes)? {
+        Format::Obj => obj::load_bytes(path, bytes, options),
+        Format::Ply => ply::load(path, &bytes, options),
+        Format::Stl => stl::load(path, &bytes, options),
+        Format::Gltf | Format::Glb => gltf::load(path, &bytes, options),
     }
 }
 
@@ -114,6 +141,8 @@ pub struct LoadOptions {
     /// Where the file has neither normals nor smoothing groups: faces meeting at more than
     /// this angle (degrees) get separate normals (a hard edge); 180 smooths everything.
     pub crease_degrees: f32,
+    /// The model's up axis, turned to +Y.
+    pub up: Up,
 }
 
 /// Default [`LoadOptions::crease_degrees`].
@@ -124,6 +153,7 @@ impl Default for LoadOptions {
         Self {
             limits: Limits::default(),
             crease_degrees: DEFAULT_CREASE_DEGREES,
+            up: Up::PosY,
         }
     }
 }

@@ -1,6 +1,7 @@
 //! What an MTL material gives the renderer.
 
 use std::path::PathBuf;
+use std::sync::Arc;
 
 /// Diffuse colour used where a model has no material (or its MTL is missing).
 pub const FALLBACK_DIFFUSE: [f32; 3] = [0.8, 0.8, 0.8];
@@ -17,7 +18,11 @@ pub struct Material {
     /// `Ns`.
     pub shininess: Option<f32>,
     /// `map_Kd`, resolved against the MTL's folder; `None` if absent or missing on disk.
+    /// For a texture inside the model file (glTF, GLB) a name for messages
+    /// (`model.glb#image0`), with the bytes in `texture_bytes`.
     pub diffuse_texture: Option<PathBuf>,
+    /// The encoded image (PNG, JPEG) when it is stored inside the model file.
+    pub texture_bytes: Option<Arc<[u8]>>,
 }
 
 impl Material {
@@ -29,6 +34,19 @@ impl Material {
             specular: None,
             shininess: None,
             diffuse_texture: None,
+            texture_bytes: None,
+        }
+    }
+
+    /// The material of faces that have none: the fallback colour.
+    pub fn none() -> Self {
+        Self {
+            name: "(no material)".to_owned(),
+            diffuse: None,
+            specular: None,
+            shininess: None,
+            diffuse_texture: None,
+            texture_bytes: None,
         }
     }
 

@@ -29,6 +29,10 @@ pub const KEYMAP: &[(&str, &str)] = &[
     ("L", "directional / point light"),
     ("Tab", "next built-in style"),
     ("S", "save a screenshot (PNG of the swapchain image)"),
+    (
+        "K",
+        "save the camera (--save-camera file) and print it as render options",
+    ),
     ("H or ?", "print this key map"),
     ("Esc / Q", "quit"),
 ];
@@ -190,6 +194,8 @@ pub enum Action {
     NextStyle,
     /// Screenshot.
     Screenshot,
+    /// Save the camera to a file and print it as options.
+    SaveCamera,
     /// Key map.
     Help,
 }
@@ -234,6 +240,7 @@ pub fn action(key: &Key) -> Option<Action> {
             "g" => Action::Suggestive,
             "l" => Action::LightKind,
             "s" => Action::Screenshot,
+            "k" => Action::SaveCamera,
             "h" | "?" => Action::Help,
             _ => return None,
         },

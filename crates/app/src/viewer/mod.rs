@@ -47,6 +47,8 @@ struct App {
     validate: bool,
     live: Option<Live>,
     mesh_source: mesh::Mesh,
+    /// The model's up axis (`--up`), for reloads and saved cameras.
+    up: mesh::Up,
     style: Style,
     style_file: Option<(PathBuf, Option<SystemTime>)>,
     style_index: usize,
@@ -85,8 +87,10 @@ pub fn run(args: ViewArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
         toonvk::output::check(shot, &["png"]).context("--screenshot")?;
     }
     let style = crate::render_cmd::build_style(&args.scene)?;
-    let camera = crate::render_cmd::build_camera(&args.scene)?;
-    let mesh_source = mesh::Mesh::load_with(&args.model, &args.scene.load_options(&style))?;
+    let plan = args.scene.view.plan()?;
+    let mesh_source =
+        mesh::Mesh::load_with(&args.model, &args.scene.load_options(&style, plan.up))?;
+    let camera = plan.camera(&mesh_source.bounds)?;
     let style_file = {
         let p = PathBuf::from(&args.scene.style);
         p.is_file().then(|| {
@@ -112,6 +116,7 @@ pub fn run(args: ViewArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
         validate,
         live: None,
         mesh_source,
+        up: plan.up,
         style,
         style_file,
         orbit: Orbit::new(camera),
@@ -213,7 +218,7 @@ impl App {
 
     fn load_model(&mut self, path: PathBuf) {
         let Some(live) = &mut self.live else { return };
-        let options = self.args.scene.load_options(&self.style);
+        let options = self.args.scene.load_options(&self.style, self.up);
         let result = mesh::Mesh::load_with(&path.to_string_lossy(), &options)
             .map_err(anyhow::Error::from)
             .and_then(|m| {
@@ -341,9 +346,32 @@ impl App {
                     .unwrap_or(0);
                 self.screenshot_next = Some(PathBuf::from(format!("toonvk-{stamp}.png")));
             }
+            Action::SaveCamera => self.save_camera(),
             Action::Help => controls::print_keymap(),
         }
         self.update_title();
+    }
+
+    /// Writes the camera as a file `render --camera-file` reads, and prints it as options.
+    fn save_camera(&mut self) {
+        let Some(live) = &self.live else { return };
+        let size = live.window.inner_size();
+        let aspect = size.width.max(1) as f32 / size.height.max(1) as f32;
+        let file =
+            toonvk::CameraFile::from_camera(&self.orbit.camera, &live.mesh.bounds, aspect, self.up);
+        let path = self.args.save_camera.clone();
+        match toonvk::output::write_atomic(&path, file.to_toml().as_bytes()) {
+            Ok(()) => println!(
+                "camera saved to {}: toonvk render {} --camera-file {} --size {}x{}\n  or: {}",
+                path.display(),
+                self.mesh_source.name,
+                path.display(),
+                size.width,
+                size.height,
+                file.command_line()
+            ),
+            Err(e) => self.set_status(format!("error: {e}")),
+        }
     }
 
     fn redraw(&mut self, event_loop: &ActiveEventLoop) -> Result<()> {

@@ -17,15 +17,11 @@ pub mod text;
 
 use std::path::Path;
 
-use glam::Vec3;
-
+use crate::assemble::build;
 use crate::error::MeshError;
 use crate::files::{outside, read_file};
-use crate::hash::FastMap;
 use crate::material::Material;
-use crate::normals::{corner_normals, Smoothing};
-use crate::vertex::Vertex;
-use crate::{Bounds, LoadOptions, MaterialRange, Mesh};
+use crate::{LoadOptions, Mesh};
 use parse::NONE;
 
 /// A loaded model and the warnings about its files (each "file:line: what").
@@ -39,6 +35,12 @@ pub struct Loaded {
 /// Loads an OBJ file and its materials.
 pub fn load(path: &Path, options: &LoadOptions) -> Result<Loaded, MeshError> {
     let bytes = read_file(path, "model", options.limits.file_bytes)?;
+    load_bytes(path, bytes, options)
+}
+
+/// Loads OBJ text already read from `path` (its material libraries are read from `path`'s
+/// folder).
+pub fn load_bytes(path: &Path, bytes: Vec<u8>, options: &LoadOptions) -> Result<Loaded, MeshError> {
     let data = parse::parse(&bytes, &options.limits).map_err(|(line, what)| MeshError::Parse {
         path: path.to_owned(),
         line,
@@ -128,18 +130,7 @@ pub fn load(path: &Path, options: &LoadOptions) -> Result<Loaded, MeshError> {
         })
         .collect();
     if tri_material.contains(&fallback) {
-        materials.push(Material {
-            name: "(no material)".into(),
-            diffuse: None,
-            specular: None,
-            shininess: None,
-            diffuse_texture: None,
-        });
-    }
-    if data.corners.is_empty() {
-        return Err(MeshError::Empty {
-            path: path.to_owned(),
-        });
+        materials.push(Material::none());
     }
     let mesh = build(path, &data, &tri_material, materials, options)?;
     Ok(Loaded { mesh, warnings })
@@ -151,117 +142,6 @@ fn at(file: &Path, warning: &str) -> String {
         Some(rest) => format!("{}:{rest}", file.display()),
         None => format!("{}: {warning}", file.display()),
     }
-}
-
-/// Triangles grouped by material, vertices made single-index, normals filled in.
-fn build(
-    path: &Path,
-    data: &parse::ObjData,
-    tri_material: &[usize],
-    materials: Vec<Material>,
-    options: &LoadOptions,
-) -> Result<Mesh, MeshError> {
-    let triangles = tri_material.len();
-    // Stable order by material: one index range per material.
-    let mut order: Vec<u32> = (0..triangles as u32).collect();
-    order.sort_by_key(|&t| tri_material[t as usize]);
-
-    // Where normals must be computed, how faces share them: by smoothing group when the
-    // file uses groups (group 0 is flat: each polygon alone), else by the crease angle.
-    let smoothing = if data.groups_used {
-        Smoothing::Groups
-    } else {
-        Smoothing::Crease(options.crease_degrees)
-    };
-    let key_of = |t: usize| -> u64 {
-        match smoothing {
-            Smoothing::Groups if data.tri_group[t] == 0 => (1 << 32) | data.tri_polygon[t] as u64,
-            Smoothing::Groups => data.tri_group[t] as u64,
-            Smoothing::Crease(_) => 0,
-        }
-    };
-    let mut vertices: Vec<Vertex> = Vec::new();
-    let mut missing: Vec<bool> = Vec::new();
-    let mut indices: Vec<u32> = Vec::with_capacity(3 * triangles);
-    let mut face_group: Vec<u64> = Vec::with_capacity(triangles);
-    let mut seen: FastMap<(parse::Corner, u64), u32> = FastMap::default();
-    for &t in &order {
-        let t = t as usize;
-        let key = key_of(t);
-        face_group.push(key);
-        for c in &data.corners[3 * t..3 * t + 3] {
-            // Corners with a file normal do not depend on the smoothing group.
-            let k = if c.vn == NONE { key } else { 0 };
-            let next = vertices.len() as u32;
-            let i = *seen.entry((*c, k)).or_insert_with(|| {
-                let normal = if c.vn == NONE {
-                    [0.0; 3]
-                } else {
-                    data.normals[c.vn as usize]
-                };
-                let uv = if c.vt == NONE {
-                    [0.0; 2]
-                } else {
-                    data.texcoords[c.vt as usize]
-                };
-                vertices.push(Vertex {
-                    position: data.positions[c.v as usize],
-                    normal,
-                    uvw: [uv[0], uv[1], 0.0],
-                });
-                missing.push(normal.iter().all(|&x| x == 0.0));
-                next
-            });
-            indices.push(i);
-        }
-    }
-    drop(seen);
-
-    // Nothing to draw if every triangle has zero area.
-    let area = |t: &[u32]| {
-        let p = t
-            .iter()
-            .map(|&i| Vec3::from(vertices[i as usize].position))
-            .collect::<Vec<_>>();
-        (p[1] - p[0]).cross(p[2] - p[0]).length_squared()
-    };
-    if !indices.chunks_exact(3).any(|t| area(t) > 0.0) {
-        return Err(MeshError::Degenerate {
-            path: path.to_owned(),
-            faces: triangles,
-        });
-    }
-
-    let (mut vertices, indices) =
-        corner_normals(vertices, indices, &missing, &face_group, smoothing);
-    for v in &mut vertices {
-        v.normal = Vec3::from(v.normal).normalize_or(Vec3::Z).into();
-    }
-
-    let mut ranges = Vec::new();
-    let mut first = 0;
-    for k in 0..=triangles {
-        let boundary = k == triangles
-            || (k > 0 && tri_material[order[k] as usize] != tri_material[order[k - 1] as usize]);
-        if boundary && k > first {
-            ranges.push(MaterialRange {
-                material: tri_material[order[first] as usize],
-                first: 3 * first as u32,
-                count: 3 * (k - first) as u32,
-            });
-            first = k;
-        }
-    }
-    // Bounds over the vertices faces use (files can carry unused vertices).
-    let bounds = Bounds::of(indices.iter().map(|&i| vertices[i as usize].position));
-    Ok(Mesh {
-        name: path.display().to_string(),
-        vertices,
-        indices,
-        materials,
-        ranges,
-        bounds,
-    })
 }
 
 fn convert_material(
@@ -302,5 +182,6 @@ fn convert_material(
         specular: m.specular,
         shininess: m.shininess,
         diffuse_texture,
+        texture_bytes: None,
     }
 }

@@ -1,0 +1,80 @@
+//! What the binary's tests share: running `toonvk` on lavapipe with validation on, temporary
+//! folders, and image comparison with FLIP.
+
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// Runs `toonvk ARGS` in `dir` with the validation layer on (a message exits 3) on lavapipe.
+pub fn toonvk(dir: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_toonvk"))
+        .args(args)
+        .current_dir(dir)
+        .env("TOONVK_VALIDATE", "1")
+        .env("TOONVK_DEVICE", "driver:lavapipe")
+        .env("MESA_VK_IGNORE_CONFORMANCE_WARNING", "1")
+        .env_remove("RUST_LOG")
+        .output()
+        .expect("run toonvk")
+}
+
+/// Like [`toonvk`], and the run must succeed.
+pub fn ok(dir: &Path, args: &[&str]) -> Output {
+    let o = toonvk(dir, args);
+    assert!(o.status.success(), "toonvk {args:?} failed: {}", stderr(&o));
+    o
+}
+
+/// A fresh folder for one test.
+pub fn temp_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("toonvk-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Standard error as text.
+pub fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// An image file decoded as RGBA8.
+pub fn rgba(path: &Path) -> image::RgbaImage {
+    image::open(path)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+        .to_rgba8()
+}
+
+/// Mean FLIP error between two images of the same size (0 identical, 1 opposite).
+pub fn flip_mean(a: &image::RgbaImage, b: &image::RgbaImage) -> f32 {
+    assert_eq!(a.dimensions(), b.dimensions(), "images differ in size");
+    let rgb = |i: &image::RgbaImage| image::DynamicImage::ImageRgba8(i.clone()).to_rgb8();
+    let (w, h) = a.dimensions();
+    let fa = nv_flip::FlipImageRgb8::with_data(w, h, &rgb(a));
+    let fb = nv_flip::FlipImageRgb8::with_data(w, h, &rgb(b));
+    let err = nv_flip::flip(fa, fb, nv_flip::DEFAULT_PIXELS_PER_DEGREE);
+    nv_flip::FlipPool::from_image(&err).mean()
+}
+
+/// Asserts FLIP(`reference`, `test`) ≤ `limit`; on failure writes both and their
+/// difference beside `test` and names them.
+pub fn assert_similar(reference: &Path, test: &Path, limit: f32) {
+    let (a, b) = (rgba(reference), rgba(test));
+    let mean = flip_mean(&a, &b);
+    if mean > limit {
+        let diff = image::RgbaImage::from_fn(a.width(), a.height(), |x, y| {
+            let (p, q) = (a.get_pixel(x, y).0, b.get_pixel(x, y).0);
+            let d = |k: usize| (p[k] as i32 - q[k] as i32).unsigned_abs() as u8;
+            image::Rgba([d(0), d(1), d(2), 255])
+        });
+        let diff_path = test.with_extension("diff.png");
+        diff.save(&diff_path).unwrap();
+        panic!(
+            "{} differs from {}: FLIP mean {mean:.4} > {limit} (difference: {})",
+            test.display(),
+            reference.display(),
+            diff_path.display()
+        );
+    }
+}

@@ -1,0 +1,215 @@
+//! What `render` writes: transparent PNG (alpha 0 exactly where nothing is drawn), PNG on
+//! standard output, JPEG, turntables as numbered files and as one animated GIF, and several
+//! models in one run.
+
+mod common;
+
+use std::process::Command;
+
+use common::{ok, rgba, temp_dir};
+
+#[test]
+fn transparent_png_is_clear_exactly_outside_the_drawing() {
+    let dir = temp_dir("transparent");
+    // Contours on, so that lines away from the silhouette count too. A background colour
+    // no pixel of the model has marks, in the opaque picture, where nothing is drawn.
+    let common = [
+        "render",
+        "builtin:blob:6000",
+        "--size",
+        "240x180",
+        "--lines",
+        "contours,suggestive",
+        "--line-method",
+        "segments",
+        "--msaa",
+        "4",
+        // Coloured ink: premultiplied black would look right even without un-premultiplying.
+        "--set",
+        "outline.color=[0.9, 0.1, 0.6, 1.0]",
+        "--set",
+        "lines.color=[0.1, 0.3, 0.9]",
+    ];
+    let mut opaque = common.to_vec();
+    opaque.extend(["--background", "#00ff00", "-o", "opaque.png"]);
+    ok(&dir, &opaque);
+    let mut clear = common.to_vec();
+    clear.extend([
+        "--background",
+        "#00ff00",
+        "--transparent",
+        "-o",
+        "clear.png",
+    ]);
+    ok(&dir, &clear);
+    let (o, t) = (rgba(&dir.join("opaque.png")), rgba(&dir.join("clear.png")));
+    let (mut empty, mut covered) = (0, 0);
+    for (p, q) in o.pixels().zip(t.pixels()) {
+        if p.0 == [0, 255, 0, 255] {
+            assert_eq!(q.0[3], 0, "alpha must be 0 where nothing is drawn");
+            empty += 1;
+        } else {
+            assert!(
+                q.0[3] > 0,
+                "alpha must be above 0 where the model or a line is"
+            );
+            covered += 1;
+            if q.0[3] == 255 {
+                // Within rounding: alpha 254.6 stores as 255 and shows a trace of green.
+                let close = (0..3).all(|k| p.0[k].abs_diff(q.0[k]) <= 2);
+                assert!(close, "fully covered pixels keep their colour: {p:?} {q:?}");
+            }
+        }
+    }
+    assert!(
+        empty > 1000 && covered > 1000,
+        "{empty} empty, {covered} covered"
+    );
+    // Edges are partly covered (4 samples), not cut out, and their colour is straight
+    // alpha: composited over the green background (in linear light) they give the opaque
+    // picture's pixel.
+    let lin = |c: u8| {
+        let c = c as f32 / 255.0;
+        if c <= 0.04045 {
+            c / 12.92
+        } else {
+            ((c + 0.055) / 1.055).powf(2.4)
+        }
+    };
+    let enc = |c: f32| {
+        let c = if c <= 0.0031308 {
+            c * 12.92
+        } else {
+            1.055 * c.powf(1.0 / 2.4) - 0.055
+        };
+        (c * 255.0).round() as i32
+    };
+    let mut partial = 0;
+    for (p, q) in o.pixels().zip(t.pixels()) {
+        let a = q.0[3] as f32 / 255.0;
+        if q.0[3] == 0 || q.0[3] == 255 {
+            continue;
+        }
+        partial += 1;
+        let green = [0.0, 1.0, 0.0];
+        for (k, g) in green.iter().enumerate() {
+            let over = enc(lin(q.0[k]) * a + g * (1.0 - a));
+            assert!(
+                (over - p.0[k] as i32).abs() <= 4,
+                "an edge pixel over the background: {q:?} over green is not {p:?}"
+            );
+        }
+    }
+    assert!(partial > 100, "{partial} partly covered pixels");
+    println!("{empty} clear, {covered} covered ({partial} partly)");
+}
+
+#[test]
+fn stdout_jpeg_and_several_models() {
+    let dir = temp_dir("outputs");
+    ok(&dir, &["render", "--size", "160x120", "-o", "file.png"]);
+    let o = Command::new(env!("CARGO_BIN_EXE_toonvk"))
+        .args(["render", "--size", "160x120", "-o", "-"])
+        .current_dir(&dir)
+        .env("TOONVK_VALIDATE", "1")
+        .env("TOONVK_DEVICE", "driver:lavapipe")
+        .env("MESA_VK_IGNORE_CONFORMANCE_WARNING", "1")
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", common::stderr(&o));
+    let from_stdout = image::load_from_memory(&o.stdout).expect("stdout is a PNG");
+    assert_eq!(from_stdout.to_rgba8(), rgba(&dir.join("file.png")));
+    assert!(common::stderr(&o).contains("wrote standard output"));
+
+    ok(&dir, &["render", "--size", "160x120", "-o", "file.jpg"]);
+    let jpeg = rgba(&dir.join("file.jpg"));
+    assert_eq!(jpeg.dimensions(), (160, 120));
+    let mean = common::flip_mean(&jpeg, &rgba(&dir.join("file.png")));
+    assert!(mean < 0.05, "the JPEG is the picture: FLIP {mean}");
+
+    std::fs::create_dir_all(dir.join("out")).unwrap();
+    let o = ok(
+        &dir,
+        &[
+            "render",
+            "builtin:torus:2000",
+            "builtin:cube",
+            "--size",
+            "64x48",
+            "-o",
+            "out/{name}.png",
+        ],
+    );
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        text.contains("out/torus.png") && text.contains("out/cube.png"),
+        "{text}"
+    );
+    assert_ne!(
+        rgba(&dir.join("out/torus.png")),
+        rgba(&dir.join("out/cube.png"))
+    );
+}
+
+#[test]
+fn a_turntable_turns_once_around() {
+    let dir = temp_dir("turntable");
+    let model = "builtin:blob:4000";
+    ok(
+        &dir,
+        &["render", model, "--size", "120x90", "-o", "plain.png"],
+    );
+    ok(
+        &dir,
+        &[
+            "render",
+            model,
+            "--size",
+            "120x90",
+            "--turntable",
+            "12",
+            "-o",
+            "turn-{frame}.png",
+        ],
+    );
+    let frames: Vec<image::RgbaImage> = (0..12)
+        .map(|i| rgba(&dir.join(format!("turn-{i:02}.png"))))
+        .collect();
+    assert_eq!(
+        frames[0],
+        rgba(&dir.join("plain.png")),
+        "frame 0 is the plain render"
+    );
+    for i in 0..12 {
+        for j in i + 1..12 {
+            assert_ne!(frames[i], frames[j], "frames {i} and {j} are the same");
+        }
+    }
+    assert!(!dir.join("turn-12.png").exists());
+
+    // The same turntable as one animated GIF.
+    ok(
+        &dir,
+        &[
+            "render",
+            model,
+            "--size",
+            "120x90",
+            "--turntable",
+            "12",
+            "-o",
+            "turn.gif",
+        ],
+    );
+    use image::AnimationDecoder;
+    let file = std::io::BufReader::new(std::fs::File::open(dir.join("turn.gif")).unwrap());
+    let gif: Vec<image::Frame> = image::codecs::gif::GifDecoder::new(file)
+        .unwrap()
+        .into_frames()
+        .collect_frames()
+        .unwrap();
+    assert_eq!(gif.len(), 12);
+    // GIF has 256 colours a frame: close to the PNG frame, not equal.
+    let mean = common::flip_mean(gif[0].buffer(), &frames[0]);
+    assert!(mean < 0.05, "GIF frame 0 is the first frame: FLIP {mean}");
+}
