@@ -6,6 +6,7 @@
 //! `--set key=value`.
 
 mod builtin;
+pub mod color;
 mod overrides;
 
 use std::path::PathBuf;
@@ -77,6 +78,7 @@ pub struct Shading {
     /// `smooth` | `flat` (default `smooth`).
     pub interpolation: Interpolation,
     /// Base colour for `unlit` and for models without material colours; `None` uses Kd.
+    #[serde(deserialize_with = "color::opt_rgb")]
     pub base_color: Option<[f32; 3]>,
     /// Where a model file has neither normals nor smoothing groups, faces meeting at more
     /// than this angle (degrees) get a hard edge; 180 smooths everything (default 60).
@@ -89,8 +91,10 @@ pub struct Shading {
 #[serde(deny_unknown_fields, default)]
 pub struct Lighting {
     /// Ambient light, linear RGB (default 0.2 grey).
+    #[serde(deserialize_with = "color::rgb")]
     pub ambient: [f32; 3],
     /// Specular light colour (default 0.15 grey).
+    #[serde(deserialize_with = "color::rgb")]
     pub specular: [f32; 3],
     /// Blinn-Phong exponent (default 0.5, the report's).
     pub shininess: f32,
@@ -136,6 +140,7 @@ pub struct Rim {
     /// On (default false).
     pub enabled: bool,
     /// Colour added, linear RGB (default white).
+    #[serde(deserialize_with = "color::rgb")]
     pub color: [f32; 3],
     /// `pow(saturate(1 − n·v + lift), power)`: power (default 4).
     pub power: f32,
@@ -168,6 +173,7 @@ pub struct RampStop {
     /// Position on the ramp, 0..1.
     pub at: f32,
     /// Colour there, linear RGB.
+    #[serde(deserialize_with = "color::rgb")]
     pub color: [f32; 3],
 }
 
@@ -192,6 +198,7 @@ pub struct Tf2 {
 #[serde(deny_unknown_fields, default)]
 pub struct Mtoon {
     /// Shade colour, multiplied by the base colour (default (0.55, 0.4, 0.55)).
+    #[serde(deserialize_with = "color::rgb")]
     pub shade_color: [f32; 3],
     /// Shift of the shade boundary, −1..1 (default 0).
     pub shift: f32,
@@ -214,6 +221,7 @@ pub struct TextureStyle {
     /// Colours extracted for `kmeans` and `median-cut`, 2..16 (default 6).
     pub palette_size: u32,
     /// Colours for `list` (sRGB 0..1), 1..16.
+    #[serde(deserialize_with = "color::rgb_list")]
     pub colors: Vec<[f32; 3]>,
 }
 
@@ -231,6 +239,7 @@ pub struct Outline {
     /// Line width in pixels (default 5).
     pub width: f32,
     /// Colour, linear RGBA (default black).
+    #[serde(deserialize_with = "color::rgba")]
     pub color: [f32; 4],
     /// Depth bias constant factor (default 8; with the slope factor this removes the
     /// report's interior z-fighting lines, see `tests/outlines.rs`).
@@ -286,6 +295,7 @@ pub struct Lines {
     /// Line width in pixels (default 2.5, rtsc's).
     pub width: f32,
     /// Colour, linear RGB (default black).
+    #[serde(deserialize_with = "color::rgb")]
     pub color: [f32; 3],
     /// Suggestive-contour threshold on fs²·D_w κ_r·tanθ (default 0.01, rtsc's).
     pub threshold: f32,
@@ -298,6 +308,7 @@ pub struct Lines {
     /// Draw hidden lines faintly, through the surface (default false).
     pub hidden: bool,
     /// Colour of hidden lines (default light grey).
+    #[serde(deserialize_with = "color::rgb")]
     pub hidden_color: [f32; 3],
 }
 
@@ -360,6 +371,7 @@ pub struct Style {
     /// Which passes run.
     pub passes: Passes,
     /// Background colour, linear RGB (default white).
+    #[serde(deserialize_with = "color::rgb")]
     pub background: [f32; 3],
     /// Clear the background to alpha 0 (`--transparent`): outside the model and its lines
     /// the picture is transparent, edges keep their coverage as alpha (default false).

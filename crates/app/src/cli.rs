@@ -472,17 +472,11 @@ fn parse_bytes(s: &str) -> Result<u64, String> {
 /// An sRGB colour (`#rrggbb` or `R,G,B` from 0 to 1), returned linear (what the
 /// renderer computes in).
 fn parse_rgb(s: &str) -> Result<[f32; 3], String> {
-    let srgb: [f32; 3] = if let Some(hex) = s.trim().strip_prefix('#') {
-        let byte = |i: usize| {
-            hex.get(i..i + 2)
-                .and_then(|h| u8::from_str_radix(h, 16).ok())
-                .map(|b| b as f32 / 255.0)
-        };
-        match (hex.len(), byte(0), byte(2), byte(4)) {
-            (6, Some(r), Some(g), Some(b)) => [r, g, b],
-            _ => return Err(format!("'{s}': expected #rrggbb, e.g. #ff8800")),
-        }
-    } else {
+    if s.trim().starts_with('#') {
+        let [r, g, b, _] = toonvk::style::color::parse_hex(s)?;
+        return Ok([r, g, b]);
+    }
+    let srgb: [f32; 3] = {
         let v: Vec<f32> = s
             .split(',')
             .map(|c| {

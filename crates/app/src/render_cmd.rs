@@ -18,8 +18,9 @@ pub fn build_style(args: &SceneArgs) -> Result<Style> {
         mesh::files::set_file_limit(n);
     }
     let mut style = load_style(&args.style).map_err(anyhow::Error::msg)?;
+    // A wrong `--set` is a usage error (exit 2), as the parser's own are.
     for s in &args.set {
-        style = apply_set(&style, s).map_err(anyhow::Error::msg)?;
+        style = apply_set(&style, s).map_err(crate::usage::Usage)?;
     }
     if let Some(b) = args.bands {
         style.bands.count = b;
@@ -32,7 +33,7 @@ pub fn build_style(args: &SceneArgs) -> Result<Style> {
     }
     // The line and outline flags are shorthands for style keys: same parsing, same errors.
     let set = |style: &Style, key: &str, value: &str| {
-        apply_set(style, &format!("{key}=\"{value}\"")).map_err(anyhow::Error::msg)
+        apply_set(style, &format!("{key}=\"{value}\"")).map_err(crate::usage::Usage)
     };
     if let Some(m) = &args.outline_method {
         style = set(&style, "outline.method", m)?;

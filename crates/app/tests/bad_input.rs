@@ -578,6 +578,31 @@ fn cases() -> Vec<Case> {
             1,
             &["model.xyz", "unknown model format (extension .xyz)", "PLY (.ply)"],
         ),
+        case(
+            "set wrong type",
+            obj(TRIANGLE_FACE),
+            render(&["--set", "bands.count=lots"]),
+            2,
+            &["--set bands.count=lots"],
+        ),
+        case(
+            "set bad colour string",
+            obj(TRIANGLE_FACE),
+            render(&["--set", "outline.color=#12345"]),
+            2,
+            &["--set outline.color=#12345", "#rrggbb"],
+        ),
+        case(
+            "style file bad colour string",
+            {
+                let mut f = obj(TRIANGLE_FACE);
+                f.push(("s.toml", Content::Text("background = \"#e6e6fg\"\n")));
+                f
+            },
+            render(&["--style", "s.toml"]),
+            1,
+            &["s.toml", "#rrggbb"],
+        ),
         // Output and camera combinations the parser cannot see: usage errors, exit 2.
         case(
             "two models, one output",

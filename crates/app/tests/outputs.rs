@@ -213,3 +213,46 @@ fn a_turntable_turns_once_around() {
     let mean = common::flip_mean(gif[0].buffer(), &frames[0]);
     assert!(mean < 0.05, "GIF frame 0 is the first frame: FLIP {mean}");
 }
+
+#[test]
+fn colours_in_srgb_hex_in_style_files_and_sets() {
+    let dir = temp_dir("hex-colours");
+    std::fs::write(dir.join("s.toml"), "background = \"#e6e6ff\"\n").unwrap();
+    ok(
+        &dir,
+        &[
+            "render", "--style", "s.toml", "--size", "64x48", "-o", "file.png",
+        ],
+    );
+    ok(
+        &dir,
+        &[
+            "render",
+            "--set",
+            "background=#e6e6ff",
+            "--size",
+            "64x48",
+            "-o",
+            "set.png",
+        ],
+    );
+    ok(
+        &dir,
+        &[
+            "render",
+            "--background",
+            "#e6e6ff",
+            "--size",
+            "64x48",
+            "-o",
+            "flag.png",
+        ],
+    );
+    for f in ["file.png", "set.png", "flag.png"] {
+        assert_eq!(
+            rgba(&dir.join(f)).get_pixel(0, 0).0,
+            [230, 230, 255, 255],
+            "{f}"
+        );
+    }
+}
