@@ -182,6 +182,10 @@ void main() {
         float s = clamp((mean_ndotl(n) + frame.mtoon.x - lo) / max(hi - lo, 1e-4), 0.0, 1.0);
         s = band_scalar(s);
         color = mix(base * frame.mtoon_shade.rgb, base, s);
+    } else if (SHADING_MODEL == MODEL_NORMALS) {
+        // Debugging: the view-space normal as the byte values of a normal map (the target
+        // encodes to sRGB, so the value written is decoded first).
+        color = srgb_to_linear(n * 0.5 + 0.5);
     } else {
         color = base;
     }

@@ -8,6 +8,7 @@
 #define MODEL_TF2 2
 #define MODEL_MTOON 3
 #define MODEL_UNLIT 4
+#define MODEL_NORMALS 5
 
 #define BANDS_OFF 0
 #define BANDS_EVEN 1

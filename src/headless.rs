@@ -220,7 +220,15 @@ impl Headless {
         scene: &Scene<'_>,
         timer: Option<crate::renderer::Timing<'_>>,
     ) -> Result<std::time::Duration> {
-        self.draw_plan(scene, timer, false)
+        self.draw_plan(scene, timer, false, None)
+    }
+
+    /// Draws `scene` once and returns the commands recorded, pass by pass (what
+    /// `toonvk explain` reads the recorded dynamic state from).
+    pub fn trace(&mut self, scene: &Scene<'_>) -> Result<Vec<vk_core::record::Traced>> {
+        let mut trace = Vec::new();
+        self.draw_plan(scene, None, false, Some(&mut trace))?;
+        Ok(trace)
     }
 
     /// Draws the benchmark floor of `scene` (one depth-only draw of its mesh) and waits.
@@ -229,7 +237,7 @@ impl Headless {
         scene: &Scene<'_>,
         timer: Option<crate::renderer::Timing<'_>>,
     ) -> Result<std::time::Duration> {
-        self.draw_plan(scene, timer, true)
+        self.draw_plan(scene, timer, true, None)
     }
 
     fn draw_plan(
@@ -237,6 +245,7 @@ impl Headless {
         scene: &Scene<'_>,
         timer: Option<crate::renderer::Timing<'_>>,
         floor: bool,
+        mut trace: Option<&mut Vec<vk_core::record::Traced>>,
     ) -> Result<std::time::Duration> {
         let mut cpu = std::time::Duration::ZERO;
         // The buffer grows to the most any view can need, so a second draw always fits.
@@ -247,7 +256,13 @@ impl Headless {
             } else {
                 self.renderer.prepare(0, scene, self.extent)?
             };
-            let rec = Recorder::new(&self.device, self.cmd);
+            // SAFETY: `self.cmd` comes from `self._pool` of this device, the previous
+            // submission was waited for, and everything recorded lives in `self` or
+            // `scene`, which outlive `submit_and_wait` below.
+            let mut rec = unsafe { Recorder::new(&self.device, self.cmd) };
+            if trace.is_some() {
+                rec = rec.traced();
+            }
             rec.begin()?;
             if let Some(t) = timer {
                 t.queries.reset(self.cmd);
@@ -255,6 +270,9 @@ impl Headless {
             self.renderer
                 .record(&rec, &plan, &self.target.views(), scene, timer);
             cpu = start.elapsed();
+            if let Some(t) = trace.as_deref_mut() {
+                *t = rec.take_trace();
+            }
             submit_and_wait(&self.device, self.cmd)?;
             if !self.renderer.frame_incomplete(0) {
                 break;

@@ -14,6 +14,7 @@
 
 pub mod camera;
 pub mod camera_file;
+pub mod explain;
 pub mod frame;
 pub mod gpu;
 pub mod gpu_mesh;

@@ -150,6 +150,13 @@ impl Renderer {
         self.model.pipelines().map(|(v, _)| *v).collect()
     }
 
+    /// The compute pipelines (line extraction) built so far.
+    pub fn compute_descs(&self) -> Vec<&vk_core::compute::ComputePipeline> {
+        let mut out: Vec<_> = self.lines.compute().collect();
+        out.sort_by(|a, b| a.name().cmp(b.name()));
+        out
+    }
+
     /// How many compute pipelines (line extraction) were built.
     pub fn compute_pipelines(&self) -> usize {
         self.lines.compute_pipelines()
@@ -291,6 +298,7 @@ impl Renderer {
         let mesh = scene.mesh;
         mark(0, false);
         if let Some(lines) = &plan.lines {
+            rec.section("lines extraction");
             self.lines
                 .extract(rec, lines, plan.slot, set, &self.layouts);
         }
@@ -303,6 +311,7 @@ impl Renderer {
         } else {
             [bg[0], bg[1], bg[2], 1.0]
         };
+        rec.section("frame");
         rec.begin_rendering(views, Some(clear), split);
         rec.set_viewport_gl(views.extent);
         rec.bind_vertex_buffers(&[&mesh.vertices, &mesh.surface]);
@@ -312,6 +321,7 @@ impl Renderer {
             self.floor.record(rec, mesh);
         }
         if let Some(variant) = &plan.model {
+            rec.section("model");
             self.model.record(
                 rec,
                 &self.layouts,
@@ -323,12 +333,15 @@ impl Renderer {
         }
         mark(2, true);
         if let Some(draw) = plan.outline {
+            rec.section("outline");
             self.outline.record(rec, draw, mesh, &scene.style.outline);
         }
         mark(3, true);
         if let Some(lines) = &plan.lines {
+            rec.section("lines");
             self.lines.draw(rec, lines, set, &self.layouts);
         }
+        rec.section("end");
         rec.end_rendering();
         mark(4, false);
     }

@@ -288,3 +288,32 @@ fn gooch_is_warm_at_the_lit_pole_and_cool_at_the_dark_pole() {
         coolest.1
     );
 }
+
+#[test]
+fn the_normals_model_shows_each_pixel_s_view_space_normal() {
+    let mesh = sphere();
+    with_gpu(|gpu| {
+        let mut style = plain();
+        style.shading.model = ShadingModel::Normals;
+        let img = render1(gpu, &mesh, &style);
+        let (mut n, mut worst) = (0, 0i32);
+        for y in (0..SIZE).step_by(3) {
+            for x in (0..SIZE).step_by(3) {
+                let Some(normal) = normal_at(x, y) else {
+                    continue;
+                };
+                let p = img.pixel(x, y);
+                let want = (normal * 0.5 + Vec3::splat(0.5)) * 255.0;
+                for (k, w) in want.to_array().iter().enumerate() {
+                    worst = worst.max((p[k] as i32 - w.round() as i32).abs());
+                }
+                n += 1;
+            }
+        }
+        // The mesh's interpolated normals against the true sphere's: within 4 levels.
+        assert!(
+            n > 500 && worst <= 4,
+            "{n} pixels, worst channel error {worst}"
+        );
+    });
+}

@@ -32,6 +32,9 @@ pub enum ShadingModel {
     Mtoon,
     /// No lighting: the base colour (white for `ink`).
     Unlit,
+    /// A debugging view: the view-space normal as a colour (x right → red, y up → green,
+    /// z toward the eye → blue), unlit.
+    Normals,
 }
 
 /// How normals are interpolated across a triangle.

@@ -59,6 +59,9 @@ pub enum Command {
     Devices(DeviceArgs),
     /// Print the pipeline state of every pass (the Vulkan state that replaces each GL call).
     Passes(DeviceArgs),
+    /// Explain each pass of a style's frame: the GL 3 calls it replaces, the Vulkan state or
+    /// command that does the job with its value on this device, and the differences that bite.
+    Explain(ExplainArgs),
     /// Write a labelled comparison sheet (bands, stages, lights, styles, textures).
     Sheet(SheetArgs),
     /// Print a style as TOML: every key with its value (the defaults, for `report`).
@@ -114,6 +117,45 @@ pub struct BenchArgs {
     /// Write every result as JSON here too (the path is checked before measuring).
     #[arg(long, value_name = "FILE")]
     pub json: Option<std::path::PathBuf>,
+
+    /// Use the first device whose name contains NAME, or `driver:lavapipe`.
+    #[arg(long, value_name = "NAME")]
+    pub device: Option<String>,
+}
+
+/// How `explain` prints.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ExplainFormat {
+    /// Plain text.
+    Text,
+    /// Markdown tables (docs/gl-to-vulkan.md is this for the report style).
+    Markdown,
+    /// JSON, for tools.
+    Json,
+}
+
+/// Options of `explain`.
+#[derive(Args, Debug)]
+pub struct ExplainArgs {
+    /// Only this pass: frame, extraction, model, outline, lines, readback.
+    pub pass: Option<String>,
+
+    /// The style whose frame is explained (a built-in name or a TOML file).
+    #[arg(long, default_value = "report", value_name = "NAME|FILE")]
+    pub style: String,
+
+    /// Override one style key (repeatable), as for `render`.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+
+    /// Output format.
+    #[arg(long, value_enum, default_value = "text")]
+    pub format: ExplainFormat,
+
+    /// The model drawn (its own state hardly matters: a closed or open mesh changes the
+    /// model pass's cull modes).
+    #[arg(long, default_value = mesh::DEFAULT_MODEL, value_name = "MODEL")]
+    pub model: String,
 
     /// Use the first device whose name contains NAME, or `driver:lavapipe`.
     #[arg(long, value_name = "NAME")]

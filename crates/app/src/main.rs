@@ -5,6 +5,7 @@ mod bench_cmd;
 mod camera_args;
 mod cli;
 mod devices_cmd;
+mod explain_cmd;
 mod heap;
 mod outputs;
 mod pipeline_cache;
@@ -28,7 +29,8 @@ fn main() -> ExitCode {
     let result = match &cli.command {
         Some(cli::Command::Render(args)) => render_cmd::run(args, validate),
         Some(cli::Command::Devices(args)) => devices_cmd::run(args, validate),
-        Some(cli::Command::Passes(args)) => render_cmd::print_passes(args, validate),
+        Some(cli::Command::Passes(args)) => explain_cmd::passes(args, validate),
+        Some(cli::Command::Explain(args)) => explain_cmd::run(args, validate),
         Some(cli::Command::Sheet(args)) => render_cmd::sheet(args, validate),
         Some(cli::Command::Style(args)) => render_cmd::print_style(args),
         Some(cli::Command::View(args)) => viewer::run(args.clone(), validate),

@@ -6,11 +6,11 @@ use toonvk::headless::{sample_count, Headless};
 use toonvk::output::ImageFormat;
 use toonvk::sheet;
 use toonvk::style::apply_set;
-use toonvk::{load_style, Camera, Gpu, GpuOptions, Light, Scene, Style};
+use toonvk::{load_style, Gpu, GpuOptions, Light, Scene, Style};
 use vk_core::device::DeviceChoice;
 use vk_core::validation::ValidationMessage;
 
-use crate::cli::{DeviceArgs, RenderArgs, SceneArgs, SheetArgs, SheetKind, StyleArgs};
+use crate::cli::{RenderArgs, SceneArgs, SheetArgs, SheetKind, StyleArgs};
 
 /// The style: `--style`, then each `--set`, then the shorthand flags.
 pub fn build_style(args: &SceneArgs) -> Result<Style> {
@@ -240,39 +240,4 @@ pub fn print_style(args: &StyleArgs) -> Result<Vec<ValidationMessage>> {
     }
     print!("{}", toml::to_string_pretty(&style)?);
     Ok(Vec::new())
-}
-
-/// Prints every pass's pipeline state.
-pub fn print_passes(args: &DeviceArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
-    let gpu = gpu(args.device.as_deref(), validate)?;
-    let sink = gpu.device.instance().sink().clone();
-    {
-        // Pipelines are built for the styles a frame draws: draw the report's frame, and one
-        // with extracted and hidden lines, so that every pass has its pipeline.
-        let mesh = mesh::Mesh::load(mesh::DEFAULT_MODEL)?;
-        let report = toonvk::style::builtin("report").expect("built-in");
-        let mut lines = report.clone();
-        lines.lines.contours = true;
-        lines.lines.suggestive = true;
-        lines.lines.method = toonvk::style::LineMethod::Segments;
-        lines.lines.hidden = true;
-        let gpu_mesh = GpuMesh::upload(&gpu.device, &mesh, &report.texture)?;
-        let mut headless = Headless::new(&gpu.device, 64, 64)?;
-        for style in [&report, &lines] {
-            headless.draw(
-                &Scene {
-                    mesh: &gpu_mesh,
-                    camera: Camera::default(),
-                    style,
-                },
-                None,
-            )?;
-        }
-        println!("device: {}", gpu.device.info().name);
-        for desc in headless.renderer().pipeline_descs() {
-            println!("{desc}");
-        }
-    }
-    drop(gpu);
-    Ok(sink.take())
 }

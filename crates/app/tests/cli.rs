@@ -113,8 +113,21 @@ fn passes_prints_the_outline_state() {
         out.contains("polygonMode  = LINE") && out.contains("cullMode     = FRONT"),
         "{out}"
     );
+    // Dynamic state as recorded, not placeholder zeros; NONE printed; compute pipelines too.
     assert!(
-        out.contains("vkCmdSetLineWidth") && out.contains("vkCmdSetDepthBias"),
+        out.contains("recorded                   = vkCmdSetLineWidth(5)")
+            && out.contains(
+                "recorded                   = vkCmdSetDepthBias(constant 8, clamp 0, slope 4)"
+            ),
+        "{out}"
+    );
+    assert!(
+        !out.contains("constant 0 slope 0 clamp 0 (dynamic"),
+        "{out}"
+    );
+    assert!(out.contains("cullMode     = NONE"), "{out}");
+    assert!(
+        out.contains("compute pipeline 'lines extraction") && out.contains("vkCmdDispatch("),
         "{out}"
     );
 }

@@ -17,14 +17,18 @@ use crate::shader::ShaderModule;
 pub struct ComputePipeline {
     device: Arc<Device>,
     pipeline: vk::Pipeline,
+    name: String,
+    specialization: Vec<SpecConstant>,
 }
 
 const ENTRY: &CStr = c"main";
 
 impl ComputePipeline {
-    /// Builds a compute pipeline from one shader with `specialization` constants.
+    /// Builds a compute pipeline called `name` from one shader with `specialization`
+    /// constants.
     pub fn new(
         device: &Arc<Device>,
+        name: &str,
         layout: &PipelineLayout,
         shader: &ShaderModule,
         specialization: &[SpecConstant],
@@ -53,7 +57,19 @@ impl ComputePipeline {
         Ok(Self {
             device: device.clone(),
             pipeline: pipelines[0],
+            name: name.to_owned(),
+            specialization: specialization.to_vec(),
         })
+    }
+
+    /// Its name, for messages and printing.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The specialization constants it was built with.
+    pub fn specialization(&self) -> &[SpecConstant] {
+        &self.specialization
     }
 
     /// The raw handle.

@@ -97,6 +97,8 @@ pub struct PhysicalDeviceInfo {
     pub line_width_range: [f32; 2],
     /// `lineWidthGranularity`.
     pub line_width_granularity: f32,
+    /// `strictLines`: wide lines are rasterized as rectangles (else parallelograms).
+    pub strict_lines: bool,
     /// Nanoseconds per timestamp tick.
     pub timestamp_period: f32,
     /// Whether the graphics queue supports timestamps.
@@ -212,6 +214,7 @@ pub fn enumerate(instance: &Instance) -> Result<Vec<PhysicalDeviceInfo>> {
             has_core_13_features,
             line_width_range: props.limits.line_width_range,
             line_width_granularity: props.limits.line_width_granularity,
+            strict_lines: props.limits.strict_lines == vk::TRUE,
             timestamp_period: props.limits.timestamp_period,
             timestamps: timestamps && props.limits.timestamp_compute_and_graphics == vk::TRUE,
             sample_counts: counts,

@@ -196,17 +196,15 @@ impl fmt::Display for PipelineDesc {
             writeln!(f, "  rasterization.lineWidth    = {}", r.line_width)?;
         }
         match r.depth_bias {
+            // Dynamic: the values are whatever the pass records (`toonvk passes` prints them).
+            Some(_) if self.dynamic.contains(&vk::DynamicState::DEPTH_BIAS) => writeln!(
+                f,
+                "  rasterization.depthBias    = on, dynamic (vkCmdSetDepthBias)"
+            )?,
             Some(b) => writeln!(
                 f,
-                "  rasterization.depthBias    = constant {} slope {} clamp {}{}",
-                b.constant,
-                b.slope,
-                b.clamp,
-                if self.dynamic.contains(&vk::DynamicState::DEPTH_BIAS) {
-                    " (dynamic: vkCmdSetDepthBias)"
-                } else {
-                    ""
-                }
+                "  rasterization.depthBias    = on, constant {} slope {} clamp {}",
+                b.constant, b.slope, b.clamp
             )?,
             None => writeln!(f, "  rasterization.depthBias    = off")?,
         }

@@ -4,6 +4,12 @@
 //! object passed to a [`Recorder`] alive until the submission has completed (headless
 //! renders wait on a fence; the viewer fences each frame in flight). Each method names the
 //! GL 3 call it stands for.
+//!
+//! A recorder made with [`Recorder::traced`] also keeps a list of the commands and their
+//! arguments as recorded ([`Traced`]), with the passes marked ([`Recorder::section`]):
+//! `toonvk explain` prints the dynamic state a frame really sets from it.
+
+use std::cell::RefCell;
 
 use ash::vk;
 
@@ -14,16 +20,62 @@ use crate::device::Device;
 use crate::pipeline::{DepthBias, Pipeline, PipelineLayout};
 use crate::target::TargetViews;
 
+/// One recorded command: the `vkCmd*` name (or `section` for a pass marker) and its
+/// arguments as text.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Traced {
+    /// `vkCmdSetLineWidth`, …
+    pub call: &'static str,
+    /// The arguments that matter, e.g. `5` or `constant 8, clamp 0, slope 4`.
+    pub args: String,
+}
+
 /// Records commands into one command buffer.
 pub struct Recorder<'a> {
     device: &'a Device,
     cmd: vk::CommandBuffer,
+    trace: Option<RefCell<Vec<Traced>>>,
 }
 
 impl<'a> Recorder<'a> {
-    /// Wraps `cmd`, which must be in the recording state.
-    pub fn new(device: &'a Device, cmd: vk::CommandBuffer) -> Self {
-        Self { device, cmd }
+    /// Wraps `cmd`.
+    ///
+    /// # Safety
+    ///
+    /// `cmd` was allocated from a pool of `device`, is not pending execution when
+    /// [`Recorder::begin`] is called, and is used by no other thread while this recorder
+    /// lives; every object recorded into it stays alive until its submission completes.
+    pub unsafe fn new(device: &'a Device, cmd: vk::CommandBuffer) -> Self {
+        Self {
+            device,
+            cmd,
+            trace: None,
+        }
+    }
+
+    /// The same recorder, also keeping the list of what it records.
+    pub fn traced(mut self) -> Self {
+        self.trace = Some(RefCell::new(Vec::new()));
+        self
+    }
+
+    /// The commands recorded so far (empty unless [`Recorder::traced`]).
+    pub fn take_trace(&self) -> Vec<Traced> {
+        self.trace
+            .as_ref()
+            .map(|t| std::mem::take(&mut *t.borrow_mut()))
+            .unwrap_or_default()
+    }
+
+    /// Marks the start of a pass in the trace (records nothing into the command buffer).
+    pub fn section(&self, name: &str) {
+        self.log("section", || name.to_owned());
+    }
+
+    fn log(&self, call: &'static str, args: impl FnOnce() -> String) {
+        if let Some(t) = &self.trace {
+            t.borrow_mut().push(Traced { call, args: args() });
+        }
     }
 
     /// Begins recording (implicitly resetting the buffer; its pool allows that).
@@ -79,6 +131,7 @@ impl<'a> Recorder<'a> {
     }
 
     fn transition_for_rendering(&self, views: &TargetViews) {
+        self.log("vkCmdPipelineBarrier2", || "colour and depth images UNDEFINED -> ATTACHMENT_OPTIMAL (GL does layout changes itself)".into());
         let color_barrier = ImageBarrier {
             old_layout: vk::ImageLayout::UNDEFINED,
             new_layout: vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
@@ -123,6 +176,27 @@ impl<'a> Recorder<'a> {
     }
 
     fn begin_rendering_scope(&self, views: &TargetViews, clear: Option<[f32; 4]>, keep: bool) {
+        self.log("vkCmdBeginRendering", || {
+            format!(
+                "{}x{}, colour {}{}, depth {}",
+                views.extent.width,
+                views.extent.height,
+                match clear {
+                    Some(c) => format!("loadOp CLEAR to ({}, {}, {}, {})", c[0], c[1], c[2], c[3]),
+                    None => "loadOp LOAD".into(),
+                },
+                if views.resolve.is_some() {
+                    ", resolveMode AVERAGE into the single-sample image"
+                } else {
+                    ""
+                },
+                if clear.is_some() {
+                    "loadOp CLEAR to 1.0"
+                } else {
+                    "loadOp LOAD"
+                }
+            )
+        });
         let load = if clear.is_some() {
             vk::AttachmentLoadOp::CLEAR
         } else {
@@ -178,6 +252,7 @@ impl<'a> Recorder<'a> {
 
     /// Ends dynamic rendering; the final image stays in `COLOR_ATTACHMENT_OPTIMAL`.
     pub fn end_rendering(&self) {
+        self.log("vkCmdEndRendering", String::new);
         // SAFETY: matches `begin_rendering`.
         unsafe { self.device.raw().cmd_end_rendering(self.cmd) };
     }
@@ -187,6 +262,13 @@ impl<'a> Recorder<'a> {
     /// The height is negative (core since Vulkan 1.1): clip-space +Y then points up as in GL,
     /// and counter-clockwise triangles stay front-facing. The scissor covers the target.
     pub fn set_viewport_gl(&self, extent: vk::Extent2D) {
+        self.log("vkCmdSetViewport", || {
+            format!(
+                "x 0, y {h}, width {}, height -{h}, depth 0 to 1",
+                extent.width,
+                h = extent.height
+            )
+        });
         let viewport = vk::Viewport {
             x: 0.0,
             y: extent.height as f32,
@@ -208,6 +290,9 @@ impl<'a> Recorder<'a> {
 
     /// Binds a graphics pipeline (GL: `glUseProgram` plus all the fixed-function state).
     pub fn bind_pipeline(&self, pipeline: &Pipeline) {
+        self.log("vkCmdBindPipeline", || {
+            format!("GRAPHICS '{}'", pipeline.desc().name)
+        });
         // SAFETY: recording; the pipeline is alive.
         unsafe {
             self.device.raw().cmd_bind_pipeline(
@@ -220,6 +305,9 @@ impl<'a> Recorder<'a> {
 
     /// Binds descriptor set number `index` (GL: `glBindBufferBase` / `glBindTexture`).
     pub fn bind_descriptor_set(&self, layout: &PipelineLayout, index: u32, set: vk::DescriptorSet) {
+        self.log("vkCmdBindDescriptorSets", || {
+            format!("GRAPHICS set {index}")
+        });
         // SAFETY: recording; the set matches set `index` of `layout` and is fully written.
         unsafe {
             self.device.raw().cmd_bind_descriptor_sets(
@@ -240,6 +328,9 @@ impl<'a> Recorder<'a> {
         stages: vk::ShaderStageFlags,
         bytes: &[u8],
     ) {
+        self.log("vkCmdPushConstants", || {
+            format!("{} bytes to {stages:?}", bytes.len())
+        });
         // SAFETY: recording; the range lies within the layout's push-constant range.
         unsafe {
             self.device
@@ -250,6 +341,9 @@ impl<'a> Recorder<'a> {
 
     /// Binds vertex buffers to bindings 0, 1, ... (at most 4; GL: `glBindVertexArray`).
     pub fn bind_vertex_buffers(&self, buffers: &[&Buffer]) {
+        self.log("vkCmdBindVertexBuffers", || {
+            format!("{} bindings from 0", buffers.len())
+        });
         let n = buffers.len().min(4);
         let mut raw = [vk::Buffer::null(); 4];
         for (r, b) in raw.iter_mut().zip(buffers) {
@@ -274,6 +368,7 @@ impl<'a> Recorder<'a> {
         dst_offset: u64,
         size: u64,
     ) {
+        self.log("vkCmdCopyBuffer", || format!("{size} bytes"));
         let region = vk::BufferCopy {
             src_offset,
             dst_offset,
@@ -290,6 +385,7 @@ impl<'a> Recorder<'a> {
 
     /// Binds a 32-bit index buffer (GL: `GL_ELEMENT_ARRAY_BUFFER`).
     pub fn bind_index_buffer(&self, buffer: &Buffer) {
+        self.log("vkCmdBindIndexBuffer", || "UINT32".into());
         // SAFETY: recording; the buffer is alive and has INDEX_BUFFER usage.
         unsafe {
             self.device.raw().cmd_bind_index_buffer(
@@ -303,6 +399,9 @@ impl<'a> Recorder<'a> {
 
     /// Draws indexed triangles (GL: `glDrawElements`).
     pub fn draw_indexed(&self, index_count: u32, first_index: u32) {
+        self.log("vkCmdDrawIndexed", || {
+            format!("{index_count} indices from {first_index}")
+        });
         // SAFETY: recording inside rendering with a pipeline and buffers bound.
         unsafe {
             self.device
@@ -313,12 +412,16 @@ impl<'a> Recorder<'a> {
 
     /// Draws non-indexed vertices (GL: `glDrawArrays`).
     pub fn draw(&self, vertex_count: u32) {
+        self.log("vkCmdDraw", || format!("{vertex_count} vertices"));
         // SAFETY: recording inside rendering with a pipeline bound.
         unsafe { self.device.raw().cmd_draw(self.cmd, vertex_count, 1, 0, 0) };
     }
 
     /// Binds a compute pipeline (GL: `glUseProgram` of a compute program).
     pub fn bind_compute_pipeline(&self, pipeline: &ComputePipeline) {
+        self.log("vkCmdBindPipeline", || {
+            format!("COMPUTE '{}'", pipeline.name())
+        });
         // SAFETY: recording; the pipeline is alive.
         unsafe {
             self.device.raw().cmd_bind_pipeline(
@@ -336,6 +439,7 @@ impl<'a> Recorder<'a> {
         index: u32,
         set: vk::DescriptorSet,
     ) {
+        self.log("vkCmdBindDescriptorSets", || format!("COMPUTE set {index}"));
         // SAFETY: recording; the set matches set `index` of `layout`.
         unsafe {
             self.device.raw().cmd_bind_descriptor_sets(
@@ -351,6 +455,7 @@ impl<'a> Recorder<'a> {
 
     /// Runs `groups` workgroups (GL: `glDispatchCompute`).
     pub fn dispatch(&self, groups: u32) {
+        self.log("vkCmdDispatch", || format!("{} workgroups", groups.max(1)));
         // SAFETY: recording outside rendering with a compute pipeline bound.
         unsafe {
             self.device
@@ -362,6 +467,9 @@ impl<'a> Recorder<'a> {
     /// Writes `data` (at most 64 KiB, a multiple of 4 bytes) into `buffer` at `offset`
     /// (GL: `glBufferSubData`).
     pub fn update_buffer(&self, buffer: &Buffer, offset: u64, data: &[u8]) {
+        self.log("vkCmdUpdateBuffer", || {
+            format!("{} bytes at {offset}", data.len())
+        });
         // SAFETY: recording outside rendering; the range lies inside the buffer, which has
         // TRANSFER_DST usage.
         unsafe {
@@ -379,6 +487,20 @@ impl<'a> Recorder<'a> {
         dst_stage: vk::PipelineStageFlags2,
         dst_access: vk::AccessFlags2,
     ) {
+        self.log("vkCmdPipelineBarrier2", || {
+            let access = |a: vk::AccessFlags2| {
+                if a.is_empty() {
+                    "NONE".to_owned()
+                } else {
+                    format!("{a:?}")
+                }
+            };
+            format!(
+                "{src_stage:?} {} -> {dst_stage:?} {}",
+                access(src_access),
+                access(dst_access)
+            )
+        });
         let b = [vk::MemoryBarrier2::default()
             .src_stage_mask(src_stage)
             .src_access_mask(src_access)
@@ -392,6 +514,9 @@ impl<'a> Recorder<'a> {
     /// Draws indexed triangles with parameters from `buffer`, which holds one
     /// `VkDrawIndexedIndirectCommand` (GL: `glDrawElementsIndirect`).
     pub fn draw_indexed_indirect(&self, buffer: &Buffer) {
+        self.log("vkCmdDrawIndexedIndirect", || {
+            "count written by the GPU".into()
+        });
         // SAFETY: recording inside rendering with a pipeline and an index buffer bound;
         // the buffer has INDIRECT_BUFFER usage and holds the 20-byte command at offset 0.
         unsafe {
@@ -403,12 +528,20 @@ impl<'a> Recorder<'a> {
 
     /// Sets the dynamic cull mode (Vulkan 1.3; GL: `glCullFace`).
     pub fn set_cull_mode(&self, mode: vk::CullModeFlags) {
+        self.log("vkCmdSetCullMode", || {
+            if mode.is_empty() {
+                "NONE".into()
+            } else {
+                format!("{mode:?}")
+            }
+        });
         // SAFETY: recording; the bound pipeline has CULL_MODE dynamic.
         unsafe { self.device.raw().cmd_set_cull_mode(self.cmd, mode) };
     }
 
     /// Draws with parameters from `buffer` (GL: `glDrawArraysIndirect`).
     pub fn draw_indirect(&self, buffer: &Buffer) {
+        self.log("vkCmdDrawIndirect", || "count written by the GPU".into());
         // SAFETY: recording inside rendering; the buffer holds one VkDrawIndirectCommand and
         // has INDIRECT_BUFFER usage.
         unsafe {
@@ -420,7 +553,15 @@ impl<'a> Recorder<'a> {
 
     /// Sets the dynamic line width, clamped to what the device draws (GL: `glLineWidth`).
     pub fn set_line_width(&self, width: f32) {
+        let asked = width;
         let width = self.device.clamp_line_width(width);
+        self.log("vkCmdSetLineWidth", || {
+            if asked == width {
+                format!("{width}")
+            } else {
+                format!("{width} (asked {asked}; clamped to what the device draws)")
+            }
+        });
         // SAFETY: recording; the bound pipeline has LINE_WIDTH dynamic; `width` is legal.
         unsafe { self.device.raw().cmd_set_line_width(self.cmd, width) };
     }
@@ -432,6 +573,12 @@ impl<'a> Recorder<'a> {
         } else {
             0.0
         };
+        self.log("vkCmdSetDepthBias", || {
+            format!(
+                "constant {}, clamp {clamp}, slope {}",
+                bias.constant, bias.slope
+            )
+        });
         // SAFETY: recording; the bound pipeline has DEPTH_BIAS dynamic.
         unsafe {
             self.device
@@ -449,6 +596,12 @@ impl<'a> Recorder<'a> {
         extent: vk::Extent2D,
         row_length: u32,
     ) {
+        self.log("vkCmdCopyImageToBuffer", || {
+            format!(
+                "{}x{} texels, rows of {row_length}",
+                extent.width, extent.height
+            )
+        });
         let region = vk::BufferImageCopy::default()
             .buffer_row_length(row_length)
             .image_subresource(

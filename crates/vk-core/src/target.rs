@@ -189,7 +189,9 @@ pub fn read_back_image(
         vk::ImageAspectFlags::COLOR,
         ImageBarrier::RENDERED_TO_TRANSFER_SRC,
     );
-    crate::record::Recorder::new(device, cmd).copy_image_to_buffer(
+    // SAFETY: `cmd` is the one-shot buffer of `device`, recording, used only here; the
+    // image and buffer outlive `submit_and_wait` below.
+    unsafe { crate::record::Recorder::new(device, cmd) }.copy_image_to_buffer(
         image,
         &buffer,
         extent,

@@ -18,7 +18,10 @@
 //! | `glShadeModel(GL_FLAT)` (the report's flat look)    | a `flat` normal, chosen by the `FLAT` constant  |
 //! | `glUseProgram(model); glDrawElements(...)`          | `vkCmdBindPipeline`, `vkCmdDrawIndexed` per material |
 
+mod describe;
 mod variant;
+
+pub use describe::describe;
 
 use std::collections::HashMap;
 use std::sync::Arc;

@@ -70,7 +70,7 @@ impl ModelVariant {
     /// The variant `style` needs to draw `mesh`.
     pub fn of(style: &Style, mesh: &GpuMesh) -> Self {
         let model = style.shading.model;
-        let lit = model != ShadingModel::Unlit;
+        let lit = !matches!(model, ShadingModel::Unlit | ShadingModel::Normals);
         let lights: Vec<_> = style.lighting.lights.iter().take(MAX_LIGHTS).collect();
         let point_lights = lights
             .iter()
@@ -172,6 +172,7 @@ impl ModelVariant {
             ShadingModel::Tf2 => "tf2",
             ShadingModel::Mtoon => "mtoon",
             ShadingModel::Unlit => "unlit",
+            ShadingModel::Normals => "normals",
         };
         let mut out = vec![model];
         let bands = match self.bands {

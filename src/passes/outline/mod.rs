@@ -16,6 +16,10 @@
 //! | `glEnable(GL_DEPTH_TEST); glDepthFunc(GL_LESS)`    | `depthTestEnable`, `depthWriteEnable`, `compareOp = LESS` |
 //! | `glUseProgram(outline); glDrawElements(...)`       | `vkCmdBindPipeline`, `vkCmdDrawIndexed` per material |
 
+mod describe;
+
+pub use describe::describe;
+
 use std::sync::Arc;
 
 use vk_core::device::Device;

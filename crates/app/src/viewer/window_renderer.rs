@@ -179,7 +179,10 @@ impl WindowRenderer {
             .views(image, swapchain.views()[index as usize]);
         let renderer = self.renderer.as_mut().expect("made with the swapchain");
         let plan = renderer.prepare(slot_index, scene, extent)?;
-        let rec = Recorder::new(&self.device, slot.cmd);
+        // SAFETY: `slot.cmd` belongs to this frame slot's pool, its fence was waited for
+        // above, and the mesh, target and pipelines recorded outlive the frame in flight
+        // (the renderer waits for the device before dropping any of them).
+        let rec = unsafe { Recorder::new(&self.device, slot.cmd) };
         rec.begin()?;
         renderer.record(&rec, &plan, &views, scene, None);
 

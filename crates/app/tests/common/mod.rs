@@ -26,9 +26,11 @@ pub fn ok(dir: &Path, args: &[&str]) -> Output {
     o
 }
 
-/// A fresh folder for one test.
+/// A fresh folder, unique to this call (tests run in parallel).
 pub fn temp_dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("toonvk-cli-{}-{name}", std::process::id()));
+    static NEXT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let k = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let d = std::env::temp_dir().join(format!("toonvk-cli-{}-{name}-{k}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).unwrap();
     d

@@ -18,6 +18,10 @@
 //! | `glDisable(GL_DEPTH_TEST)` (hidden lines pass)      | a second pipeline with the depth test off       |
 //! | `glDrawArrays(GL_LINES, 0, n)` with n from the CPU  | `vkCmdDrawIndirect`: the GPU wrote the count    |
 
+mod describe;
+
+pub use describe::{describe_draw, describe_extraction};
+
 use std::collections::HashMap;
 use std::sync::Arc;
 
@@ -265,8 +269,18 @@ impl LinePass {
             } else {
                 &self.segments_shader
             };
-            let pipeline =
-                ComputePipeline::new(cx.device, &cx.layouts.lines, shader, &variant.constants())?;
+            let name = if variant.report {
+                "lines extraction (report: per-face n·v against the neighbours)"
+            } else {
+                "lines extraction (segments: zero crossings per face)"
+            };
+            let pipeline = ComputePipeline::new(
+                cx.device,
+                name,
+                &cx.layouts.lines,
+                shader,
+                &variant.constants(),
+            )?;
             self.compute.insert(variant, pipeline);
         }
         let hidden = style.lines.hidden;
@@ -351,6 +365,11 @@ impl LinePass {
     /// How many extraction pipelines were built.
     pub fn compute_pipelines(&self) -> usize {
         self.compute.len()
+    }
+
+    /// The extraction pipelines built so far.
+    pub fn compute(&self) -> impl Iterator<Item = &ComputePipeline> {
+        self.compute.values()
     }
 
     /// Records the extraction (outside rendering) if `plan` asks for it: reset the draw

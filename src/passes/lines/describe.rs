@@ -1,0 +1,109 @@
+//! What the extracted lines replace, for `toonvk explain`: rtsc's and the report's CPU loops
+//! over faces, and GL's line drawing.
+
+use crate::explain::{depth_test, Facts, Mapping, PassExplanation};
+
+fn m(gl: &str, vulkan: &str, value: String) -> Mapping {
+    Mapping {
+        gl: gl.into(),
+        vulkan: vulkan.into(),
+        value,
+    }
+}
+
+/// The compute pass that extracts the segments; `None` when the frame extracted nothing.
+pub fn describe_extraction(f: &Facts<'_>) -> Option<PassExplanation> {
+    let s = "lines extraction";
+    let bound = f.recorded(s, "vkCmdBindPipeline");
+    let bound = *bound.first()?;
+    let pipelines: Vec<String> = f
+        .compute
+        .iter()
+        .filter(|p| bound.contains(p.name()))
+        .map(|p| {
+            let mut t = format!("compute pipeline '{}'", p.name());
+            for c in p.specialization() {
+                t += &format!(
+                    "\n  specialization[{:>2}]        = {} = {}",
+                    c.id, c.name, c.value
+                );
+            }
+            t
+        })
+        .collect();
+    Some(PassExplanation {
+        name: "extraction".into(),
+        title: "contour and suggestive-contour segments found on the GPU, one invocation per face".into(),
+        source: "src/passes/lines/mod.rs; glsl/segments.comp, report_lines.comp".into(),
+        pipelines,
+        mappings: vec![
+            m(
+                "(no GL 3 call: compute is GL 4.3) the report's and rtsc's CPU loop over faces, then glBegin(GL_LINES)",
+                "a compute pipeline, vkCmdDispatch over the faces; atomicAdd appends to a storage buffer",
+                format!("{bound}; {}", f.recorded(s, "vkCmdDispatch").join(", ")),
+            ),
+            m(
+                "glBufferSubData (reset the count)",
+                "vkCmdUpdateBuffer outside rendering",
+                f.recorded(s, "vkCmdUpdateBuffer").join("; "),
+            ),
+            m(
+                "glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT) (GL 4.3)",
+                "vkCmdPipelineBarrier2: compute writes before the vertex shader's and the indirect draw's reads",
+                f.recorded(s, "vkCmdPipelineBarrier2").join("; "),
+            ),
+        ],
+        commands: f.commands(s),
+        notes: vec![
+            "Extraction runs only when the eye in object space, the mesh or the line switches change; \
+             a frame that only moves the light draws the segments already found."
+                .into(),
+        ],
+    })
+}
+
+/// The draw of the extracted segments; `None` when the frame drew none.
+pub fn describe_draw(f: &Facts<'_>) -> Option<PassExplanation> {
+    let s = "lines";
+    let descs = f.bound(s);
+    let d = *descs.first()?;
+    let mut mappings = vec![
+        m(
+            "glLineWidth(2.5); glEnable(GL_LINE_SMOOTH) (rtsc)",
+            "segments.vert expands each segment into a screen-aligned quad of any width (no wideLines needed)",
+            format!("width {} px (style lines.width, in the uniform block)", f.style.lines.width),
+        ),
+        m(
+            "glDepthFunc(GL_LEQUAL); glDepthMask(GL_FALSE)",
+            "depthCompareOp, depthWriteEnable",
+            depth_test(d),
+        ),
+        m(
+            "glEnable(GL_BLEND); glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)",
+            "colorBlend: blendEnable, SRC_ALPHA / ONE_MINUS_SRC_ALPHA (rtsc's fade in the alpha)",
+            format!("blend {}", d.blend.alpha_blend),
+        ),
+        m(
+            "glDrawArrays(GL_LINES, 0, n) with n counted on the CPU",
+            "vkCmdDrawIndirect: the count the compute pass wrote",
+            f.recorded(s, "vkCmdDrawIndirect").join("; "),
+        ),
+    ];
+    if let Some(h) = descs.iter().find(|d| !d.depth.test) {
+        mappings.push(m(
+            "glDisable(GL_DEPTH_TEST) (the hidden lines, drawn first in grey)",
+            "a second pipeline with depthTestEnable = false",
+            depth_test(h),
+        ));
+    }
+    Some(PassExplanation {
+        name: s.into(),
+        title: "the extracted segments drawn as quads over the model".into(),
+        source: "src/passes/lines/mod.rs; glsl/segments.vert, segments.frag, segments_hidden.frag"
+            .into(),
+        pipelines: descs.iter().map(|d| d.to_string()).collect(),
+        mappings,
+        commands: f.commands(s),
+        notes: Vec::new(),
+    })
+}

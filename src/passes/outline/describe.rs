@@ -1,0 +1,79 @@
+//! What the outline pass replaces, for `toonvk explain`: the report's outline render loop.
+
+use crate::explain::{
+    cull_mode, depth_bias, depth_test, line_notes, line_width, Facts, Mapping, PassExplanation,
+};
+
+/// The outline pass of the frame `f` recorded; `None` when the style drew no outline.
+pub fn describe(f: &Facts<'_>) -> Option<PassExplanation> {
+    let s = "outline";
+    let d = *f.bound(s).first()?;
+    let lines = d.raster.polygon_mode == vk_core::vk::PolygonMode::LINE;
+    let m = |gl: &str, vulkan: &str, value: String| Mapping {
+        gl: gl.into(),
+        vulkan: vulkan.into(),
+        value,
+    };
+    let mut mappings = vec![
+        m(
+            "glEnable(GL_CULL_FACE); glCullFace(GL_FRONT)",
+            "cullMode",
+            cull_mode(d, &f.recorded(s, "vkCmdSetCullMode")),
+        ),
+        m(
+            "glPolygonMode(GL_FRONT_AND_BACK, GL_LINE)",
+            "polygonMode = LINE, device feature fillModeNonSolid",
+            format!(
+                "{:?}; {}",
+                d.raster.polygon_mode,
+                f.feature("fillModeNonSolid")
+            ),
+        ),
+        m(
+            "glLineWidth(5)",
+            "dynamic LINE_WIDTH, vkCmdSetLineWidth, device feature wideLines",
+            format!(
+                "{}; {}",
+                line_width(d, &f.recorded(s, "vkCmdSetLineWidth")),
+                f.feature("wideLines")
+            ),
+        ),
+        m(
+            "glEnable(GL_POLYGON_OFFSET_LINE); glPolygonOffset(4, 8)",
+            "depthBiasEnable, dynamic DEPTH_BIAS, vkCmdSetDepthBias(constant, clamp, slope)",
+            depth_bias(d, &f.recorded(s, "vkCmdSetDepthBias")),
+        ),
+        m(
+            "glEnable(GL_DEPTH_TEST); glDepthFunc(GL_LESS)",
+            "depthTestEnable, depthWriteEnable, depthCompareOp",
+            depth_test(d),
+        ),
+        m(
+            "glUniform4fv(u_color, black)",
+            "outline_color in the Frame uniform block",
+            format!("{:?} (style outline.color)", f.style.outline.color),
+        ),
+        m(
+            "glDrawElements(GL_TRIANGLES, …) per material",
+            "vkCmdDrawIndexed per material",
+            f.recorded(s, "vkCmdDrawIndexed").join("; "),
+        ),
+    ];
+    if !lines {
+        mappings.push(m(
+            "(no GL 3 call: the inverted hull of rtsc and Sascha Willems' toon example)",
+            "polygonMode FILL, cullMode FRONT, hull.vert pushes each vertex out along its smoothed normal",
+            d.name.clone(),
+        ));
+    }
+    Some(PassExplanation {
+        name: s.into(),
+        title: "back faces drawn as wide lines behind the model (the report's outline render loop)"
+            .into(),
+        source: "src/passes/outline/mod.rs; glsl/outline.vert, outline.frag, hull.vert".into(),
+        pipelines: f.bound(s).iter().map(|d| d.to_string()).collect(),
+        mappings,
+        commands: f.commands(s),
+        notes: line_notes(f),
+    })
+}
