@@ -2,7 +2,6 @@
 //!
 //! Nothing here needs a display or a GPU: on lavapipe the whole frame runs on the CPU.
 
-use std::path::Path;
 use std::sync::Arc;
 
 use vk_core::commands::{submit_and_wait, CommandPool};
@@ -15,78 +14,7 @@ use crate::passes::TargetFormat;
 use crate::renderer::{Renderer, Scene};
 use crate::{Error, Result};
 
-/// An 8-bit RGBA image, rows top to bottom, sRGB-encoded.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct RgbaImage {
-    /// Width in pixels.
-    pub width: u32,
-    /// Height in pixels.
-    pub height: u32,
-    /// `width * height * 4` bytes.
-    pub pixels: Vec<u8>,
-}
-
-impl RgbaImage {
-    /// The pixel at (x, y).
-    pub fn pixel(&self, x: u32, y: u32) -> [u8; 4] {
-        let i = ((y * self.width + x) * 4) as usize;
-        [
-            self.pixels[i],
-            self.pixels[i + 1],
-            self.pixels[i + 2],
-            self.pixels[i + 3],
-        ]
-    }
-
-    /// Divides colour by alpha where 0 < alpha < 255 (in linear light: the bytes are sRGB),
-    /// turning a picture drawn over a zero background (premultiplied by coverage) into the
-    /// straight alpha PNG and compositors expect.
-    pub fn unpremultiply(&mut self) {
-        for p in self.pixels.chunks_exact_mut(4) {
-            let a = p[3];
-            if a == 0 || a == 255 {
-                continue;
-            }
-            let a = a as f32 / 255.0;
-            for c in &mut p[..3] {
-                let linear = crate::style::srgb_to_linear(*c as f32 / 255.0) / a;
-                *c = (crate::style::linear_to_srgb(linear.min(1.0)) * 255.0).round() as u8;
-            }
-        }
-    }
-
-    /// The image encoded as PNG.
-    pub fn png_bytes(&self) -> Result<Vec<u8>> {
-        use image::ImageEncoder;
-        let mut out = Vec::new();
-        image::codecs::png::PngEncoder::new(&mut out)
-            .write_image(
-                &self.pixels,
-                self.width,
-                self.height,
-                image::ExtendedColorType::Rgba8,
-            )
-            .map_err(|e| Error::Invalid(format!("cannot encode PNG: {e}")))?;
-        Ok(out)
-    }
-
-    /// Writes a PNG atomically ([`crate::output::write_atomic`]): an existing file is
-    /// replaced only by a complete one.
-    pub fn save_png(&self, path: &Path) -> Result<()> {
-        crate::output::write_atomic(path, &self.png_bytes()?)
-    }
-
-    /// Reads a PNG (any colour type; converted to RGBA8), through the one image loader
-    /// ([`crate::gpu_mesh::load_image`]: regular file, size cap, decoder panics caught).
-    pub fn load_png(path: &Path) -> Result<Self> {
-        let img = crate::gpu_mesh::load_image(path)?;
-        Ok(Self {
-            width: img.width,
-            height: img.height,
-            pixels: img.pixels,
-        })
-    }
-}
+pub use crate::images::RgbaImage;
 
 /// Checks an image size against the device's limits.
 pub fn check_size(device: &Device, width: u32, height: u32) -> Result<vk::Extent2D> {

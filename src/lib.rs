@@ -19,6 +19,7 @@ pub mod frame;
 pub mod gpu;
 pub mod gpu_mesh;
 pub mod headless;
+pub mod images;
 pub mod light;
 pub mod output;
 pub mod palette;

@@ -258,7 +258,7 @@ impl Renderer {
             scene.style,
             &mesh.bounds,
             [extent.width, extent.height],
-            &mesh.palette,
+            mesh.palette(),
             mesh.feature_size,
         );
         self.slots[slot].ubo.write(0, uniforms.as_bytes())?;

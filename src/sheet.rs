@@ -4,8 +4,11 @@
 
 use glam::Vec3;
 
-use crate::headless::RgbaImage;
+use crate::camera::Camera;
+use crate::gpu_mesh::GpuMesh;
+use crate::headless::{Headless, RgbaImage};
 use crate::light::{Light, LightKind};
+use crate::renderer::Scene;
 use crate::style::{builtin, PaletteMode, Style, BUILTIN_STYLES};
 
 /// What a sheet compares.
@@ -111,6 +114,34 @@ fn draw_text(img: &mut RgbaImage, x: u32, y: u32, text: &str, scale: u32) {
         }
         cx += 8 * scale;
     }
+}
+
+/// Renders the tiles of a sheet of `mesh` into `headless`: the geometry is uploaded once,
+/// each tile makes only its materials (textures and palette follow the tile's style).
+pub fn render(
+    headless: &mut Headless,
+    mesh: &mesh::Mesh,
+    kind: SheetKind,
+    base: &Style,
+    camera: Camera,
+) -> crate::Result<Vec<(String, RgbaImage)>> {
+    let device = headless.renderer().device().clone();
+    let first = GpuMesh::upload(&device, mesh, &base.texture)?;
+    let mut tiles = Vec::new();
+    for (label, style) in variants(kind, base) {
+        let gpu_mesh = if style.texture == base.texture {
+            None
+        } else {
+            Some(first.restyle(&device, mesh, &style.texture)?)
+        };
+        let scene = Scene {
+            mesh: gpu_mesh.as_ref().unwrap_or(&first),
+            camera,
+            style: &style,
+        };
+        tiles.push((label, headless.render(&scene)?));
+    }
+    Ok(tiles)
 }
 
 /// Lays out labelled tiles in a row (up to 3 per row), with a label strip under each.

@@ -5,7 +5,8 @@
 mod common;
 
 use common::{render_samples, shared_model, with_gpu};
-use toonvk::gpu_mesh::{load_image, GpuMesh};
+use toonvk::gpu_mesh::GpuMesh;
+use toonvk::images::load_image;
 use toonvk::palette;
 use toonvk::style::{apply_set, builtin, PaletteMode};
 use toonvk::Camera;
@@ -189,7 +190,7 @@ fn every_holodeck_material_draws_with_a_replacement_texture() {
     style.texture.file = Some(dir.join("spot/spot_texture.png"));
     let ranges = with_gpu(|gpu| {
         let m = GpuMesh::upload(&gpu.device, &mesh, &style.texture).unwrap();
-        m.ranges.iter().map(|r| r.textured).collect::<Vec<_>>()
+        m.ranges().iter().map(|r| r.textured).collect::<Vec<_>>()
     });
     assert_eq!(ranges.len(), 7);
     assert!(

@@ -584,7 +584,7 @@ impl Style {
     pub fn resolve_files(&mut self) -> Result<(), String> {
         if let Some(path) = &self.tf2.ramp_image {
             let img =
-                crate::gpu_mesh::load_image(path).map_err(|e| format!("tf2.ramp_image: {e}"))?;
+                crate::images::load_image(path).map_err(|e| format!("tf2.ramp_image: {e}"))?;
             let row = img.height / 2;
             let n = MAX_RAMP_STOPS as u32;
             self.tf2.ramp = (0..n)

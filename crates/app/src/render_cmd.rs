@@ -207,17 +207,7 @@ pub fn sheet(args: &SheetArgs, validate: bool) -> Result<Vec<ValidationMessage>>
         let (w, h) = args.tile;
         let samples = sample_count(&gpu.device, base.passes.msaa)?;
         let mut headless = Headless::with_samples(&gpu.device, w, h, samples)?;
-        let mut tiles = Vec::new();
-        for (label, style) in sheet::variants(kind, &base) {
-            // Textures and palettes are made at upload, so each tile uploads its own.
-            let gpu_mesh = GpuMesh::upload(&gpu.device, &mesh, &style.texture)?;
-            let scene = Scene {
-                mesh: &gpu_mesh,
-                camera,
-                style: &style,
-            };
-            tiles.push((label, headless.render(&scene)?));
-        }
+        let tiles = sheet::render(&mut headless, &mesh, kind, &base, camera)?;
         let out = sheet::compose(&tiles);
         out.save_png(&args.output)?;
         println!(

@@ -365,6 +365,12 @@ fn resize_storm_keys_and_drags() {
         out.contains("toonvk view keys:"),
         "H printed the key map: {out}"
     );
+    // Two style switches, the texture toggle and every other key: the model's geometry
+    // (buffers, curvature) was uploaded once.
+    assert!(
+        out.contains("uploads: geometry 1,"),
+        "a style change must not upload the geometry again: {out}"
+    );
     let shot = shot
         .lines()
         .find_map(|l| l.strip_prefix("screenshot: "))
@@ -577,4 +583,37 @@ fn a_camera_saved_on_k_renders_the_same_picture() {
             "{name} gives another picture: FLIP {mean} ({options})"
         );
     }
+}
+
+#[test]
+fn a_style_switch_keeps_the_geometry() {
+    let Some(d) = display(true) else { return };
+    if Command::new("xdotool").arg("version").output().is_err() {
+        println!("skipped: no xdotool (scripts/setup.sh installs it)");
+        return;
+    }
+    let dir = temp_dir("restyle");
+    let mut child = spawn_view(&d, &dir, &["builtin:torus:4000", "--size", "240x180"]);
+    let live = LiveOutput::new(&mut child);
+    let wid = window_id(&d);
+    // report → gooch → tf2 → mtoon → ink: ink turns textures off, so its materials are
+    // made again; the geometry is not.
+    keys(&d, &wid, &["Tab", "Tab", "Tab", "Tab", "q"]);
+    let status = wait_exit(
+        &mut child,
+        Duration::from_secs(60),
+        "the viewer did not quit on q",
+    );
+    assert!(status.success());
+    let out = live.wait_for("uploads: ", false, Duration::from_secs(10));
+    let line = out.lines().find(|l| l.starts_with("uploads: ")).unwrap();
+    let materials: u32 = line
+        .rsplit(' ')
+        .next()
+        .and_then(|n| n.parse().ok())
+        .expect("a material count");
+    assert!(
+        line.starts_with("uploads: geometry 1,") && materials >= 2,
+        "four style switches: one geometry upload, new materials for ink: {line}"
+    );
 }

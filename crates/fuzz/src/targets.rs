@@ -395,7 +395,7 @@ pub fn style(input: &Input, work: &Path) {
 pub fn image(input: &Input, work: &Path) {
     let path = work.join("i.png");
     std::fs::write(&path, input.get("png")).expect("write");
-    if let Ok(img) = toonvk::gpu_mesh::load_image(&path) {
+    if let Ok(img) = toonvk::images::load_image(&path) {
         assert_eq!(img.pixels.len(), (img.width * img.height * 4) as usize);
         if img.width * img.height <= 1 << 20 {
             let small = img.fit((img.width.max(img.height) / 3).max(1));

@@ -150,9 +150,12 @@ impl ModelPass {
         };
         for &cull in sides {
             rec.set_cull_mode(cull);
-            for range in &mesh.ranges {
-                let constants =
-                    MaterialConstants::new(&mesh.materials[range.material], range.textured, style);
+            for range in mesh.ranges() {
+                let constants = MaterialConstants::new(
+                    &mesh.mesh_materials()[range.material],
+                    range.textured,
+                    style,
+                );
                 rec.bind_descriptor_set(layout, 1, range.set);
                 rec.push_constants(
                     layout,

@@ -88,7 +88,7 @@ impl ModelVariant {
             }
             (true, _, BandMode::Report) => BandVariant::Report,
         };
-        let texture = style.texture.enabled && mesh.ranges.iter().any(|r| r.textured);
+        let texture = style.texture.enabled && mesh.ranges().iter().any(|r| r.textured);
         let rim = style.rim.enabled;
         let grey = |c: &[f32]| c.iter().all(|&x| x == c[0]);
         let grey_light = matches!(model, ShadingModel::Phong)
@@ -96,7 +96,7 @@ impl ModelVariant {
             && grey(&style.lighting.ambient)
             && grey(&style.lighting.specular)
             && mesh
-                .materials
+                .mesh_materials()
                 .iter()
                 .all(|m| grey(&m.specular.unwrap_or([1.0; 3])))
             && lights
@@ -119,7 +119,7 @@ impl ModelVariant {
             texture,
             texture_levels: texture && style.texture.levels >= 1,
             palette: if texture {
-                mesh.palette.len() as u32
+                mesh.palette().len() as u32
             } else {
                 0
             },

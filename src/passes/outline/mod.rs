@@ -180,7 +180,7 @@ impl OutlinePass {
                 rec.bind_pipeline(self.hull[world as usize].as_ref().expect("prepared"));
             }
         }
-        for range in &mesh.ranges {
+        for range in mesh.ranges() {
             rec.draw_indexed(range.count, range.first);
         }
     }

@@ -135,6 +135,11 @@ pub fn run(args: ViewArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
     event_loop.run_app(&mut app).context("event loop")?;
     if app.frames > 0 {
         println!("{}", app.stats.line());
+        println!(
+            "uploads: geometry {}, materials {}",
+            toonvk::gpu_mesh::geometry::uploads(),
+            toonvk::gpu_mesh::materials::uploads()
+        );
     }
     if let Some(e) = app.error.take() {
         return Err(e);
@@ -262,7 +267,8 @@ impl App {
                     .wait_idle()
                     .map_err(anyhow::Error::from)
                     .and_then(|_| {
-                        Ok(GpuMesh::upload(
+                        // The geometry stays: only textures and palette are made again.
+                        Ok(live.mesh.restyle(
                             &live.device,
                             &self.mesh_source,
                             &self.style.texture,
