@@ -41,8 +41,8 @@ impl RgbaImage {
             }
             let a = a as f32 / 255.0;
             for c in &mut p[..3] {
-                let linear = crate::style::srgb_to_linear(*c as f32 / 255.0) / a;
-                *c = (crate::style::linear_to_srgb(linear.min(1.0)) * 255.0).round() as u8;
+                let linear = crate::style::color::srgb_to_linear(*c as f32 / 255.0) / a;
+                *c = (crate::style::color::linear_to_srgb(linear.min(1.0)) * 255.0).round() as u8;
             }
         }
     }

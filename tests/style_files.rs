@@ -115,3 +115,78 @@ fn a_ramp_image_becomes_eight_linear_stops() {
     );
     assert_eq!(s.tf2.ramp[7].at, 1.0);
 }
+
+/// The README's style table lists every key of every section, and where it states a
+/// number or a boolean right after a key, `key` (VALUE…), that is the key's default.
+#[test]
+fn the_readme_style_table_matches_the_schema() {
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let table: toml::Table = toml::Value::try_from(toonvk::Style::report())
+        .unwrap()
+        .try_into()
+        .unwrap();
+    let row = |section: &str| -> String {
+        let head = if section.is_empty() {
+            "| top level |".to_owned()
+        } else {
+            format!("| `[{section}]` |")
+        };
+        readme
+            .lines()
+            .find(|l| l.starts_with(&head))
+            .unwrap_or_else(|| panic!("README's style table has no row {head}"))
+            .to_owned()
+    };
+    let mut checked = 0;
+    let mut check = |section: &str, key: &str, value: &toml::Value| {
+        let r = row(section);
+        let named = format!("`{key}`");
+        assert!(
+            r.contains(&named),
+            "README's [{section}] row does not list `{key}`: {r}"
+        );
+        // A stated default must be the schema's.
+        if let Some(rest) = r.split(&format!("{named} (")).nth(1) {
+            let stated: String = rest
+                .chars()
+                .take_while(|c| !matches!(c, ')' | ',' | ';' | ':'))
+                .collect();
+            let stated = stated.trim();
+            let same = match value {
+                toml::Value::Float(f) => stated
+                    .parse::<f64>()
+                    .map(|s| (s - f).abs() < 1e-6)
+                    .unwrap_or(true),
+                toml::Value::Integer(i) => stated.parse::<i64>().map(|s| s == *i).unwrap_or(true),
+                toml::Value::Boolean(b) => stated.parse::<bool>().map(|s| s == *b).unwrap_or(true),
+                _ => true,
+            };
+            assert!(
+                same,
+                "README says [{section}] `{key}` ({stated}); the default is {value}"
+            );
+        }
+        checked += 1;
+    };
+    for (k, v) in &table {
+        match v {
+            toml::Value::Table(t) => {
+                for (key, value) in t {
+                    let key = if k == "lighting" && key == "lights" {
+                        "[[lighting.lights]]"
+                    } else {
+                        key
+                    };
+                    if key == "[[lighting.lights]]" {
+                        assert!(row("lighting").contains("`[[lighting.lights]]`"));
+                        continue;
+                    }
+                    check(k, key, value);
+                }
+            }
+            _ => check("", k, v),
+        }
+    }
+    assert!(checked > 50, "{checked} keys checked");
+}

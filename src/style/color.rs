@@ -5,7 +5,24 @@
 
 use serde::de::{Deserializer, Error, SeqAccess, Visitor};
 
-use super::srgb_to_linear;
+/// An sRGB-encoded component (0 to 1) as linear light: what colour pickers, images and
+/// `--background` give, in the space the shaders compute in.
+pub fn srgb_to_linear(c: f32) -> f32 {
+    if c <= 0.04045 {
+        c / 12.92
+    } else {
+        ((c + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+/// Linear light (0 to 1) as an sRGB-encoded component: the inverse of [`srgb_to_linear`].
+pub fn linear_to_srgb(c: f32) -> f32 {
+    if c <= 0.0031308 {
+        c * 12.92
+    } else {
+        1.055 * c.powf(1.0 / 2.4) - 0.055
+    }
+}
 
 /// `#rrggbb` or `#rrggbbaa` as linear RGB and alpha.
 pub fn parse_hex(s: &str) -> Result<[f32; 4], String> {

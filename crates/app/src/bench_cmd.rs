@@ -3,6 +3,9 @@
 //! and 95th percentiles, host and device memory; `--floor` adds the cheapest frame of the
 //! same mesh (one depth-only draw) and prints every configuration as a multiple of it;
 //! `--scale` repeats the report's frame on generated models from 1k to 1M triangles.
+//!
+//! Length: one command, its measurement loop and the report it prints; split, the
+//! configurations and the columns they fill would live apart.
 
 use std::time::{Duration, Instant};
 

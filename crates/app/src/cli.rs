@@ -2,6 +2,9 @@
 
 use clap::{Args, Parser, Subcommand};
 
+use crate::parse;
+pub use crate::scene_args::SceneArgs;
+
 /// Vulkan non-photorealistic renderer: cel bands, rims, outlines, contours and suggestive
 /// contours for OBJ, PLY, STL and glTF models, headless or in a window, on any Vulkan device (lavapipe too).
 ///
@@ -89,7 +92,7 @@ pub struct BenchArgs {
     pub model: String,
 
     /// Image size in pixels.
-    #[arg(long, default_value = "1280x720", value_name = "WxH", value_parser = parse_size)]
+    #[arg(long, default_value = "1280x720", value_name = "WxH", value_parser = parse::parse_size)]
     pub size: (u32, u32),
 
     /// Frames measured per configuration (after 2 warm-up frames); at least 1.
@@ -101,7 +104,7 @@ pub struct BenchArgs {
     pub style: String,
 
     /// MSAA samples [default: the style's, else the device's: 4 on GPUs, 1 on CPU devices].
-    #[arg(long, value_name = "N", value_parser = parse_samples)]
+    #[arg(long, value_name = "N", value_parser = parse::parse_samples)]
     pub msaa: Option<u32>,
 
     /// Also time the floor: one depth-only draw of the same mesh, and print every
@@ -171,124 +174,6 @@ pub struct DeviceArgs {
     pub device: Option<String>,
 }
 
-/// Options that make a picture: model, style, camera, light (shared by `render` and `sheet`).
-#[derive(Args, Debug, Clone)]
-pub struct SceneArgs {
-    /// Style: a built-in name (report, gooch, tf2, mtoon, ink) or a TOML file; `toonvk style
-    /// NAME` prints every key with its value.
-    #[arg(long, default_value = "report", value_name = "NAME|FILE")]
-    pub style: String,
-
-    /// Override one style key, e.g. `--set bands.count=3 --set shading.model=gooch`
-    /// (repeatable; applied in order, after --style).
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    pub set: Vec<String>,
-
-    /// Number of cel bands, 0 = smooth, up to 64 [default: the style's, 4 for report].
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(0..=64))]
-    pub bands: Option<u32>,
-
-    /// Outline line width in pixels, 0 to 255 [default: the style's, 5 for report].
-    #[arg(long, value_name = "PX", value_parser = |s: &str| number_in(s, 0.0, 255.0))]
-    pub outline_width: Option<f32>,
-
-    /// Do not draw the outline pass.
-    #[arg(long)]
-    pub no_outline: bool,
-
-    /// Outline method: `lines` (the report's back-face wide lines) or `hull` (inverted hull on
-    /// smoothed normals) [default: the style's, lines].
-    #[arg(long, value_name = "lines|hull", value_parser = ["lines", "hull"])]
-    pub outline_method: Option<String>,
-
-    /// Outline width in pixels (`px`, constant on screen) or model units (`world`: the width
-    /// holds at the fitting distance and scales as 1/distance) [default: px].
-    #[arg(long, value_name = "px|world", value_parser = ["px", "world"])]
-    pub outline_width_mode: Option<String>,
-
-    /// View-dependent lines: `contours`, `suggestive`, both comma-separated, or `none`
-    /// [default: the style's; ink draws both].
-    #[arg(long, value_name = "contours,suggestive|none", value_parser = check_lines)]
-    pub lines: Option<String>,
-
-    /// How lines are drawn: `band` (fwidth band in the model pass), `segments` (compute-shader
-    /// extraction drawn as quads) or `report` (per-face n·v against the neighbours)
-    /// [default: the style's, band].
-    #[arg(long, value_name = "band|segments|report", value_parser = ["band", "segments", "report"])]
-    pub line_method: Option<String>,
-
-    /// Line width in pixels, 0.5 to 64 [default: the style's, 2.5].
-    #[arg(long, value_name = "PX", value_parser = |s: &str| number_in(s, 0.5, 64.0))]
-    pub line_width: Option<f32>,
-
-    /// Where the camera is.
-    #[command(flatten)]
-    pub view: crate::camera_args::CameraArgs,
-
-    /// A light, in view space (it follows the camera): dir:X,Y,Z is the direction the light
-    /// travels (dir:0,0,-1 lights the model head-on), point:X,Y,Z a position with the camera
-    /// at the origin looking down −Z. Repeat for up to 4 lights; replaces the style's lights
-    /// [default: the style's, dir:0.45,-0.55,-1 at intensity 0.85].
-    #[arg(long, value_name = "dir:X,Y,Z|point:X,Y,Z", value_parser = check_light)]
-    pub light: Vec<String>,
-
-    /// Background colour as colour pickers give it: sRGB `#rrggbb`, or R,G,B from 0 to 1
-    /// (sRGB; `--background 0.5,0.5,0.5` is pixel value 127.5). The style key `background`
-    /// stays linear [default: the style's, white].
-    #[arg(long, value_name = "#RRGGBB|R,G,B", value_parser = parse_rgb)]
-    pub background: Option<[f32; 3]>,
-
-    /// Replace every material's texture with this image.
-    #[arg(long, value_name = "FILE")]
-    pub texture: Option<std::path::PathBuf>,
-
-    /// MSAA samples per pixel: 1, 2, 4, 8 (what the device supports; `toonvk devices` lists
-    /// them) [default: the style's passes.msaa, else 4 on GPUs and 1 on CPU devices such
-    /// as lavapipe].
-    #[arg(long, value_name = "N", value_parser = parse_samples)]
-    pub msaa: Option<u32>,
-
-    /// Use the first device whose name contains NAME, or `driver:lavapipe` (see `toonvk devices`).
-    #[arg(long, value_name = "NAME")]
-    pub device: Option<String>,
-
-    /// Where the model has neither normals nor smoothing groups, faces meeting at more
-    /// than DEG degrees get a hard edge; 180 smooths everything [default: the style's
-    /// shading.crease_angle, 60].
-    #[arg(long, value_name = "DEG", value_parser = |s: &str| number_in(s, 0.0, 180.0))]
-    pub crease: Option<f32>,
-
-    /// Largest file toonvk reads (model, material library, texture, style), e.g. 512M or
-    /// 4G [default: 2G].
-    #[arg(long, value_name = "SIZE", value_parser = parse_bytes)]
-    pub max_file_size: Option<u64>,
-
-    /// Most vertices in one OBJ polygon [default: 65536].
-    #[arg(long, value_name = "N")]
-    pub max_polygon: Option<usize>,
-
-    /// Most triangles in one model [default: 100000000].
-    #[arg(long, value_name = "N")]
-    pub max_triangles: Option<usize>,
-}
-
-impl SceneArgs {
-    /// How the model is read: limits from the flags, the crease angle from `style`, the
-    /// up axis from the camera options.
-    pub fn load_options(&self, style: &toonvk::Style, up: mesh::Up) -> mesh::LoadOptions {
-        let d = mesh::Limits::default();
-        mesh::LoadOptions {
-            limits: mesh::Limits {
-                file_bytes: self.max_file_size.unwrap_or(mesh::files::file_limit()),
-                polygon_vertices: self.max_polygon.unwrap_or(d.polygon_vertices),
-                triangles: self.max_triangles.unwrap_or(d.triangles),
-            },
-            crease_degrees: style.shading.crease_angle,
-            up,
-        }
-    }
-}
-
 /// Options of `render`.
 #[derive(Args, Debug)]
 pub struct RenderArgs {
@@ -305,7 +190,7 @@ pub struct RenderArgs {
     pub output: std::path::PathBuf,
 
     /// Image size in pixels.
-    #[arg(long, default_value = "1280x720", value_name = "WxH", value_parser = parse_size)]
+    #[arg(long, default_value = "1280x720", value_name = "WxH", value_parser = parse::parse_size)]
     pub size: (u32, u32),
 
     /// Transparent background: alpha 0 outside the model and its lines (PNG, GIF; JPEG has
@@ -362,7 +247,7 @@ pub struct SheetArgs {
     pub output: std::path::PathBuf,
 
     /// Size of each tile in pixels (the label is added below).
-    #[arg(long, default_value = "480x360", value_name = "WxH", value_parser = parse_size)]
+    #[arg(long, default_value = "480x360", value_name = "WxH", value_parser = parse::parse_size)]
     pub tile: (u32, u32),
 
     /// Model, style, camera and light of every tile (each tile then varies one thing).
@@ -379,12 +264,12 @@ pub struct ViewArgs {
     pub model: String,
 
     /// Window size in pixels.
-    #[arg(long, default_value = "1280x720", value_name = "WxH", value_parser = parse_size)]
+    #[arg(long, default_value = "1280x720", value_name = "WxH", value_parser = parse::parse_size)]
     pub size: (u32, u32),
 
     /// Swapchain present mode (FIFO is always available; others fall back to it).
     #[arg(long, value_enum, default_value = "fifo")]
-    pub present_mode: crate::viewer::PresentMode,
+    pub present_mode: PresentMode,
 
     /// Render N frames, then exit (for tests and benchmarks).
     #[arg(long, value_name = "N")]
@@ -440,96 +325,23 @@ pub fn validation_requested() -> bool {
         .unwrap_or(false)
 }
 
-fn parse_size(s: &str) -> Result<(u32, u32), String> {
-    let (w, h) = s
-        .split_once(['x', 'X'])
-        .ok_or_else(|| format!("'{s}': expected WIDTHxHEIGHT, e.g. 1280x720"))?;
-    let w: u32 = w
-        .trim()
-        .parse()
-        .map_err(|_| format!("'{s}': width '{w}' is not a whole number"))?;
-    let h: u32 = h
-        .trim()
-        .parse()
-        .map_err(|_| format!("'{s}': height '{h}' is not a whole number"))?;
-    if w == 0 || h == 0 || w > 16384 || h > 16384 {
-        return Err(format!("'{s}': width and height must be 1 to 16384"));
-    }
-    Ok((w, h))
+/// `--present-mode` values.
+#[derive(clap::ValueEnum, Clone, Copy, Debug)]
+pub enum PresentMode {
+    /// Vsync, never tears (always available).
+    Fifo,
+    /// Vsync, latest frame wins.
+    Mailbox,
+    /// No vsync, may tear.
+    Immediate,
 }
 
-/// A finite number from `lo` to `hi`.
-fn number_in(s: &str, lo: f32, hi: f32) -> Result<f32, String> {
-    s.trim()
-        .parse::<f32>()
-        .ok()
-        .filter(|x| (lo..=hi).contains(x))
-        .ok_or_else(|| format!("'{s}': allowed {lo} to {hi}"))
-}
-
-/// `--msaa`: a power of two up to 64 (the device's own limits are checked when it is open).
-fn parse_samples(s: &str) -> Result<u32, String> {
-    let n: u32 = s
-        .trim()
-        .parse()
-        .map_err(|_| format!("'{s}': expected 1, 2, 4, 8, 16, 32 or 64"))?;
-    toonvk::headless::samples_flag(n).map_err(|e| e.to_string())?;
-    Ok(n)
-}
-
-/// `--lines`: `contours`, `suggestive` (comma-separated) or `none`.
-fn check_lines(s: &str) -> Result<String, String> {
-    for kind in s.split(',').map(str::trim) {
-        if !matches!(kind, "contours" | "suggestive" | "none") {
-            return Err(format!(
-                "unknown line type '{kind}'; allowed: contours, suggestive, none"
-            ));
+impl From<PresentMode> for vk_core::vk::PresentModeKHR {
+    fn from(p: PresentMode) -> Self {
+        match p {
+            PresentMode::Fifo => vk_core::vk::PresentModeKHR::FIFO,
+            PresentMode::Mailbox => vk_core::vk::PresentModeKHR::MAILBOX,
+            PresentMode::Immediate => vk_core::vk::PresentModeKHR::IMMEDIATE,
         }
     }
-    Ok(s.to_owned())
-}
-
-/// A `--light` value, checked when the command line is read.
-fn check_light(s: &str) -> Result<String, String> {
-    toonvk::Light::parse(s).map(|_| s.to_owned())
-}
-
-/// `1048576`, `512K`, `64M`, `2G` (binary multiples).
-fn parse_bytes(s: &str) -> Result<u64, String> {
-    let t = s.trim();
-    let (digits, shift) = match t.char_indices().last() {
-        Some((i, 'k' | 'K')) => (&t[..i], 10),
-        Some((i, 'm' | 'M')) => (&t[..i], 20),
-        Some((i, 'g' | 'G')) => (&t[..i], 30),
-        _ => (t, 0),
-    };
-    digits
-        .parse::<u64>()
-        .ok()
-        .filter(|&n| n > 0)
-        .and_then(|n| n.checked_mul(1 << shift))
-        .ok_or_else(|| format!("'{s}': expected a size such as 512M or 4G"))
-}
-
-/// An sRGB colour (`#rrggbb` or `R,G,B` from 0 to 1), returned linear (what the
-/// renderer computes in).
-fn parse_rgb(s: &str) -> Result<[f32; 3], String> {
-    if s.trim().starts_with('#') {
-        let [r, g, b, _] = toonvk::style::color::parse_hex(s)?;
-        return Ok([r, g, b]);
-    }
-    let srgb: [f32; 3] = {
-        let v: Vec<f32> = s
-            .split(',')
-            .map(|c| {
-                c.trim()
-                    .parse::<f32>()
-                    .ok()
-                    .filter(|x| (0.0..=1.0).contains(x))
-            })
-            .collect::<Option<_>>()
-            .ok_or_else(|| format!("'{s}': expected #rrggbb or R,G,B with each from 0 to 1"))?;
-        <[f32; 3]>::try_from(v).map_err(|_| format!("'{s}': expected three components R,G,B"))?
-    };
-    Ok(srgb.map(toonvk::style::srgb_to_linear))
 }

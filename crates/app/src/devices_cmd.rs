@@ -44,7 +44,7 @@ pub fn run(args: &DeviceArgs, validate: bool) -> Result<Vec<ValidationMessage>> 
         );
         println!("    MSAA              {:?}", d.msaa_samples);
     }
-    let choice = DeviceChoice::from_name_or_env(args.device.as_deref());
+    let choice = choice(args.device.as_deref());
     match choose(&list, &choice) {
         Ok(i) => println!("picked: [{i}] {} ({choice:?})", list[i].name),
         Err(e) => println!("picked: none: {e}"),
@@ -52,4 +52,17 @@ pub fn run(args: &DeviceArgs, validate: bool) -> Result<Vec<ValidationMessage>> 
     let sink = instance.sink().clone();
     drop(instance);
     Ok(sink.take())
+}
+
+/// `--device NAME` if given, else `TOONVK_DEVICE`, else automatic. `driver:NAME` picks by
+/// driver id instead of device name (`DeviceChoice::parse`).
+pub fn choice(name: Option<&str>) -> DeviceChoice {
+    match name.map(str::to_owned).or_else(|| {
+        std::env::var("TOONVK_DEVICE")
+            .ok()
+            .filter(|s| !s.is_empty())
+    }) {
+        Some(n) => DeviceChoice::parse(&n),
+        None => DeviceChoice::Auto,
+    }
 }

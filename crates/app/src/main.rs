@@ -8,8 +8,10 @@ mod devices_cmd;
 mod explain_cmd;
 mod heap;
 mod outputs;
+mod parse;
 mod pipeline_cache;
 mod render_cmd;
+mod scene_args;
 mod usage;
 mod viewer;
 

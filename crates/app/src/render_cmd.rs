@@ -6,95 +6,17 @@ use toonvk::headless::{sample_count, Headless};
 use toonvk::output::ImageFormat;
 use toonvk::sheet;
 use toonvk::style::apply_set;
-use toonvk::{load_style, Gpu, GpuOptions, Light, Scene, Style};
-use vk_core::device::DeviceChoice;
+use toonvk::{load_style, Gpu, GpuOptions, Scene};
 use vk_core::validation::ValidationMessage;
 
-use crate::cli::{RenderArgs, SceneArgs, SheetArgs, SheetKind, StyleArgs};
-
-/// The style: `--style`, then each `--set`, then the shorthand flags.
-pub fn build_style(args: &SceneArgs) -> Result<Style> {
-    if let Some(n) = args.max_file_size {
-        mesh::files::set_file_limit(n);
-    }
-    let mut style = load_style(&args.style).map_err(anyhow::Error::msg)?;
-    // A wrong `--set` is a usage error (exit 2), as the parser's own are.
-    for s in &args.set {
-        style = apply_set(&style, s).map_err(crate::usage::Usage)?;
-    }
-    if let Some(b) = args.bands {
-        style.bands.count = b;
-    }
-    if let Some(w) = args.outline_width {
-        style.outline.width = w;
-    }
-    if args.no_outline {
-        style.outline.enabled = false;
-    }
-    // The line and outline flags are shorthands for style keys: same parsing, same errors.
-    let set = |style: &Style, key: &str, value: &str| {
-        apply_set(style, &format!("{key}=\"{value}\"")).map_err(crate::usage::Usage)
-    };
-    if let Some(m) = &args.outline_method {
-        style = set(&style, "outline.method", m)?;
-    }
-    if let Some(m) = &args.outline_width_mode {
-        style = set(&style, "outline.width_mode", m)?;
-    }
-    if let Some(m) = &args.line_method {
-        style = set(&style, "lines.method", m)?;
-    }
-    if let Some(w) = args.line_width {
-        style.lines.width = w;
-    }
-    if let Some(lines) = &args.lines {
-        style.lines.contours = false;
-        style.lines.suggestive = false;
-        for kind in lines.split(',').map(str::trim) {
-            match kind {
-                "contours" => style.lines.contours = true,
-                "suggestive" => style.lines.suggestive = true,
-                "none" => {}
-                other => bail!(
-                    "--lines: unknown line type '{other}'; allowed: contours, suggestive, none"
-                ),
-            }
-        }
-    }
-    if !args.light.is_empty() {
-        style.lighting.lights = args
-            .light
-            .iter()
-            .map(|l| Light::parse(l))
-            .collect::<std::result::Result<_, _>>()
-            .map_err(anyhow::Error::msg)?;
-    }
-    if let Some(bg) = args.background {
-        style.background = bg;
-    }
-    if let Some(t) = &args.texture {
-        style.texture.file = Some(t.clone());
-        style.texture.enabled = true;
-    }
-    if let Some(c) = args.crease {
-        style.shading.crease_angle = c;
-    }
-    if let Some(n) = args.msaa {
-        toonvk::headless::samples_flag(n).map_err(|e| anyhow::anyhow!("--msaa: {e}"))?;
-        style.passes.msaa = n;
-    }
-    style.resolve_files().map_err(anyhow::Error::msg)?;
-    style
-        .validate()
-        .map_err(|e| anyhow::anyhow!("invalid option: {e}"))?;
-    Ok(style)
-}
+use crate::cli::{RenderArgs, SheetArgs, SheetKind, StyleArgs};
+use crate::scene_args::build_style;
 
 /// The instance and device, with the pipeline cache of earlier runs.
 pub fn gpu(device: Option<&str>, validate: bool) -> Result<Gpu> {
     Ok(Gpu::new(&GpuOptions {
         validation: validate,
-        device: DeviceChoice::from_name_or_env(device),
+        device: crate::devices_cmd::choice(device),
         pipeline_cache: crate::pipeline_cache::load(),
         ..Default::default()
     })?)

@@ -2,7 +2,14 @@
 
 use std::path::PathBuf;
 
-use crate::files::count;
+/// "1 vertex", "3 vertices": a count with its noun (for messages).
+pub fn count(n: usize, one: &str, many: &str) -> String {
+    if n == 1 {
+        format!("1 {one}")
+    } else {
+        format!("{n} {many}")
+    }
+}
 
 /// Why a mesh could not be loaded.
 #[derive(Debug, thiserror::Error)]

@@ -140,14 +140,7 @@ fn lexical(path: &Path) -> PathBuf {
     out
 }
 
-/// "1 vertex", "3 vertices": a count with its noun.
-pub fn count(n: usize, one: &str, many: &str) -> String {
-    if n == 1 {
-        format!("1 {one}")
-    } else {
-        format!("{n} {many}")
-    }
-}
+pub use crate::error::count;
 
 thread_local! {
     /// Set while [`quietly`] runs `f` on this thread: its panic is an error, not a message.

@@ -189,14 +189,30 @@ pub fn read_back_image(
         vk::ImageAspectFlags::COLOR,
         ImageBarrier::RENDERED_TO_TRANSFER_SRC,
     );
-    // SAFETY: `cmd` is the one-shot buffer of `device`, recording, used only here; the
-    // image and buffer outlive `submit_and_wait` below.
-    unsafe { crate::record::Recorder::new(device, cmd) }.copy_image_to_buffer(
-        image,
-        &buffer,
-        extent,
-        (pitch / 4) as u32,
-    );
+    let region = vk::BufferImageCopy::default()
+        .buffer_row_length((pitch / 4) as u32)
+        .image_subresource(
+            vk::ImageSubresourceLayers::default()
+                .aspect_mask(vk::ImageAspectFlags::COLOR)
+                .layer_count(1),
+        )
+        .image_extent(vk::Extent3D {
+            width: extent.width,
+            height: extent.height,
+            depth: 1,
+        });
+    // SAFETY: `cmd` is the one-shot buffer of `device`, recording, used only here; the image
+    // was just transitioned to TRANSFER_SRC_OPTIMAL and the buffer holds `pitch * height`
+    // bytes; both outlive `submit_and_wait` below (GL: glReadPixels).
+    unsafe {
+        device.raw().cmd_copy_image_to_buffer(
+            cmd,
+            image,
+            vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
+            buffer.raw(),
+            &[region],
+        )
+    };
     once.submit_and_wait()?;
     let mapped = buffer.mapped()?;
     let mut out = Vec::with_capacity((tight * extent.height as u64) as usize);

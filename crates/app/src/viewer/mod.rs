@@ -3,6 +3,10 @@
 //! winit drives the event loop; [`window_renderer`] owns the swapchain and frames in
 //! flight; [`controls`] maps mouse and keys to the camera, the light and the toggles. The
 //! picture comes from the same `Renderer::record` as `toonvk render`.
+//!
+//! Length: the viewer's state and winit's `ApplicationHandler` for it are one state
+//! machine (resume, events, redraw, reloads); its parts with their own concern are the
+//! submodules.
 
 pub mod controls;
 mod frame_stats;
@@ -16,11 +20,10 @@ use anyhow::{anyhow, Context, Result};
 use toonvk::gpu_mesh::GpuMesh;
 use toonvk::style::{builtin, BUILTIN_STYLES};
 use toonvk::{load_style, Scene, Style};
-use vk_core::device::{Device, DeviceChoice, DeviceDesc};
+use vk_core::device::{Device, DeviceDesc};
 use vk_core::instance::{Instance, InstanceDesc};
 use vk_core::surface::{required_extensions, Surface};
 use vk_core::validation::ValidationMessage;
-use vk_core::vk;
 use winit::application::ApplicationHandler;
 use winit::dpi::PhysicalSize;
 use winit::event::{ElementState, MouseScrollDelta, WindowEvent};
@@ -86,7 +89,7 @@ pub fn run(args: ViewArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
     if let Some(shot) = &args.screenshot {
         toonvk::output::check(shot, &["png"]).context("--screenshot")?;
     }
-    let style = crate::render_cmd::build_style(&args.scene)?;
+    let style = crate::scene_args::build_style(&args.scene)?;
     let plan = args.scene.view.plan()?;
     let mesh_source =
         mesh::Mesh::load_with(&args.model, &args.scene.load_options(&style, plan.up))?;
@@ -167,7 +170,7 @@ impl App {
         let device = Device::new(
             instance,
             &DeviceDesc {
-                choice: DeviceChoice::from_name_or_env(self.args.scene.device.as_deref()),
+                choice: crate::devices_cmd::choice(self.args.scene.device.as_deref()),
                 extensions: vec![vk_core::swapchain::EXTENSION],
                 present_to: Some(surface.clone()),
                 pipeline_cache: crate::pipeline_cache::load(),
@@ -526,26 +529,5 @@ impl ApplicationHandler for App {
             crate::pipeline_cache::save(&live.device);
         }
         self.live = None;
-    }
-}
-
-/// `--present-mode` values.
-#[derive(clap::ValueEnum, Clone, Copy, Debug)]
-pub enum PresentMode {
-    /// Vsync, never tears (always available).
-    Fifo,
-    /// Vsync, latest frame wins.
-    Mailbox,
-    /// No vsync, may tear.
-    Immediate,
-}
-
-impl From<PresentMode> for vk::PresentModeKHR {
-    fn from(p: PresentMode) -> Self {
-        match p {
-            PresentMode::Fifo => vk::PresentModeKHR::FIFO,
-            PresentMode::Mailbox => vk::PresentModeKHR::MAILBOX,
-            PresentMode::Immediate => vk::PresentModeKHR::IMMEDIATE,
-        }
     }
 }

@@ -1,0 +1,283 @@
+//! A thin safe wrapper over the `vkCmd*` calls the passes record.
+//!
+//! The rule that makes these safe to call: whoever owns the command buffer keeps every
+//! object passed to a [`Recorder`] alive until the submission has completed (headless
+//! renders wait on a fence; the viewer fences each frame in flight). Each method names the
+//! GL 3 call it stands for.
+//!
+//! A recorder made with [`Recorder::traced`] also keeps a list of the commands and their
+//! arguments as recorded ([`Traced`]), with the passes marked ([`Recorder::section`]):
+//! `toonvk explain` prints the dynamic state a frame really sets from it.
+
+use std::cell::RefCell;
+
+mod outside;
+mod rendering;
+
+use ash::vk;
+
+use crate::buffer::Buffer;
+use crate::device::Device;
+use crate::pipeline::{DepthBias, Pipeline, PipelineLayout};
+
+/// One recorded command: the `vkCmd*` name (or `section` for a pass marker) and its
+/// arguments as text.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Traced {
+    /// `vkCmdSetLineWidth`, …
+    pub call: &'static str,
+    /// The arguments that matter, e.g. `5` or `constant 8, clamp 0, slope 4`.
+    pub args: String,
+}
+
+/// Records commands into one command buffer.
+pub struct Recorder<'a> {
+    device: &'a Device,
+    cmd: vk::CommandBuffer,
+    trace: Option<RefCell<Vec<Traced>>>,
+}
+
+impl<'a> Recorder<'a> {
+    /// Wraps `cmd`.
+    ///
+    /// # Safety
+    ///
+    /// `cmd` was allocated from a pool of `device`, is not pending execution when
+    /// [`Recorder::begin`] is called, and is used by no other thread while this recorder
+    /// lives; every object recorded into it stays alive until its submission completes.
+    pub unsafe fn new(device: &'a Device, cmd: vk::CommandBuffer) -> Self {
+        Self {
+            device,
+            cmd,
+            trace: None,
+        }
+    }
+
+    /// The same recorder, also keeping the list of what it records.
+    pub fn traced(mut self) -> Self {
+        self.trace = Some(RefCell::new(Vec::new()));
+        self
+    }
+
+    /// The commands recorded so far (empty unless [`Recorder::traced`]).
+    pub fn take_trace(&self) -> Vec<Traced> {
+        self.trace
+            .as_ref()
+            .map(|t| std::mem::take(&mut *t.borrow_mut()))
+            .unwrap_or_default()
+    }
+
+    /// Marks the start of a pass in the trace (records nothing into the command buffer).
+    pub fn section(&self, name: &str) {
+        self.log("section", || name.to_owned());
+    }
+
+    fn log(&self, call: &'static str, args: impl FnOnce() -> String) {
+        if let Some(t) = &self.trace {
+            t.borrow_mut().push(Traced { call, args: args() });
+        }
+    }
+
+    /// Begins recording (implicitly resetting the buffer; its pool allows that).
+    pub fn begin(&self) -> crate::Result<()> {
+        let info = vk::CommandBufferBeginInfo::default()
+            .flags(vk::CommandBufferUsageFlags::ONE_TIME_SUBMIT);
+        // SAFETY: the buffer is not pending: its owner waited for the previous submission.
+        unsafe { self.device.raw().begin_command_buffer(self.cmd, &info) }.map_err(|result| {
+            crate::VkError::Call {
+                call: "vkBeginCommandBuffer",
+                result,
+            }
+        })
+    }
+
+    /// The command buffer.
+    pub fn cmd(&self) -> vk::CommandBuffer {
+        self.cmd
+    }
+
+    /// The device.
+    pub fn device(&self) -> &Device {
+        self.device
+    }
+
+    /// Binds a graphics pipeline (GL: `glUseProgram` plus all the fixed-function state).
+    pub fn bind_pipeline(&self, pipeline: &Pipeline) {
+        self.log("vkCmdBindPipeline", || {
+            format!("GRAPHICS '{}'", pipeline.desc().name)
+        });
+        // SAFETY: recording; the pipeline is alive.
+        unsafe {
+            self.device.raw().cmd_bind_pipeline(
+                self.cmd,
+                vk::PipelineBindPoint::GRAPHICS,
+                pipeline.raw(),
+            )
+        };
+    }
+
+    /// Binds descriptor set number `index` (GL: `glBindBufferBase` / `glBindTexture`).
+    pub fn bind_descriptor_set(&self, layout: &PipelineLayout, index: u32, set: vk::DescriptorSet) {
+        self.log("vkCmdBindDescriptorSets", || {
+            format!("GRAPHICS set {index}")
+        });
+        // SAFETY: recording; the set matches set `index` of `layout` and is fully written.
+        unsafe {
+            self.device.raw().cmd_bind_descriptor_sets(
+                self.cmd,
+                vk::PipelineBindPoint::GRAPHICS,
+                layout.raw(),
+                index,
+                &[set],
+                &[],
+            )
+        };
+    }
+
+    /// Pushes constants (GL: `glUniform*` for small per-draw values).
+    pub fn push_constants(
+        &self,
+        layout: &PipelineLayout,
+        stages: vk::ShaderStageFlags,
+        bytes: &[u8],
+    ) {
+        self.log("vkCmdPushConstants", || {
+            format!("{} bytes to {stages:?}", bytes.len())
+        });
+        // SAFETY: recording; the range lies within the layout's push-constant range.
+        unsafe {
+            self.device
+                .raw()
+                .cmd_push_constants(self.cmd, layout.raw(), stages, 0, bytes)
+        };
+    }
+
+    /// Binds vertex buffers to bindings 0, 1, ... (at most 4; GL: `glBindVertexArray`).
+    pub fn bind_vertex_buffers(&self, buffers: &[&Buffer]) {
+        self.log("vkCmdBindVertexBuffers", || {
+            format!("{} bindings from 0", buffers.len())
+        });
+        let n = buffers.len().min(4);
+        let mut raw = [vk::Buffer::null(); 4];
+        for (r, b) in raw.iter_mut().zip(buffers) {
+            *r = b.raw();
+        }
+        let offsets = [0; 4];
+        // SAFETY: recording; the buffers are alive and have VERTEX_BUFFER usage.
+        unsafe {
+            self.device
+                .raw()
+                .cmd_bind_vertex_buffers(self.cmd, 0, &raw[..n], &offsets[..n])
+        };
+    }
+
+    /// Binds a 32-bit index buffer (GL: `GL_ELEMENT_ARRAY_BUFFER`).
+    pub fn bind_index_buffer(&self, buffer: &Buffer) {
+        self.log("vkCmdBindIndexBuffer", || "UINT32".into());
+        // SAFETY: recording; the buffer is alive and has INDEX_BUFFER usage.
+        unsafe {
+            self.device.raw().cmd_bind_index_buffer(
+                self.cmd,
+                buffer.raw(),
+                0,
+                vk::IndexType::UINT32,
+            )
+        };
+    }
+
+    /// Draws indexed triangles (GL: `glDrawElements`).
+    pub fn draw_indexed(&self, index_count: u32, first_index: u32) {
+        self.log("vkCmdDrawIndexed", || {
+            format!("{index_count} indices from {first_index}")
+        });
+        // SAFETY: recording inside rendering with a pipeline and buffers bound.
+        unsafe {
+            self.device
+                .raw()
+                .cmd_draw_indexed(self.cmd, index_count, 1, first_index, 0, 0)
+        };
+    }
+
+    /// Draws non-indexed vertices (GL: `glDrawArrays`).
+    pub fn draw(&self, vertex_count: u32) {
+        self.log("vkCmdDraw", || format!("{vertex_count} vertices"));
+        // SAFETY: recording inside rendering with a pipeline bound.
+        unsafe { self.device.raw().cmd_draw(self.cmd, vertex_count, 1, 0, 0) };
+    }
+
+    /// Draws indexed triangles with parameters from `buffer`, which holds one
+    /// `VkDrawIndexedIndirectCommand` (GL: `glDrawElementsIndirect`).
+    pub fn draw_indexed_indirect(&self, buffer: &Buffer) {
+        self.log("vkCmdDrawIndexedIndirect", || {
+            "count written by the GPU".into()
+        });
+        // SAFETY: recording inside rendering with a pipeline and an index buffer bound;
+        // the buffer has INDIRECT_BUFFER usage and holds the 20-byte command at offset 0.
+        unsafe {
+            self.device
+                .raw()
+                .cmd_draw_indexed_indirect(self.cmd, buffer.raw(), 0, 1, 20)
+        };
+    }
+
+    /// Sets the dynamic cull mode (Vulkan 1.3; GL: `glCullFace`).
+    pub fn set_cull_mode(&self, mode: vk::CullModeFlags) {
+        self.log("vkCmdSetCullMode", || {
+            if mode.is_empty() {
+                "NONE".into()
+            } else {
+                format!("{mode:?}")
+            }
+        });
+        // SAFETY: recording; the bound pipeline has CULL_MODE dynamic.
+        unsafe { self.device.raw().cmd_set_cull_mode(self.cmd, mode) };
+    }
+
+    /// Draws with parameters from `buffer` (GL: `glDrawArraysIndirect`).
+    pub fn draw_indirect(&self, buffer: &Buffer) {
+        self.log("vkCmdDrawIndirect", || "count written by the GPU".into());
+        // SAFETY: recording inside rendering; the buffer holds one VkDrawIndirectCommand and
+        // has INDIRECT_BUFFER usage.
+        unsafe {
+            self.device
+                .raw()
+                .cmd_draw_indirect(self.cmd, buffer.raw(), 0, 1, 16)
+        };
+    }
+
+    /// Sets the dynamic line width, clamped to what the device draws (GL: `glLineWidth`).
+    pub fn set_line_width(&self, width: f32) {
+        let asked = width;
+        let width = self.device.clamp_line_width(width);
+        self.log("vkCmdSetLineWidth", || {
+            if asked == width {
+                format!("{width}")
+            } else {
+                format!("{width} (asked {asked}; clamped to what the device draws)")
+            }
+        });
+        // SAFETY: recording; the bound pipeline has LINE_WIDTH dynamic; `width` is legal.
+        unsafe { self.device.raw().cmd_set_line_width(self.cmd, width) };
+    }
+
+    /// Sets the dynamic depth bias (GL: `glPolygonOffset(slope, constant)`).
+    pub fn set_depth_bias(&self, bias: DepthBias) {
+        let clamp = if self.device.features().depth_bias_clamp {
+            bias.clamp
+        } else {
+            0.0
+        };
+        self.log("vkCmdSetDepthBias", || {
+            format!(
+                "constant {}, clamp {clamp}, slope {}",
+                bias.constant, bias.slope
+            )
+        });
+        // SAFETY: recording; the bound pipeline has DEPTH_BIAS dynamic.
+        unsafe {
+            self.device
+                .raw()
+                .cmd_set_depth_bias(self.cmd, bias.constant, clamp, bias.slope)
+        };
+    }
+}

@@ -1,0 +1,164 @@
+//! Commands recorded outside a rendering scope: compute dispatches, buffer updates and
+//! copies, the read-back copy, and the barriers between them (GL: `glDispatchCompute`,
+//! `glBufferSubData`, `glCopyBufferSubData`, `glReadPixels`, `glMemoryBarrier`).
+
+use ash::vk;
+
+use super::Recorder;
+use crate::buffer::Buffer;
+use crate::compute::ComputePipeline;
+use crate::pipeline::PipelineLayout;
+
+impl Recorder<'_> {
+    /// Copies `size` bytes from `src` at `src_offset` to `dst` at `dst_offset`, outside
+    /// rendering (GL: `glCopyBufferSubData`).
+    pub fn copy_buffer(
+        &self,
+        src: &Buffer,
+        src_offset: u64,
+        dst: &Buffer,
+        dst_offset: u64,
+        size: u64,
+    ) {
+        self.log("vkCmdCopyBuffer", || format!("{size} bytes"));
+        let region = vk::BufferCopy {
+            src_offset,
+            dst_offset,
+            size,
+        };
+        // SAFETY: recording outside rendering; both ranges lie inside buffers with
+        // TRANSFER_SRC and TRANSFER_DST usage, alive until the submission completes.
+        unsafe {
+            self.device
+                .raw()
+                .cmd_copy_buffer(self.cmd, src.raw(), dst.raw(), &[region])
+        };
+    }
+    /// Binds a compute pipeline (GL: `glUseProgram` of a compute program).
+    pub fn bind_compute_pipeline(&self, pipeline: &ComputePipeline) {
+        self.log("vkCmdBindPipeline", || {
+            format!("COMPUTE '{}'", pipeline.name())
+        });
+        // SAFETY: recording; the pipeline is alive.
+        unsafe {
+            self.device.raw().cmd_bind_pipeline(
+                self.cmd,
+                vk::PipelineBindPoint::COMPUTE,
+                pipeline.raw(),
+            )
+        };
+    }
+    /// Binds descriptor set `index` for compute.
+    pub fn bind_compute_descriptor_set(
+        &self,
+        layout: &PipelineLayout,
+        index: u32,
+        set: vk::DescriptorSet,
+    ) {
+        self.log("vkCmdBindDescriptorSets", || format!("COMPUTE set {index}"));
+        // SAFETY: recording; the set matches set `index` of `layout`.
+        unsafe {
+            self.device.raw().cmd_bind_descriptor_sets(
+                self.cmd,
+                vk::PipelineBindPoint::COMPUTE,
+                layout.raw(),
+                index,
+                &[set],
+                &[],
+            )
+        };
+    }
+    /// Runs `groups` workgroups (GL: `glDispatchCompute`).
+    pub fn dispatch(&self, groups: u32) {
+        self.log("vkCmdDispatch", || format!("{} workgroups", groups.max(1)));
+        // SAFETY: recording outside rendering with a compute pipeline bound.
+        unsafe {
+            self.device
+                .raw()
+                .cmd_dispatch(self.cmd, groups.max(1), 1, 1)
+        };
+    }
+    /// Writes `data` (at most 64 KiB, a multiple of 4 bytes) into `buffer` at `offset`
+    /// (GL: `glBufferSubData`).
+    pub fn update_buffer(&self, buffer: &Buffer, offset: u64, data: &[u8]) {
+        self.log("vkCmdUpdateBuffer", || {
+            format!("{} bytes at {offset}", data.len())
+        });
+        // SAFETY: recording outside rendering; the range lies inside the buffer, which has
+        // TRANSFER_DST usage.
+        unsafe {
+            self.device
+                .raw()
+                .cmd_update_buffer(self.cmd, buffer.raw(), offset, data)
+        };
+    }
+    /// A global memory barrier (GL: `glMemoryBarrier`).
+    pub fn memory_barrier(
+        &self,
+        src_stage: vk::PipelineStageFlags2,
+        src_access: vk::AccessFlags2,
+        dst_stage: vk::PipelineStageFlags2,
+        dst_access: vk::AccessFlags2,
+    ) {
+        self.log("vkCmdPipelineBarrier2", || {
+            let access = |a: vk::AccessFlags2| {
+                if a.is_empty() {
+                    "NONE".to_owned()
+                } else {
+                    format!("{a:?}")
+                }
+            };
+            format!(
+                "{src_stage:?} {} -> {dst_stage:?} {}",
+                access(src_access),
+                access(dst_access)
+            )
+        });
+        let b = [vk::MemoryBarrier2::default()
+            .src_stage_mask(src_stage)
+            .src_access_mask(src_access)
+            .dst_stage_mask(dst_stage)
+            .dst_access_mask(dst_access)];
+        let dep = vk::DependencyInfo::default().memory_barriers(&b);
+        // SAFETY: recording.
+        unsafe { self.device.raw().cmd_pipeline_barrier2(self.cmd, &dep) };
+    }
+    /// Copies a colour image in `TRANSFER_SRC_OPTIMAL` into `buffer` with rows of
+    /// `row_length` texels (GL: `glReadPixels` with `GL_PACK_ROW_LENGTH`).
+    pub fn copy_image_to_buffer(
+        &self,
+        image: vk::Image,
+        buffer: &Buffer,
+        extent: vk::Extent2D,
+        row_length: u32,
+    ) {
+        self.log("vkCmdCopyImageToBuffer", || {
+            format!(
+                "{}x{} texels, rows of {row_length}",
+                extent.width, extent.height
+            )
+        });
+        let region = vk::BufferImageCopy::default()
+            .buffer_row_length(row_length)
+            .image_subresource(
+                vk::ImageSubresourceLayers::default()
+                    .aspect_mask(vk::ImageAspectFlags::COLOR)
+                    .layer_count(1),
+            )
+            .image_extent(vk::Extent3D {
+                width: extent.width,
+                height: extent.height,
+                depth: 1,
+            });
+        // SAFETY: recording; the image is in TRANSFER_SRC layout and the buffer is large enough.
+        unsafe {
+            self.device.raw().cmd_copy_image_to_buffer(
+                self.cmd,
+                image,
+                vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
+                buffer.raw(),
+                &[region],
+            )
+        };
+    }
+}

@@ -1,0 +1,198 @@
+//! The rendering scope: the layout transitions into it, `vkCmdBeginRendering` with the
+//! clear and the MSAA resolve, `vkCmdEndRendering`, and GL's viewport orientation
+//! (GL: `glBindFramebuffer`, `glClear`, `glBlitFramebuffer`, `glViewport`).
+
+use ash::vk;
+
+use super::Recorder;
+use crate::commands::{image_barrier, ImageBarrier};
+use crate::target::TargetViews;
+
+impl Recorder<'_> {
+    /// Transitions the target's images for drawing and begins dynamic rendering with the
+    /// colour cleared to `clear` and depth to 1 (GL: `glBindFramebuffer` + `glClearColor` +
+    /// `glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)`). With `clear` None, rendering
+    /// resumes on what an earlier rendering scope of this frame left (loaded, not
+    /// cleared). `keep` stores the multisampled colour and the depth at the end, so that a
+    /// later scope can resume (otherwise they are discarded after the resolve).
+    pub fn begin_rendering(&self, views: &TargetViews, clear: Option<[f32; 4]>, keep: bool) {
+        if clear.is_none() {
+            // The previous scope's attachment writes before this scope's loads and writes.
+            let stages = vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT
+                | vk::PipelineStageFlags2::EARLY_FRAGMENT_TESTS
+                | vk::PipelineStageFlags2::LATE_FRAGMENT_TESTS;
+            let access = vk::AccessFlags2::COLOR_ATTACHMENT_WRITE
+                | vk::AccessFlags2::DEPTH_STENCIL_ATTACHMENT_WRITE;
+            self.memory_barrier(
+                stages,
+                access,
+                stages,
+                access
+                    | vk::AccessFlags2::COLOR_ATTACHMENT_READ
+                    | vk::AccessFlags2::DEPTH_STENCIL_ATTACHMENT_READ,
+            );
+            self.begin_rendering_scope(views, None, keep);
+            return;
+        }
+        self.transition_for_rendering(views);
+        self.begin_rendering_scope(views, clear, keep);
+    }
+
+    fn transition_for_rendering(&self, views: &TargetViews) {
+        self.log("vkCmdPipelineBarrier2", || "colour and depth images UNDEFINED -> ATTACHMENT_OPTIMAL (GL does layout changes itself)".into());
+        let color_barrier = ImageBarrier {
+            old_layout: vk::ImageLayout::UNDEFINED,
+            new_layout: vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
+            src_stage: vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT,
+            src_access: vk::AccessFlags2::NONE,
+            dst_stage: vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT,
+            dst_access: vk::AccessFlags2::COLOR_ATTACHMENT_WRITE,
+        };
+        image_barrier(
+            self.device,
+            self.cmd,
+            views.color_image,
+            vk::ImageAspectFlags::COLOR,
+            color_barrier,
+        );
+        if views.resolve.is_some() {
+            image_barrier(
+                self.device,
+                self.cmd,
+                views.final_image,
+                vk::ImageAspectFlags::COLOR,
+                color_barrier,
+            );
+        }
+        let depth_stages = vk::PipelineStageFlags2::EARLY_FRAGMENT_TESTS
+            | vk::PipelineStageFlags2::LATE_FRAGMENT_TESTS;
+        image_barrier(
+            self.device,
+            self.cmd,
+            views.depth_image,
+            vk::ImageAspectFlags::DEPTH,
+            ImageBarrier {
+                old_layout: vk::ImageLayout::UNDEFINED,
+                new_layout: vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL,
+                src_stage: depth_stages,
+                src_access: vk::AccessFlags2::DEPTH_STENCIL_ATTACHMENT_WRITE,
+                dst_stage: depth_stages,
+                dst_access: vk::AccessFlags2::DEPTH_STENCIL_ATTACHMENT_WRITE
+                    | vk::AccessFlags2::DEPTH_STENCIL_ATTACHMENT_READ,
+            },
+        );
+    }
+
+    fn begin_rendering_scope(&self, views: &TargetViews, clear: Option<[f32; 4]>, keep: bool) {
+        self.log("vkCmdBeginRendering", || {
+            format!(
+                "{}x{}, colour {}{}, depth {}",
+                views.extent.width,
+                views.extent.height,
+                match clear {
+                    Some(c) => format!("loadOp CLEAR to ({}, {}, {}, {})", c[0], c[1], c[2], c[3]),
+                    None => "loadOp LOAD".into(),
+                },
+                if views.resolve.is_some() {
+                    ", resolveMode AVERAGE into the single-sample image"
+                } else {
+                    ""
+                },
+                if clear.is_some() {
+                    "loadOp CLEAR to 1.0"
+                } else {
+                    "loadOp LOAD"
+                }
+            )
+        });
+        let load = if clear.is_some() {
+            vk::AttachmentLoadOp::CLEAR
+        } else {
+            vk::AttachmentLoadOp::LOAD
+        };
+        let kept = if keep {
+            vk::AttachmentStoreOp::STORE
+        } else {
+            vk::AttachmentStoreOp::DONT_CARE
+        };
+        let mut color = vk::RenderingAttachmentInfo::default()
+            .image_view(views.color)
+            .image_layout(vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL)
+            .load_op(load)
+            .store_op(vk::AttachmentStoreOp::STORE)
+            .clear_value(vk::ClearValue {
+                color: vk::ClearColorValue {
+                    float32: clear.unwrap_or_default(),
+                },
+            });
+        if let Some(resolve) = views.resolve {
+            // The multisampled image is resolved into the single-sample one at the end of
+            // rendering (GL: glBlitFramebuffer from the MSAA FBO), then discarded.
+            color = color
+                .store_op(kept)
+                .resolve_mode(vk::ResolveModeFlags::AVERAGE)
+                .resolve_image_view(resolve)
+                .resolve_image_layout(vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL);
+        }
+        let colors = [color];
+        let depth = vk::RenderingAttachmentInfo::default()
+            .image_view(views.depth)
+            .image_layout(vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL)
+            .load_op(load)
+            .store_op(kept)
+            .clear_value(vk::ClearValue {
+                depth_stencil: vk::ClearDepthStencilValue {
+                    depth: 1.0,
+                    stencil: 0,
+                },
+            });
+        let info = vk::RenderingInfo::default()
+            .render_area(vk::Rect2D {
+                offset: vk::Offset2D::default(),
+                extent: views.extent,
+            })
+            .layer_count(1)
+            .color_attachments(&colors)
+            .depth_attachment(&depth);
+        // SAFETY: recording; the views are alive and in the layouts just transitioned to.
+        unsafe { self.device.raw().cmd_begin_rendering(self.cmd, &info) };
+    }
+
+    /// Ends dynamic rendering; the final image stays in `COLOR_ATTACHMENT_OPTIMAL`.
+    pub fn end_rendering(&self) {
+        self.log("vkCmdEndRendering", String::new);
+        // SAFETY: matches `begin_rendering`.
+        unsafe { self.device.raw().cmd_end_rendering(self.cmd) };
+    }
+
+    /// Sets a full-target viewport with GL's orientation (GL: `glViewport`).
+    ///
+    /// The height is negative (core since Vulkan 1.1): clip-space +Y then points up as in GL,
+    /// and counter-clockwise triangles stay front-facing. The scissor covers the target.
+    pub fn set_viewport_gl(&self, extent: vk::Extent2D) {
+        self.log("vkCmdSetViewport", || {
+            format!(
+                "x 0, y {h}, width {}, height -{h}, depth 0 to 1",
+                extent.width,
+                h = extent.height
+            )
+        });
+        let viewport = vk::Viewport {
+            x: 0.0,
+            y: extent.height as f32,
+            width: extent.width as f32,
+            height: -(extent.height as f32),
+            min_depth: 0.0,
+            max_depth: 1.0,
+        };
+        let scissor = vk::Rect2D {
+            offset: vk::Offset2D::default(),
+            extent,
+        };
+        // SAFETY: recording; viewport and scissor are dynamic in every pipeline.
+        unsafe {
+            self.device.raw().cmd_set_viewport(self.cmd, 0, &[viewport]);
+            self.device.raw().cmd_set_scissor(self.cmd, 0, &[scissor]);
+        }
+    }
+}

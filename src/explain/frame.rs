@@ -1,0 +1,143 @@
+//! The frame's own steps around the passes (the target, the clear, the viewport, the
+//! resolve, the read-back), and the whole frame explained in recording order.
+
+use vk_core::vk;
+
+use super::{Explanation, Facts, Mapping, PassExplanation};
+
+/// The frame's own steps: what GL did with the default framebuffer and global state.
+fn frame(f: &Facts<'_>) -> PassExplanation {
+    let info = f.device.info();
+    let begin = f.recorded("frame", "vkCmdBeginRendering");
+    let viewport = f.recorded("frame", "vkCmdSetViewport");
+    let barriers: Vec<String> = f
+        .trace
+        .iter()
+        .filter(|t| t.call == "vkCmdPipelineBarrier2")
+        .map(|t| t.args.clone())
+        .collect();
+    let samples = f.target.samples.as_raw();
+    PassExplanation {
+        name: "frame".into(),
+        title: "the target, the clear, the viewport and the resolve around the passes".into(),
+        source: "src/renderer.rs (Renderer::record), crates/vk-core/src/record/rendering.rs, target.rs".into(),
+        pipelines: Vec::new(),
+        mappings: vec![
+            Mapping {
+                gl: "glBindFramebuffer(GL_FRAMEBUFFER, fbo) (an FBO with colour and depth renderbuffers)".into(),
+                vulkan: "dynamic rendering (Vulkan 1.3): vkCmdBeginRendering with VkRenderingAttachmentInfo; no VkRenderPass or VkFramebuffer objects".into(),
+                value: format!(
+                    "colour {:?}, depth {:?}, {samples} sample(s)",
+                    f.target.color, f.target.depth
+                ),
+            },
+            Mapping {
+                gl: "glClearColor(r, g, b, a); glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)".into(),
+                vulkan: "loadOp = CLEAR with clearValue on each attachment of vkCmdBeginRendering".into(),
+                value: begin.join("; "),
+            },
+            Mapping {
+                gl: "glViewport(0, 0, w, h)".into(),
+                vulkan: "dynamic VIEWPORT and SCISSOR, vkCmdSetViewport with a negative height".into(),
+                value: viewport.join("; "),
+            },
+            Mapping {
+                gl: "glFrontFace(GL_CCW) (the default)".into(),
+                vulkan: "frontFace = COUNTER_CLOCKWISE in every pipeline".into(),
+                value: f
+                    .graphics
+                    .first()
+                    .map(|d| format!("{:?}", d.raster.front_face))
+                    .unwrap_or_default(),
+            },
+            Mapping {
+                gl: "glEnable(GL_FRAMEBUFFER_SRGB)".into(),
+                vulkan: "an _SRGB colour format: writes are encoded, blending and resolves happen in linear light".into(),
+                value: format!("{:?}", f.target.color),
+            },
+            Mapping {
+                gl: "glEnable(GL_MULTISAMPLE) on an MSAA FBO, then glBlitFramebuffer to a single-sample one".into(),
+                vulkan: "rasterizationSamples in each pipeline; resolveMode = AVERAGE into a resolve attachment at vkCmdEndRendering".into(),
+                value: if samples > 1 {
+                    format!("{samples} samples, resolved at the end of rendering")
+                } else {
+                    "1 sample: no resolve (lavapipe's default; --msaa 4 turns it on)".into()
+                },
+            },
+        ],
+        commands: {
+            let mut c = f.commands("frame");
+            c.extend(f.commands("end"));
+            c
+        },
+        notes: vec![
+            "Clip space: Vulkan's depth is [0, 1] where GL's is [-1, 1], so the projection is a [0, 1] one \
+             (glam's perspective_rh, \"directx\" convention): a gluPerspective matrix put into Vulkan loses \
+             the near half of the depth range. Window depth is [0, 1] in both, so polygon offset units mean \
+             the same steps."
+                .into(),
+            "Y: Vulkan's framebuffer y points down. The viewport above has y = height and a negative height \
+             (core since Vulkan 1.1), so clip-space +Y is up as in GL and counter-clockwise triangles stay \
+             front faces; without the flip every image is upside down and the cull modes swap."
+                .into(),
+            "Barriers: GL orders writes and reads between draws and passes itself; here each one is \
+             recorded: "
+                .to_owned()
+                + &barriers.join("; "),
+            format!(
+                "Driver: {}, Vulkan {}.{}.{}",
+                info.driver,
+                vk::api_version_major(info.api_version),
+                vk::api_version_minor(info.api_version),
+                vk::api_version_patch(info.api_version)
+            ),
+        ],
+    }
+}
+
+/// Reading the picture back (`Headless::render`).
+fn readback(f: &Facts<'_>) -> PassExplanation {
+    let align = f.device.info().row_pitch_alignment;
+    PassExplanation {
+        name: "readback".into(),
+        title: "the finished picture copied to host memory".into(),
+        source: "crates/vk-core/src/target.rs (read_back)".into(),
+        pipelines: Vec::new(),
+        mappings: vec![Mapping {
+            gl: "glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, buf) (with GL_PACK_ROW_LENGTH)".into(),
+            vulkan: "a layout transition to TRANSFER_SRC_OPTIMAL, vkCmdCopyImageToBuffer into a host-visible buffer, \
+                     vkQueueSubmit with a fence, vkWaitForFences, then the mapped memory"
+                .into(),
+            value: format!("rows padded to optimalBufferCopyRowPitchAlignment = {align} bytes"),
+        }],
+        commands: vec![
+            "vkCmdPipelineBarrier2(COLOR_ATTACHMENT_OPTIMAL -> TRANSFER_SRC_OPTIMAL)".into(),
+            "vkCmdCopyImageToBuffer".into(),
+        ],
+        notes: vec![
+            "GL's glReadPixels waits for the GPU itself; Vulkan makes the wait explicit: the copy is a \
+             command like any other and the host reads only after the fence signals."
+                .into(),
+            "Rows come top first: the negative viewport already put +Y at the top, so no flip is needed \
+             (GL's glReadPixels returns the bottom row first)."
+                .into(),
+        ],
+    }
+}
+
+/// Explains the frame `trace` recorded, pass by pass.
+pub fn explain(f: &Facts<'_>) -> Explanation {
+    let mut passes = vec![frame(f)];
+    passes.extend(crate::passes::lines::describe_extraction(f));
+    passes.extend(crate::passes::model::describe(f));
+    passes.extend(crate::passes::outline::describe(f));
+    passes.extend(crate::passes::lines::describe_draw(f));
+    passes.push(readback(f));
+    let info = f.device.info();
+    Explanation {
+        device: format!("{} ({})", info.name, info.driver),
+        driver: info.driver.clone(),
+        style: f.style.name.clone(),
+        passes,
+    }
+}

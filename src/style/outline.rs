@@ -1,0 +1,80 @@
+//! `[outline]`: the outline pass (the report's back-face lines, or the inverted hull).
+
+use serde::{Deserialize, Serialize};
+
+use super::check::range;
+use super::color;
+
+/// How the outline is drawn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum OutlineMethod {
+    /// The report's: every back face as wide lines.
+    Lines,
+    /// An inverted hull: back faces pushed out along smoothed normals, filled.
+    Hull,
+}
+
+/// Whether the outline width is in pixels or in model units.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum WidthMode {
+    /// Constant on screen at any distance.
+    Px,
+    /// Fixed in model units: a far model gets thinner lines.
+    World,
+}
+
+/// The outline pass.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Outline {
+    /// On (default true).
+    pub enabled: bool,
+    /// `lines` (the report's back-face wide lines) | `hull` (inverted hull) (default `lines`).
+    pub method: OutlineMethod,
+    /// `px` | `world` (default `px`). In `world` mode the width is `width` pixels at the
+    /// distance that fits the model, and scales as 1/distance from there.
+    pub width_mode: WidthMode,
+    /// Line width in pixels (default 5).
+    pub width: f32,
+    /// Colour, linear RGBA (default black).
+    #[serde(deserialize_with = "color::rgba")]
+    pub color: [f32; 4],
+    /// Depth bias constant factor (default 8; with the slope factor this removes the
+    /// report's interior z-fighting lines, see `tests/outlines.rs`).
+    pub depth_bias_constant: f32,
+    /// Depth bias slope factor (default 4).
+    pub depth_bias_slope: f32,
+}
+
+impl Default for Outline {
+    fn default() -> Self {
+        Self {
+            enabled: true,
+            method: OutlineMethod::Lines,
+            width_mode: WidthMode::Px,
+            width: 5.0,
+            color: [0.0, 0.0, 0.0, 1.0],
+            depth_bias_constant: 8.0,
+            depth_bias_slope: 4.0,
+        }
+    }
+}
+
+impl Outline {
+    /// Checks the section's ranges.
+    pub fn check(&self) -> Result<(), String> {
+        range("outline.width", self.width, 0.0, 255.0)?;
+        for &v in &self.color {
+            range("outline.color", v, 0.0, 1.0)?;
+        }
+        range(
+            "outline.depth_bias_constant",
+            self.depth_bias_constant,
+            -1e4,
+            1e4,
+        )?;
+        range("outline.depth_bias_slope", self.depth_bias_slope, -1e4, 1e4)
+    }
+}
