@@ -4,7 +4,7 @@
 
 use std::sync::Arc;
 
-use vk_core::commands::{submit_and_wait, CommandPool};
+use vk_core::commands::CommandPool;
 use vk_core::device::Device;
 use vk_core::record::Recorder;
 use vk_core::target::{OffscreenTarget, COLOR_FORMAT};
@@ -193,7 +193,7 @@ impl Headless {
             }
             rec.begin()?;
             if let Some(t) = timer {
-                t.queries.reset(self.cmd);
+                t.queries.reset(&rec);
             }
             self.renderer
                 .record(&rec, &plan, &self.target.views(), scene, timer);
@@ -201,7 +201,7 @@ impl Headless {
             if let Some(t) = trace.as_deref_mut() {
                 *t = rec.take_trace();
             }
-            submit_and_wait(&self.device, self.cmd)?;
+            rec.submit_and_wait(&self.device)?;
             if !self.renderer.frame_incomplete(0) {
                 break;
             }

@@ -10,6 +10,7 @@ use std::sync::Arc;
 
 use vk_core::buffer::Buffer;
 use vk_core::descriptors::DescriptorPool;
+use vk_core::descriptors::{DescriptorSet, Write};
 use vk_core::device::Device;
 use vk_core::pipeline::PipelineDesc;
 use vk_core::query::TimestampQueries;
@@ -74,7 +75,7 @@ pub struct FramePlan {
 /// Per-frame-in-flight resources: a uniform buffer and the descriptor set pointing at it.
 struct FrameSlot {
     ubo: Buffer,
-    set: vk::DescriptorSet,
+    set: DescriptorSet,
 }
 
 /// The passes and per-frame resources for one target format.
@@ -113,8 +114,10 @@ impl Renderer {
                 vk::BufferUsageFlags::UNIFORM_BUFFER,
                 MemoryLocation::CpuToGpu,
             )?;
-            let set = pool.allocate(&layouts.frame_set)?;
-            pool.write_uniform_buffer(set, 0, ubo.raw(), FRAME_UNIFORMS_SIZE as u64);
+            let set = pool.allocate(
+                &layouts.frame_set,
+                &[(0, Write::Uniform(&ubo, FRAME_UNIFORMS_SIZE as u64))],
+            )?;
             slots.push(FrameSlot { ubo, set });
         }
         Ok(Self {
@@ -288,7 +291,7 @@ impl Renderer {
                     rec.end_rendering();
                 }
                 t.queries
-                    .write(rec.cmd(), vk::PipelineStageFlags2::ALL_COMMANDS, i);
+                    .write(rec, vk::PipelineStageFlags2::ALL_COMMANDS, i);
                 if inside && split {
                     rec.begin_rendering(views, None, true);
                 }

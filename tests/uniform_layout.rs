@@ -95,3 +95,65 @@ fn reflection_reports_absent_blocks() {
     assert_eq!(names, ["diffuse", "specular"]);
     assert_eq!(material[1].offset, 16);
 }
+
+/// The segment list's header as the shaders compiled it (`Draw` in
+/// `glsl/line_buffers.glsl`) against `LineHeader`: names, offsets and size.
+#[test]
+fn line_header_matches_the_rust_struct() {
+    use toonvk::passes::lines::LineHeader;
+    macro_rules! fields {
+        ($($f:ident),* $(,)?) => {
+            vec![$((stringify!($f), offset_of!(LineHeader, $f))),*]
+        };
+    }
+    let rust = fields!(
+        vertex_count,
+        instance_count,
+        first_vertex,
+        first_instance,
+        face_count,
+        max_segments
+    );
+    let mut checked = 0;
+    for (name, spirv) in [
+        ("segments.comp", shaders::SEGMENTS_COMP),
+        ("report_lines.comp", shaders::REPORT_LINES_COMP),
+        ("segments.vert", shaders::SEGMENTS_VERT),
+    ] {
+        let Some(members) = block_members(spirv, "Draw") else {
+            continue;
+        };
+        checked += 1;
+        let glsl: Vec<(&str, usize)> = members
+            .iter()
+            .map(|m| (m.name.as_str(), m.offset as usize))
+            .collect();
+        assert_eq!(glsl, rust, "{name}: Draw block against LineHeader");
+        let end = members.last().unwrap().offset as usize + 4;
+        assert_eq!(
+            end,
+            std::mem::size_of::<LineHeader>(),
+            "{name}: header size"
+        );
+    }
+    assert!(checked >= 2, "only {checked} shaders declare Draw");
+}
+
+/// Every member of the Frame block is read by some shader: no field is written that no
+/// shader uses.
+#[test]
+fn every_frame_member_is_read_by_a_shader() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/glsl");
+    let sources: String = std::fs::read_dir(dir)
+        .unwrap()
+        .flatten()
+        .filter(|e| e.file_name() != "frame.glsl")
+        .map(|e| std::fs::read_to_string(e.path()).unwrap())
+        .collect();
+    for (field, _) in rust_fields() {
+        assert!(
+            sources.contains(&format!("frame.{field}")),
+            "Frame.{field} is written by FrameUniforms but no shader reads frame.{field}"
+        );
+    }
+}

@@ -9,7 +9,7 @@ use std::collections::HashMap;
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use vk_core::descriptors::{DescriptorPool, DescriptorSetLayout};
+use vk_core::descriptors::{DescriptorPool, DescriptorSetLayout, Write};
 use vk_core::device::Device;
 use vk_core::texture::{Sampler, Texture};
 use vk_core::vk;
@@ -161,8 +161,10 @@ impl GpuMaterials {
         let mut ranges = Vec::with_capacity(mesh.ranges.len());
         for r in &mesh.ranges {
             let image = material_image[r.material];
-            let set = pool.allocate(&set_layout)?;
-            pool.write_image_sampler(set, 0, textures[image].view(), sampler.raw());
+            let set = pool.allocate(
+                &set_layout,
+                &[(0, Write::ImageSampler(&textures[image], &sampler))],
+            )?;
             ranges.push(DrawRange {
                 first: r.first,
                 count: r.count,

@@ -8,7 +8,6 @@ pub mod materials;
 use std::sync::Arc;
 
 use vk_core::device::Device;
-use vk_core::vk;
 
 pub use geometry::{face_adjacency, surface_stream, GpuGeometry, SurfaceVertex, SURFACE_STRIDE};
 pub use materials::GpuMaterials;
@@ -28,7 +27,7 @@ pub struct DrawRange {
     /// Whether the material has a texture.
     pub textured: bool,
     /// Set 1 for this draw.
-    pub set: vk::DescriptorSet,
+    pub set: vk_core::descriptors::DescriptorSet,
 }
 
 /// A mesh on the GPU: its geometry (shared, uploaded once per model) and its materials

@@ -92,10 +92,10 @@ impl AppendBuffer {
         })
     }
 
-    /// Records the header's reset to `words` (outside rendering), made visible to the
-    /// compute shader that appends. The previous frame's draw may still read the list
-    /// (write-after-read), which the first barrier orders.
-    pub fn record_reset(&self, rec: &Recorder<'_>, words: &[u32]) {
+    /// Records the header's reset to `bytes` (at most 64, a multiple of 4; outside
+    /// rendering), made visible to the compute shader that appends. The previous frame's
+    /// draw may still read the list (write-after-read), which the first barrier orders.
+    pub fn record_reset(&self, rec: &Recorder<'_>, bytes: &[u8]) {
         rec.memory_barrier(
             vk::PipelineStageFlags2::VERTEX_INPUT
                 | vk::PipelineStageFlags2::VERTEX_SHADER
@@ -104,11 +104,7 @@ impl AppendBuffer {
             vk::PipelineStageFlags2::COPY | vk::PipelineStageFlags2::COMPUTE_SHADER,
             vk::AccessFlags2::NONE,
         );
-        let mut bytes = [0u8; 64];
-        for (i, w) in words.iter().enumerate() {
-            bytes[4 * i..4 * i + 4].copy_from_slice(&w.to_le_bytes());
-        }
-        rec.update_buffer(&self.header, 0, &bytes[..4 * words.len()]);
+        rec.update_buffer(&self.header, 0, bytes);
         rec.memory_barrier(
             vk::PipelineStageFlags2::COPY,
             vk::AccessFlags2::TRANSFER_WRITE,

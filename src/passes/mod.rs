@@ -19,6 +19,7 @@ pub mod outline;
 
 use std::sync::Arc;
 
+use vk_core::descriptors::{DescriptorSet, Write};
 use vk_core::device::Device;
 use vk_core::pipeline::{VertexAttribute, VertexInput};
 use vk_core::vk;
@@ -32,7 +33,7 @@ pub fn mesh_set(
     cx: &PassContext<'_>,
     mesh: &crate::gpu_mesh::GpuMesh,
     outputs: [&vk_core::buffer::Buffer; 2],
-) -> crate::Result<(vk_core::descriptors::DescriptorPool, vk::DescriptorSet)> {
+) -> crate::Result<(vk_core::descriptors::DescriptorPool, DescriptorSet)> {
     let pool = vk_core::descriptors::DescriptorPool::new(
         cx.device,
         1,
@@ -41,20 +42,20 @@ pub fn mesh_set(
             descriptor_count: 6,
         }],
     )?;
-    let set = pool.allocate(&cx.layouts.line_set)?;
-    for (b, buf) in [
+    let buffers = [
         &mesh.vertices,
         &mesh.surface,
         &mesh.indices,
         outputs[0],
         outputs[1],
         &mesh.adjacency,
-    ]
-    .iter()
-    .enumerate()
-    {
-        pool.write_storage_buffer(set, b as u32, buf.raw());
-    }
+    ];
+    let writes: Vec<(u32, Write<'_>)> = buffers
+        .iter()
+        .enumerate()
+        .map(|(b, buf)| (b as u32, Write::Storage(buf)))
+        .collect();
+    let set = pool.allocate(&cx.layouts.line_set, &writes)?;
     Ok((pool, set))
 }
 

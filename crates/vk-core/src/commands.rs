@@ -169,22 +169,29 @@ impl OneShot {
     }
 
     /// The command buffer being recorded.
-    pub fn cmd(&self) -> vk::CommandBuffer {
+    pub(crate) fn cmd(&self) -> vk::CommandBuffer {
         self.cmd
     }
 
     /// Ends, submits and waits for completion.
     pub fn submit_and_wait(self) -> Result<()> {
-        submit_and_wait(&self.device, self.cmd)?;
+        // SAFETY: `self.cmd` was allocated from our pool, began recording in `begin`, and
+        // is ours alone (OneShot is not shared); what was recorded is alive in the caller.
+        unsafe { submit_and_wait(&self.device, self.cmd) }?;
         drop(self.pool);
         Ok(())
     }
 }
 
 /// Ends `cmd`, submits it alone, and waits for it with a fence.
-pub fn submit_and_wait(device: &Arc<Device>, cmd: vk::CommandBuffer) -> Result<()> {
+///
+/// # Safety
+///
+/// `cmd` was allocated from a pool of `device`, is in the recording state, and is used by
+/// no other thread; everything recorded into it is alive.
+pub(crate) unsafe fn submit_and_wait(device: &Arc<Device>, cmd: vk::CommandBuffer) -> Result<()> {
     let raw = device.raw();
-    // SAFETY: `cmd` is in the recording state.
+    // SAFETY: the caller's contract: `cmd` is recording and ours alone.
     unsafe { raw.end_command_buffer(cmd) }.check("vkEndCommandBuffer")?;
     let fence = Fence::new(device, false)?;
     let cmds = [vk::CommandBufferSubmitInfo::default().command_buffer(cmd)];
@@ -244,7 +251,13 @@ impl ImageBarrier {
 }
 
 /// Records `barrier` for all mips and layers of `image` with `aspect`.
-pub fn image_barrier(
+///
+/// # Safety
+///
+/// `cmd` is recording (from a pool of `device`, ours alone), `image` is a live image of
+/// `device` that stays alive until the command buffer completes, and its layout when the
+/// barrier executes is `barrier.old_layout` (or the barrier's old layout is UNDEFINED).
+pub(crate) unsafe fn image_barrier(
     device: &Device,
     cmd: vk::CommandBuffer,
     image: vk::Image,
@@ -268,6 +281,6 @@ pub fn image_barrier(
                 .layer_count(vk::REMAINING_ARRAY_LAYERS),
         )];
     let dep = vk::DependencyInfo::default().image_memory_barriers(&b);
-    // SAFETY: `cmd` is recording and `image` is a live image of this device.
+    // SAFETY: the caller's contract: `cmd` is recording, `image` is live, the layouts match.
     unsafe { device.raw().cmd_pipeline_barrier2(cmd, &dep) };
 }

@@ -8,8 +8,10 @@ use std::sync::Arc;
 
 use ash::vk;
 
+use crate::buffer::Buffer;
 use crate::device::Device;
 use crate::error::{Check, Result};
+use crate::texture::{Sampler, Texture};
 
 /// A `VkDescriptorSetLayout`.
 pub struct DescriptorSetLayout {
@@ -75,73 +77,87 @@ impl DescriptorPool {
         })
     }
 
-    /// Allocates one set of `layout`.
-    pub fn allocate(&self, layout: &DescriptorSetLayout) -> Result<vk::DescriptorSet> {
+    /// Allocates one set of `layout` with every binding written: the set never exists
+    /// unwritten, and nothing can have recorded it before its writes (GL: the
+    /// `glBindBufferBase` / `glBindTexture` state a draw reads, fixed here once).
+    pub fn allocate(
+        &self,
+        layout: &DescriptorSetLayout,
+        writes: &[(u32, Write<'_>)],
+    ) -> Result<DescriptorSet> {
         let layouts = [layout.raw()];
         let info = vk::DescriptorSetAllocateInfo::default()
             .descriptor_pool(self.pool)
             .set_layouts(&layouts);
-        // SAFETY: valid pool and layout.
+        // SAFETY: the pool and layout are alive; the pool is used by this thread only
+        // (`&self` of a value that is not shared across threads while allocating).
         let sets = unsafe { self.device.raw().allocate_descriptor_sets(&info) }
             .check("vkAllocateDescriptorSets")?;
-        Ok(sets[0])
+        let set = sets[0];
+        for (binding, w) in writes {
+            let buffer_info;
+            let image_info;
+            let mut write = vk::WriteDescriptorSet::default()
+                .dst_set(set)
+                .dst_binding(*binding);
+            match w {
+                Write::Uniform(buffer, size) => {
+                    buffer_info = [vk::DescriptorBufferInfo::default()
+                        .buffer(buffer.raw())
+                        .offset(0)
+                        .range(*size)];
+                    write = write
+                        .descriptor_type(vk::DescriptorType::UNIFORM_BUFFER)
+                        .buffer_info(&buffer_info);
+                }
+                Write::Storage(buffer) => {
+                    buffer_info = [vk::DescriptorBufferInfo::default()
+                        .buffer(buffer.raw())
+                        .offset(0)
+                        .range(vk::WHOLE_SIZE)];
+                    write = write
+                        .descriptor_type(vk::DescriptorType::STORAGE_BUFFER)
+                        .buffer_info(&buffer_info);
+                }
+                Write::ImageSampler(texture, sampler) => {
+                    image_info = [vk::DescriptorImageInfo::default()
+                        .image_view(texture.view())
+                        .sampler(sampler.raw())
+                        .image_layout(vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL)];
+                    write = write
+                        .descriptor_type(vk::DescriptorType::COMBINED_IMAGE_SAMPLER)
+                        .image_info(&image_info);
+                }
+            }
+            // SAFETY: `set` was allocated just above from this pool, so no command buffer
+            // has recorded it; the buffer, texture and sampler are alive (their owners keep
+            // them as long as the set is used).
+            unsafe { self.device.raw().update_descriptor_sets(&[write], &[]) };
+        }
+        Ok(DescriptorSet(set))
     }
+}
 
-    /// Points `binding` of `set` at a uniform buffer range.
-    pub fn write_uniform_buffer(
-        &self,
-        set: vk::DescriptorSet,
-        binding: u32,
-        buffer: vk::Buffer,
-        size: u64,
-    ) {
-        let info = [vk::DescriptorBufferInfo::default()
-            .buffer(buffer)
-            .offset(0)
-            .range(size)];
-        let write = vk::WriteDescriptorSet::default()
-            .dst_set(set)
-            .dst_binding(binding)
-            .descriptor_type(vk::DescriptorType::UNIFORM_BUFFER)
-            .buffer_info(&info);
-        // SAFETY: the set was allocated from this pool and is not in use by pending work.
-        unsafe { self.device.raw().update_descriptor_sets(&[write], &[]) };
-    }
+/// What one binding of a new set points at.
+pub enum Write<'a> {
+    /// A uniform buffer's first `u64` bytes.
+    Uniform(&'a Buffer, u64),
+    /// A whole storage buffer.
+    Storage(&'a Buffer),
+    /// A combined image sampler.
+    ImageSampler(&'a Texture, &'a Sampler),
+}
 
-    /// Points `binding` of `set` at a whole storage buffer.
-    pub fn write_storage_buffer(&self, set: vk::DescriptorSet, binding: u32, buffer: vk::Buffer) {
-        let info = [vk::DescriptorBufferInfo::default()
-            .buffer(buffer)
-            .offset(0)
-            .range(vk::WHOLE_SIZE)];
-        let write = vk::WriteDescriptorSet::default()
-            .dst_set(set)
-            .dst_binding(binding)
-            .descriptor_type(vk::DescriptorType::STORAGE_BUFFER)
-            .buffer_info(&info);
-        // SAFETY: the set was allocated from this pool and is not in use by pending work.
-        unsafe { self.device.raw().update_descriptor_sets(&[write], &[]) };
-    }
+/// A descriptor set allocated and written by [`DescriptorPool::allocate`]: the only way to
+/// get one, so a bound set is always a complete one. Its pool must outlive its uses (the
+/// owners drop pools after waiting for the device).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct DescriptorSet(vk::DescriptorSet);
 
-    /// Points `binding` of `set` at a combined image sampler.
-    pub fn write_image_sampler(
-        &self,
-        set: vk::DescriptorSet,
-        binding: u32,
-        view: vk::ImageView,
-        sampler: vk::Sampler,
-    ) {
-        let info = [vk::DescriptorImageInfo::default()
-            .image_view(view)
-            .sampler(sampler)
-            .image_layout(vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL)];
-        let write = vk::WriteDescriptorSet::default()
-            .dst_set(set)
-            .dst_binding(binding)
-            .descriptor_type(vk::DescriptorType::COMBINED_IMAGE_SAMPLER)
-            .image_info(&info);
-        // SAFETY: the set was allocated from this pool and is not in use by pending work.
-        unsafe { self.device.raw().update_descriptor_sets(&[write], &[]) };
+impl DescriptorSet {
+    /// The raw handle.
+    pub fn raw(&self) -> vk::DescriptorSet {
+        self.0
     }
 }
 

@@ -8,6 +8,7 @@ use ash::vk;
 
 use crate::device::Device;
 use crate::error::{Check, Result, VkError};
+use crate::record::Recorder;
 
 /// A pool of timestamp queries.
 pub struct TimestampQueries {
@@ -37,23 +38,27 @@ impl TimestampQueries {
         })
     }
 
-    /// Records a reset of all queries (must precede writes in each use).
-    pub fn reset(&self, cmd: vk::CommandBuffer) {
-        // SAFETY: `cmd` is recording, outside a render pass instance.
+    /// Records a reset of all queries into `rec` (outside rendering; must precede writes
+    /// in each use).
+    pub fn reset(&self, rec: &Recorder<'_>) {
+        // SAFETY: `rec` records into a live command buffer of this device (its contract);
+        // the pool is alive and resets are recorded outside rendering by the callers.
         unsafe {
             self.device
                 .raw()
-                .cmd_reset_query_pool(cmd, self.pool, 0, self.count)
+                .cmd_reset_query_pool(rec.cmd(), self.pool, 0, self.count)
         };
     }
 
-    /// Records a timestamp after all previous commands reach `stage`.
-    pub fn write(&self, cmd: vk::CommandBuffer, stage: vk::PipelineStageFlags2, index: u32) {
-        // SAFETY: `cmd` is recording and `index` < count (checked by validation).
+    /// Records a timestamp into `rec` after all previous commands reach `stage`.
+    pub fn write(&self, rec: &Recorder<'_>, stage: vk::PipelineStageFlags2, index: u32) {
+        assert!(index < self.count, "timestamp {index} of {}", self.count);
+        // SAFETY: `rec` records into a live command buffer of this device; `index` is in
+        // the pool (asserted above).
         unsafe {
             self.device
                 .raw()
-                .cmd_write_timestamp2(cmd, stage, self.pool, index)
+                .cmd_write_timestamp2(rec.cmd(), stage, self.pool, index)
         };
     }
 

@@ -237,7 +237,12 @@ impl Drop for Swapchain {
 
 /// Submits `cmd` (ended here) waiting on `wait` at `wait_stage`, signalling `signal`, with
 /// `fence` signalled at completion.
-pub fn submit_frame(
+///
+/// # Safety
+///
+/// `cmd` was allocated from a pool of `device`, is recording, and is ours alone;
+/// everything recorded into it stays alive until `fence` signals.
+pub(crate) unsafe fn submit_frame(
     device: &Device,
     cmd: vk::CommandBuffer,
     wait: &Semaphore,
@@ -245,7 +250,7 @@ pub fn submit_frame(
     signal: &Semaphore,
     fence: &Fence,
 ) -> Result<()> {
-    // SAFETY: `cmd` is in the recording state.
+    // SAFETY: the caller's contract: `cmd` is recording and ours alone.
     unsafe { device.raw().end_command_buffer(cmd) }.check("vkEndCommandBuffer")?;
     let waits = [vk::SemaphoreSubmitInfo::default()
         .semaphore(wait.raw())

@@ -182,13 +182,17 @@ pub fn read_back_image(
     )?;
     let once = OneShot::begin(device)?;
     let cmd = once.cmd();
-    image_barrier(
-        device,
-        cmd,
-        image,
-        vk::ImageAspectFlags::COLOR,
-        ImageBarrier::RENDERED_TO_TRANSFER_SRC,
-    );
+    // SAFETY: `cmd` is the one-shot buffer, recording and ours; `image` is the target's
+    // live colour image, left in COLOR_ATTACHMENT_OPTIMAL by the frame it finished.
+    unsafe {
+        image_barrier(
+            device,
+            cmd,
+            image,
+            vk::ImageAspectFlags::COLOR,
+            ImageBarrier::RENDERED_TO_TRANSFER_SRC,
+        )
+    };
     let region = vk::BufferImageCopy::default()
         .buffer_row_length((pitch / 4) as u32)
         .image_subresource(

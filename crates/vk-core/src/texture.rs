@@ -133,20 +133,24 @@ impl Texture {
         let once = OneShot::begin(device)?;
         let cmd = once.cmd();
         let raw = device.raw();
-        image_barrier(
-            device,
-            cmd,
-            image.raw(),
-            vk::ImageAspectFlags::COLOR,
-            ImageBarrier {
-                old_layout: vk::ImageLayout::UNDEFINED,
-                new_layout: vk::ImageLayout::TRANSFER_DST_OPTIMAL,
-                src_stage: vk::PipelineStageFlags2::NONE,
-                src_access: vk::AccessFlags2::NONE,
-                dst_stage: vk::PipelineStageFlags2::ALL_TRANSFER,
-                dst_access: vk::AccessFlags2::TRANSFER_WRITE,
-            },
-        );
+        // SAFETY: `cmd` is this one-shot buffer, recording and ours; `image` was created
+        // just above and is UNDEFINED; both outlive `submit_and_wait` below.
+        unsafe {
+            image_barrier(
+                device,
+                cmd,
+                image.raw(),
+                vk::ImageAspectFlags::COLOR,
+                ImageBarrier {
+                    old_layout: vk::ImageLayout::UNDEFINED,
+                    new_layout: vk::ImageLayout::TRANSFER_DST_OPTIMAL,
+                    src_stage: vk::PipelineStageFlags2::NONE,
+                    src_access: vk::AccessFlags2::NONE,
+                    dst_stage: vk::PipelineStageFlags2::ALL_TRANSFER,
+                    dst_access: vk::AccessFlags2::TRANSFER_WRITE,
+                },
+            );
+        }
         let layers = |mip: u32| {
             vk::ImageSubresourceLayers::default()
                 .aspect_mask(vk::ImageAspectFlags::COLOR)

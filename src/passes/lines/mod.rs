@@ -19,6 +19,10 @@
 //! | `glDrawArrays(GL_LINES, 0, n)` with n from the CPU  | `vkCmdDrawIndirect`: the GPU wrote the count    |
 
 mod describe;
+mod sizes;
+
+use sizes::max_segments;
+pub use sizes::{initial_capacity, LineHeader, SEGMENT_BYTES};
 
 pub use describe::{describe_draw, describe_extraction};
 
@@ -49,30 +53,9 @@ pub const SURFACE_BIAS: DepthBias = DepthBias {
     clamp: 0.0,
 };
 
-/// Bytes per extracted segment: two vec4 (object-space end points with rtsc's fade).
-pub const SEGMENT_BYTES: u64 = 32;
-
-/// The most segments the list may hold: 4 per face, and no more than one storage-buffer
-/// descriptor can cover on `device` (`maxStorageBufferRange`).
-fn max_segments(device: &vk_core::device::Device, triangles: usize) -> u32 {
-    let by_device = device.info().max_storage_buffer_range as u64 / SEGMENT_BYTES;
-    (4 * triangles.max(1) as u64)
-        .min(by_device)
-        .min(u32::MAX as u64) as u32
-}
-
 /// Whether `style` draws extracted segments (not the fragment band).
 pub fn uses_segments(style: &Style) -> bool {
     (style.lines.contours || style.lines.suggestive) && style.lines.method != LineMethod::Band
-}
-
-/// The first capacity of a mesh's segment buffer: contours and suggestive contours are
-/// curves, so a view crosses about √faces of the faces; 64 √faces leaves room for noisy
-/// meshes, and the buffer grows when a view needs more. At most 4 per face (the report's
-/// method emits up to three contour edges and one suggestive segment per face).
-pub fn initial_capacity(faces: u32) -> u32 {
-    let estimate = (64.0 * (faces as f64).sqrt()) as u32;
-    estimate.max(4096).min(4 * faces.max(1))
 }
 
 /// The segment pipeline's state; `hidden` draws through the surface.
@@ -164,7 +147,7 @@ struct LineBuffers {
     /// segment), then the face count and the capacity.
     list: AppendBuffer,
     extracted: Option<ExtractKey>,
-    set: vk::DescriptorSet,
+    set: vk_core::descriptors::DescriptorSet,
     // After `set`: the pool frees it.
     _pool: DescriptorPool,
 }
@@ -184,8 +167,8 @@ impl LineBuffers {
                 capacity,
                 item_bytes: SEGMENT_BYTES,
                 usage: vk::BufferUsageFlags::empty(),
-                header_bytes: 32,
-                count_offset: 4,
+                header_bytes: std::mem::size_of::<LineHeader>() as u64,
+                count_offset: std::mem::offset_of!(LineHeader, instance_count) as u64,
             },
             frames,
         )?;
@@ -380,15 +363,20 @@ impl LinePass {
         rec: &Recorder<'_>,
         plan: &LinePlan,
         slot: usize,
-        frame_set: vk::DescriptorSet,
+        frame_set: vk_core::descriptors::DescriptorSet,
         layouts: &super::Layouts,
     ) {
         if !plan.extract {
             return;
         }
         let b = self.buffers.as_ref().expect("prepared");
-        b.list
-            .record_reset(rec, &[6, 0, 0, 0, b.faces, b.list.capacity]);
+        let header = LineHeader {
+            vertex_count: 6,
+            face_count: b.faces,
+            max_segments: b.list.capacity,
+            ..Default::default()
+        };
+        b.list.record_reset(rec, bytemuck::bytes_of(&header));
         rec.bind_compute_pipeline(&self.compute[&plan.variant]);
         rec.bind_compute_descriptor_set(&layouts.lines, 0, frame_set);
         rec.bind_compute_descriptor_set(&layouts.lines, 1, b.set);
@@ -407,7 +395,7 @@ impl LinePass {
         &self,
         rec: &Recorder<'_>,
         plan: &LinePlan,
-        frame_set: vk::DescriptorSet,
+        frame_set: vk_core::descriptors::DescriptorSet,
         layouts: &super::Layouts,
     ) {
         let b = self.buffers.as_ref().expect("prepared");

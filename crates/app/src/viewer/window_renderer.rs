@@ -12,11 +12,11 @@ use anyhow::{Context, Result};
 use toonvk::passes::TargetFormat;
 use toonvk::{Renderer, RgbaImage, Scene};
 use vk_core::buffer::Buffer;
-use vk_core::commands::{image_barrier, CommandPool, Fence, ImageBarrier, Semaphore};
+use vk_core::commands::{CommandPool, Fence, ImageBarrier, Semaphore};
 use vk_core::device::Device;
 use vk_core::record::Recorder;
 use vk_core::surface::Surface;
-use vk_core::swapchain::{submit_frame, Acquired, Swapchain};
+use vk_core::swapchain::{Acquired, Swapchain};
 use vk_core::target::Attachments;
 use vk_core::{vk, MemoryLocation};
 
@@ -189,9 +189,7 @@ impl WindowRenderer {
         let to_present = ImageBarrier::to_present;
         let mut readback = None;
         if screenshot.is_some() {
-            image_barrier(
-                &self.device,
-                slot.cmd,
+            rec.image_barrier(
                 image,
                 vk::ImageAspectFlags::COLOR,
                 ImageBarrier::RENDERED_TO_TRANSFER_SRC,
@@ -220,17 +218,9 @@ impl WindowRenderer {
                 vk::AccessFlags2::COLOR_ATTACHMENT_WRITE,
             )
         };
-        image_barrier(
-            &self.device,
-            slot.cmd,
-            image,
-            vk::ImageAspectFlags::COLOR,
-            present,
-        );
+        rec.image_barrier(image, vk::ImageAspectFlags::COLOR, present);
         let finished = &self.render_finished[index as usize];
-        submit_frame(
-            &self.device,
-            slot.cmd,
+        rec.submit_frame(
             &slot.acquired,
             vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT,
             finished,

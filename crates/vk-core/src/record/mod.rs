@@ -1,9 +1,13 @@
 //! A thin safe wrapper over the `vkCmd*` calls the passes record.
 //!
-//! The rule that makes these safe to call: whoever owns the command buffer keeps every
-//! object passed to a [`Recorder`] alive until the submission has completed (headless
-//! renders wait on a fence; the viewer fences each frame in flight). Each method names the
-//! GL 3 call it stands for.
+//! What the `SAFETY:` lines rely on: [`Recorder::new`] is an `unsafe fn` whose caller
+//! promises the command buffer is ours, recording after [`Recorder::begin`], and that every
+//! object recorded stays alive until the submission completes (headless renders wait on a
+//! fence; the viewer fences each frame in flight). The objects themselves come as wrapper
+//! types (`&Buffer`, `&Pipeline`, `DescriptorSet`), so a handle cannot be made up. What is
+//! left to the passes, and checked by the validation layer in every test, is order: a draw
+//! inside a rendering scope with a pipeline bound, dynamic state set before the draw that
+//! needs it. Each method names the GL 3 call it stands for.
 //!
 //! A recorder made with [`Recorder::traced`] also keeps a list of the commands and their
 //! arguments as recorded ([`Traced`]), with the passes marked ([`Recorder::section`]):
@@ -44,7 +48,10 @@ impl<'a> Recorder<'a> {
     ///
     /// `cmd` was allocated from a pool of `device`, is not pending execution when
     /// [`Recorder::begin`] is called, and is used by no other thread while this recorder
-    /// lives; every object recorded into it stays alive until its submission completes.
+    /// lives; every object recorded into it stays alive until its submission completes,
+    /// and every raw handle given to its methods ([`Recorder::image_barrier`],
+    /// [`Recorder::copy_image_to_buffer`], the views of a `TargetViews`) is a live object
+    /// of `device` in the layout the method says.
     pub unsafe fn new(device: &'a Device, cmd: vk::CommandBuffer) -> Self {
         Self {
             device,
@@ -106,7 +113,7 @@ impl<'a> Recorder<'a> {
         self.log("vkCmdBindPipeline", || {
             format!("GRAPHICS '{}'", pipeline.desc().name)
         });
-        // SAFETY: recording; the pipeline is alive.
+        // SAFETY: recording (`Recorder::new`); the pipeline is alive.
         unsafe {
             self.device.raw().cmd_bind_pipeline(
                 self.cmd,
@@ -117,18 +124,23 @@ impl<'a> Recorder<'a> {
     }
 
     /// Binds descriptor set number `index` (GL: `glBindBufferBase` / `glBindTexture`).
-    pub fn bind_descriptor_set(&self, layout: &PipelineLayout, index: u32, set: vk::DescriptorSet) {
+    pub fn bind_descriptor_set(
+        &self,
+        layout: &PipelineLayout,
+        index: u32,
+        set: crate::descriptors::DescriptorSet,
+    ) {
         self.log("vkCmdBindDescriptorSets", || {
             format!("GRAPHICS set {index}")
         });
-        // SAFETY: recording; the set matches set `index` of `layout` and is fully written.
+        // SAFETY: recording (`Recorder::new`); the set matches set `index` of `layout` and is fully written.
         unsafe {
             self.device.raw().cmd_bind_descriptor_sets(
                 self.cmd,
                 vk::PipelineBindPoint::GRAPHICS,
                 layout.raw(),
                 index,
-                &[set],
+                &[set.raw()],
                 &[],
             )
         };
@@ -144,7 +156,7 @@ impl<'a> Recorder<'a> {
         self.log("vkCmdPushConstants", || {
             format!("{} bytes to {stages:?}", bytes.len())
         });
-        // SAFETY: recording; the range lies within the layout's push-constant range.
+        // SAFETY: recording (`Recorder::new`); the range lies within the layout's push-constant range.
         unsafe {
             self.device
                 .raw()
@@ -163,7 +175,7 @@ impl<'a> Recorder<'a> {
             *r = b.raw();
         }
         let offsets = [0; 4];
-        // SAFETY: recording; the buffers are alive and have VERTEX_BUFFER usage.
+        // SAFETY: recording (`Recorder::new`); the buffers are alive and have VERTEX_BUFFER usage.
         unsafe {
             self.device
                 .raw()
@@ -174,7 +186,7 @@ impl<'a> Recorder<'a> {
     /// Binds a 32-bit index buffer (GL: `GL_ELEMENT_ARRAY_BUFFER`).
     pub fn bind_index_buffer(&self, buffer: &Buffer) {
         self.log("vkCmdBindIndexBuffer", || "UINT32".into());
-        // SAFETY: recording; the buffer is alive and has INDEX_BUFFER usage.
+        // SAFETY: recording (`Recorder::new`); the buffer is alive and has INDEX_BUFFER usage.
         unsafe {
             self.device.raw().cmd_bind_index_buffer(
                 self.cmd,
@@ -190,7 +202,7 @@ impl<'a> Recorder<'a> {
         self.log("vkCmdDrawIndexed", || {
             format!("{index_count} indices from {first_index}")
         });
-        // SAFETY: recording inside rendering with a pipeline and buffers bound.
+        // SAFETY: recording (`Recorder::new`) inside rendering with a pipeline and buffers bound.
         unsafe {
             self.device
                 .raw()
@@ -201,7 +213,7 @@ impl<'a> Recorder<'a> {
     /// Draws non-indexed vertices (GL: `glDrawArrays`).
     pub fn draw(&self, vertex_count: u32) {
         self.log("vkCmdDraw", || format!("{vertex_count} vertices"));
-        // SAFETY: recording inside rendering with a pipeline bound.
+        // SAFETY: recording (`Recorder::new`) inside rendering with a pipeline bound.
         unsafe { self.device.raw().cmd_draw(self.cmd, vertex_count, 1, 0, 0) };
     }
 
@@ -211,7 +223,7 @@ impl<'a> Recorder<'a> {
         self.log("vkCmdDrawIndexedIndirect", || {
             "count written by the GPU".into()
         });
-        // SAFETY: recording inside rendering with a pipeline and an index buffer bound;
+        // SAFETY: recording (`Recorder::new`) inside rendering with a pipeline and an index buffer bound;
         // the buffer has INDIRECT_BUFFER usage and holds the 20-byte command at offset 0.
         unsafe {
             self.device
@@ -229,14 +241,14 @@ impl<'a> Recorder<'a> {
                 format!("{mode:?}")
             }
         });
-        // SAFETY: recording; the bound pipeline has CULL_MODE dynamic.
+        // SAFETY: recording (`Recorder::new`); the bound pipeline has CULL_MODE dynamic.
         unsafe { self.device.raw().cmd_set_cull_mode(self.cmd, mode) };
     }
 
     /// Draws with parameters from `buffer` (GL: `glDrawArraysIndirect`).
     pub fn draw_indirect(&self, buffer: &Buffer) {
         self.log("vkCmdDrawIndirect", || "count written by the GPU".into());
-        // SAFETY: recording inside rendering; the buffer holds one VkDrawIndirectCommand and
+        // SAFETY: recording (`Recorder::new`) inside rendering; the buffer holds one VkDrawIndirectCommand and
         // has INDIRECT_BUFFER usage.
         unsafe {
             self.device
@@ -256,7 +268,7 @@ impl<'a> Recorder<'a> {
                 format!("{width} (asked {asked}; clamped to what the device draws)")
             }
         });
-        // SAFETY: recording; the bound pipeline has LINE_WIDTH dynamic; `width` is legal.
+        // SAFETY: recording (`Recorder::new`); the bound pipeline has LINE_WIDTH dynamic; `width` is legal.
         unsafe { self.device.raw().cmd_set_line_width(self.cmd, width) };
     }
 
@@ -273,7 +285,7 @@ impl<'a> Recorder<'a> {
                 bias.constant, bias.slope
             )
         });
-        // SAFETY: recording; the bound pipeline has DEPTH_BIAS dynamic.
+        // SAFETY: recording (`Recorder::new`); the bound pipeline has DEPTH_BIAS dynamic.
         unsafe {
             self.device
                 .raw()

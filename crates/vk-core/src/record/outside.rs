@@ -4,9 +4,14 @@
 
 use ash::vk;
 
+use std::sync::Arc;
+
 use super::Recorder;
 use crate::buffer::Buffer;
+use crate::commands::{Fence, ImageBarrier, Semaphore};
 use crate::compute::ComputePipeline;
+use crate::device::Device;
+use crate::error::Result;
 use crate::pipeline::PipelineLayout;
 
 impl Recorder<'_> {
@@ -26,7 +31,7 @@ impl Recorder<'_> {
             dst_offset,
             size,
         };
-        // SAFETY: recording outside rendering; both ranges lie inside buffers with
+        // SAFETY: recording (`Recorder::new`) outside rendering; both ranges lie inside buffers with
         // TRANSFER_SRC and TRANSFER_DST usage, alive until the submission completes.
         unsafe {
             self.device
@@ -39,7 +44,7 @@ impl Recorder<'_> {
         self.log("vkCmdBindPipeline", || {
             format!("COMPUTE '{}'", pipeline.name())
         });
-        // SAFETY: recording; the pipeline is alive.
+        // SAFETY: recording (`Recorder::new`); the pipeline is alive.
         unsafe {
             self.device.raw().cmd_bind_pipeline(
                 self.cmd,
@@ -53,17 +58,17 @@ impl Recorder<'_> {
         &self,
         layout: &PipelineLayout,
         index: u32,
-        set: vk::DescriptorSet,
+        set: crate::descriptors::DescriptorSet,
     ) {
         self.log("vkCmdBindDescriptorSets", || format!("COMPUTE set {index}"));
-        // SAFETY: recording; the set matches set `index` of `layout`.
+        // SAFETY: recording (`Recorder::new`); the set matches set `index` of `layout`.
         unsafe {
             self.device.raw().cmd_bind_descriptor_sets(
                 self.cmd,
                 vk::PipelineBindPoint::COMPUTE,
                 layout.raw(),
                 index,
-                &[set],
+                &[set.raw()],
                 &[],
             )
         };
@@ -71,7 +76,7 @@ impl Recorder<'_> {
     /// Runs `groups` workgroups (GL: `glDispatchCompute`).
     pub fn dispatch(&self, groups: u32) {
         self.log("vkCmdDispatch", || format!("{} workgroups", groups.max(1)));
-        // SAFETY: recording outside rendering with a compute pipeline bound.
+        // SAFETY: recording (`Recorder::new`) outside rendering with a compute pipeline bound.
         unsafe {
             self.device
                 .raw()
@@ -84,7 +89,7 @@ impl Recorder<'_> {
         self.log("vkCmdUpdateBuffer", || {
             format!("{} bytes at {offset}", data.len())
         });
-        // SAFETY: recording outside rendering; the range lies inside the buffer, which has
+        // SAFETY: recording (`Recorder::new`) outside rendering; the range lies inside the buffer, which has
         // TRANSFER_DST usage.
         unsafe {
             self.device
@@ -120,7 +125,7 @@ impl Recorder<'_> {
             .dst_stage_mask(dst_stage)
             .dst_access_mask(dst_access)];
         let dep = vk::DependencyInfo::default().memory_barriers(&b);
-        // SAFETY: recording.
+        // SAFETY: recording (`Recorder::new`) (the contract of `Recorder::new`); a global barrier names no object.
         unsafe { self.device.raw().cmd_pipeline_barrier2(self.cmd, &dep) };
     }
     /// Copies a colour image in `TRANSFER_SRC_OPTIMAL` into `buffer` with rows of
@@ -150,7 +155,7 @@ impl Recorder<'_> {
                 height: extent.height,
                 depth: 1,
             });
-        // SAFETY: recording; the image is in TRANSFER_SRC layout and the buffer is large enough.
+        // SAFETY: recording (`Recorder::new`); the image is in TRANSFER_SRC layout and the buffer is large enough.
         unsafe {
             self.device.raw().cmd_copy_image_to_buffer(
                 self.cmd,
@@ -160,5 +165,56 @@ impl Recorder<'_> {
                 &[region],
             )
         };
+    }
+
+    /// Records `barrier` for all mips and layers of `image` (a raw handle: a swapchain
+    /// image, under [`Recorder::new`]'s contract; GL did layout changes itself).
+    pub fn image_barrier(
+        &self,
+        image: vk::Image,
+        aspect: vk::ImageAspectFlags,
+        barrier: ImageBarrier,
+    ) {
+        self.log("vkCmdPipelineBarrier2", || {
+            format!("{:?} -> {:?}", barrier.old_layout, barrier.new_layout)
+        });
+        // SAFETY: `self.cmd` is recording and ours ([`Recorder::new`]); `image` is a live
+        // image of this device in `barrier.old_layout` by the same contract.
+        unsafe { crate::commands::image_barrier(self.device, self.cmd, image, aspect, barrier) };
+    }
+
+    /// Ends the command buffer, submits it alone and waits for it (GL: `glFinish`).
+    /// `device` must be the recorder's own (checked).
+    pub fn submit_and_wait(&self, device: &Arc<Device>) -> Result<()> {
+        self.same_device(device)?;
+        // SAFETY: `self.cmd` was allocated from a pool of this device, is recording and is
+        // ours alone ([`Recorder::new`]); what it recorded is alive until the wait returns.
+        unsafe { crate::commands::submit_and_wait(device, self.cmd) }
+    }
+
+    /// Ends the command buffer and submits it for a frame: waits on `wait` at `wait_stage`,
+    /// signals `signal`, and `fence` at completion.
+    pub fn submit_frame(
+        &self,
+        wait: &Semaphore,
+        wait_stage: vk::PipelineStageFlags2,
+        signal: &Semaphore,
+        fence: &Fence,
+    ) -> Result<()> {
+        // SAFETY: `self.cmd` is recording and ours ([`Recorder::new`]), and what it recorded
+        // stays alive until `fence` signals by the same contract.
+        unsafe {
+            crate::swapchain::submit_frame(self.device, self.cmd, wait, wait_stage, signal, fence)
+        }
+    }
+
+    fn same_device(&self, device: &Device) -> Result<()> {
+        if device.raw().handle() == self.device.raw().handle() {
+            Ok(())
+        } else {
+            Err(crate::VkError::Unsupported(
+                "submit_and_wait: the command buffer belongs to another device".into(),
+            ))
+        }
     }
 }

@@ -48,17 +48,13 @@ impl Recorder<'_> {
             dst_stage: vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT,
             dst_access: vk::AccessFlags2::COLOR_ATTACHMENT_WRITE,
         };
-        image_barrier(
-            self.device,
-            self.cmd,
+        self.attachment_barrier(
             views.color_image,
             vk::ImageAspectFlags::COLOR,
             color_barrier,
         );
         if views.resolve.is_some() {
-            image_barrier(
-                self.device,
-                self.cmd,
+            self.attachment_barrier(
                 views.final_image,
                 vk::ImageAspectFlags::COLOR,
                 color_barrier,
@@ -66,9 +62,7 @@ impl Recorder<'_> {
         }
         let depth_stages = vk::PipelineStageFlags2::EARLY_FRAGMENT_TESTS
             | vk::PipelineStageFlags2::LATE_FRAGMENT_TESTS;
-        image_barrier(
-            self.device,
-            self.cmd,
+        self.attachment_barrier(
             views.depth_image,
             vk::ImageAspectFlags::DEPTH,
             ImageBarrier {
@@ -154,7 +148,7 @@ impl Recorder<'_> {
             .layer_count(1)
             .color_attachments(&colors)
             .depth_attachment(&depth);
-        // SAFETY: recording; the views are alive and in the layouts just transitioned to.
+        // SAFETY: recording (`Recorder::new`); the views are alive and in the layouts just transitioned to.
         unsafe { self.device.raw().cmd_begin_rendering(self.cmd, &info) };
     }
 
@@ -189,10 +183,23 @@ impl Recorder<'_> {
             offset: vk::Offset2D::default(),
             extent,
         };
-        // SAFETY: recording; viewport and scissor are dynamic in every pipeline.
+        // SAFETY: recording (`Recorder::new`); viewport and scissor are dynamic in every pipeline.
         unsafe {
             self.device.raw().cmd_set_viewport(self.cmd, 0, &[viewport]);
             self.device.raw().cmd_set_scissor(self.cmd, 0, &[scissor]);
         }
+    }
+
+    /// A barrier on one of the target's attachments.
+    fn attachment_barrier(
+        &self,
+        image: vk::Image,
+        aspect: vk::ImageAspectFlags,
+        barrier: ImageBarrier,
+    ) {
+        // SAFETY: `self.cmd` is recording and ours, and the target's images are live images
+        // of this device ([`Recorder::new`]'s contract covers the views of `TargetViews`);
+        // every barrier here starts from UNDEFINED.
+        unsafe { image_barrier(self.device, self.cmd, image, aspect, barrier) };
     }
 }
