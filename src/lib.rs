@@ -14,6 +14,7 @@
 
 pub mod camera;
 pub mod camera_file;
+pub mod compare;
 pub mod explain;
 pub mod frame;
 pub mod gpu;

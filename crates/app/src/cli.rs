@@ -75,6 +75,9 @@ pub enum Command {
     /// memory of the model pass alone, each outline and each line method, medians, 95th
     /// percentiles and ratios from one run; `--floor` and `--scale` for context.
     Bench(BenchArgs),
+    /// Compare two images with FLIP: mean, median, 95th and 99th percentiles, maximum; the
+    /// heat map with -o; exit 1 when the mean is above --threshold.
+    Diff(DiffArgs),
     /// Print a shell completion script: `toonvk completions bash > /etc/bash_completion.d/toonvk`.
     Completions {
         /// The shell.
@@ -165,6 +168,24 @@ pub struct ExplainArgs {
     pub device: Option<String>,
 }
 
+/// Options of `diff`.
+#[derive(Args, Debug)]
+pub struct DiffArgs {
+    /// The reference image (PNG, JPEG, GIF).
+    pub reference: std::path::PathBuf,
+
+    /// The image compared with it (the same size).
+    pub test: std::path::PathBuf,
+
+    /// Largest FLIP mean that passes, 0 to 1.
+    #[arg(long, default_value_t = 0.02, value_name = "T", value_parser = |s: &str| parse::number_in(s, 0.0, 1.0))]
+    pub threshold: f32,
+
+    /// Write FLIP's heat map (PNG) here.
+    #[arg(short, long, value_name = "FILE")]
+    pub output: Option<std::path::PathBuf>,
+}
+
 /// Options of `devices` and `passes`.
 #[derive(Args, Debug, Default)]
 pub struct DeviceArgs {
@@ -210,6 +231,16 @@ pub struct RenderArgs {
     /// JPEG quality, 1 to 100.
     #[arg(long, default_value_t = 90, value_name = "Q", value_parser = clap::value_parser!(u8).range(1..=100))]
     pub quality: u8,
+
+    /// Compare the picture with this image (FLIP; f3d's --reference): print the figures,
+    /// write the heat map beside the output (NAME.diff.png), exit 1 above
+    /// --reference-threshold. One model, one frame.
+    #[arg(long, value_name = "FILE")]
+    pub reference: Option<std::path::PathBuf>,
+
+    /// Largest FLIP mean --reference passes, 0 to 1.
+    #[arg(long, default_value_t = 0.02, value_name = "T", requires = "reference", value_parser = |s: &str| parse::number_in(s, 0.0, 1.0))]
+    pub reference_threshold: f32,
 
     /// Model, style, camera and light.
     #[command(flatten)]

@@ -5,6 +5,7 @@ mod bench_cmd;
 mod camera_args;
 mod cli;
 mod devices_cmd;
+mod diff_cmd;
 mod explain_cmd;
 mod heap;
 mod outputs;
@@ -37,6 +38,7 @@ fn main() -> ExitCode {
         Some(cli::Command::Style(args)) => render_cmd::print_style(args),
         Some(cli::Command::View(args)) => viewer::run(args.clone(), validate),
         Some(cli::Command::Bench(args)) => bench_cmd::run(args, validate),
+        Some(cli::Command::Diff(args)) => diff_cmd::run(args),
         Some(cli::Command::Completions { shell }) => {
             use clap::CommandFactory;
             clap_complete::generate(

@@ -27,6 +27,9 @@ pub fn gpu(device: Option<&str>, validate: bool) -> Result<Gpu> {
 pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
     // Before any work: a wrong name or combination fails now, not after rendering.
     let out = crate::outputs::plan(args)?;
+    if args.reference.is_some() && (args.models.len() > 1 || out.frames > 1) {
+        return crate::usage::usage("--reference compares one picture: one model, no --turntable");
+    }
     let mut style = build_style(&args.scene)?;
     style.transparent |= args.transparent;
     let plan = args.scene.view.plan()?;
@@ -64,6 +67,16 @@ pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> 
                     frames.push(image);
                 } else {
                     out.write(&out.path(&name, f), &image, args.quality)?;
+                    if let Some(reference) = &args.reference {
+                        let heat =
+                            (!out.stdout()).then(|| out.path(&name, f).with_extension("diff.png"));
+                        crate::diff_cmd::check(
+                            reference,
+                            &image,
+                            args.reference_threshold,
+                            heat.as_deref(),
+                        )?;
+                    }
                 }
             }
             let path = out.path(&name, 0);

@@ -256,3 +256,55 @@ fn colours_in_srgb_hex_in_style_files_and_sets() {
         );
     }
 }
+
+#[test]
+fn diff_and_render_reference_compare_with_flip() {
+    let dir = temp_dir("diff");
+    ok(&dir, &["render", "--size", "120x90", "-o", "a.png"]);
+    ok(
+        &dir,
+        &["render", "--size", "120x90", "--bands", "2", "-o", "b.png"],
+    );
+    // The same picture: mean 0, exit 0.
+    let o = ok(&dir, &["diff", "a.png", "a.png"]);
+    assert!(String::from_utf8_lossy(&o.stdout).contains("FLIP mean 0.0000"));
+    // Different: exit 1, the heat map written, the figures printed.
+    let o = common::toonvk(&dir, &["diff", "a.png", "b.png", "-o", "heat.png"]);
+    assert_eq!(o.status.code(), Some(1), "{}", common::stderr(&o));
+    assert!(common::stderr(&o).contains("above the threshold 0.02"));
+    assert_eq!(rgba(&dir.join("heat.png")).dimensions(), (120, 90));
+    // A loose threshold passes the same pair.
+    ok(&dir, &["diff", "a.png", "b.png", "--threshold", "0.5"]);
+    // render --reference: the same render passes, another fails with its heat map beside it.
+    ok(
+        &dir,
+        &[
+            "render",
+            "--size",
+            "120x90",
+            "--reference",
+            "a.png",
+            "-o",
+            "c.png",
+        ],
+    );
+    let o = common::toonvk(
+        &dir,
+        &[
+            "render",
+            "--size",
+            "120x90",
+            "--bands",
+            "2",
+            "--reference",
+            "a.png",
+            "-o",
+            "d.png",
+        ],
+    );
+    assert_eq!(o.status.code(), Some(1));
+    assert!(dir.join("d.diff.png").exists());
+    let o = common::toonvk(&dir, &["diff", "a.png", "missing.png"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(common::stderr(&o).contains("missing.png"));
+}
