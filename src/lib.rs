@@ -25,6 +25,7 @@ pub mod light;
 pub mod output;
 pub mod palette;
 pub mod passes;
+pub mod probes;
 pub mod renderer;
 pub mod shaders;
 pub mod sheet;

@@ -26,3 +26,7 @@ pub const SEGMENTS_VERT: &[u8] = spirv!("segments.vert");
 pub const SEGMENTS_FRAG: &[u8] = spirv!("segments.frag");
 /// `glsl/segments_hidden.frag`.
 pub const SEGMENTS_HIDDEN_FRAG: &[u8] = spirv!("segments_hidden.frag");
+/// `glsl/probe.vert`.
+pub const PROBE_VERT: &[u8] = spirv!("probe.vert");
+/// `glsl/probe.frag`.
+pub const PROBE_FRAG: &[u8] = spirv!("probe.frag");

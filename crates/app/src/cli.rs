@@ -75,6 +75,11 @@ pub enum Command {
     /// memory of the model pass alone, each outline and each line method, medians, 95th
     /// percentiles and ratios from one run; `--floor` and `--scale` for context.
     Bench(BenchArgs),
+    /// Run a conformance suite: each scene drawn, compared with this driver's references
+    /// (FLIP), judged against the expected results (<driver>-fails/-flakes/-skips.txt);
+    /// JUnit XML, JSON and HTML reports in --out. Exit 0 all as expected, 1 unexpected
+    /// results, 2 usage or setup errors. Runs under deqp-runner's gtest-runner too.
+    Conformance(crate::conformance::args::ConformanceArgs),
     /// Compare two images with FLIP: mean, median, 95th and 99th percentiles, maximum; the
     /// heat map with -o; exit 1 when the mean is above --threshold.
     Diff(DiffArgs),

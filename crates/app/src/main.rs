@@ -4,6 +4,7 @@
 mod bench_cmd;
 mod camera_args;
 mod cli;
+mod conformance;
 mod devices_cmd;
 mod diff_cmd;
 mod explain_cmd;
@@ -39,6 +40,7 @@ fn main() -> ExitCode {
         Some(cli::Command::View(args)) => viewer::run(args.clone(), validate),
         Some(cli::Command::Bench(args)) => bench_cmd::run(args, validate),
         Some(cli::Command::Diff(args)) => diff_cmd::run(args),
+        Some(cli::Command::Conformance(args)) => conformance::run(args, validate),
         Some(cli::Command::Completions { shell }) => {
             use clap::CommandFactory;
             clap_complete::generate(
@@ -69,6 +71,9 @@ fn main() -> ExitCode {
                 eprintln!("  {m}");
             }
             ExitCode::from(3)
+        }
+        Err(e) if e.downcast_ref::<usage::Exit>().is_some() => {
+            ExitCode::from(e.downcast_ref::<usage::Exit>().map(|x| x.0).unwrap_or(1))
         }
         Err(e) if e.downcast_ref::<usage::Usage>().is_some() => {
             eprintln!("error: {e:#}\n\nFor more information, try '--help'.");

@@ -1,0 +1,245 @@
+//! A conformance suite: a TOML file of scenes, each a model, a style with overrides, a
+//! camera, a light, a size, a sample count and how to compare the picture. Unknown keys are
+//! errors naming the line.
+
+use std::path::Path;
+
+use anyhow::{bail, Context, Result};
+use serde::Deserialize;
+use toonvk::style::apply_set;
+use toonvk::{load_style, Camera, Light, Style};
+
+/// The suite that ships with toonvk: every style, shading model, outline method and width
+/// mode, line method, band mode, texture mode and interpolation on generated models.
+pub const DEFAULT: &str = include_str!("../../../../conformance/default.toml");
+
+/// The repository's `conformance/` folder (suites, references, baselines), as built.
+pub const DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../conformance");
+
+/// [`DIR`] without its `..` steps, for messages.
+pub fn dir() -> std::path::PathBuf {
+    Path::new(DIR)
+        .canonicalize()
+        .unwrap_or_else(|_| Path::new(DIR).to_owned())
+}
+
+/// Values every scene takes unless it says otherwise.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Defaults {
+    /// Image size in pixels.
+    pub size: [u32; 2],
+    /// MSAA samples.
+    pub samples: u32,
+    /// Largest FLIP mean that passes.
+    pub flip_mean: f32,
+    /// Largest 99th-percentile FLIP error that passes (1: no check).
+    pub flip_p99: f32,
+}
+
+impl Default for Defaults {
+    fn default() -> Self {
+        Self {
+            size: [192, 144],
+            samples: 1,
+            flip_mean: 0.002,
+            flip_p99: 1.0,
+        }
+    }
+}
+
+/// One scene as the file gives it.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SceneSpec {
+    /// Test name: letters, digits and `_` (it becomes `SUITE.name` for gtest and baselines).
+    pub name: String,
+    /// A model file (relative to the suite file) or `builtin:NAME[:TRIANGLES]`.
+    pub model: String,
+    /// A built-in style or a TOML file (relative to the suite file).
+    #[serde(default = "report")]
+    pub style: String,
+    /// `--set` overrides, in order.
+    #[serde(default)]
+    pub set: Vec<String>,
+    /// Orbit camera `YAW,PITCH[,DIST]`.
+    pub camera: Option<String>,
+    /// A standard view (front, back, left, right, top, bottom, iso).
+    pub view: Option<String>,
+    /// Lights replacing the style's (`dir:X,Y,Z`, `point:X,Y,Z`).
+    #[serde(default)]
+    pub light: Vec<String>,
+    /// Size, samples and thresholds, when not the defaults.
+    pub size: Option<[u32; 2]>,
+    /// MSAA samples.
+    pub samples: Option<u32>,
+    /// Largest FLIP mean.
+    pub flip_mean: Option<f32>,
+    /// Largest 99th percentile.
+    pub flip_p99: Option<f32>,
+}
+
+fn report() -> String {
+    "report".into()
+}
+
+/// The file.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SuiteFile {
+    name: String,
+    #[serde(default)]
+    defaults: Defaults,
+    scene: Vec<SceneSpec>,
+}
+
+/// A scene ready to draw.
+#[derive(Clone, Debug)]
+pub struct Scene {
+    /// `name` in the file.
+    pub name: String,
+    /// `SUITE.name`.
+    pub full_name: String,
+    /// The model source.
+    pub model: String,
+    /// The style with its overrides applied.
+    pub style: Style,
+    /// The camera.
+    pub camera: Camera,
+    /// Size in pixels.
+    pub size: [u32; 2],
+    /// MSAA samples.
+    pub samples: u32,
+    /// Largest FLIP mean.
+    pub flip_mean: f32,
+    /// Largest 99th percentile.
+    pub flip_p99: f32,
+}
+
+/// A suite ready to run.
+#[derive(Clone, Debug)]
+pub struct Suite {
+    /// Its name (the gtest group).
+    pub name: String,
+    /// Its scenes, in file order.
+    pub scenes: Vec<Scene>,
+}
+
+impl Suite {
+    /// Reads the suite at `path`, or the default one when `None`.
+    pub fn load(path: Option<&Path>) -> Result<Self> {
+        let (text, label, dir) = match path {
+            Some(p) => {
+                let bytes = mesh::files::read_file(p, "suite", mesh::files::file_limit())?;
+                let text = String::from_utf8(bytes).map_err(|_| {
+                    anyhow::anyhow!("{}: a suite is TOML text (UTF-8)", p.display())
+                })?;
+                (
+                    text,
+                    p.display().to_string(),
+                    p.parent().map(Path::to_owned),
+                )
+            }
+            // The default suite from the checkout when it is there (its texture lies beside
+            // it), else the copy built in.
+            None if dir().join("default.toml").is_file() => {
+                return Self::load(Some(&dir().join("default.toml")));
+            }
+            None => (DEFAULT.to_owned(), "the default suite".to_owned(), None),
+        };
+        let file: SuiteFile = toml::from_str(&text).map_err(|e| {
+            let line = e
+                .span()
+                .map(|s| text[..s.start].lines().count().max(1))
+                .map(|l| format!(":{l}"))
+                .unwrap_or_default();
+            anyhow::anyhow!("{label}{line}: {}", e.message())
+        })?;
+        let good =
+            |s: &str| !s.is_empty() && s.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+        if !good(&file.name) {
+            bail!(
+                "{label}: suite name '{}': use letters, digits and _",
+                file.name
+            );
+        }
+        let mut seen = std::collections::HashSet::new();
+        let mut scenes = Vec::new();
+        let rel = |s: &str| -> String {
+            match (
+                &dir,
+                s.starts_with("builtin:") || Path::new(s).is_absolute(),
+            ) {
+                (Some(d), false) if !s.is_empty() => d.join(s).display().to_string(),
+                _ => s.to_owned(),
+            }
+        };
+        for spec in &file.scene {
+            let here = format!("{label}: scene '{}'", spec.name);
+            if !good(&spec.name) {
+                bail!("{here}: use letters, digits and _ in scene names");
+            }
+            if !seen.insert(spec.name.clone()) {
+                bail!("{here}: two scenes have this name");
+            }
+            let style_src = if load_style(&spec.style).is_ok() {
+                spec.style.clone()
+            } else {
+                rel(&spec.style)
+            };
+            let mut style = load_style(&style_src).map_err(|e| anyhow::anyhow!("{here}: {e}"))?;
+            for s in &spec.set {
+                style = apply_set(&style, s).map_err(|e| anyhow::anyhow!("{here}: {e}"))?;
+            }
+            if !spec.light.is_empty() {
+                style.lighting.lights = spec
+                    .light
+                    .iter()
+                    .map(|l| Light::parse(l))
+                    .collect::<std::result::Result<_, _>>()
+                    .map_err(|e| anyhow::anyhow!("{here}: {e}"))?;
+            }
+            // Files a `set` names are relative to the suite, as the model is.
+            for f in [&mut style.texture.file, &mut style.tf2.ramp_image]
+                .into_iter()
+                .flatten()
+            {
+                if f.is_relative() {
+                    *f = std::path::PathBuf::from(rel(&f.to_string_lossy()));
+                }
+            }
+            style
+                .resolve_files()
+                .map_err(|e| anyhow::anyhow!("{here}: {e}"))?;
+            let camera = match (&spec.camera, &spec.view) {
+                (Some(_), Some(_)) => bail!("{here}: give camera or view, not both"),
+                (Some(c), None) => Camera::parse(c).map_err(|e| anyhow::anyhow!("{here}: {e}"))?,
+                (None, Some(v)) => Camera::preset(
+                    v.parse()
+                        .map_err(|e: String| anyhow::anyhow!("{here}: {e}"))?,
+                ),
+                (None, None) => Camera::default(),
+            };
+            let samples = spec.samples.unwrap_or(file.defaults.samples);
+            toonvk::headless::samples_flag(samples).with_context(|| here.clone())?;
+            scenes.push(Scene {
+                name: spec.name.clone(),
+                full_name: format!("{}.{}", file.name, spec.name),
+                model: rel(&spec.model),
+                style,
+                camera,
+                size: spec.size.unwrap_or(file.defaults.size),
+                samples,
+                flip_mean: spec.flip_mean.unwrap_or(file.defaults.flip_mean),
+                flip_p99: spec.flip_p99.unwrap_or(file.defaults.flip_p99),
+            });
+        }
+        if scenes.is_empty() {
+            bail!("{label}: no scenes");
+        }
+        Ok(Suite {
+            name: file.name,
+            scenes,
+        })
+    }
+}

@@ -1,0 +1,345 @@
+//! `toonvk conformance` on lavapipe: the default suite passes against the committed
+//! references; a changed reference fails exactly that scene (JUnit read with a real XML
+//! parser, the HTML report shows it first); baselines, flakes and skips judge as deqp-runner
+//! does; the googletest protocol lists and runs exactly the named tests, and deqp-runner's
+//! `gtest-runner` (when installed: scripts/setup-conformance.sh) runs the suite, in shards too.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use common::{stderr, temp_dir, toonvk};
+
+fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn results(dir: &Path) -> serde_json::Value {
+    serde_json::from_slice(&std::fs::read(dir.join("results.json")).unwrap()).unwrap()
+}
+
+fn verdicts(dir: &Path) -> Vec<(String, String)> {
+    results(dir)["results"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| {
+            (
+                r["name"].as_str().unwrap().to_owned(),
+                r["verdict"].as_str().unwrap().to_owned(),
+            )
+        })
+        .collect()
+}
+
+/// The failing test cases named in a JUnit file, read with an XML parser.
+fn junit_failures(dir: &Path) -> (usize, Vec<String>) {
+    let text = std::fs::read_to_string(dir.join("junit.xml")).unwrap();
+    let doc = roxmltree::Document::parse(&text).expect("junit.xml is XML");
+    let cases: Vec<_> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("testcase"))
+        .collect();
+    let failed = cases
+        .iter()
+        .filter(|c| c.children().any(|n| n.has_tag_name("failure")))
+        .map(|c| {
+            format!(
+                "{}.{}",
+                c.attribute("classname").unwrap(),
+                c.attribute("name").unwrap()
+            )
+        })
+        .collect();
+    (cases.len(), failed)
+}
+
+#[test]
+fn the_default_suite_passes_and_a_changed_reference_fails_that_scene() {
+    let dir = temp_dir("conformance");
+    let out = dir.join("out");
+    let o = toonvk(
+        &dir,
+        &["conformance", "--jobs", "2", "--out", out.to_str().unwrap()],
+    );
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let (cases, failed) = junit_failures(&out);
+    assert!(cases >= 25, "{cases} scenes");
+    assert!(failed.is_empty(), "{failed:?}");
+    assert!(verdicts(&out).iter().all(|(_, v)| v == "Pass"));
+    assert_eq!(results(&out)["header"]["driver_key"], "lavapipe");
+    // Deterministic: one job draws the same bytes as two. The one exception: extracted
+    // segments are appended with atomicAdd, so under contention their order changes, and
+    // where faded quads overlap 8-bit blending rounds differently (at most one level).
+    let single = dir.join("single");
+    let o = toonvk(
+        &dir,
+        &[
+            "conformance",
+            "--jobs",
+            "1",
+            "--out",
+            single.to_str().unwrap(),
+        ],
+    );
+    assert_eq!(o.status.code(), Some(0));
+    for (name, _) in verdicts(&out) {
+        if name.starts_with("probes.") {
+            continue;
+        }
+        let f = format!("{name}.png");
+        let (a, b) = (
+            std::fs::read(out.join(&f)).unwrap(),
+            std::fs::read(single.join(&f)).unwrap(),
+        );
+        if a == b {
+            continue;
+        }
+        assert!(
+            name.starts_with("default.lines_"),
+            "{name}: --jobs 1 and --jobs 2 drew different bytes"
+        );
+        let (a, b) = (common::rgba(&out.join(&f)), common::rgba(&single.join(&f)));
+        let worst = a
+            .pixels()
+            .zip(b.pixels())
+            .flat_map(|(p, q)| (0..4).map(move |k| p.0[k].abs_diff(q.0[k])))
+            .max()
+            .unwrap();
+        assert!(
+            worst <= 1,
+            "{name}: differs by {worst} levels between --jobs 1 and 2"
+        );
+    }
+    // One reference altered: exactly that scene fails, and the report shows it first.
+    let refs = dir.join("refs");
+    copy_dir(&repo().join("conformance/references"), &refs);
+    let altered = refs.join("lavapipe/default/gooch_blob.png");
+    let mut img = image::open(&altered).unwrap().to_rgba8();
+    for y in 20..60 {
+        for x in 20..80 {
+            img.put_pixel(x, y, image::Rgba([255, 0, 255, 255]));
+        }
+    }
+    img.save(&altered).unwrap();
+    let out2 = dir.join("out2");
+    let args = [
+        "conformance",
+        "--references",
+        refs.to_str().unwrap(),
+        "--out",
+        out2.to_str().unwrap(),
+    ];
+    let o = toonvk(&dir, &args);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let (_, failed) = junit_failures(&out2);
+    assert_eq!(failed, ["default.gooch_blob"]);
+    let html = std::fs::read_to_string(out2.join("report.html")).unwrap();
+    let first_row = html.find("<tr class=").unwrap();
+    assert!(
+        html[first_row..].starts_with("<tr class=\"bad\" id=\"default.gooch_blob\""),
+        "worst first"
+    );
+    assert!(
+        out2.join("default.gooch_blob.diff.png").exists(),
+        "the heat map is written"
+    );
+
+    // The baseline expects it: as expected, exit 0; the flakes file does the same.
+    std::fs::write(dir.join("fails.txt"), "default.gooch_blob,Fail\n").unwrap();
+    let mut with_baseline = args.to_vec();
+    with_baseline.extend(["--baseline", "fails.txt"]);
+    let o = toonvk(&dir, &with_baseline);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(verdicts(&out2).contains(&("default.gooch_blob".into(), "ExpectedFail".into())));
+    std::fs::write(dir.join("flakes.txt"), "default\\.gooch.*\n").unwrap();
+    let mut with_flakes = args.to_vec();
+    with_flakes.extend(["--flakes", "flakes.txt"]);
+    assert_eq!(toonvk(&dir, &with_flakes).status.code(), Some(0));
+    assert!(verdicts(&out2).contains(&("default.gooch_blob".into(), "KnownFlake".into())));
+
+    // An expected failure that passes is reported, and fails the run.
+    let o = toonvk(
+        &dir,
+        &[
+            "conformance",
+            "--out",
+            out.to_str().unwrap(),
+            "--baseline",
+            "fails.txt",
+        ],
+    );
+    assert_eq!(o.status.code(), Some(1));
+    assert!(verdicts(&out).contains(&("default.gooch_blob".into(), "UnexpectedPass".into())));
+    assert!(stderr(&o).contains("UnexpectedPass: default.gooch_blob"));
+
+    // Skips are not run.
+    std::fs::write(dir.join("skips.txt"), "default\\.(gooch|tf2)_blob\n").unwrap();
+    let o = toonvk(
+        &dir,
+        &[
+            "conformance",
+            "--out",
+            out.to_str().unwrap(),
+            "--skips",
+            "skips.txt",
+        ],
+    );
+    assert_eq!(o.status.code(), Some(0));
+    let skipped: Vec<_> = verdicts(&out)
+        .into_iter()
+        .filter(|(_, v)| v == "Skip")
+        .collect();
+    assert_eq!(skipped.len(), 2);
+
+    // Another driver's references are not used unless asked for.
+    let o = toonvk(
+        &dir,
+        &[
+            "conformance",
+            "--out",
+            out.to_str().unwrap(),
+            "--reference-driver",
+            "nvidia",
+        ],
+    );
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("no reference"), "{}", stderr(&o));
+}
+
+fn copy_dir(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for e in std::fs::read_dir(from).unwrap().flatten() {
+        let p = e.path();
+        if p.is_dir() {
+            copy_dir(&p, &to.join(e.file_name()));
+        } else {
+            std::fs::copy(&p, to.join(e.file_name())).unwrap();
+        }
+    }
+}
+
+#[test]
+fn the_gtest_protocol_lists_and_runs_the_named_tests() {
+    let dir = temp_dir("gtest");
+    let o = toonvk(&dir, &["conformance", "--gtest_list_tests"]);
+    assert!(o.status.success());
+    let list = String::from_utf8(o.stdout).unwrap();
+    // googletest's layout: `Group.` lines, then `  test` lines under each.
+    let mut tests = Vec::new();
+    let mut group = None;
+    for l in list.lines() {
+        if let Some(t) = l.strip_prefix("  ") {
+            assert!(!t.contains('.') && !t.contains(' '), "{l}");
+            tests.push(format!("{}{t}", group.expect("a group first")));
+        } else {
+            assert!(l.ends_with('.') && !l.contains(' '), "{l}");
+            group = Some(l);
+        }
+    }
+    assert!(tests.contains(&"default.report_blob".to_owned()));
+    assert!(tests.contains(&"probes.wide_lines".to_owned()));
+
+    let o = toonvk(
+        &dir,
+        &[
+            "conformance",
+            "--gtest_filter=default.msaa4:probes.srgb_encoding:default.report_blob",
+        ],
+    );
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let out = String::from_utf8(o.stdout).unwrap();
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines.len(), 6, "{out}");
+    assert_eq!(lines[0], "[ RUN      ] default.report_blob");
+    assert!(
+        lines[1].starts_with("[       OK ] default.report_blob ("),
+        "{out}"
+    );
+    assert_eq!(lines[2], "[ RUN      ] default.msaa4");
+    assert_eq!(lines[4], "[ RUN      ] probes.srgb_encoding");
+    assert!(
+        lines[5].starts_with("[       OK ] probes.srgb_encoding"),
+        "{out}"
+    );
+
+    // deqp-runner's gtest-runner, on every core, then in three shards.
+    let runner = [
+        "gtest-runner",
+        concat!(env!("HOME"), "/.cargo/bin/gtest-runner"),
+    ]
+    .into_iter()
+    .find(|r| Command::new(r).arg("--version").output().is_ok());
+    let Some(runner) = runner else {
+        println!("skipped the deqp-runner part: no gtest-runner (scripts/setup-conformance.sh installs it)");
+        return;
+    };
+    let run = |out: &Path, extra: &[&str]| {
+        let o = Command::new(runner)
+            .args(["run", "--gtest", env!("CARGO_BIN_EXE_toonvk"), "--output"])
+            .arg(out)
+            .args(["--jobs", "2", "--tests-per-group", "4"])
+            .args(extra)
+            .args(["--", "conformance"])
+            .env("TOONVK_DEVICE", "driver:lavapipe")
+            .env("MESA_VK_IGNORE_CONFORMANCE_WARNING", "1")
+            .output()
+            .unwrap();
+        assert!(
+            o.status.success(),
+            "gtest-runner: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        let csv = std::fs::read_to_string(out.join("results.csv")).unwrap();
+        let mut rows: Vec<(String, String)> = csv
+            .lines()
+            .map(|l| {
+                let f: Vec<&str> = l.split(',').collect();
+                (f[0].to_owned(), f[1].to_owned())
+            })
+            .collect();
+        rows.sort();
+        rows
+    };
+    let all = run(&dir.join("all"), &[]);
+    assert_eq!(all.len(), tests.len());
+    assert!(all.iter().all(|(_, s)| s == "Pass"), "{all:?}");
+    let mut shards = Vec::new();
+    for k in 1..=3 {
+        let f = k.to_string();
+        shards.extend(run(
+            &dir.join(format!("shard{k}")),
+            &["--fraction", "3", "--fraction-start", &f],
+        ));
+    }
+    shards.sort();
+    assert_eq!(shards, all, "three shards cover every scene once");
+}
+
+#[test]
+fn the_models_suite_passes_where_the_models_are() {
+    if !repo().join("../shared/models").is_dir() {
+        assert!(
+            std::env::var("TOONVK_REQUIRE_MODELS").is_err(),
+            "TOONVK_REQUIRE_MODELS is set but ../shared/models is missing"
+        );
+        println!("skipped: no ../shared/models");
+        return;
+    }
+    let dir = temp_dir("conformance-models");
+    let suite = repo().join("conformance/models.toml");
+    let o = toonvk(
+        &dir,
+        &[
+            "conformance",
+            suite.to_str().unwrap(),
+            "--jobs",
+            "2",
+            "--out",
+            "out",
+        ],
+    );
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_eq!(junit_failures(&dir.join("out")).1, Vec::<String>::new());
+}

@@ -1,0 +1,240 @@
+//! Driver probes: small scenes that isolate one Vulkan feature the report's GL pipeline
+//! depends on and check the driver's output against the rule of the Vulkan specification,
+//! with no reference image: wide lines (`wideLines`, and `strictLines` rectangles against
+//! parallelograms), `polygonMode = LINE`, MSAA coverage and its resolve, sRGB encoding, and
+//! timestamps. Each says what the specification demands, what the driver did, and whether
+//! that is within tolerance; a device without the feature reports "not supported".
+//!
+//! Each probe takes what it asks the driver for and what it expects separately, so that a
+//! negative control (asking for a 4-px line and expecting 5) shows the probe can fail.
+
+use std::sync::Arc;
+
+use serde::Serialize;
+use vk_core::commands::CommandPool;
+use vk_core::device::Device;
+use vk_core::pipeline::{
+    BlendState, DepthState, Pipeline, PipelineDesc, PipelineLayout, RasterState, VertexInput,
+};
+use vk_core::query::TimestampQueries;
+use vk_core::record::Recorder;
+use vk_core::shader::ShaderModule;
+use vk_core::target::{OffscreenTarget, COLOR_FORMAT};
+use vk_core::vk;
+
+use crate::images::RgbaImage;
+use crate::Result;
+
+mod checks;
+
+pub use checks::{msaa_resolve, polygon_line, srgb, timestamps, wide_lines};
+
+/// Side of the probes' square target in pixels.
+pub const SIZE: u32 = 64;
+
+/// A probe's outcome.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ProbeResult {
+    /// Test name (`wide_lines`).
+    pub name: String,
+    /// Whether the device has what the probe needs.
+    pub supported: bool,
+    /// What the specification demands.
+    pub demanded: String,
+    /// What the driver did.
+    pub observed: String,
+    /// Within the specification's tolerance.
+    pub pass: bool,
+}
+
+/// One draw for a probe: up to three clip-space points, the topology, the polygon mode,
+/// the line width (dynamic), the sample count; cleared to `clear` (linear).
+#[derive(Clone, Copy, Debug)]
+pub struct Draw {
+    /// Clip-space x, y of up to three vertices.
+    pub points: [[f32; 2]; 3],
+    /// Vertices drawn (2 for a line, 3 for a triangle, 0 for a clear only).
+    pub count: u32,
+    /// LINE_LIST or TRIANGLE_LIST.
+    pub topology: vk::PrimitiveTopology,
+    /// FILL or LINE.
+    pub polygon_mode: vk::PolygonMode,
+    /// `vkCmdSetLineWidth`.
+    pub line_width: f32,
+    /// MSAA samples.
+    pub samples: vk::SampleCountFlags,
+    /// Clear colour (linear).
+    pub clear: [f32; 4],
+}
+
+impl Default for Draw {
+    fn default() -> Self {
+        Self {
+            points: [[0.0; 2]; 3],
+            count: 0,
+            topology: vk::PrimitiveTopology::TRIANGLE_LIST,
+            polygon_mode: vk::PolygonMode::FILL,
+            line_width: 1.0,
+            samples: vk::SampleCountFlags::TYPE_1,
+            clear: [0.0, 0.0, 0.0, 1.0],
+        }
+    }
+}
+
+/// What the probes draw with.
+pub struct Prober {
+    device: Arc<Device>,
+    layout: PipelineLayout,
+    vertex: ShaderModule,
+    fragment: ShaderModule,
+    pool: CommandPool,
+}
+
+impl Prober {
+    /// Loads the probe shaders on `device`.
+    pub fn new(device: &Arc<Device>) -> Result<Self> {
+        let layout = PipelineLayout::new(
+            device,
+            &[],
+            &[vk::PushConstantRange {
+                stage_flags: vk::ShaderStageFlags::VERTEX,
+                offset: 0,
+                size: 48,
+            }],
+        )?;
+        Ok(Self {
+            device: device.clone(),
+            layout,
+            vertex: ShaderModule::new(device, crate::shaders::PROBE_VERT)?,
+            fragment: ShaderModule::new(device, crate::shaders::PROBE_FRAG)?,
+            pool: CommandPool::new(device)?,
+        })
+    }
+
+    /// The device probed.
+    pub fn device(&self) -> &Arc<Device> {
+        &self.device
+    }
+
+    /// Draws `d` into a fresh `SIZE`×`SIZE` sRGB target and reads it back; with `timer`,
+    /// timestamps before and after the draw are written into it.
+    pub fn draw(&self, d: &Draw, timer: Option<&TimestampQueries>) -> Result<RgbaImage> {
+        let extent = vk::Extent2D {
+            width: SIZE,
+            height: SIZE,
+        };
+        let target = OffscreenTarget::new(&self.device, extent, d.samples)?;
+        let views = target.views();
+        let desc = PipelineDesc {
+            name: "probe".into(),
+            topology: d.topology,
+            vertex_input: VertexInput {
+                strides: vec![],
+                attributes: vec![],
+            },
+            raster: RasterState {
+                polygon_mode: d.polygon_mode,
+                ..RasterState::FILL
+            },
+            depth: DepthState {
+                test: false,
+                write: false,
+                compare: vk::CompareOp::ALWAYS,
+            },
+            blend: BlendState::OPAQUE,
+            dynamic: vec![vk::DynamicState::LINE_WIDTH],
+            samples: d.samples,
+            color_format: COLOR_FORMAT,
+            depth_format: views.depth_format,
+            specialization: vec![],
+        };
+        let pipeline = Pipeline::new(
+            &self.device,
+            &self.layout,
+            &desc,
+            &self.vertex,
+            Some(&self.fragment),
+        )?;
+        let cmd = self.pool.allocate(1)?[0];
+        // SAFETY: `cmd` was just allocated from this prober's pool of `self.device` and is
+        // used only here; the target, pipeline and queries live until `submit_and_wait`
+        // returns below.
+        let rec = unsafe { Recorder::new(&self.device, cmd) };
+        rec.begin()?;
+        if let Some(t) = timer {
+            t.reset(&rec);
+            t.write(&rec, vk::PipelineStageFlags2::ALL_COMMANDS, 0);
+        }
+        rec.begin_rendering(&views, Some(d.clear), false);
+        rec.set_viewport_gl(extent);
+        if d.count > 0 {
+            rec.bind_pipeline(&pipeline);
+            rec.set_line_width(d.line_width);
+            let mut bytes = [0u8; 48];
+            for (i, p) in d.points.iter().enumerate() {
+                bytes[16 * i..16 * i + 4].copy_from_slice(&p[0].to_le_bytes());
+                bytes[16 * i + 4..16 * i + 8].copy_from_slice(&p[1].to_le_bytes());
+            }
+            rec.push_constants(&self.layout, vk::ShaderStageFlags::VERTEX, &bytes);
+            rec.draw(d.count);
+        }
+        rec.end_rendering();
+        if let Some(t) = timer {
+            t.write(&rec, vk::PipelineStageFlags2::ALL_COMMANDS, 1);
+        }
+        rec.submit_and_wait(&self.device)?;
+        Ok(RgbaImage {
+            width: SIZE,
+            height: SIZE,
+            pixels: target.read_back()?,
+        })
+    }
+}
+
+/// Pixel x, y (framebuffer coordinates, +y down) to clip space with the GL viewport.
+pub(crate) fn clip(x: f32, y: f32) -> [f32; 2] {
+    [2.0 * x / SIZE as f32 - 1.0, 1.0 - 2.0 * y / SIZE as f32]
+}
+
+pub(crate) fn lit(img: &RgbaImage, x: u32, y: u32) -> bool {
+    img.pixel(x, y)[0] > 127
+}
+
+/// The probes' names, in the order [`all`] runs them.
+pub const NAMES: [&str; 6] = [
+    "wide_lines",
+    "polygon_mode_line",
+    "srgb_encoding",
+    "msaa_resolve_1",
+    "msaa_resolve_4",
+    "timestamps",
+];
+
+/// The probes as the conformance run makes them: each with the values the specification
+/// demands.
+pub fn all(p: &Prober) -> Vec<(String, Result<ProbeResult>)> {
+    let widths: Vec<(f32, f32)> = [1.0, 2.0, 3.0, 5.0, 8.0, 16.0]
+        .into_iter()
+        .map(|w| (w, w))
+        .collect();
+    vec![
+        ("wide_lines".into(), wide_lines(p, &widths)),
+        (
+            "polygon_mode_line".into(),
+            polygon_line(p, vk::PolygonMode::LINE),
+        ),
+        (
+            "srgb_encoding".into(),
+            srgb(p, &crate::style::linear_to_srgb),
+        ),
+        (
+            "msaa_resolve_1".into(),
+            msaa_resolve(p, vk::SampleCountFlags::TYPE_1, 1),
+        ),
+        (
+            "msaa_resolve_4".into(),
+            msaa_resolve(p, vk::SampleCountFlags::TYPE_4, 4),
+        ),
+        ("timestamps".into(), timestamps(p, 10e9)),
+    ]
+}

@@ -1,0 +1,39 @@
+//! The driver probes on lavapipe, each with a positive control (what the specification
+//! demands passes) and a negative one (a wrong expectation fails: the probe can see it).
+
+mod common;
+
+use common::with_gpu;
+use toonvk::probes::{self, Prober};
+use vk_core::vk;
+
+#[test]
+fn probes_pass_and_their_negative_controls_fail() {
+    with_gpu(|gpu| {
+        let p = Prober::new(&gpu.device).unwrap();
+        for (name, r) in probes::all(&p) {
+            let r = r.unwrap_or_else(|e| panic!("{name}: {e}"));
+            println!("{name}: {} | {}", r.demanded, r.observed);
+            assert!(
+                r.pass,
+                "{name}: demanded {} but observed {}",
+                r.demanded, r.observed
+            );
+        }
+        // A line drawn 1 px narrower than expected.
+        let r = probes::wide_lines(&p, &[(4.0, 5.0)]).unwrap();
+        assert!(r.supported && !r.pass, "{r:?}");
+        // A filled triangle where the outline is expected.
+        let r = probes::polygon_line(&p, vk::PolygonMode::FILL).unwrap();
+        assert!(!r.pass, "{r:?}");
+        // The linear values expected from an sRGB target.
+        let r = probes::srgb(&p, &|v| v).unwrap();
+        assert!(!r.pass, "{r:?}");
+        // Four samples expected from a one-sample target.
+        let r = probes::msaa_resolve(&p, vk::SampleCountFlags::TYPE_1, 4).unwrap();
+        assert!(!r.pass, "{r:?}");
+        // A frame that would have to take no time at all.
+        let r = probes::timestamps(&p, 0.0).unwrap();
+        assert!(!r.supported || !r.pass, "{r:?}");
+    });
+}
