@@ -32,6 +32,10 @@ fn probes_pass_and_their_negative_controls_fail() {
         // Four samples expected from a one-sample target.
         let r = probes::msaa_resolve(&p, vk::SampleCountFlags::TYPE_1, 4).unwrap();
         assert!(!r.pass, "{r:?}");
+        // Depth bias with the expected thresholds moved (in front where the formula says
+        // behind, and the other way round).
+        let r = probes::depth_bias(&p, 1.0).unwrap();
+        assert!(!r.supported || !r.pass, "{r:?}");
         // A frame that would have to take no time at all.
         let r = probes::timestamps(&p, 0.0).unwrap();
         assert!(!r.supported || !r.pass, "{r:?}");

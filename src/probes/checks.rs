@@ -4,7 +4,7 @@
 use vk_core::query::TimestampQueries;
 use vk_core::vk;
 
-use super::{clip, lit, Draw, ProbeResult, Prober, SIZE};
+use super::{clip, lit, Bias, Draw, ProbeResult, Prober, SIZE};
 use crate::Result;
 
 /// Wide lines: each `(requested, expected)` width drawn as a horizontal line, and as a
@@ -242,5 +242,123 @@ pub fn timestamps(p: &Prober, limit_ns: f64) -> Result<ProbeResult> {
             info.timestamp_period
         ),
         pass,
+    })
+}
+
+/// Depth bias against the specification's formula for the depth format in use: the bias is
+/// `m·slope + r·constant`, clamped, with `r = 2^(e − 23)` for a 32-bit float depth (`e` the
+/// exponent of the primitive's largest depth) and `m` the primitive's depth slope. Triangle B
+/// lies a known depth behind triangle A and is pulled forward by the bias: it must show
+/// exactly when the bias exceeds that gap. `error` is added to every expectation (0 for the
+/// probe; a negative control moves the expected threshold).
+pub fn depth_bias(p: &Prober, error: f32) -> Result<ProbeResult> {
+    let format = p
+        .device()
+        .find_depth_format(&vk_core::target::DEPTH_FORMATS)?;
+    if format != vk::Format::D32_SFLOAT {
+        return Ok(ProbeResult {
+            name: "depth_bias".into(),
+            supported: false,
+            demanded: "a D32_SFLOAT depth target".into(),
+            observed: format!("{format:?}"),
+            pass: true,
+        });
+    }
+    let full = |z: [f32; 3]| -> [[f32; 3]; 3] {
+        [[-1.0, -1.0, z[0]], [3.0, -1.0, z[1]], [-1.0, 3.0, z[2]]]
+    };
+    // Constant: flat triangles at 0.5 (r = 2^-24), B 8 r behind A.
+    let r = (2.0f32).powi(-24);
+    let z = 0.5f32;
+    let a = full([z; 3]);
+    let b = full([z + 8.0 * r; 3]);
+    let mut checks = Vec::new();
+    for (constant, clamp, front) in [(-7.0, 0.0, false), (-9.0, 0.0, true), (-12.0, 0.0, true)] {
+        let seen = p.biased_in_front(
+            a,
+            b,
+            Bias {
+                constant,
+                clamp,
+                slope: 0.0,
+            },
+        )?;
+        checks.push((
+            format!(
+                "constant {constant}: {}",
+                if front { "in front" } else { "behind" }
+            ),
+            seen == (front ^ (error != 0.0)),
+        ));
+    }
+    // Clamp: -9 r clamped to -4 r stays behind (needs depthBiasClamp).
+    if p.device().features().depth_bias_clamp {
+        let seen = p.biased_in_front(
+            a,
+            b,
+            Bias {
+                constant: -9.0,
+                clamp: -4.0 * r,
+                slope: 0.0,
+            },
+        )?;
+        checks.push((
+            "constant -9 clamped at -4 r: behind".into(),
+            seen == (error != 0.0),
+        ));
+    }
+    // Slope: both tilted along x by k per pixel (m = k), B 3 m behind A.
+    let k = (2.0f32).powi(-10);
+    let span = SIZE as f32 * k; // depth change across the target
+    let tilt = |z0: f32| full([z0, z0 + 2.0 * span, z0]);
+    let a = tilt(0.25);
+    let b = tilt(0.25 + 3.0 * k);
+    for (slope, front) in [(-2.0, false), (-4.0, true)] {
+        let seen = p.biased_in_front(
+            a,
+            b,
+            Bias {
+                constant: 0.0,
+                clamp: 0.0,
+                slope,
+            },
+        )?;
+        checks.push((
+            format!(
+                "slope {slope}: {}",
+                if front { "in front" } else { "behind" }
+            ),
+            seen == (front ^ (error != 0.0)),
+        ));
+    }
+    let failed: Vec<&String> = checks
+        .iter()
+        .filter(|(_, ok)| !ok)
+        .map(|(n, _)| n)
+        .collect();
+    Ok(ProbeResult {
+        name: "depth_bias".into(),
+        supported: true,
+        demanded: format!(
+            "B 8 r behind A at depth 0.5 (r = 2^-24): {}",
+            checks
+                .iter()
+                .map(|(n, _)| n.as_str())
+                .collect::<Vec<_>>()
+                .join("; ")
+        ),
+        observed: if failed.is_empty() {
+            "as demanded".into()
+        } else {
+            format!(
+                "not as demanded: {}",
+                failed
+                    .iter()
+                    .map(|s| s.as_str())
+                    .collect::<Vec<_>>()
+                    .join("; ")
+            )
+        },
+        pass: failed.is_empty(),
     })
 }

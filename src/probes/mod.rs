@@ -27,7 +27,7 @@ use crate::Result;
 
 mod checks;
 
-pub use checks::{msaa_resolve, polygon_line, srgb, timestamps, wide_lines};
+pub use checks::{depth_bias, msaa_resolve, polygon_line, srgb, timestamps, wide_lines};
 
 /// Side of the probes' square target in pixels.
 pub const SIZE: u32 = 64;
@@ -170,12 +170,12 @@ impl Prober {
         if d.count > 0 {
             rec.bind_pipeline(&pipeline);
             rec.set_line_width(d.line_width);
-            let mut bytes = [0u8; 48];
-            for (i, p) in d.points.iter().enumerate() {
-                bytes[16 * i..16 * i + 4].copy_from_slice(&p[0].to_le_bytes());
-                bytes[16 * i + 4..16 * i + 8].copy_from_slice(&p[1].to_le_bytes());
-            }
-            rec.push_constants(&self.layout, vk::ShaderStageFlags::VERTEX, &bytes);
+            let points = d.points.map(|[x, y]| [x, y, 0.5]);
+            rec.push_constants(
+                &self.layout,
+                vk::ShaderStageFlags::VERTEX,
+                &point_bytes(&points),
+            );
             rec.draw(d.count);
         }
         rec.end_rendering();
@@ -191,6 +191,112 @@ impl Prober {
     }
 }
 
+/// Three clip-space points (x, y, depth) as the probe shader's push constants.
+fn point_bytes(points: &[[f32; 3]; 3]) -> [u8; 48] {
+    let mut bytes = [0u8; 48];
+    for (i, p) in points.iter().enumerate() {
+        for (k, c) in p.iter().enumerate() {
+            bytes[16 * i + 4 * k..16 * i + 4 * k + 4].copy_from_slice(&c.to_le_bytes());
+        }
+    }
+    bytes
+}
+
+/// Depth bias as `vkCmdSetDepthBias` takes it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Bias {
+    /// depthBiasConstantFactor.
+    pub constant: f32,
+    /// depthBiasClamp.
+    pub clamp: f32,
+    /// depthBiasSlopeFactor.
+    pub slope: f32,
+}
+
+impl Prober {
+    /// Draws triangle `a` depth-only (LESS, depth written), then triangle `b` in white with
+    /// `bias` (LESS): whether `b` shows at the centre pixel, i.e. whether its biased depth
+    /// came out in front of `a`'s.
+    pub fn biased_in_front(&self, a: [[f32; 3]; 3], b: [[f32; 3]; 3], bias: Bias) -> Result<bool> {
+        let extent = vk::Extent2D {
+            width: SIZE,
+            height: SIZE,
+        };
+        let target = OffscreenTarget::new(&self.device, extent, vk::SampleCountFlags::TYPE_1)?;
+        let views = target.views();
+        let desc = |name: &str, color: bool, biased: bool| PipelineDesc {
+            name: name.into(),
+            topology: vk::PrimitiveTopology::TRIANGLE_LIST,
+            vertex_input: VertexInput {
+                strides: vec![],
+                attributes: vec![],
+            },
+            raster: RasterState {
+                depth_bias: biased.then_some(vk_core::pipeline::DepthBias {
+                    constant: 0.0,
+                    slope: 0.0,
+                    clamp: 0.0,
+                }),
+                ..RasterState::FILL
+            },
+            depth: DepthState::LESS,
+            blend: BlendState {
+                alpha_blend: false,
+                color_writes: color,
+            },
+            dynamic: if biased {
+                vec![vk::DynamicState::DEPTH_BIAS]
+            } else {
+                vec![]
+            },
+            samples: vk::SampleCountFlags::TYPE_1,
+            color_format: COLOR_FORMAT,
+            depth_format: views.depth_format,
+            specialization: vec![],
+        };
+        let first = Pipeline::new(
+            &self.device,
+            &self.layout,
+            &desc("probe depth", false, false),
+            &self.vertex,
+            Some(&self.fragment),
+        )?;
+        let second = Pipeline::new(
+            &self.device,
+            &self.layout,
+            &desc("probe biased", true, true),
+            &self.vertex,
+            Some(&self.fragment),
+        )?;
+        let cmd = self.pool.allocate(1)?[0];
+        // SAFETY: `cmd` was just allocated from this prober's pool of `self.device` and is
+        // used only here; the target and pipelines live until `submit_and_wait` returns.
+        let rec = unsafe { Recorder::new(&self.device, cmd) };
+        rec.begin()?;
+        rec.begin_rendering(&views, Some([0.0, 0.0, 0.0, 1.0]), false);
+        rec.set_viewport_gl(extent);
+        rec.bind_pipeline(&first);
+        rec.push_constants(&self.layout, vk::ShaderStageFlags::VERTEX, &point_bytes(&a));
+        rec.draw(3);
+        rec.bind_pipeline(&second);
+        rec.set_depth_bias(vk_core::pipeline::DepthBias {
+            constant: bias.constant,
+            clamp: bias.clamp,
+            slope: bias.slope,
+        });
+        rec.push_constants(&self.layout, vk::ShaderStageFlags::VERTEX, &point_bytes(&b));
+        rec.draw(3);
+        rec.end_rendering();
+        rec.submit_and_wait(&self.device)?;
+        let img = RgbaImage {
+            width: SIZE,
+            height: SIZE,
+            pixels: target.read_back()?,
+        };
+        Ok(lit(&img, SIZE / 2, SIZE / 2))
+    }
+}
+
 /// Pixel x, y (framebuffer coordinates, +y down) to clip space with the GL viewport.
 pub(crate) fn clip(x: f32, y: f32) -> [f32; 2] {
     [2.0 * x / SIZE as f32 - 1.0, 1.0 - 2.0 * y / SIZE as f32]
@@ -201,9 +307,10 @@ pub(crate) fn lit(img: &RgbaImage, x: u32, y: u32) -> bool {
 }
 
 /// The probes' names, in the order [`all`] runs them.
-pub const NAMES: [&str; 6] = [
+pub const NAMES: [&str; 7] = [
     "wide_lines",
     "polygon_mode_line",
+    "depth_bias",
     "srgb_encoding",
     "msaa_resolve_1",
     "msaa_resolve_4",
@@ -223,6 +330,7 @@ pub fn all(p: &Prober) -> Vec<(String, Result<ProbeResult>)> {
             "polygon_mode_line".into(),
             polygon_line(p, vk::PolygonMode::LINE),
         ),
+        ("depth_bias".into(), depth_bias(p, 0.0)),
         (
             "srgb_encoding".into(),
             srgb(p, &crate::style::linear_to_srgb),

@@ -343,3 +343,59 @@ fn the_models_suite_passes_where_the_models_are() {
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert_eq!(junit_failures(&dir.join("out")).1, Vec::<String>::new());
 }
+
+#[test]
+fn compare_two_runs_and_check_suite_files() {
+    let dir = temp_dir("conformance-compare");
+    let suite = |bands: u32| {
+        format!(
+            "name = \"mini\"\n\n[[scene]]\nname = \"a\"\nmodel = \"builtin:sphere:2000\"\nset = [\"bands.count = {bands}\"]\n\n[[scene]]\nname = \"b\"\nmodel = \"builtin:torus:2000\"\n"
+        )
+    };
+    std::fs::write(dir.join("one.toml"), suite(4)).unwrap();
+    std::fs::write(dir.join("two.toml"), suite(2)).unwrap();
+    // No references for this suite: every scene fails, but the pictures are written.
+    for (s, out) in [("one.toml", "A"), ("two.toml", "B"), ("one.toml", "A2")] {
+        let o = toonvk(&dir, &["conformance", s, "--out", out]);
+        assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    }
+    let o = toonvk(&dir, &["conformance", "compare", "A", "B", "--out", "cmp"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        text.contains("mini.a: FLIP mean") && !text.contains("mini.b:"),
+        "{text}"
+    );
+    assert!(dir.join("cmp/mini.a.diff.png").exists());
+    let o = toonvk(
+        &dir,
+        &[
+            "conformance",
+            "compare",
+            "A",
+            "A2/results.json",
+            "--out",
+            "cmp2",
+        ],
+    );
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stdout)
+    );
+
+    // A suite with a misspelt key: a usage error naming the file and the line.
+    std::fs::write(
+        dir.join("bad.toml"),
+        "name = \"x\"\n\n[[scene]]\nname = \"a\"\nmodle = \"builtin:cube\"\n",
+    )
+    .unwrap();
+    let o = toonvk(&dir, &["conformance", "bad.toml"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("bad.toml:5: unknown field `modle`"),
+        "{}",
+        stderr(&o)
+    );
+}

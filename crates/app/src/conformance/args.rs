@@ -1,10 +1,15 @@
 //! The options of `toonvk conformance`.
 
-use clap::Args;
+use clap::{Args, Subcommand};
 
 /// Options of `conformance`.
 #[derive(Args, Debug)]
+#[command(args_conflicts_with_subcommands = true)]
 pub struct ConformanceArgs {
+    /// `compare A B`: which scenes differ between two runs.
+    #[command(subcommand)]
+    pub command: Option<ConformanceCommand>,
+
     /// A suite file (TOML) [default: conformance/default.toml, built in].
     pub suite: Option<std::path::PathBuf>,
 
@@ -53,4 +58,23 @@ pub struct ConformanceArgs {
     /// googletest protocol: run the tests named `A:B:…` (`SUITE.scene`).
     #[arg(long = "gtest_filter", value_name = "NAMES")]
     pub gtest_filter: Option<String>,
+}
+
+/// What `conformance` does besides running a suite.
+#[derive(Subcommand, Debug)]
+pub enum ConformanceCommand {
+    /// Which scenes differ between two runs (two drivers, or two versions of one): their
+    /// pictures compared with FLIP, the heat maps written; exit 1 if any differ.
+    Compare {
+        /// The first run: its --out folder or its results.json.
+        a: std::path::PathBuf,
+        /// The second run.
+        b: std::path::PathBuf,
+        /// Where the heat maps go.
+        #[arg(long, default_value = "conformance-compare", value_name = "DIR")]
+        out: std::path::PathBuf,
+        /// Largest FLIP mean counted as the same picture.
+        #[arg(long, default_value_t = 0.0, value_name = "T")]
+        threshold: f32,
+    },
 }

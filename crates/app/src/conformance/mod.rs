@@ -5,6 +5,7 @@
 
 pub mod args;
 mod baseline;
+mod compare;
 mod modes;
 mod report;
 mod suite;
@@ -211,6 +212,18 @@ fn run_all(
 
 /// `toonvk conformance`.
 pub fn run(args: &ConformanceArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
+    if let Some(args::ConformanceCommand::Compare {
+        a,
+        b,
+        out,
+        threshold,
+    }) = &args.command
+    {
+        return match compare::compare(a, b, out, *threshold)? {
+            0 => Ok(Vec::new()),
+            _ => Err(crate::usage::Exit(1).into()),
+        };
+    }
     let suite =
         Suite::load(args.suite.as_deref()).map_err(|e| crate::usage::Usage(format!("{e:#}")))?;
     if args.gtest_list_tests {

@@ -148,9 +148,27 @@ impl Suite {
             None => (DEFAULT.to_owned(), "the default suite".to_owned(), None),
         };
         let file: SuiteFile = toml::from_str(&text).map_err(|e| {
-            let line = e
-                .span()
-                .map(|s| text[..s.start].lines().count().max(1))
+            // The line of the key an "unknown field" names, else where the error starts.
+            let start = e.span().map(|s| s.start).unwrap_or(0);
+            let key = e
+                .message()
+                .split('`')
+                .nth(1)
+                .filter(|_| e.message().starts_with("unknown field"));
+            let line = key
+                .and_then(|k| {
+                    let before = text[..start].lines().count().max(1);
+                    text.lines()
+                        .enumerate()
+                        .skip(before.saturating_sub(1))
+                        .find(|(_, l)| {
+                            l.trim_start()
+                                .strip_prefix(k)
+                                .is_some_and(|r| r.trim_start().starts_with('='))
+                        })
+                        .map(|(i, _)| i + 1)
+                })
+                .or_else(|| e.span().map(|s| text[..s.start].lines().count().max(1)))
                 .map(|l| format!(":{l}"))
                 .unwrap_or_default();
             anyhow::anyhow!("{label}{line}: {}", e.message())
