@@ -20,3 +20,5 @@ layout(set = 1, binding = 4, std430) buffer Draw {
     uint max_segments;
 } draw;
 layout(set = 1, binding = 5, std430) readonly buffer Adjacency { int adjacency[]; };   // 3 faces per face, -1 = border
+// Per face: its segment count (counting phase), then where its segments start (after the scan).
+layout(set = 1, binding = 6, std430) buffer Offsets { uint offsets[]; };

@@ -2,3 +2,7 @@
 // a pipeline that draws contours only holds no suggestive-contour code.
 layout(constant_id = 0) const bool CONTOURS = true;
 layout(constant_id = 1) const bool SUGGESTIVE = false;
+// 0: count each face's segments into `offsets[face]`; 1: write them at the offsets the
+// scan (line_scan.comp) made. Two phases instead of one atomic append: the list's order is
+// the faces' order, so the picture does not depend on thread timing.
+layout(constant_id = 2) const int PHASE = 1;

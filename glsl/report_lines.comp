@@ -28,8 +28,18 @@ float facing(uint f) {
     return dot(n / len, normalize(frame.eye.xyz - (a + b + c) / 3.0));
 }
 
+// The face this invocation extracts, and how many segments it has emitted so far.
+uint face;
+uint emitted = 0u;
+
 void emit(vec3 a, vec3 b) {
-    uint slot = atomicAdd(draw.instance_count, 1u);
+    if (PHASE == 0) {
+        emitted++;
+        offsets[face] = emitted;
+        return;
+    }
+    uint slot = offsets[face] + emitted;
+    emitted++;
     if (slot < draw.max_segments) {
         segments[slot].a = vec4(a, 1.0);
         segments[slot].b = vec4(b, 1.0);
@@ -40,6 +50,10 @@ void main() {
     uint f = gl_GlobalInvocationID.x;
     if (f >= draw.face_count) {
         return;
+    }
+    face = f;
+    if (PHASE == 0) {
+        offsets[f] = 0u;
     }
     float d = facing(f);
     if (d <= 0.0) {

@@ -24,8 +24,18 @@ PerView quantities(uint i) {
     return per_view(position(i), n, pdir1, k, c, frame.eye.xyz);
 }
 
+// The face this invocation extracts, and how many segments it has emitted so far.
+uint face;
+uint emitted = 0u;
+
 void emit(vec3 a, float alpha_a, vec3 b, float alpha_b) {
-    uint slot = atomicAdd(draw.instance_count, 1u);
+    if (PHASE == 0) {
+        emitted++;
+        offsets[face] = emitted;
+        return;
+    }
+    uint slot = offsets[face] + emitted;
+    emitted++;
     if (slot < draw.max_segments) {
         segments[slot].a = vec4(a, alpha_a);
         segments[slot].b = vec4(b, alpha_b);
@@ -74,6 +84,10 @@ void main() {
     uint f = gl_GlobalInvocationID.x;
     if (f >= draw.face_count) {
         return;
+    }
+    face = f;
+    if (PHASE == 0) {
+        offsets[f] = 0u;
     }
     uint i[3] = uint[3](index_data[3 * f], index_data[3 * f + 1], index_data[3 * f + 2]);
     vec3 p[3] = vec3[3](position(i[0]), position(i[1]), position(i[2]));

@@ -46,7 +46,7 @@ impl Layouts {
                 )],
         )?;
         let material_set = material_set_layout(device)?;
-        let bindings: Vec<_> = (0..6)
+        let bindings: Vec<_> = (0..7)
             .map(|b| {
                 vk::DescriptorSetLayoutBinding::default()
                     .binding(b)

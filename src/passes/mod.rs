@@ -27,19 +27,19 @@ use vk_core::vk;
 pub use layouts::Layouts;
 
 /// A descriptor set of the line layout for `mesh`: its vertices, surface stream and
-/// indices, `outputs` (what a compute pass appends to, and its header) and the face
-/// adjacency, at bindings 0–5 as `glsl/line_buffers.glsl` declares them.
+/// indices, `outputs` (the segment list, its header, the per-face offsets) and the face
+/// adjacency, at bindings 0–6 as `glsl/line_buffers.glsl` declares them.
 pub fn mesh_set(
     cx: &PassContext<'_>,
     mesh: &crate::gpu_mesh::GpuMesh,
-    outputs: [&vk_core::buffer::Buffer; 2],
+    outputs: [&vk_core::buffer::Buffer; 3],
 ) -> crate::Result<(vk_core::descriptors::DescriptorPool, DescriptorSet)> {
     let pool = vk_core::descriptors::DescriptorPool::new(
         cx.device,
         1,
         &[vk::DescriptorPoolSize {
             ty: vk::DescriptorType::STORAGE_BUFFER,
-            descriptor_count: 6,
+            descriptor_count: 7,
         }],
     )?;
     let buffers = [
@@ -49,6 +49,7 @@ pub fn mesh_set(
         outputs[0],
         outputs[1],
         &mesh.adjacency,
+        outputs[2],
     ];
     let writes: Vec<(u32, Write<'_>)> = buffers
         .iter()

@@ -69,9 +69,8 @@ fn the_default_suite_passes_and_a_changed_reference_fails_that_scene() {
     assert!(failed.is_empty(), "{failed:?}");
     assert!(verdicts(&out).iter().all(|(_, v)| v == "Pass"));
     assert_eq!(results(&out)["header"]["driver_key"], "lavapipe");
-    // Deterministic: one job draws the same bytes as two. The one exception: extracted
-    // segments are appended with atomicAdd, so under contention their order changes, and
-    // where faded quads overlap 8-bit blending rounds differently (at most one level).
+    // Deterministic: one job draws the same bytes as two (extracted segments included:
+    // they are counted, scanned and written in face order, not appended by atomics).
     let single = dir.join("single");
     let o = toonvk(
         &dir,
@@ -89,27 +88,9 @@ fn the_default_suite_passes_and_a_changed_reference_fails_that_scene() {
             continue;
         }
         let f = format!("{name}.png");
-        let (a, b) = (
-            std::fs::read(out.join(&f)).unwrap(),
-            std::fs::read(single.join(&f)).unwrap(),
-        );
-        if a == b {
-            continue;
-        }
         assert!(
-            name.starts_with("default.lines_"),
+            std::fs::read(out.join(&f)).unwrap() == std::fs::read(single.join(&f)).unwrap(),
             "{name}: --jobs 1 and --jobs 2 drew different bytes"
-        );
-        let (a, b) = (common::rgba(&out.join(&f)), common::rgba(&single.join(&f)));
-        let worst = a
-            .pixels()
-            .zip(b.pixels())
-            .flat_map(|(p, q)| (0..4).map(move |k| p.0[k].abs_diff(q.0[k])))
-            .max()
-            .unwrap();
-        assert!(
-            worst <= 1,
-            "{name}: differs by {worst} levels between --jobs 1 and 2"
         );
     }
     // One reference altered: exactly that scene fails, and the report shows it first.

@@ -19,7 +19,11 @@
 //! | `glDrawArrays(GL_LINES, 0, n)` with n from the CPU  | `vkCmdDrawIndirect`: the GPU wrote the count    |
 
 mod describe;
+mod extract;
 mod sizes;
+mod variant;
+
+pub use variant::ExtractVariant;
 
 use sizes::max_segments;
 pub use sizes::{initial_capacity, LineHeader, SEGMENT_BYTES};
@@ -33,8 +37,7 @@ use vk_core::compute::ComputePipeline;
 use vk_core::descriptors::DescriptorPool;
 use vk_core::device::Device;
 use vk_core::pipeline::{
-    BlendState, DepthBias, DepthState, Pipeline, PipelineDesc, RasterState, SpecConstant,
-    VertexInput,
+    BlendState, DepthBias, DepthState, Pipeline, PipelineDesc, RasterState, VertexInput,
 };
 use vk_core::record::Recorder;
 use vk_core::shader::ShaderModule;
@@ -90,35 +93,6 @@ pub fn pipeline_desc(target: TargetFormat, hidden: bool) -> PipelineDesc {
     }
 }
 
-/// Which extraction shader, and which lines it looks for (its specialization constants).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub struct ExtractVariant {
-    /// `report` (per-face n·v against the neighbours) or `segments` (exact zero crossings).
-    pub report: bool,
-    /// `CONTOURS`.
-    pub contours: bool,
-    /// `SUGGESTIVE`.
-    pub suggestive: bool,
-}
-
-impl ExtractVariant {
-    /// The constants of `line_variant.glsl`.
-    pub fn constants(&self) -> Vec<SpecConstant> {
-        vec![
-            SpecConstant {
-                id: 0,
-                name: "CONTOURS",
-                value: self.contours as u32,
-            },
-            SpecConstant {
-                id: 1,
-                name: "SUGGESTIVE",
-                value: self.suggestive as u32,
-            },
-        ]
-    }
-}
-
 /// What extraction depends on: when it is unchanged, the segments already in the buffer
 /// are right for this frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -146,6 +120,8 @@ struct LineBuffers {
     /// Segments; the header is a `VkDrawIndirectCommand` (6 vertices, one instance per
     /// segment), then the face count and the capacity.
     list: AppendBuffer,
+    /// Per face: its segment count, then (after the scan) where its segments start.
+    _offsets: vk_core::buffer::Buffer,
     extracted: Option<ExtractKey>,
     set: vk_core::descriptors::DescriptorSet,
     // After `set`: the pool frees it.
@@ -172,7 +148,14 @@ impl LineBuffers {
             },
             frames,
         )?;
-        let (pool, set) = super::mesh_set(cx, mesh, [&list.items, &list.header])?;
+        let offsets = vk_core::buffer::Buffer::new(
+            cx.device,
+            "segment offsets",
+            4 * (mesh.triangles as u64).max(1),
+            vk::BufferUsageFlags::STORAGE_BUFFER,
+            vk_core::MemoryLocation::GpuOnly,
+        )?;
+        let (pool, set) = super::mesh_set(cx, mesh, [&list.items, &list.header, &offsets])?;
         log::info!(
             "line buffers for '{}': {capacity} segments ({:.1} KiB)",
             mesh.name,
@@ -182,6 +165,7 @@ impl LineBuffers {
             mesh: mesh.uid,
             faces: mesh.triangles as u32,
             list,
+            _offsets: offsets,
             extracted: None,
             set,
             _pool: pool,
@@ -200,6 +184,8 @@ pub struct LinePass {
     frames: usize,
     segments_shader: ShaderModule,
     report_shader: ShaderModule,
+    scan_shader: ShaderModule,
+    scan: Option<ComputePipeline>,
     vertex: ShaderModule,
     fragment: ShaderModule,
     hidden_fragment: ShaderModule,
@@ -218,6 +204,8 @@ impl LinePass {
             frames,
             segments_shader: ShaderModule::new(device, shaders::SEGMENTS_COMP)?,
             report_shader: ShaderModule::new(device, shaders::REPORT_LINES_COMP)?,
+            scan_shader: ShaderModule::new(device, shaders::LINE_SCAN_COMP)?,
+            scan: None,
             vertex: ShaderModule::new(device, shaders::SEGMENTS_VERT)?,
             fragment: ShaderModule::new(device, shaders::SEGMENTS_FRAG)?,
             hidden_fragment: ShaderModule::new(device, shaders::SEGMENTS_HIDDEN_FRAG)?,
@@ -245,26 +233,43 @@ impl LinePass {
             report: style.lines.method == LineMethod::Report,
             contours: style.lines.contours,
             suggestive: style.lines.suggestive,
+            write: true,
         };
-        if !self.compute.contains_key(&variant) {
-            let shader = if variant.report {
+        for v in [
+            ExtractVariant {
+                write: false,
+                ..variant
+            },
+            variant,
+        ] {
+            if self.compute.contains_key(&v) {
+                continue;
+            }
+            let shader = if v.report {
                 &self.report_shader
             } else {
                 &self.segments_shader
             };
-            let name = if variant.report {
-                "lines extraction (report: per-face n·v against the neighbours)"
-            } else {
-                "lines extraction (segments: zero crossings per face)"
+            let name = match (v.report, v.write) {
+                (true, false) => {
+                    "lines extraction (report: per-face n·v against the neighbours; counting)"
+                }
+                (true, true) => "lines extraction (report: per-face n·v against the neighbours)",
+                (false, false) => "lines extraction (segments: zero crossings per face; counting)",
+                (false, true) => "lines extraction (segments: zero crossings per face)",
             };
-            let pipeline = ComputePipeline::new(
+            let pipeline =
+                ComputePipeline::new(cx.device, name, &cx.layouts.lines, shader, &v.constants())?;
+            self.compute.insert(v, pipeline);
+        }
+        if self.scan.is_none() {
+            self.scan = Some(ComputePipeline::new(
                 cx.device,
-                name,
+                "lines extraction (the scan: segment offsets in face order)",
                 &cx.layouts.lines,
-                shader,
-                &variant.constants(),
-            )?;
-            self.compute.insert(variant, pipeline);
+                &self.scan_shader,
+                &[],
+            )?);
         }
         let hidden = style.lines.hidden;
         for (built, is_hidden, fragment) in [
@@ -353,40 +358,6 @@ impl LinePass {
     /// The extraction pipelines built so far.
     pub fn compute(&self) -> impl Iterator<Item = &ComputePipeline> {
         self.compute.values()
-    }
-
-    /// Records the extraction (outside rendering) if `plan` asks for it: reset the draw
-    /// command, run the compute shader over the faces, copy the count for the host, and
-    /// make the writes visible to the draw.
-    pub fn extract(
-        &self,
-        rec: &Recorder<'_>,
-        plan: &LinePlan,
-        slot: usize,
-        frame_set: vk_core::descriptors::DescriptorSet,
-        layouts: &super::Layouts,
-    ) {
-        if !plan.extract {
-            return;
-        }
-        let b = self.buffers.as_ref().expect("prepared");
-        let header = LineHeader {
-            vertex_count: 6,
-            face_count: b.faces,
-            max_segments: b.list.capacity,
-            ..Default::default()
-        };
-        b.list.record_reset(rec, bytemuck::bytes_of(&header));
-        rec.bind_compute_pipeline(&self.compute[&plan.variant]);
-        rec.bind_compute_descriptor_set(&layouts.lines, 0, frame_set);
-        rec.bind_compute_descriptor_set(&layouts.lines, 1, b.set);
-        rec.dispatch(b.faces.div_ceil(64));
-        b.list.record_done(
-            rec,
-            slot,
-            vk::PipelineStageFlags2::VERTEX_SHADER,
-            vk::AccessFlags2::SHADER_STORAGE_READ,
-        );
     }
 
     /// Draws the extracted segments (inside rendering, after the model pass): hidden ones

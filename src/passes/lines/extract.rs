@@ -1,0 +1,65 @@
+//! Recording the extraction: reset the list, count each face's segments, scan the counts
+//! into offsets, write the segments, and hand the list to the draw (and its count to the
+//! host).
+
+use vk_core::record::Recorder;
+use vk_core::vk;
+
+use super::{ExtractVariant, LineHeader, LinePass, LinePlan};
+
+impl LinePass {
+    /// Records the extraction (outside rendering) if `plan` asks for it: reset the draw
+    /// command, run the compute shader over the faces, copy the count for the host, and
+    /// make the writes visible to the draw.
+    pub fn extract(
+        &self,
+        rec: &Recorder<'_>,
+        plan: &LinePlan,
+        slot: usize,
+        frame_set: vk_core::descriptors::DescriptorSet,
+        layouts: &crate::passes::Layouts,
+    ) {
+        if !plan.extract {
+            return;
+        }
+        let b = self.buffers.as_ref().expect("prepared");
+        let header = LineHeader {
+            vertex_count: 6,
+            face_count: b.faces,
+            max_segments: b.list.capacity,
+            ..Default::default()
+        };
+        b.list.record_reset(rec, bytemuck::bytes_of(&header));
+        // Count, scan, write: the segments land in face order whatever the threads do
+        // (one atomic append would order them by timing, and overlapping faded quads would
+        // blend in a different order from run to run).
+        let between = |rec: &Recorder<'_>| {
+            rec.memory_barrier(
+                vk::PipelineStageFlags2::COMPUTE_SHADER,
+                vk::AccessFlags2::SHADER_STORAGE_WRITE,
+                vk::PipelineStageFlags2::COMPUTE_SHADER,
+                vk::AccessFlags2::SHADER_STORAGE_READ | vk::AccessFlags2::SHADER_STORAGE_WRITE,
+            )
+        };
+        let count = ExtractVariant {
+            write: false,
+            ..plan.variant
+        };
+        rec.bind_compute_pipeline(&self.compute[&count]);
+        rec.bind_compute_descriptor_set(&layouts.lines, 0, frame_set);
+        rec.bind_compute_descriptor_set(&layouts.lines, 1, b.set);
+        rec.dispatch(b.faces.div_ceil(64));
+        between(rec);
+        rec.bind_compute_pipeline(self.scan.as_ref().expect("prepared"));
+        rec.dispatch(1);
+        between(rec);
+        rec.bind_compute_pipeline(&self.compute[&plan.variant]);
+        rec.dispatch(b.faces.div_ceil(64));
+        b.list.record_done(
+            rec,
+            slot,
+            vk::PipelineStageFlags2::VERTEX_SHADER,
+            vk::AccessFlags2::SHADER_STORAGE_READ,
+        );
+    }
+}

@@ -1,0 +1,41 @@
+//! Which extraction pipeline a frame runs: the shader (rtsc's zero crossings or the
+//! report's per-face test), the lines it looks for and the phase (count or write), as
+//! specialization constants (`glsl/line_variant.glsl`).
+
+use vk_core::pipeline::SpecConstant;
+
+/// Which extraction shader, and which lines it looks for (its specialization constants).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct ExtractVariant {
+    /// `report` (per-face n·v against the neighbours) or `segments` (exact zero crossings).
+    pub report: bool,
+    /// `CONTOURS`.
+    pub contours: bool,
+    /// `SUGGESTIVE`.
+    pub suggestive: bool,
+    /// `PHASE`: false counts each face's segments, true writes them.
+    pub write: bool,
+}
+
+impl ExtractVariant {
+    /// The constants of `line_variant.glsl`.
+    pub fn constants(&self) -> Vec<SpecConstant> {
+        vec![
+            SpecConstant {
+                id: 0,
+                name: "CONTOURS",
+                value: self.contours as u32,
+            },
+            SpecConstant {
+                id: 1,
+                name: "SUGGESTIVE",
+                value: self.suggestive as u32,
+            },
+            SpecConstant {
+                id: 2,
+                name: "PHASE",
+                value: self.write as u32,
+            },
+        ]
+    }
+}
