@@ -40,6 +40,9 @@ pub fn wide_lines(p: &Prober, widths: &[(f32, f32)]) -> Result<ProbeResult> {
             None,
         )?;
         let rows = (0..SIZE).filter(|&r| lit(&img, 32, r)).count() as f32;
+        // The ends: the segment runs from x = 4 to 60, and a line's rectangle (or
+        // parallelogram) ends at its end points: 56 columns, no caps beyond them.
+        let columns = (0..SIZE).filter(|&c| lit(&img, c, 32)).count() as f32;
         // 45°: the column through the middle.
         let img = p.draw(
             &Draw {
@@ -57,12 +60,16 @@ pub fn wide_lines(p: &Prober, widths: &[(f32, f32)]) -> Result<ProbeResult> {
         } else {
             expected
         };
-        let ok = (rows - expected).abs() < 0.5 && (diagonal - want_diagonal).abs() <= 1.0;
+        let ok = (rows - expected).abs() < 0.5
+            && (diagonal - want_diagonal).abs() <= 1.0
+            && (columns - 56.0).abs() <= 1.0;
         pass &= ok;
         demanded.push(format!(
-            "{expected}: {expected} rows, 45° {want_diagonal:.1}±1"
+            "{expected}: {expected} rows, 56±1 columns (no caps past the ends), 45° {want_diagonal:.1}±1"
         ));
-        observed.push(format!("{asked}: {rows} rows, 45° {diagonal}"));
+        observed.push(format!(
+            "{asked}: {rows} rows, {columns} columns, 45° {diagonal}"
+        ));
     }
     Ok(ProbeResult {
         name: "wide_lines".into(),

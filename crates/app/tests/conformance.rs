@@ -296,6 +296,41 @@ fn the_gtest_protocol_lists_and_runs_the_named_tests() {
     }
     shards.sort();
     assert_eq!(shards, all, "three shards cover every scene once");
+
+    // deqp-runner's suite mode, where toonvk sits beside a driver's other suites.
+    let deqp = Path::new(runner).with_file_name("deqp-runner");
+    let out = dir.join("suite");
+    let o = Command::new(if deqp.exists() {
+        deqp.as_os_str()
+    } else {
+        "deqp-runner".as_ref()
+    })
+    .args([
+        "suite",
+        "--suite",
+        "conformance/deqp-runner-suite.toml",
+        "--jobs",
+        "2",
+        "--output",
+    ])
+    .arg(&out)
+    .current_dir(repo())
+    .env("TOONVK", env!("CARGO_BIN_EXE_toonvk"))
+    .env("TOONVK_DEVICE", "driver:lavapipe")
+    .env("MESA_VK_IGNORE_CONFORMANCE_WARNING", "1")
+    .output()
+    .unwrap();
+    assert!(
+        o.status.success(),
+        "deqp-runner suite: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let csv = std::fs::read_to_string(out.join("results.csv")).unwrap();
+    assert_eq!(csv.lines().count(), all.len());
+    assert!(
+        csv.lines().all(|l| l.split(',').nth(1) == Some("Pass")),
+        "{csv}"
+    );
 }
 
 #[test]
