@@ -38,8 +38,13 @@ void emit(vec3 a, vec3 b) {
         offsets[face] = emitted;
         return;
     }
-    uint slot = offsets[face] + emitted;
-    emitted++;
+    uint slot;
+    if (PHASE == 2) {
+        slot = atomicAdd(draw.instance_count, 1u);
+    } else {
+        slot = offsets[face] + emitted;
+        emitted++;
+    }
     if (slot < draw.max_segments) {
         segments[slot].a = vec4(a, 1.0);
         segments[slot].b = vec4(b, 1.0);

@@ -34,8 +34,13 @@ void emit(vec3 a, float alpha_a, vec3 b, float alpha_b) {
         offsets[face] = emitted;
         return;
     }
-    uint slot = offsets[face] + emitted;
-    emitted++;
+    uint slot;
+    if (PHASE == 2) {
+        slot = atomicAdd(draw.instance_count, 1u);
+    } else {
+        slot = offsets[face] + emitted;
+        emitted++;
+    }
     if (slot < draw.max_segments) {
         segments[slot].a = vec4(a, alpha_a);
         segments[slot].b = vec4(b, alpha_b);

@@ -170,6 +170,13 @@ impl Renderer {
         self.lines.capacity()
     }
 
+    /// Whether line extraction keeps segments in face order (the default: the same bytes
+    /// whatever the thread timing, for pictures written to files and compared) or appends
+    /// them in one faster pass (the window: about half the extraction time on lavapipe).
+    pub fn set_ordered_lines(&mut self, ordered: bool) {
+        self.lines.set_ordered(ordered);
+    }
+
     /// Starts the line segment list at `n` segments instead of the size estimated from
     /// the mesh, for tests of its growth; applies to buffers made from now on.
     pub fn set_first_list_capacity(&mut self, n: Option<u32>) {

@@ -217,3 +217,35 @@ fn hidden_lines_are_drawn_faintly_when_asked() {
     );
     assert!(faint(&hidden) > faint(&plain) + 100);
 }
+
+/// The window's one-pass extraction (atomic append) finds the same segments as the ordered
+/// one (count, scan, write): the pictures agree but for blending order.
+#[test]
+fn atomic_and_ordered_extraction_draw_the_same_lines() {
+    let mesh = mesh::Mesh::load("builtin:bump:20000").unwrap();
+    let mut style = lines_only(LineMethod::Segments);
+    style.lines.fade = 0.03;
+    with_gpu(|gpu| {
+        let gpu_mesh =
+            toonvk::gpu_mesh::GpuMesh::upload(&gpu.device, &mesh, &style.texture).unwrap();
+        let scene = toonvk::Scene {
+            mesh: &gpu_mesh,
+            camera: camera("20,35"),
+            style: &style,
+        };
+        let samples = vk_core::vk::SampleCountFlags::TYPE_1;
+        let mut h =
+            toonvk::headless::Headless::with_samples(&gpu.device, 240, 180, samples).unwrap();
+        let ordered = h.render(&scene).unwrap();
+        h.renderer_mut().set_ordered_lines(false);
+        let atomic = h.render(&scene).unwrap();
+        let (mean, _, _) = common::flip(&ordered, &atomic);
+        let dark = |i: &toonvk::RgbaImage| i.pixels.chunks(4).filter(|p| p[0] < 128).count();
+        assert!(
+            dark(&ordered) > 40,
+            "the lines are there: {} dark pixels",
+            dark(&ordered)
+        );
+        assert!(mean < 1e-3, "FLIP {mean} between the two extractions");
+    });
+}

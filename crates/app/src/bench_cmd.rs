@@ -290,6 +290,11 @@ pub fn run(args: &BenchArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
             load["upload_heap_peak_bytes"].as_f64().unwrap_or(0.0) / MIB,
         );
         let mut headless = Headless::with_samples(device, w, h, samples)?;
+        // Lines extracted as the window does (one atomic pass), unless asked for the
+        // ordered extraction pictures written to files use.
+        headless
+            .renderer_mut()
+            .set_ordered_lines(args.ordered_lines);
         let queries = TimestampQueries::new(device, PASS_NAMES.len() as u32 + 1)?;
         let camera = Camera::default();
         let floor = if args.floor {
@@ -401,6 +406,9 @@ fn scale(
         let model = format!("builtin:blob:{n}");
         let (mesh, gpu_mesh, load) = load(device, &model, style)?;
         let mut headless = Headless::with_samples(device, w, h, samples)?;
+        headless
+            .renderer_mut()
+            .set_ordered_lines(args.ordered_lines);
         let queries = TimestampQueries::new(device, PASS_NAMES.len() as u32 + 1)?;
         let scene = Scene {
             mesh: &gpu_mesh,

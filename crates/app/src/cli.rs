@@ -125,6 +125,11 @@ pub struct BenchArgs {
     #[arg(long)]
     pub scale: bool,
 
+    /// Extract lines in face order (count, scan, write), as pictures written to files are,
+    /// instead of the window's one atomic pass.
+    #[arg(long)]
+    pub ordered_lines: bool,
+
     /// Write every result as JSON here too (the path is checked before measuring).
     #[arg(long, value_name = "FILE")]
     pub json: Option<std::path::PathBuf>,

@@ -5,7 +5,7 @@
 use vk_core::record::Recorder;
 use vk_core::vk;
 
-use super::{ExtractVariant, LineHeader, LinePass, LinePlan};
+use super::{ExtractVariant, LineHeader, LinePass, LinePlan, Phase};
 
 impl LinePass {
     /// Records the extraction (outside rendering) if `plan` asks for it: reset the draw
@@ -30,6 +30,19 @@ impl LinePass {
             ..Default::default()
         };
         b.list.record_reset(rec, bytemuck::bytes_of(&header));
+        if plan.variant.phase == Phase::Append {
+            rec.bind_compute_pipeline(&self.compute[&plan.variant]);
+            rec.bind_compute_descriptor_set(&layouts.lines, 0, frame_set);
+            rec.bind_compute_descriptor_set(&layouts.lines, 1, b.set);
+            rec.dispatch(b.faces.div_ceil(64));
+            b.list.record_done(
+                rec,
+                slot,
+                vk::PipelineStageFlags2::VERTEX_SHADER,
+                vk::AccessFlags2::SHADER_STORAGE_READ,
+            );
+            return;
+        }
         // Count, scan, write: the segments land in face order whatever the threads do
         // (one atomic append would order them by timing, and overlapping faded quads would
         // blend in a different order from run to run).
@@ -42,7 +55,7 @@ impl LinePass {
             )
         };
         let count = ExtractVariant {
-            write: false,
+            phase: Phase::Count,
             ..plan.variant
         };
         rec.bind_compute_pipeline(&self.compute[&count]);

@@ -23,7 +23,7 @@ mod extract;
 mod sizes;
 mod variant;
 
-pub use variant::ExtractVariant;
+pub use variant::{ExtractVariant, Phase};
 
 use sizes::max_segments;
 pub use sizes::{initial_capacity, LineHeader, SEGMENT_BYTES};
@@ -185,6 +185,8 @@ pub struct LinePass {
     segments_shader: ShaderModule,
     report_shader: ShaderModule,
     scan_shader: ShaderModule,
+    /// Extract in face order (count, scan, write) rather than with one atomic append.
+    ordered: bool,
     scan: Option<ComputePipeline>,
     vertex: ShaderModule,
     fragment: ShaderModule,
@@ -205,6 +207,7 @@ impl LinePass {
             segments_shader: ShaderModule::new(device, shaders::SEGMENTS_COMP)?,
             report_shader: ShaderModule::new(device, shaders::REPORT_LINES_COMP)?,
             scan_shader: ShaderModule::new(device, shaders::LINE_SCAN_COMP)?,
+            ordered: true,
             scan: None,
             vertex: ShaderModule::new(device, shaders::SEGMENTS_VERT)?,
             fragment: ShaderModule::new(device, shaders::SEGMENTS_FRAG)?,
@@ -233,15 +236,19 @@ impl LinePass {
             report: style.lines.method == LineMethod::Report,
             contours: style.lines.contours,
             suggestive: style.lines.suggestive,
-            write: true,
-        };
-        for v in [
-            ExtractVariant {
-                write: false,
-                ..variant
+            phase: if self.ordered {
+                Phase::Write
+            } else {
+                Phase::Append
             },
-            variant,
-        ] {
+        };
+        let phases: &[Phase] = if self.ordered {
+            &[Phase::Count, Phase::Write]
+        } else {
+            &[Phase::Append]
+        };
+        for &phase in phases {
+            let v = ExtractVariant { phase, ..variant };
             if self.compute.contains_key(&v) {
                 continue;
             }
@@ -250,14 +257,13 @@ impl LinePass {
             } else {
                 &self.segments_shader
             };
-            let name = match (v.report, v.write) {
-                (true, false) => {
-                    "lines extraction (report: per-face n·v against the neighbours; counting)"
-                }
-                (true, true) => "lines extraction (report: per-face n·v against the neighbours)",
-                (false, false) => "lines extraction (segments: zero crossings per face; counting)",
-                (false, true) => "lines extraction (segments: zero crossings per face)",
+            let what = if v.report {
+                "report: per-face n·v against the neighbours"
+            } else {
+                "segments: zero crossings per face"
             };
+            let name = format!("lines extraction ({what}; {phase:?})");
+            let name = name.as_str();
             let pipeline =
                 ComputePipeline::new(cx.device, name, &cx.layouts.lines, shader, &v.constants())?;
             self.compute.insert(v, pipeline);
@@ -348,6 +354,13 @@ impl LinePass {
     /// The drawing pipelines built so far.
     pub fn pipelines(&self) -> impl Iterator<Item = &Pipeline> {
         self.hidden.iter().chain(self.visible.iter())
+    }
+
+    /// Whether extraction keeps the segments in face order (count, scan, write: the same
+    /// bytes whatever the thread timing) or appends them in one pass (faster; the order,
+    /// and where faded segments overlap the last bit of their blending, depends on timing).
+    pub fn set_ordered(&mut self, ordered: bool) {
+        self.ordered = ordered;
     }
 
     /// How many extraction pipelines were built.

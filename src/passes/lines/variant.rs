@@ -4,6 +4,18 @@
 
 use vk_core::pipeline::SpecConstant;
 
+/// The extraction's phases (`PHASE` in `glsl/line_variant.glsl`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Phase {
+    /// Count each face's segments (then `line_scan.comp` turns counts into offsets).
+    Count = 0,
+    /// Write each face's segments at its offset: the list in face order.
+    Write = 1,
+    /// One pass, appending with `atomicAdd`: fastest, in an order that depends on thread
+    /// timing (the window uses it; pictures written to files do not).
+    Append = 2,
+}
+
 /// Which extraction shader, and which lines it looks for (its specialization constants).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct ExtractVariant {
@@ -13,8 +25,8 @@ pub struct ExtractVariant {
     pub contours: bool,
     /// `SUGGESTIVE`.
     pub suggestive: bool,
-    /// `PHASE`: false counts each face's segments, true writes them.
-    pub write: bool,
+    /// `PHASE`: what the pipeline does with the segments it finds.
+    pub phase: Phase,
 }
 
 impl ExtractVariant {
@@ -34,7 +46,7 @@ impl ExtractVariant {
             SpecConstant {
                 id: 2,
                 name: "PHASE",
-                value: self.write as u32,
+                value: self.phase as u32,
             },
         ]
     }

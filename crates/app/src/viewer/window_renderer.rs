@@ -133,7 +133,11 @@ impl WindowRenderer {
             samples,
         };
         if self.renderer.as_ref().map(Renderer::target) != Some(format) {
-            self.renderer = Some(Renderer::new(&self.device, format, FRAMES_IN_FLIGHT)?);
+            let mut renderer = Renderer::new(&self.device, format, FRAMES_IN_FLIGHT)?;
+            // A window redraws as the view moves: the one-pass atomic extraction, about
+            // half the time; its segment order is not needed for pixels nobody compares.
+            renderer.set_ordered_lines(false);
+            self.renderer = Some(renderer);
         }
         while self.render_finished.len() < swapchain.images().len() {
             self.render_finished.push(Semaphore::new(&self.device)?);
