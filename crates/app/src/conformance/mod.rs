@@ -311,21 +311,36 @@ pub fn run(args: &ConformanceArgs, validate: bool) -> Result<Vec<ValidationMessa
             .partition(|s| !baseline.skipped(&s.full_name));
         let done = AtomicUsize::new(0);
         let total = run.len();
-        let tty = std::io::stderr().is_terminal();
+        // A progress bar on a terminal, a line per scene otherwise (CI logs).
+        let bar = std::io::stderr().is_terminal().then(|| {
+            let b = indicatif::ProgressBar::new(total as u64);
+            b.set_style(
+                indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} {msg}")
+                    .expect("a valid template"),
+            );
+            b
+        });
         let progress = |r: &SceneResult| {
             let k = done.fetch_add(1, Ordering::Relaxed) + 1;
-            let line = format!("[{k}/{total}] {} {:?}", r.name, r.status);
-            let mut e = std::io::stderr().lock();
-            if tty {
-                let _ = write!(e, "\r\x1b[2K{line}");
-                if k == total {
-                    let _ = writeln!(e);
+            match &bar {
+                Some(b) => {
+                    b.set_message(format!("{} {:?}", r.name, r.status));
+                    b.inc(1);
                 }
-            } else {
-                let _ = writeln!(e, "{line}");
+                None => {
+                    let _ = writeln!(
+                        std::io::stderr().lock(),
+                        "[{k}/{total}] {} {:?}",
+                        r.name,
+                        r.status
+                    );
+                }
             }
         };
         let mut results = run_all(&gpu, &suite, &run, &places, args.jobs as usize, &progress);
+        if let Some(b) = &bar {
+            b.finish_and_clear();
+        }
         results.extend(modes::probe_results(&gpu, &probes)?);
         for s in skipped {
             results.push(SceneResult {
