@@ -36,7 +36,8 @@ impl Buffer {
             .usage(usage)
             .sharing_mode(vk::SharingMode::EXCLUSIVE);
         let raw = device.raw();
-        // SAFETY: valid device and create info.
+        // SAFETY: `device` is alive (we hold its Arc); the create info is a local with a
+        // non-zero size.
         let buffer = unsafe { raw.create_buffer(&info, None) }.check("vkCreateBuffer")?;
         // SAFETY: `buffer` was just created on this device.
         let requirements = unsafe { raw.get_buffer_memory_requirements(buffer) };

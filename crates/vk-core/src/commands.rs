@@ -24,7 +24,8 @@ impl CommandPool {
         let info = vk::CommandPoolCreateInfo::default()
             .flags(vk::CommandPoolCreateFlags::RESET_COMMAND_BUFFER)
             .queue_family_index(device.queue_family());
-        // SAFETY: valid device and create info.
+        // SAFETY: `device` is alive (we hold its Arc); the create info is a local with no
+        // pointers.
         let pool = unsafe { device.raw().create_command_pool(&info, None) }
             .check("vkCreateCommandPool")?;
         Ok(Self {
@@ -67,7 +68,7 @@ impl Fence {
         } else {
             vk::FenceCreateFlags::empty()
         };
-        // SAFETY: valid device.
+        // SAFETY: `device` is alive (we hold its Arc) and the create info is a local.
         let fence = unsafe {
             device
                 .raw()
@@ -119,7 +120,7 @@ pub struct Semaphore {
 impl Semaphore {
     /// Creates a binary semaphore.
     pub fn new(device: &Arc<Device>) -> Result<Self> {
-        // SAFETY: valid device.
+        // SAFETY: `device` is alive (we hold its Arc) and the create info is a local.
         let semaphore = unsafe {
             device
                 .raw()

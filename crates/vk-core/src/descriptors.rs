@@ -26,7 +26,8 @@ impl DescriptorSetLayout {
         bindings: &[vk::DescriptorSetLayoutBinding<'_>],
     ) -> Result<Self> {
         let info = vk::DescriptorSetLayoutCreateInfo::default().bindings(bindings);
-        // SAFETY: valid device and create info.
+        // SAFETY: `device` is alive (we hold its Arc); the create info points at locals that
+        // outlive the call.
         let layout = unsafe { device.raw().create_descriptor_set_layout(&info, None) }
             .check("vkCreateDescriptorSetLayout")?;
         Ok(Self {
@@ -68,7 +69,8 @@ impl DescriptorPool {
         let info = vk::DescriptorPoolCreateInfo::default()
             .max_sets(max_sets)
             .pool_sizes(sizes);
-        // SAFETY: valid device and create info.
+        // SAFETY: `device` is alive (we hold its Arc); the create info points at locals that
+        // outlive the call.
         let pool = unsafe { device.raw().create_descriptor_pool(&info, None) }
             .check("vkCreateDescriptorPool")?;
         Ok(Self {

@@ -58,7 +58,8 @@ impl Image {
             .usage(desc.usage)
             .sharing_mode(vk::SharingMode::EXCLUSIVE)
             .initial_layout(vk::ImageLayout::UNDEFINED);
-        // SAFETY: valid device and create info.
+        // SAFETY: `device` is alive (we hold its Arc); the create info is a local whose
+        // extent and usage were checked against the device's limits by the caller.
         let image = unsafe { raw.create_image(&info, None) }.check("vkCreateImage")?;
         // SAFETY: `image` was just created on this device.
         let requirements = unsafe { raw.get_image_memory_requirements(image) };

@@ -28,7 +28,7 @@ impl TimestampQueries {
         let info = vk::QueryPoolCreateInfo::default()
             .query_type(vk::QueryType::TIMESTAMP)
             .query_count(count);
-        // SAFETY: valid device and create info.
+        // SAFETY: `device` is alive (we hold its Arc); the create info is a local.
         let pool =
             unsafe { device.raw().create_query_pool(&info, None) }.check("vkCreateQueryPool")?;
         Ok(Self {

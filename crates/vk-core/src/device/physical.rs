@@ -137,7 +137,7 @@ impl PhysicalDeviceInfo {
 /// Lists every physical device with the facts the renderer cares about.
 pub fn enumerate(instance: &Instance) -> Result<Vec<PhysicalDeviceInfo>> {
     let raw = instance.raw();
-    // SAFETY: valid instance.
+    // SAFETY: `instance` is alive for the call (borrowed); the result is owned data.
     let handles =
         unsafe { raw.enumerate_physical_devices() }.check("vkEnumeratePhysicalDevices")?;
     let mut out = Vec::new();
@@ -154,7 +154,7 @@ pub fn enumerate(instance: &Instance) -> Result<Vec<PhysicalDeviceInfo>> {
         let f = features2.features;
         let has_core_13_features =
             f13.dynamic_rendering == vk::TRUE && f13.synchronization2 == vk::TRUE;
-        // SAFETY: valid handle.
+        // SAFETY: `handle` came from this instance's enumeration just above; a query only.
         let families = unsafe { raw.get_physical_device_queue_family_properties(handle) };
         let wanted = vk::QueueFlags::GRAPHICS | vk::QueueFlags::COMPUTE;
         let graphics_family = families
