@@ -7,6 +7,21 @@ use vk_core::vk;
 use super::{clip, lit, Bias, Draw, ProbeResult, Prober, SIZE};
 use crate::Result;
 
+/// The result of a probe whose feature the device lacks: not a failure.
+fn unsupported(
+    name: impl Into<String>,
+    demanded: impl Into<String>,
+    observed: impl Into<String>,
+) -> ProbeResult {
+    ProbeResult {
+        name: name.into(),
+        supported: false,
+        demanded: demanded.into(),
+        observed: observed.into(),
+        pass: true,
+    }
+}
+
 /// Wide lines: each `(requested, expected)` width drawn as a horizontal line, and as a
 /// 45° one. The spec: a wide line covers the pixel centres inside a rectangle `width` wide
 /// around the segment when `strictLines` (so a 45° line is `width·√2` tall in a column),
@@ -18,13 +33,7 @@ pub fn wide_lines(p: &Prober, widths: &[(f32, f32)]) -> Result<ProbeResult> {
     let mut observed = Vec::new();
     let mut pass = true;
     if !p.device().features().wide_lines {
-        return Ok(ProbeResult {
-            name: "wide_lines".into(),
-            supported: false,
-            demanded: "wideLines".into(),
-            observed: "not supported".into(),
-            pass: true,
-        });
+        return Ok(unsupported("wide_lines", "wideLines", "not supported"));
     }
     for &(asked, expected) in widths {
         // Horizontal, its centre off the pixel grid: exactly `width` rows of centres.
@@ -93,13 +102,11 @@ pub fn wide_lines(p: &Prober, widths: &[(f32, f32)]) -> Result<ProbeResult> {
 /// expects the outline.
 pub fn polygon_line(p: &Prober, mode: vk::PolygonMode) -> Result<ProbeResult> {
     if !p.device().features().fill_mode_non_solid {
-        return Ok(ProbeResult {
-            name: "polygon_mode_line".into(),
-            supported: false,
-            demanded: "fillModeNonSolid".into(),
-            observed: "not supported".into(),
-            pass: true,
-        });
+        return Ok(unsupported(
+            "polygon_mode_line",
+            "fillModeNonSolid",
+            "not supported",
+        ));
     }
     // A right triangle with its legs along pixel rows and columns.
     let img = p.draw(
@@ -167,13 +174,11 @@ pub fn msaa_resolve(
 ) -> Result<ProbeResult> {
     let name = format!("msaa_resolve_{}", expected_samples);
     if !p.device().supports_samples(samples) {
-        return Ok(ProbeResult {
+        return Ok(unsupported(
             name,
-            supported: false,
-            demanded: format!("{} samples", samples.as_raw()),
-            observed: "not supported".into(),
-            pass: true,
-        });
+            format!("{} samples", samples.as_raw()),
+            "not supported",
+        ));
     }
     let img = p.draw(
         &Draw {
@@ -220,13 +225,11 @@ pub fn msaa_resolve(
 pub fn timestamps(p: &Prober, limit_ns: f64) -> Result<ProbeResult> {
     let info = p.device().info();
     if !info.timestamps {
-        return Ok(ProbeResult {
-            name: "timestamps".into(),
-            supported: false,
-            demanded: "timestampComputeAndGraphics".into(),
-            observed: "not supported".into(),
-            pass: true,
-        });
+        return Ok(unsupported(
+            "timestamps",
+            "timestampComputeAndGraphics",
+            "not supported",
+        ));
     }
     let q = TimestampQueries::new(p.device(), 2)?;
     p.draw(
@@ -263,13 +266,11 @@ pub fn depth_bias(p: &Prober, error: f32) -> Result<ProbeResult> {
         .device()
         .find_depth_format(&vk_core::target::DEPTH_FORMATS)?;
     if format != vk::Format::D32_SFLOAT {
-        return Ok(ProbeResult {
-            name: "depth_bias".into(),
-            supported: false,
-            demanded: "a D32_SFLOAT depth target".into(),
-            observed: format!("{format:?}"),
-            pass: true,
-        });
+        return Ok(unsupported(
+            "depth_bias",
+            "a D32_SFLOAT depth target",
+            format!("{format:?}"),
+        ));
     }
     let full = |z: [f32; 3]| -> [[f32; 3]; 3] {
         [[-1.0, -1.0, z[0]], [3.0, -1.0, z[1]], [-1.0, 3.0, z[2]]]

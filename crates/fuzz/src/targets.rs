@@ -313,29 +313,39 @@ pub fn obj(input: &Input, work: &Path) {
     let model = work.join("model.obj");
     std::fs::write(&model, input.get("obj")).expect("write");
     std::fs::write(work.join("m.mtl"), input.get("mtl")).expect("write");
-    let options = mesh::LoadOptions {
+    let options = fuzz_options();
+    if let Ok(loaded) = mesh::obj::load(&model, &options) {
+        accepted(&loaded.mesh);
+    }
+}
+
+/// The limits the model targets load with: small enough that an input cannot take long.
+fn fuzz_options() -> mesh::LoadOptions {
+    mesh::LoadOptions {
         limits: mesh::Limits {
             file_bytes: 4 << 20,
             polygon_vertices: 4096,
             triangles: 1_000_000,
         },
         ..Default::default()
-    };
-    if let Ok(loaded) = mesh::obj::load(&model, &options) {
-        let m = loaded.mesh;
-        assert!(
-            m.vertices
-                .iter()
-                .all(|v| v.position.iter().chain(&v.normal).all(|x| x.is_finite())),
-            "non-finite vertex accepted"
-        );
-        assert!(
-            m.indices.iter().all(|&i| (i as usize) < m.vertices.len()),
-            "index past the vertices"
-        );
-        let _ = toonvk::gpu_mesh::surface_stream(&m);
-        let _ = toonvk::gpu_mesh::face_adjacency(&m);
     }
+}
+
+/// What a mesh that loaded must be: finite, indices in range; then the processing the
+/// renderer does on it (curvature, adjacency) must not panic.
+fn accepted(m: &mesh::Mesh) {
+    assert!(
+        m.vertices
+            .iter()
+            .all(|v| v.position.iter().chain(&v.normal).all(|x| x.is_finite())),
+        "non-finite vertex accepted"
+    );
+    assert!(
+        m.indices.iter().all(|&i| (i as usize) < m.vertices.len()),
+        "index past the vertices"
+    );
+    let _ = toonvk::gpu_mesh::surface_stream(m);
+    let _ = toonvk::gpu_mesh::face_adjacency(m);
 }
 
 /// `model`: a PLY, STL, glTF or GLB file through format detection and its reader, then
@@ -344,28 +354,9 @@ pub fn model(input: &Input, work: &Path) {
     let (ext, bytes) = &input.files[0];
     let model = work.join(format!("model.{ext}"));
     std::fs::write(&model, bytes).expect("write");
-    let options = mesh::LoadOptions {
-        limits: mesh::Limits {
-            file_bytes: 4 << 20,
-            polygon_vertices: 4096,
-            triangles: 1_000_000,
-        },
-        ..Default::default()
-    };
+    let options = fuzz_options();
     if let Ok(loaded) = mesh::load_file(&model, &options) {
-        let m = loaded.mesh;
-        assert!(
-            m.vertices
-                .iter()
-                .all(|v| v.position.iter().chain(&v.normal).all(|x| x.is_finite())),
-            "non-finite vertex accepted"
-        );
-        assert!(
-            m.indices.iter().all(|&i| (i as usize) < m.vertices.len()),
-            "index past the vertices"
-        );
-        let _ = toonvk::gpu_mesh::surface_stream(&m);
-        let _ = toonvk::gpu_mesh::face_adjacency(&m);
+        accepted(&loaded.mesh);
     }
 }
 

@@ -285,3 +285,45 @@ pub(crate) unsafe fn image_barrier(
     // SAFETY: the caller's contract: `cmd` is recording, `image` is live, the layouts match.
     unsafe { device.raw().cmd_pipeline_barrier2(cmd, &dep) };
 }
+
+/// Records a copy of a colour image in `TRANSFER_SRC_OPTIMAL` into `buffer`, rows of
+/// `row_length` texels (GL: `glReadPixels` with `GL_PACK_ROW_LENGTH`).
+///
+/// # Safety
+///
+/// `cmd` is recording (from a pool of `device`, ours alone); `image` is a live colour image
+/// of `device` in `TRANSFER_SRC_OPTIMAL` when the copy executes, at least `extent` large;
+/// `buffer` is a live buffer of `device` holding `row_length * extent.height` texels; both
+/// outlive the command buffer's completion.
+pub(crate) unsafe fn copy_image_to_buffer(
+    device: &Device,
+    cmd: vk::CommandBuffer,
+    image: vk::Image,
+    buffer: vk::Buffer,
+    extent: vk::Extent2D,
+    row_length: u32,
+) {
+    let region = vk::BufferImageCopy::default()
+        .buffer_row_length(row_length)
+        .image_subresource(
+            vk::ImageSubresourceLayers::default()
+                .aspect_mask(vk::ImageAspectFlags::COLOR)
+                .layer_count(1),
+        )
+        .image_extent(vk::Extent3D {
+            width: extent.width,
+            height: extent.height,
+            depth: 1,
+        });
+    // SAFETY: the caller's contract: `cmd` recording, `image` live in TRANSFER_SRC_OPTIMAL,
+    // `buffer` large enough.
+    unsafe {
+        device.raw().cmd_copy_image_to_buffer(
+            cmd,
+            image,
+            vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
+            buffer,
+            &[region],
+        )
+    };
+}

@@ -193,28 +193,17 @@ pub fn read_back_image(
             ImageBarrier::RENDERED_TO_TRANSFER_SRC,
         )
     };
-    let region = vk::BufferImageCopy::default()
-        .buffer_row_length((pitch / 4) as u32)
-        .image_subresource(
-            vk::ImageSubresourceLayers::default()
-                .aspect_mask(vk::ImageAspectFlags::COLOR)
-                .layer_count(1),
-        )
-        .image_extent(vk::Extent3D {
-            width: extent.width,
-            height: extent.height,
-            depth: 1,
-        });
     // SAFETY: `cmd` is the one-shot buffer of `device`, recording, used only here; the image
     // was just transitioned to TRANSFER_SRC_OPTIMAL and the buffer holds `pitch * height`
     // bytes; both outlive `submit_and_wait` below (GL: glReadPixels).
     unsafe {
-        device.raw().cmd_copy_image_to_buffer(
+        crate::commands::copy_image_to_buffer(
+            device,
             cmd,
             image,
-            vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
             buffer.raw(),
-            &[region],
+            extent,
+            (pitch / 4) as u32,
         )
     };
     once.submit_and_wait()?;

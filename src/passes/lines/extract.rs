@@ -30,19 +30,24 @@ impl LinePass {
             ..Default::default()
         };
         b.list.record_reset(rec, bytemuck::bytes_of(&header));
-        if plan.variant.phase == Phase::Append {
-            rec.bind_compute_pipeline(&self.compute[&plan.variant]);
-            rec.bind_compute_descriptor_set(&layouts.lines, 0, frame_set);
-            rec.bind_compute_descriptor_set(&layouts.lines, 1, b.set);
-            rec.dispatch(b.faces.div_ceil(64));
-            b.list.record_done(
-                rec,
-                slot,
-                vk::PipelineStageFlags2::VERTEX_SHADER,
-                vk::AccessFlags2::SHADER_STORAGE_READ,
-            );
-            return;
+        rec.bind_compute_descriptor_set(&layouts.lines, 0, frame_set);
+        rec.bind_compute_descriptor_set(&layouts.lines, 1, b.set);
+        if plan.variant.phase != Phase::Append {
+            self.record_count_and_scan(rec, plan, b.faces);
         }
+        rec.bind_compute_pipeline(&self.compute[&plan.variant]);
+        rec.dispatch(b.faces.div_ceil(64));
+        b.list.record_done(
+            rec,
+            slot,
+            vk::PipelineStageFlags2::VERTEX_SHADER,
+            vk::AccessFlags2::SHADER_STORAGE_READ,
+        );
+    }
+
+    /// The first two phases of the ordered extraction: each face's segments counted, the
+    /// counts scanned into offsets (sets 0 and 1 are bound by the caller).
+    fn record_count_and_scan(&self, rec: &Recorder<'_>, plan: &LinePlan, faces: u32) {
         // Count, scan, write: the segments land in face order whatever the threads do
         // (one atomic append would order them by timing, and overlapping faded quads would
         // blend in a different order from run to run).
@@ -59,20 +64,10 @@ impl LinePass {
             ..plan.variant
         };
         rec.bind_compute_pipeline(&self.compute[&count]);
-        rec.bind_compute_descriptor_set(&layouts.lines, 0, frame_set);
-        rec.bind_compute_descriptor_set(&layouts.lines, 1, b.set);
-        rec.dispatch(b.faces.div_ceil(64));
+        rec.dispatch(faces.div_ceil(64));
         between(rec);
         rec.bind_compute_pipeline(self.scan.as_ref().expect("prepared"));
         rec.dispatch(1);
         between(rec);
-        rec.bind_compute_pipeline(&self.compute[&plan.variant]);
-        rec.dispatch(b.faces.div_ceil(64));
-        b.list.record_done(
-            rec,
-            slot,
-            vk::PipelineStageFlags2::VERTEX_SHADER,
-            vk::AccessFlags2::SHADER_STORAGE_READ,
-        );
     }
 }

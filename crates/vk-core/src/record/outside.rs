@@ -143,26 +143,17 @@ impl Recorder<'_> {
                 extent.width, extent.height
             )
         });
-        let region = vk::BufferImageCopy::default()
-            .buffer_row_length(row_length)
-            .image_subresource(
-                vk::ImageSubresourceLayers::default()
-                    .aspect_mask(vk::ImageAspectFlags::COLOR)
-                    .layer_count(1),
-            )
-            .image_extent(vk::Extent3D {
-                width: extent.width,
-                height: extent.height,
-                depth: 1,
-            });
-        // SAFETY: recording (`Recorder::new`); the image is in TRANSFER_SRC layout and the buffer is large enough.
+        // SAFETY: recording (`Recorder::new`), and by the same contract `image` is a live
+        // image of this device, here in TRANSFER_SRC_OPTIMAL; `buffer` is a live buffer the
+        // caller sized for `row_length * height` texels.
         unsafe {
-            self.device.raw().cmd_copy_image_to_buffer(
+            crate::commands::copy_image_to_buffer(
+                self.device,
                 self.cmd,
                 image,
-                vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
                 buffer.raw(),
-                &[region],
+                extent,
+                row_length,
             )
         };
     }
