@@ -116,68 +116,72 @@ impl Prober {
         &self.device
     }
 
-    /// Draws `d` into a fresh `SIZE`×`SIZE` sRGB target and reads it back; with `timer`,
-    /// timestamps before and after the draw are written into it.
-    pub fn draw(&self, d: &Draw, timer: Option<&TimestampQueries>) -> Result<RgbaImage> {
-        let extent = vk::Extent2D {
-            width: SIZE,
-            height: SIZE,
-        };
-        let target = OffscreenTarget::new(&self.device, extent, d.samples)?;
-        let views = target.views();
-        let desc = PipelineDesc {
-            name: "probe".into(),
-            topology: d.topology,
+    /// A probe pipeline: no vertex buffers, no depth test, opaque, into the probes'
+    /// target at `samples`; callers change what their probe is about.
+    fn desc(&self, name: &str, samples: vk::SampleCountFlags) -> Result<PipelineDesc> {
+        Ok(PipelineDesc {
+            name: name.into(),
+            topology: vk::PrimitiveTopology::TRIANGLE_LIST,
             vertex_input: VertexInput {
                 strides: vec![],
                 attributes: vec![],
             },
-            raster: RasterState {
-                polygon_mode: d.polygon_mode,
-                ..RasterState::FILL
-            },
+            raster: RasterState::FILL,
             depth: DepthState {
                 test: false,
                 write: false,
                 compare: vk::CompareOp::ALWAYS,
             },
             blend: BlendState::OPAQUE,
-            dynamic: vec![vk::DynamicState::LINE_WIDTH],
-            samples: d.samples,
+            dynamic: vec![],
+            samples,
             color_format: COLOR_FORMAT,
-            depth_format: views.depth_format,
+            depth_format: self
+                .device
+                .find_depth_format(&vk_core::target::DEPTH_FORMATS)?,
             specialization: vec![],
-        };
-        let pipeline = Pipeline::new(
+        })
+    }
+
+    fn pipeline(&self, desc: &PipelineDesc) -> Result<Pipeline> {
+        Ok(Pipeline::new(
             &self.device,
             &self.layout,
-            &desc,
+            desc,
             &self.vertex,
             Some(&self.fragment),
-        )?;
+        )?)
+    }
+
+    /// Records `draw` into a fresh `SIZE`×`SIZE` sRGB target at `samples`, inside a
+    /// rendering scope cleared to `clear` (with `timer`, timestamps before and after),
+    /// submits, waits and reads the picture back.
+    fn record(
+        &self,
+        samples: vk::SampleCountFlags,
+        clear: [f32; 4],
+        timer: Option<&TimestampQueries>,
+        draw: impl FnOnce(&Recorder<'_>),
+    ) -> Result<RgbaImage> {
+        let extent = vk::Extent2D {
+            width: SIZE,
+            height: SIZE,
+        };
+        let target = OffscreenTarget::new(&self.device, extent, samples)?;
+        let views = target.views();
         let cmd = self.pool.allocate(1)?[0];
         // SAFETY: `cmd` was just allocated from this prober's pool of `self.device` and is
-        // used only here; the target, pipeline and queries live until `submit_and_wait`
-        // returns below.
+        // used only here; the target, the caller's pipelines and the queries live until
+        // `submit_and_wait` returns below.
         let rec = unsafe { Recorder::new(&self.device, cmd) };
         rec.begin()?;
         if let Some(t) = timer {
             t.reset(&rec);
             t.write(&rec, vk::PipelineStageFlags2::ALL_COMMANDS, 0);
         }
-        rec.begin_rendering(&views, Some(d.clear), false);
+        rec.begin_rendering(&views, Some(clear), false);
         rec.set_viewport_gl(extent);
-        if d.count > 0 {
-            rec.bind_pipeline(&pipeline);
-            rec.set_line_width(d.line_width);
-            let points = d.points.map(|[x, y]| [x, y, 0.5]);
-            rec.push_constants(
-                &self.layout,
-                vk::ShaderStageFlags::VERTEX,
-                &point_bytes(&points),
-            );
-            rec.draw(d.count);
-        }
+        draw(&rec);
         rec.end_rendering();
         if let Some(t) = timer {
             t.write(&rec, vk::PipelineStageFlags2::ALL_COMMANDS, 1);
@@ -187,6 +191,33 @@ impl Prober {
             width: SIZE,
             height: SIZE,
             pixels: target.read_back()?,
+        })
+    }
+
+    /// Draws `d` into a fresh `SIZE`×`SIZE` sRGB target and reads it back; with `timer`,
+    /// timestamps before and after the draw are written into it.
+    pub fn draw(&self, d: &Draw, timer: Option<&TimestampQueries>) -> Result<RgbaImage> {
+        let pipeline = self.pipeline(&PipelineDesc {
+            topology: d.topology,
+            raster: RasterState {
+                polygon_mode: d.polygon_mode,
+                ..RasterState::FILL
+            },
+            dynamic: vec![vk::DynamicState::LINE_WIDTH],
+            ..self.desc("probe", d.samples)?
+        })?;
+        self.record(d.samples, d.clear, timer, |rec| {
+            if d.count > 0 {
+                rec.bind_pipeline(&pipeline);
+                rec.set_line_width(d.line_width);
+                let points = d.points.map(|[x, y]| [x, y, 0.5]);
+                rec.push_constants(
+                    &self.layout,
+                    vk::ShaderStageFlags::VERTEX,
+                    &point_bytes(&points),
+                );
+                rec.draw(d.count);
+            }
         })
     }
 }
@@ -218,21 +249,18 @@ impl Prober {
     /// `bias` (LESS): whether `b` shows at the centre pixel, i.e. whether its biased depth
     /// came out in front of `a`'s.
     pub fn biased_in_front(&self, a: [[f32; 3]; 3], b: [[f32; 3]; 3], bias: Bias) -> Result<bool> {
-        let extent = vk::Extent2D {
-            width: SIZE,
-            height: SIZE,
-        };
-        let target = OffscreenTarget::new(&self.device, extent, vk::SampleCountFlags::TYPE_1)?;
-        let views = target.views();
-        let desc = |name: &str, color: bool, biased: bool| PipelineDesc {
-            name: name.into(),
-            topology: vk::PrimitiveTopology::TRIANGLE_LIST,
-            vertex_input: VertexInput {
-                strides: vec![],
-                attributes: vec![],
+        let one = vk::SampleCountFlags::TYPE_1;
+        let first = self.pipeline(&PipelineDesc {
+            depth: DepthState::LESS,
+            blend: BlendState {
+                alpha_blend: false,
+                color_writes: false,
             },
+            ..self.desc("probe depth", one)?
+        })?;
+        let second = self.pipeline(&PipelineDesc {
             raster: RasterState {
-                depth_bias: biased.then_some(vk_core::pipeline::DepthBias {
+                depth_bias: Some(vk_core::pipeline::DepthBias {
                     constant: 0.0,
                     slope: 0.0,
                     clamp: 0.0,
@@ -240,59 +268,22 @@ impl Prober {
                 ..RasterState::FILL
             },
             depth: DepthState::LESS,
-            blend: BlendState {
-                alpha_blend: false,
-                color_writes: color,
-            },
-            dynamic: if biased {
-                vec![vk::DynamicState::DEPTH_BIAS]
-            } else {
-                vec![]
-            },
-            samples: vk::SampleCountFlags::TYPE_1,
-            color_format: COLOR_FORMAT,
-            depth_format: views.depth_format,
-            specialization: vec![],
-        };
-        let first = Pipeline::new(
-            &self.device,
-            &self.layout,
-            &desc("probe depth", false, false),
-            &self.vertex,
-            Some(&self.fragment),
-        )?;
-        let second = Pipeline::new(
-            &self.device,
-            &self.layout,
-            &desc("probe biased", true, true),
-            &self.vertex,
-            Some(&self.fragment),
-        )?;
-        let cmd = self.pool.allocate(1)?[0];
-        // SAFETY: `cmd` was just allocated from this prober's pool of `self.device` and is
-        // used only here; the target and pipelines live until `submit_and_wait` returns.
-        let rec = unsafe { Recorder::new(&self.device, cmd) };
-        rec.begin()?;
-        rec.begin_rendering(&views, Some([0.0, 0.0, 0.0, 1.0]), false);
-        rec.set_viewport_gl(extent);
-        rec.bind_pipeline(&first);
-        rec.push_constants(&self.layout, vk::ShaderStageFlags::VERTEX, &point_bytes(&a));
-        rec.draw(3);
-        rec.bind_pipeline(&second);
-        rec.set_depth_bias(vk_core::pipeline::DepthBias {
-            constant: bias.constant,
-            clamp: bias.clamp,
-            slope: bias.slope,
-        });
-        rec.push_constants(&self.layout, vk::ShaderStageFlags::VERTEX, &point_bytes(&b));
-        rec.draw(3);
-        rec.end_rendering();
-        rec.submit_and_wait(&self.device)?;
-        let img = RgbaImage {
-            width: SIZE,
-            height: SIZE,
-            pixels: target.read_back()?,
-        };
+            dynamic: vec![vk::DynamicState::DEPTH_BIAS],
+            ..self.desc("probe biased", one)?
+        })?;
+        let img = self.record(one, [0.0, 0.0, 0.0, 1.0], None, |rec| {
+            rec.bind_pipeline(&first);
+            rec.push_constants(&self.layout, vk::ShaderStageFlags::VERTEX, &point_bytes(&a));
+            rec.draw(3);
+            rec.bind_pipeline(&second);
+            rec.set_depth_bias(vk_core::pipeline::DepthBias {
+                constant: bias.constant,
+                clamp: bias.clamp,
+                slope: bias.slope,
+            });
+            rec.push_constants(&self.layout, vk::ShaderStageFlags::VERTEX, &point_bytes(&b));
+            rec.draw(3);
+        })?;
         Ok(lit(&img, SIZE / 2, SIZE / 2))
     }
 }
