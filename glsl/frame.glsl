@@ -1,11 +1,12 @@
-// Per-frame uniforms and per-draw material constants, shared by every pass.
+// Per-frame uniforms, shared by every pass.
 // GL equivalent: the program's uniforms (glUniformMatrix4fv, glUniform4f, ...), here one
-// uniform buffer at set 0, binding 0 (src/frame.rs writes it in this order), plus push
-// constants for what changes per draw, and the material's texture at set 1, binding 0.
+// uniform buffer at set 0, binding 0 (src/frame.rs writes it in this order). What changes
+// per draw is in push constants: material.glsl (model passes), line_draw.glsl (lines).
 
 #define MAX_LIGHTS 4
 #define MAX_PALETTE 16
 #define MAX_RAMP 8
+#define LINE_KINDS 10
 
 struct LightData {
     vec4 vector; // view space: the direction the light travels, or (point lights) its position
@@ -36,13 +37,10 @@ layout(set = 0, binding = 0, std140) uniform Frame {
     LightData lights[MAX_LIGHTS];
     vec4 eye;           // xyz: the camera position in object space
     vec4 lines;         // x: line width px
-    vec4 line_tests;    // x: SC threshold / fs^2; y: fade / fs^2; z: report ratio
+    vec4 line_tests;    // x: SC threshold / fs^2; y: fade / fs^2; z: report ratio; w: SH threshold / fs^2
     vec4 line_color;    // rgb
     vec4 hidden_color;  // rgb
     vec4 outline;       // x: hull offset px; y: hull offset in model units
+    vec4 feature_tests; // x: ridge threshold / fs; y: PH threshold / fs^2; z: AR threshold / fs^2; w: cos(crease angle)
+    vec4 line_kinds[LINE_KINDS]; // per line type (line_kinds.glsl): rgb colour, w: width px
 } frame;
-
-layout(push_constant, std430) uniform Material {
-    vec4 diffuse;  // rgb: Kd; w: 1 = the material has a texture
-    vec4 specular; // rgb: Ks; w: Ns, or < 0 to use the style's shininess
-} material;

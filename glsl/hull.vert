@@ -4,6 +4,7 @@
 // made in clip space, so it is the same on screen at any distance. Width in model units:
 // the offset is made in object space, so a far model gets a thinner outline.
 #include "frame.glsl"
+#include "material.glsl"
 
 // Fixed per pipeline (src/passes/outline.rs): offset in model units, else in pixels.
 layout(constant_id = 0) const bool WORLD_WIDTH = false;

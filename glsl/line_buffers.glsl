@@ -1,9 +1,13 @@
 // The storage buffers of line extraction (set 1): the mesh as the compute stage reads it,
 // and the segments it writes, drawn by segments.vert with an indirect draw.
 
+// One extracted segment: object-space end points, its line type (line_kinds.glsl) and
+// rtsc's fade at each end (packUnorm2x16(alpha_a, alpha_b)). 32 bytes in std430.
 struct Segment {
-    vec4 a; // xyz: object-space end point; w: alpha (rtsc's fade)
-    vec4 b;
+    vec3 a;
+    uint kind;
+    vec3 b;
+    uint alpha;
 };
 
 layout(set = 1, binding = 0, std430) readonly buffer Vertices { float vertex_data[]; };  // 9 floats each
@@ -22,3 +26,5 @@ layout(set = 1, binding = 4, std430) buffer Draw {
 layout(set = 1, binding = 5, std430) readonly buffer Adjacency { int adjacency[]; };   // 3 faces per face, -1 = border
 // Per face: its segment count (counting phase), then where its segments start (after the scan).
 layout(set = 1, binding = 6, std430) buffer Offsets { uint offsets[]; };
+// Per face: its material (the index of its draw range), for material boundaries.
+layout(set = 1, binding = 7, std430) readonly buffer FaceMaterials { uint face_material[]; };

@@ -5,6 +5,7 @@
 // diffuse + Blinn-Phong specular + the terminator rim, then the clamp and the cel bands.
 // Bands quantise the summed light of all lights, not each light.
 #include "frame.glsl"
+#include "material.glsl"
 #include "model_variant.glsl"
 #include "color.glsl"
 #include "cel.glsl"

@@ -4,15 +4,15 @@
 // is a contour; a front face whose value is well below its neighbours' mean is a
 // suggestive contour. Contours are emitted as the shared mesh edge; a suggestive face as the
 // segment across it between the midpoints of the edges to its two brightest neighbours.
+// The view-independent line types come from feature_lines.glsl, as in segments.comp.
 #include "frame.glsl"
 #include "line_buffers.glsl"
 #include "line_variant.glsl"
+#include "line_kinds.glsl"
+#include "line_emit.glsl"
+#include "feature_lines.glsl"
 
 layout(local_size_x = 64) in;
-
-vec3 position(uint i) {
-    return vec3(vertex_data[9 * i], vertex_data[9 * i + 1], vertex_data[9 * i + 2]);
-}
 
 vec3 corner(uint f, int k) {
     return position(index_data[3 * f + uint(k)]);
@@ -28,38 +28,15 @@ float facing(uint f) {
     return dot(n / len, normalize(frame.eye.xyz - (a + b + c) / 3.0));
 }
 
-// The face this invocation extracts, and how many segments it has emitted so far.
-uint face;
-uint emitted = 0u;
-
-void emit(vec3 a, vec3 b) {
-    if (PHASE == 0) {
-        emitted++;
-        offsets[face] = emitted;
-        return;
-    }
-    uint slot;
-    if (PHASE == 2) {
-        slot = atomicAdd(draw.instance_count, 1u);
-    } else {
-        slot = offsets[face] + emitted;
-        emitted++;
-    }
-    if (slot < draw.max_segments) {
-        segments[slot].a = vec4(a, 1.0);
-        segments[slot].b = vec4(b, 1.0);
-    }
-}
-
 void main() {
     uint f = gl_GlobalInvocationID.x;
     if (f >= draw.face_count) {
         return;
     }
-    face = f;
-    if (PHASE == 0) {
-        offsets[f] = 0u;
-    }
+    begin_face(f);
+    uint i[3] = uint[3](index_data[3 * f], index_data[3 * f + 1], index_data[3 * f + 2]);
+    vec3 p[3] = vec3[3](position(i[0]), position(i[1]), position(i[2]));
+    feature_lines(f, i, p);
     float d = facing(f);
     if (d <= 0.0) {
         return;
@@ -72,7 +49,7 @@ void main() {
         int g = adjacency[3 * f + uint(k)];
         nd[k] = g >= 0 ? facing(uint(g)) : -1.0;
         if (CONTOURS && nd[k] <= 0.0) {
-            emit(corner(f, k), corner(f, (k + 1) % 3));
+            emit(corner(f, k), 1.0, corner(f, (k + 1) % 3), 1.0, KIND_CONTOUR);
         }
         if (g >= 0) {
             sum += nd[k];
@@ -84,6 +61,6 @@ void main() {
         int e1 = (low + 1) % 3, e2 = (low + 2) % 3;
         vec3 m1 = 0.5 * (corner(f, e1) + corner(f, (e1 + 1) % 3));
         vec3 m2 = 0.5 * (corner(f, e2) + corner(f, (e2 + 1) % 3));
-        emit(m1, m2);
+        emit(m1, 1.0, m2, 1.0, KIND_SUGGESTIVE);
     }
 }

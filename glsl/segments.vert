@@ -1,25 +1,34 @@
 #version 450
 // Segment drawing: each instance is one extracted segment, expanded here into a
-// screen-aligned quad `lines.z` pixels wide, with square caps of half the width so that
-// consecutive segments join without gaps (GL: what glLineWidth cannot do portably).
+// screen-aligned quad around it, one pixel wider than the line on every side; the fragment
+// shader cuts the quad down to a capsule (round caps, so consecutive segments join
+// smoothly) with an antialiased edge. (GL: what glLineWidth + GL_LINE_SMOOTH did in rtsc,
+// without the width limit; the draw leaves out the kinds not in its mask.)
 #include "frame.glsl"
 #include "line_buffers.glsl"
+#include "line_draw.glsl"
 
-layout(location = 0) out float v_alpha;
+// Where this corner is relative to the segment, in pixels: x along it from end a, y across.
+layout(location = 0) noperspective out vec2 v_local;
+// The segment's length in pixels, the line's half width, the fade at each end.
+layout(location = 1) flat out vec4 v_shape;
+layout(location = 2) flat out uint v_kind;
 
 const vec2 CORNERS[6] = vec2[6](vec2(0, -1), vec2(1, -1), vec2(1, 1), vec2(0, -1), vec2(1, 1), vec2(0, 1));
 
 void main() {
-    if (uint(gl_InstanceIndex) >= draw.max_segments) {
+    Segment s = segments[min(uint(gl_InstanceIndex), draw.max_segments - 1u)];
+    v_kind = s.kind;
+    if (uint(gl_InstanceIndex) >= draw.max_segments || (line_draw.kind_mask & (1u << s.kind)) == 0u) {
         gl_Position = vec4(0.0, 0.0, 2.0, 1.0); // past the far plane: clipped
-        v_alpha = 0.0;
+        v_local = vec2(0.0);
+        v_shape = vec4(0.0);
         return;
     }
-    Segment s = segments[gl_InstanceIndex];
     vec2 corner = CORNERS[gl_VertexIndex];
     mat4 mvp = frame.proj * frame.view * frame.model;
-    vec4 ca = mvp * vec4(s.a.xyz, 1.0);
-    vec4 cb = mvp * vec4(s.b.xyz, 1.0);
+    vec4 ca = mvp * vec4(s.a, 1.0);
+    vec4 cb = mvp * vec4(s.b, 1.0);
     vec2 half_size = 0.5 * frame.viewport.xy;
     vec2 sa = ca.xy / ca.w * half_size;
     vec2 sb = cb.xy / cb.w * half_size;
@@ -27,10 +36,13 @@ void main() {
     float len = length(dir);
     dir = len > 1e-6 ? dir / len : vec2(1.0, 0.0);
     vec2 normal = vec2(-dir.y, dir.x);
-    vec4 c = corner.x < 0.5 ? ca : cb;
-    float w = 0.5 * frame.lines.x;
-    vec2 offset_px = normal * corner.y * w + dir * (corner.x < 0.5 ? -w : w);
+    float half_width = 0.5 * frame.line_kinds[s.kind].w;
+    float r = half_width + 1.0;
+    bool at_a = corner.x < 0.5;
+    vec4 c = at_a ? ca : cb;
+    vec2 offset_px = normal * corner.y * r + dir * (at_a ? -r : r);
     c.xy += offset_px / half_size * c.w;
     gl_Position = c;
-    v_alpha = corner.x < 0.5 ? s.a.w : s.b.w;
+    v_local = vec2(at_a ? -r : len + r, corner.y * r);
+    v_shape = vec4(len, half_width, unpackUnorm2x16(s.alpha));
 }

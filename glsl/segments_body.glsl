@@ -1,15 +1,41 @@
-// Segment drawing, fragment stage: the line colour with rtsc's fade as alpha; HIDDEN
-// (defined by segments_hidden.frag) selects the faint colour of hidden lines.
+// Segment drawing, fragment stage: the capsule of half width w around the segment, with a
+// one-pixel antialiased edge (coverage = w + 0.5 - distance, clamped), times rtsc's fade
+// interpolated along it. The coverage is taken in sRGB terms, as rtsc's blending in a
+// non-sRGB framebuffer did: black ink of coverage a leaves 1 - a of the paper's sRGB value.
+//   INK (segments_ink.frag): writes only alpha, the light the ink lets through, with
+//     blendOp MIN: where segments overlap (every join), the darkest wins instead of the
+//     two blending twice (no beads); segments_composite.frag then lays the colour down.
+//   HIDDEN (segments_hidden.frag): the faint colour of hidden lines, blended "over".
+//   neither: the line type's colour, blended "over" (transparent pictures).
 #include "frame.glsl"
+#include "color.glsl"
 
-layout(location = 0) in float v_alpha;
+layout(location = 0) noperspective in vec2 v_local;
+layout(location = 1) flat in vec4 v_shape;
+layout(location = 2) flat in uint v_kind;
 layout(location = 0) out vec4 out_color;
 
 void main() {
+    float len = v_shape.x;
+    float half_width = v_shape.y;
+    float beyond = max(max(-v_local.x, v_local.x - len), 0.0);
+    float d = length(vec2(beyond, v_local.y));
+    float coverage = clamp(half_width + 0.5 - d, 0.0, 1.0);
+    float along = len > 1e-6 ? clamp(v_local.x / len, 0.0, 1.0) : 0.0;
+    float a = coverage * clamp(mix(v_shape.z, v_shape.w, along), 0.0, 1.0);
+    if (a <= 0.0) {
+        discard;
+    }
+    // The share of the background left, in linear light, for an sRGB-space coverage a.
+    float through = srgb_to_linear(vec3(1.0 - a)).x;
+#ifdef INK
+    out_color = vec4(0.0, 0.0, 0.0, through);
+#else
 #ifdef HIDDEN
     vec3 c = frame.hidden_color.rgb;
 #else
-    vec3 c = frame.line_color.rgb;
+    vec3 c = frame.line_kinds[v_kind].rgb;
 #endif
-    out_color = vec4(c, clamp(v_alpha, 0.0, 1.0));
+    out_color = vec4(c, 1.0 - through);
+#endif
 }

@@ -5,7 +5,7 @@
 use glam::{Mat4, Vec3};
 
 use crate::camera::Camera;
-use crate::style::{Style, WidthMode, MAX_LIGHTS, MAX_PALETTE, MAX_RAMP_STOPS};
+use crate::style::{LineKind, Style, WidthMode, LINE_KINDS, MAX_LIGHTS, MAX_PALETTE, MAX_RAMP_STOPS};
 
 /// `glsl/frame.glsl`'s `Frame` block, member for member. Every member is a mat4 or a
 /// vec4 (or an array of them), so the std140 layout is the C layout of this struct: no
@@ -60,7 +60,8 @@ pub struct FrameUniforms {
     pub eye: [f32; 4],
     /// Line width in pixels.
     pub lines: [f32; 4],
-    /// Suggestive-contour threshold / fs², fade / fs², the report method's ratio.
+    /// Suggestive-contour threshold / fs², fade / fs², the report method's ratio,
+    /// suggestive-highlight threshold / fs².
     pub line_tests: [f32; 4],
     /// Line colour (rgb).
     pub line_color: [f32; 4],
@@ -68,6 +69,11 @@ pub struct FrameUniforms {
     pub hidden_color: [f32; 4],
     /// Hull offset in pixels, hull offset in model units.
     pub outline: [f32; 4],
+    /// Ridge threshold / fs, principal-highlight threshold / fs², apparent-ridge threshold
+    /// / fs², cosine of the crease angle.
+    pub feature_tests: [f32; 4],
+    /// Per line type ([`LineKind`] order): colour (rgb) and width in pixels.
+    pub line_kinds: [[f32; 4]; LINE_KINDS],
 }
 
 /// Size of the uniform block in bytes.
@@ -166,7 +172,22 @@ impl FrameUniforms {
         u.eye = [eye.x, eye.y, eye.z, 1.0];
         u.lines = [li.width, 0.0, 0.0, 0.0];
         let fs2 = (feature_size * feature_size).max(f32::MIN_POSITIVE);
-        u.line_tests = [li.threshold / fs2, li.fade / fs2, li.report_ratio, 0.0];
+        let fs = feature_size.max(f32::MIN_POSITIVE);
+        u.line_tests = [
+            li.threshold / fs2,
+            li.fade / fs2,
+            li.report_ratio,
+            li.highlight_threshold / fs2,
+        ];
+        u.feature_tests = [
+            li.ridge_threshold / fs,
+            li.principal_threshold / fs2,
+            li.apparent_threshold / fs2,
+            li.crease_angle.to_radians().cos(),
+        ];
+        for kind in LineKind::ALL {
+            u.line_kinds[kind.index()] = v3(li.color_of(kind), li.width_of(kind));
+        }
         let (_, hull_px, hull_world) = outline_widths(camera, style, bounds, size);
         u.outline = [hull_px, hull_world, 0.0, 0.0];
         u

@@ -226,6 +226,40 @@ impl Headless {
 }
 
 impl Headless {
+    /// Renders `scene` and captures what its SVG needs: the picture, the segments the
+    /// frame extracted and its depth buffer (the target must have 1 sample: the depth of
+    /// a multisampled target cannot be copied).
+    pub fn render_capture(
+        &mut self,
+        scene: &Scene<'_>,
+    ) -> Result<(RgbaImage, crate::svg::FrameCapture)> {
+        self.renderer.set_keep_depth(true);
+        let image = self.render(scene);
+        self.renderer.set_keep_depth(false);
+        let image = image?;
+        let depth = self.target.read_back_depth()?;
+        // The line buffers outlive a style without lines: only this frame's count.
+        let segments = if crate::passes::lines::uses_segments(scene.style) {
+            self.renderer.read_segments()?
+        } else {
+            Vec::new()
+        };
+        let (w, h) = (self.extent.width, self.extent.height);
+        let (view, proj) = scene
+            .camera
+            .matrices(&scene.mesh.bounds, w as f32 / h.max(1) as f32);
+        Ok((
+            image,
+            crate::svg::FrameCapture {
+                segments,
+                depth,
+                width: w,
+                height: h,
+                mvp: proj * view,
+            },
+        ))
+    }
+
     /// The target's size.
     pub fn extent(&self) -> vk::Extent2D {
         self.extent

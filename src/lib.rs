@@ -30,6 +30,7 @@ pub mod renderer;
 pub mod shaders;
 pub mod sheet;
 pub mod style;
+pub mod svg;
 
 pub use camera::{Camera, ViewPreset};
 pub use camera_file::CameraFile;

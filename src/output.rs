@@ -101,10 +101,12 @@ pub enum ImageFormat {
     Jpeg,
     /// GIF: a turntable as one animated file (colours quantised per frame).
     Gif,
+    /// SVG: the visible lines as vector paths (no shading; [`crate::svg`]).
+    Svg,
 }
 
 /// Extensions of the image formats, for [`check`] (`-o -` is PNG on standard output).
-pub const IMAGE_EXTENSIONS: &[&str] = &["png", "jpg", "jpeg", "gif"];
+pub const IMAGE_EXTENSIONS: &[&str] = &["png", "jpg", "jpeg", "gif", "svg"];
 
 impl ImageFormat {
     /// The format `path`'s extension names (PNG for `-`).
@@ -117,6 +119,7 @@ impl ImageFormat {
             "png" => ImageFormat::Png,
             "jpg" | "jpeg" => ImageFormat::Jpeg,
             "gif" => ImageFormat::Gif,
+            "svg" => ImageFormat::Svg,
             _ => return None,
         })
     }

@@ -88,6 +88,8 @@ pub struct Renderer {
     lines: LinePass,
     floor: FloorPass,
     slots: Vec<FrameSlot>,
+    /// Store the depth attachment at the end of rendering (for its read-back).
+    keep_depth: bool,
     _pool: DescriptorPool,
     layouts: Layouts,
 }
@@ -128,6 +130,7 @@ impl Renderer {
             lines: LinePass::new(device, frames)?,
             floor: FloorPass::new(device)?,
             slots,
+            keep_depth: false,
             _pool: pool,
             layouts,
         })
@@ -177,6 +180,18 @@ impl Renderer {
         self.lines.set_ordered(ordered);
     }
 
+    /// Whether rendering stores the depth attachment (so that it can be read back: the SVG
+    /// output's hidden-line removal) instead of discarding it.
+    pub fn set_keep_depth(&mut self, keep: bool) {
+        self.keep_depth = keep;
+    }
+
+    /// The segments the last extraction found (object space), for the SVG output. Call it
+    /// once the frame that extracted them has completed.
+    pub fn read_segments(&self) -> crate::Result<Vec<crate::passes::lines::SegmentData>> {
+        self.lines.read_segments()
+    }
+
     /// Starts the line segment list at `n` segments instead of the size estimated from
     /// the mesh, for tests of its growth; applies to buffers made from now on.
     pub fn set_first_list_capacity(&mut self, n: Option<u32>) {
@@ -214,14 +229,14 @@ impl Renderer {
         if let Some(draw) = outline {
             self.outline.prepare(&cx, draw)?;
         }
-        let t = uniforms.line_tests;
+        let (t, f) = (uniforms.line_tests, uniforms.feature_tests);
         let lines = self.lines.prepare(
             &cx,
             slot,
             mesh,
             style,
             [e[0], e[1], e[2]],
-            [t[0], t[1], t[2]],
+            [t[0], t[1], t[2], t[3], f[0], f[1], f[2], f[3]],
         )?;
         Ok(FramePlan {
             slot,
@@ -322,7 +337,7 @@ impl Renderer {
             [bg[0], bg[1], bg[2], 1.0]
         };
         rec.section("frame");
-        rec.begin_rendering(views, Some(clear), split);
+        rec.begin_rendering(views, Some(clear), split || self.keep_depth);
         rec.set_viewport_gl(views.extent);
         rec.bind_vertex_buffers(&[&mesh.vertices, &mesh.surface]);
         rec.bind_index_buffer(&mesh.indices);

@@ -32,3 +32,9 @@ pub const PROBE_VERT: &[u8] = spirv!("probe.vert");
 pub const PROBE_FRAG: &[u8] = spirv!("probe.frag");
 /// `glsl/line_scan.comp`.
 pub const LINE_SCAN_COMP: &[u8] = spirv!("line_scan.comp");
+/// `glsl/segments_ink.frag`.
+pub const SEGMENTS_INK_FRAG: &[u8] = spirv!("segments_ink.frag");
+/// `glsl/segments_composite.frag`.
+pub const SEGMENTS_COMPOSITE_FRAG: &[u8] = spirv!("segments_composite.frag");
+/// `glsl/fullscreen.vert`.
+pub const FULLSCREEN_VERT: &[u8] = spirv!("fullscreen.vert");

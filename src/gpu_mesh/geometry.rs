@@ -90,6 +90,20 @@ pub fn face_adjacency(mesh: &mesh::Mesh) -> Vec<i32> {
     adjacency
 }
 
+/// For each face, the index of the material range it is drawn in (at least one entry).
+pub fn face_materials(mesh: &mesh::Mesh) -> Vec<u32> {
+    let mut out = vec![0u32; mesh.triangle_count().max(1)];
+    let n = out.len();
+    for range in &mesh.ranges {
+        let first = (range.first / 3) as usize;
+        let last = ((range.first + range.count) / 3) as usize;
+        for m in &mut out[first.min(n)..last.min(n)] {
+            *m = range.material as u32;
+        }
+    }
+    out
+}
+
 /// [`face_adjacency`] by sorting all edges by their welded end points: O(n log n) whatever
 /// the valences.
 fn adjacency_by_sorting(faces: usize, corner: impl Fn(usize) -> usize) -> Vec<i32> {
@@ -134,6 +148,7 @@ fn check_buffer_limits(device: &Device, mesh: &mesh::Mesh) -> Result<()> {
         ("surface", vertices * SURFACE_STRIDE as u64),
         ("index", faces * 12),
         ("adjacency", faces * 12),
+        ("face materials", faces * 4),
     ] {
         if bytes > limit {
             return Err(Error::Invalid(format!(
@@ -167,6 +182,8 @@ pub struct GpuGeometry {
     /// For each face, the faces across its three edges (−1: none), for the report's line
     /// method.
     pub adjacency: Buffer,
+    /// Per face, its material (the index of its draw range): material boundaries.
+    pub face_materials: Buffer,
     /// Whether every edge has exactly two faces (no border, manifold): seen from outside,
     /// its back faces never show.
     pub closed: bool,
@@ -214,6 +231,12 @@ impl GpuGeometry {
             bytemuck::cast_slice(&adjacency_faces),
             vk::BufferUsageFlags::STORAGE_BUFFER,
         )?;
+        let face_materials = Buffer::with_data(
+            device,
+            "face materials",
+            bytemuck::cast_slice(&face_materials(mesh)),
+            vk::BufferUsageFlags::STORAGE_BUFFER,
+        )?;
         static NEXT_UID: AtomicU64 = AtomicU64::new(1);
         UPLOADS.fetch_add(1, Ordering::Relaxed);
         Ok(Arc::new(Self {
@@ -221,6 +244,7 @@ impl GpuGeometry {
             indices,
             surface,
             adjacency,
+            face_materials,
             closed,
             feature_size,
             uid: NEXT_UID.fetch_add(1, Ordering::Relaxed),

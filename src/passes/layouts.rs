@@ -26,7 +26,7 @@ pub struct Layouts {
     /// Set 1 of the model pass: the material's texture.
     pub material_set: DescriptorSetLayout,
     /// Set 1 of the line pipelines: vertices, surface, indices, segments, the indirect
-    /// draw, adjacency (storage buffers 0–5).
+    /// draw, adjacency, per-face offsets, per-face materials (storage buffers 0–7).
     pub line_set: DescriptorSetLayout,
 }
 
@@ -46,7 +46,7 @@ impl Layouts {
                 )],
         )?;
         let material_set = material_set_layout(device)?;
-        let bindings: Vec<_> = (0..7)
+        let bindings: Vec<_> = (0..8)
             .map(|b| {
                 vk::DescriptorSetLayoutBinding::default()
                     .binding(b)

@@ -39,7 +39,7 @@ pub fn mesh_set(
         1,
         &[vk::DescriptorPoolSize {
             ty: vk::DescriptorType::STORAGE_BUFFER,
-            descriptor_count: 7,
+            descriptor_count: 8,
         }],
     )?;
     let buffers = [
@@ -50,6 +50,7 @@ pub fn mesh_set(
         outputs[1],
         &mesh.adjacency,
         outputs[2],
+        &mesh.face_materials,
     ];
     let writes: Vec<(u32, Write<'_>)> = buffers
         .iter()

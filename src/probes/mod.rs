@@ -252,10 +252,7 @@ impl Prober {
         let one = vk::SampleCountFlags::TYPE_1;
         let first = self.pipeline(&PipelineDesc {
             depth: DepthState::LESS,
-            blend: BlendState {
-                alpha_blend: false,
-                color_writes: false,
-            },
+            blend: BlendState::NO_COLOR,
             ..self.desc("probe depth", one)?
         })?;
         let second = self.pipeline(&PipelineDesc {

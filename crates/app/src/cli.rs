@@ -214,11 +214,18 @@ pub struct RenderArgs {
     #[arg(default_value = mesh::DEFAULT_MODEL, num_args = 1.., value_name = "MODEL")]
     pub models: Vec<String>,
 
-    /// Output file: .png (RGBA), .jpg, or .gif (with --turntable, one animation); `-` writes
-    /// PNG to standard output. {name} is replaced by the model's file name without its
-    /// extension, {frame} by the turntable frame number (zero-padded).
+    /// Output file: .png (RGBA), .jpg, .gif (with --turntable, one animation) or .svg (the
+    /// visible lines as vector paths, no shading); `-` writes PNG to standard output.
+    /// {name} is replaced by the model's file name without its extension, {frame} by the
+    /// turntable frame number (zero-padded).
     #[arg(short, long, default_value = "toon.png", value_name = "FILE")]
     pub output: std::path::PathBuf,
+
+    /// Also write the visible lines as SVG: the outline's silhouette and every line type
+    /// the style draws, hidden parts removed, one group per type ({name} and {frame} as in
+    /// --output).
+    #[arg(long, value_name = "FILE.svg")]
+    pub svg: Option<std::path::PathBuf>,
 
     /// Image size in pixels.
     #[arg(long, default_value = "1280x720", value_name = "WxH", value_parser = parse::parse_size)]

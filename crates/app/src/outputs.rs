@@ -1,6 +1,6 @@
 //! Where `toonvk render` writes: the output name's `{name}` and `{frame}`, the format its
-//! extension names (PNG, JPEG, animated GIF; `-` is PNG on standard output), and every
-//! combination checked before any model is read.
+//! extension names (PNG, JPEG, animated GIF, SVG; `-` is PNG on standard output), the
+//! `--svg` file beside it, and every combination checked before any model is read.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -15,6 +15,8 @@ use crate::usage::usage;
 /// What `render` writes, decided from the options.
 pub struct OutputPlan {
     template: String,
+    /// `--svg`'s name template.
+    svg: Option<String>,
     /// The format of every file.
     pub format: ImageFormat,
     /// Frames per model (1 without --turntable).
@@ -56,9 +58,34 @@ pub fn plan(args: &RenderArgs) -> Result<OutputPlan> {
     if stdout && (several || frames > 1) {
         return usage("--output -: standard output takes one picture (one model, no --turntable)");
     }
-    if frames > 1 && format != ImageFormat::Gif && !template.contains("{frame}") {
+    if frames > 1
+        && !matches!(format, ImageFormat::Gif | ImageFormat::Svg)
+        && !template.contains("{frame}")
+    {
         return usage(format!(
             "--turntable {frames}: put {{frame}} in the output name (e.g. -o turn-{{frame}}.png), or write one animated .gif"
+        ));
+    }
+    if format == ImageFormat::Svg && args.reference.is_some() {
+        return usage("--reference compares pictures: write .png (and --svg FILE for the lines)");
+    }
+    if format == ImageFormat::Svg && args.svg.is_some() {
+        return usage("--svg: the output is already SVG (-o FILE.svg)");
+    }
+    let svg = args.svg.as_ref().map(|p| p.to_string_lossy().into_owned());
+    if let Some(t) = &svg {
+        if several && !t.contains("{name}") {
+            return usage(format!("--svg {t}: several models need {{name}} in the name"));
+        }
+        if frames > 1 && !t.contains("{frame}") {
+            return usage(format!(
+                "--svg {t}: --turntable {frames} needs {{frame}} in the name (one SVG per frame)"
+            ));
+        }
+    }
+    if frames > 1 && format == ImageFormat::Svg && !template.contains("{frame}") {
+        return usage(format!(
+            "--turntable {frames}: put {{frame}} in the output name (one SVG per frame)"
         ));
     }
     if args.transparent && format == ImageFormat::Jpeg {
@@ -74,12 +101,16 @@ pub fn plan(args: &RenderArgs) -> Result<OutputPlan> {
     }
     let plan = OutputPlan {
         template,
+        svg,
         format,
         frames,
     };
-    if !stdout {
-        for m in &args.models {
+    for m in &args.models {
+        if !stdout {
             check(&plan.path(&model_name(m), 0), IMAGE_EXTENSIONS)?;
+        }
+        if let Some(p) = plan.svg_path(&model_name(m), 0) {
+            check(&p, &["svg"])?;
         }
     }
     Ok(plan)
@@ -101,12 +132,29 @@ impl OutputPlan {
         )
     }
 
+    /// Whether each frame needs its lines captured for an SVG.
+    pub fn wants_svg(&self) -> bool {
+        self.format == ImageFormat::Svg || self.svg.is_some()
+    }
+
+    /// The `--svg` file for frame `frame` of the model named `name`, if asked for.
+    pub fn svg_path(&self, name: &str, frame: u32) -> Option<PathBuf> {
+        let width = (self.frames.max(2) - 1).to_string().len();
+        self.svg.as_ref().map(|t| {
+            PathBuf::from(
+                t.replace("{name}", name)
+                    .replace("{frame}", &format!("{frame:0width$}")),
+            )
+        })
+    }
+
     /// Writes one picture to `path` (PNG or JPEG), or to standard output.
     pub fn write(&self, path: &Path, image: &RgbaImage, quality: u8) -> Result<()> {
         let bytes = match self.format {
             ImageFormat::Jpeg => image.jpeg_bytes(quality)?,
             ImageFormat::Gif => toonvk::output::gif_bytes(std::slice::from_ref(image), 1)?,
             ImageFormat::Png => image.png_bytes()?,
+            ImageFormat::Svg => anyhow::bail!("an SVG is written from its line drawing"),
         };
         self.put(path, &bytes)
     }
@@ -134,6 +182,7 @@ mod tests {
         assert_eq!(model_name("/m/bunny.ply"), "bunny");
         let p = OutputPlan {
             template: "out/{name}-{frame}.png".into(),
+            svg: None,
             format: ImageFormat::Png,
             frames: 12,
         };

@@ -39,16 +39,27 @@ pub fn parse_samples(s: &str) -> Result<u32, String> {
     Ok(n)
 }
 
-/// `--lines`: `contours`, `suggestive` (comma-separated) or `none`.
+/// `--lines`: line types (`contours`, `suggestive`, `ridges`, …, comma-separated; `all`
+/// for every type) or `none`.
 pub fn check_lines(s: &str) -> Result<String, String> {
     for kind in s.split(',').map(str::trim) {
-        if !matches!(kind, "contours" | "suggestive" | "none") {
+        if !(matches!(kind, "none" | "all") || toonvk::style::LineKind::from_name(kind).is_some()) {
             return Err(format!(
-                "unknown line type '{kind}'; allowed: contours, suggestive, none"
+                "unknown line type '{kind}'; allowed: {}, all, none",
+                line_kind_names()
             ));
         }
     }
     Ok(s.to_owned())
+}
+
+/// The line types' names, comma-separated.
+pub fn line_kind_names() -> String {
+    toonvk::style::LineKind::ALL
+        .iter()
+        .map(|k| k.name())
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 /// A `--light` value, checked when the command line is read.

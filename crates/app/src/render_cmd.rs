@@ -42,6 +42,17 @@ pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> 
         let (w, h) = args.size;
         let samples = sample_count(&gpu.device, style.passes.msaa)?;
         let mut headless = Headless::with_samples(&gpu.device, w, h, samples)?;
+        // The SVG's hidden-line removal reads the depth buffer back, which needs one
+        // sample: a multisampled picture gets a second, single-sample frame for its lines.
+        let mut capture = match out.wants_svg() && samples != vk_core::vk::SampleCountFlags::TYPE_1 {
+            true => Some(Headless::with_samples(
+                &gpu.device,
+                w,
+                h,
+                vk_core::vk::SampleCountFlags::TYPE_1,
+            )?),
+            false => None,
+        };
         let mut next = Some(first);
         for source in &args.models {
             let mesh = match next.take() {
@@ -60,9 +71,32 @@ pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> 
                     camera,
                     style: &style,
                 };
-                let image = headless
-                    .render(&scene)
-                    .with_context(|| format!("rendering {source}"))?;
+                let mut image = None;
+                if out.wants_svg() {
+                    let target = capture.as_mut().unwrap_or(&mut headless);
+                    let (picture, frame) = target
+                        .render_capture(&scene)
+                        .with_context(|| format!("rendering {source}"))?;
+                    let title = format!("{} (toonvk, style {})", mesh.name, style.name);
+                    let svg = toonvk::svg::LineDrawing::build(&frame, &style, &title).to_svg();
+                    let path = match out.svg_path(&name, f) {
+                        Some(p) => p,
+                        None => out.path(&name, f),
+                    };
+                    out.put(&path, svg.as_bytes())?;
+                    if capture.is_none() {
+                        image = Some(picture);
+                    }
+                }
+                if out.format == ImageFormat::Svg {
+                    continue;
+                }
+                let image = match image {
+                    Some(i) => i,
+                    None => headless
+                        .render(&scene)
+                        .with_context(|| format!("rendering {source}"))?,
+                };
                 if out.format == ImageFormat::Gif {
                     frames.push(image);
                 } else {
@@ -83,7 +117,7 @@ pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> 
             if out.format == ImageFormat::Gif {
                 out.put(&path, &toonvk::output::gif_bytes(&frames, args.fps)?)?;
             }
-            let wrote = match (out.frames, out.format) {
+            let mut wrote = match (out.frames, out.format) {
                 _ if out.stdout() => "standard output".to_owned(),
                 (1, _) | (_, ImageFormat::Gif) => path.display().to_string(),
                 (n, _) => format!(
@@ -92,6 +126,9 @@ pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> 
                     out.path(&name, n - 1).display()
                 ),
             };
+            if let Some(svg) = out.svg_path(&name, 0) {
+                wrote += &format!(" and {}", svg.display());
+            }
             // The picture may be on standard output: the report goes to standard error then.
             let line = format!(
                 "wrote {wrote} ({w}x{h}, {} of {}, style {}, on {})",

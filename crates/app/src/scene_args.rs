@@ -43,14 +43,16 @@ pub struct SceneArgs {
     #[arg(long, value_name = "px|world", value_parser = ["px", "world"])]
     pub outline_width_mode: Option<String>,
 
-    /// View-dependent lines: `contours`, `suggestive`, both comma-separated, or `none`
-    /// [default: the style's; ink draws both].
-    #[arg(long, value_name = "contours,suggestive|none", value_parser = parse::check_lines)]
+    /// Line types, comma-separated: contours, suggestive, ridges, valleys, apparent-ridges,
+    /// principal-highlights, suggestive-highlights, creases, boundaries,
+    /// material-boundaries; `all`, or `none` [default: the style's; ink draws contours and
+    /// suggestive contours].
+    #[arg(long, value_name = "TYPE,...|all|none", value_parser = parse::check_lines)]
     pub lines: Option<String>,
 
-    /// How lines are drawn: `band` (fwidth band in the model pass), `segments` (compute-shader
-    /// extraction drawn as quads) or `report` (per-face n·v against the neighbours)
-    /// [default: the style's, band].
+    /// How contours and suggestive contours are drawn: `segments` (compute-shader extraction
+    /// drawn as quads, rtsc's lines), `band` (fwidth band in the model pass) or `report`
+    /// (per-face n·v against the neighbours) [default: the style's, segments].
     #[arg(long, value_name = "band|segments|report", value_parser = ["band", "segments", "report"])]
     pub line_method: Option<String>,
 
@@ -162,15 +164,21 @@ pub fn build_style(args: &SceneArgs) -> Result<Style> {
         style.lines.width = w;
     }
     if let Some(lines) = &args.lines {
-        style.lines.contours = false;
-        style.lines.suggestive = false;
-        for kind in lines.split(',').map(str::trim) {
-            match kind {
-                "contours" => style.lines.contours = true,
-                "suggestive" => style.lines.suggestive = true,
-                "none" => {}
-                other => bail!(
-                    "--lines: unknown line type '{other}'; allowed: contours, suggestive, none"
+        for kind in toonvk::style::LineKind::ALL {
+            style.lines.set(kind, false);
+        }
+        for name in lines.split(',').map(str::trim) {
+            match (name, toonvk::style::LineKind::from_name(name)) {
+                (_, Some(kind)) => style.lines.set(kind, true),
+                ("all", None) => {
+                    for kind in toonvk::style::LineKind::ALL {
+                        style.lines.set(kind, true);
+                    }
+                }
+                ("none", None) => {}
+                (other, None) => bail!(
+                    "--lines: unknown line type '{other}'; allowed: {}, all, none",
+                    parse::line_kind_names()
                 ),
             }
         }

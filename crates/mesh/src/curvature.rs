@@ -343,13 +343,21 @@ fn compute_unit(vertices: &[Vertex], indices: &[u32]) -> Curvature {
         }
     }
 
-    // rtsc's feature size: 0.01 over the 10th percentile of |k|, at most 5 % of the
-    // bounding sphere's radius.
-    let mut samples: Vec<f32> = Vec::new();
-    let stride = (n / 500).max(1);
-    for i in (0..n).step_by(stride) {
-        samples.push(k1[i].abs());
-        samples.push(k2[i].abs());
+    // rtsc's feature size: 0.01 over the 10th percentile of |k1| and |k2| at 500 vertices
+    // drawn at random (here from a fixed seed, so a model always gets the same value), at
+    // most 5 % of the bounding sphere's radius.
+    let mut samples: Vec<f32> = Vec::with_capacity(1000);
+    let mut state = 0x9e37_79b9_7f4a_7c15u64;
+    for _ in 0..if n > 0 { 500 } else { 0 } {
+        // SplitMix64: a well-spread index without a dependency.
+        state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^= z >> 31;
+        let i = ((z >> 11) as f64 / (1u64 << 53) as f64 * n as f64) as usize;
+        samples.push(k1[i.min(n - 1)].abs());
+        samples.push(k2[i.min(n - 1)].abs());
     }
     samples.sort_by(f32::total_cmp);
     let k10 = samples.get(samples.len() / 10).copied().unwrap_or(0.0);

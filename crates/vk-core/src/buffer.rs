@@ -117,6 +117,35 @@ impl Buffer {
         Ok(buffer)
     }
 
+    /// Copies `bytes` bytes from the start of this buffer (a `TRANSFER_SRC` buffer the GPU
+    /// has finished writing: the caller waited for the work that wrote it) to the host
+    /// (GL: `glGetBufferSubData`).
+    pub fn read_back(&self, bytes: u64) -> Result<Vec<u8>> {
+        let bytes = bytes.min(self.size);
+        if bytes == 0 {
+            return Ok(Vec::new());
+        }
+        let host = Self::new(
+            &self.device,
+            "read-back",
+            bytes,
+            vk::BufferUsageFlags::TRANSFER_DST,
+            MemoryLocation::GpuToCpu,
+        )?;
+        let once = OneShot::begin(&self.device)?;
+        let region = vk::BufferCopy::default().size(bytes);
+        // SAFETY: `once.cmd()` is recording and ours; both buffers are live, `self` has
+        // TRANSFER_SRC usage (the caller's side of the contract; validation names it if not)
+        // and both hold `bytes`; they outlive the submission waited for below.
+        unsafe {
+            self.device
+                .raw()
+                .cmd_copy_buffer(once.cmd(), self.buffer, host.raw(), &[region])
+        };
+        once.submit_and_wait()?;
+        Ok(host.mapped()?[..bytes as usize].to_vec())
+    }
+
     /// The raw handle.
     pub fn raw(&self) -> vk::Buffer {
         self.buffer

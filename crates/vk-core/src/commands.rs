@@ -223,6 +223,16 @@ pub struct ImageBarrier {
 }
 
 impl ImageBarrier {
+    /// A depth attachment rendered to becomes a copy source (its read-back).
+    pub const DEPTH_TO_TRANSFER_SRC: Self = Self {
+        old_layout: vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL,
+        new_layout: vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
+        src_stage: vk::PipelineStageFlags2::LATE_FRAGMENT_TESTS,
+        src_access: vk::AccessFlags2::DEPTH_STENCIL_ATTACHMENT_WRITE,
+        dst_stage: vk::PipelineStageFlags2::COPY,
+        dst_access: vk::AccessFlags2::TRANSFER_READ,
+    };
+
     /// A rendered colour image becomes a copy source (screenshots, read-back).
     pub const RENDERED_TO_TRANSFER_SRC: Self = Self {
         old_layout: vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
@@ -286,7 +296,7 @@ pub(crate) unsafe fn image_barrier(
     unsafe { device.raw().cmd_pipeline_barrier2(cmd, &dep) };
 }
 
-/// Records a copy of a colour image in `TRANSFER_SRC_OPTIMAL` into `buffer`, rows of
+/// Records a copy of one aspect (colour, or depth) of an image in `TRANSFER_SRC_OPTIMAL` into `buffer`, rows of
 /// `row_length` texels (GL: `glReadPixels` with `GL_PACK_ROW_LENGTH`).
 ///
 /// # Safety
@@ -299,6 +309,7 @@ pub(crate) unsafe fn copy_image_to_buffer(
     device: &Device,
     cmd: vk::CommandBuffer,
     image: vk::Image,
+    aspect: vk::ImageAspectFlags,
     buffer: vk::Buffer,
     extent: vk::Extent2D,
     row_length: u32,
@@ -307,7 +318,7 @@ pub(crate) unsafe fn copy_image_to_buffer(
         .buffer_row_length(row_length)
         .image_subresource(
             vk::ImageSubresourceLayers::default()
-                .aspect_mask(vk::ImageAspectFlags::COLOR)
+                .aspect_mask(aspect)
                 .layer_count(1),
         )
         .image_extent(vk::Extent3D {

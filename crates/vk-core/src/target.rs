@@ -40,7 +40,13 @@ fn depth_image(
         ImageDesc {
             extent,
             format,
-            usage: vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT,
+            // TRANSFER_SRC: single-sample depth can be read back (SVG hidden-line removal).
+            usage: vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT
+                | if samples == vk::SampleCountFlags::TYPE_1 {
+                    vk::ImageUsageFlags::TRANSFER_SRC
+                } else {
+                    vk::ImageUsageFlags::empty()
+                },
             samples,
             aspect: vk::ImageAspectFlags::DEPTH,
             mip_levels: 1,
@@ -161,6 +167,73 @@ impl OffscreenTarget {
     }
 }
 
+impl OffscreenTarget {
+    /// Copies the depth image (single-sample, in `DEPTH_ATTACHMENT_OPTIMAL` with its
+    /// contents stored by the frame that finished) to host memory as one depth value in
+    /// 0..1 per pixel, top row first (GL: `glReadPixels(GL_DEPTH_COMPONENT, GL_FLOAT)`).
+    pub fn read_back_depth(&self) -> Result<Vec<f32>> {
+        let desc = self.depth.desc();
+        if desc.samples != vk::SampleCountFlags::TYPE_1 {
+            return Err(crate::error::VkError::Unsupported(
+                "the depth of a multisampled target cannot be read back; render with 1 sample"
+                    .into(),
+            ));
+        }
+        let extent = desc.extent;
+        let texel: u64 = if desc.format == vk::Format::D16_UNORM { 2 } else { 4 };
+        let buffer = Buffer::new(
+            &self.device,
+            "depth read-back",
+            texel * extent.width as u64 * extent.height as u64,
+            vk::BufferUsageFlags::TRANSFER_DST,
+            MemoryLocation::GpuToCpu,
+        )?;
+        let once = OneShot::begin(&self.device)?;
+        let cmd = once.cmd();
+        // SAFETY: `cmd` is the one-shot buffer, recording and ours; the depth image is this
+        // target's, alive, left in DEPTH_ATTACHMENT_OPTIMAL by the frame it finished.
+        unsafe {
+            image_barrier(
+                &self.device,
+                cmd,
+                self.depth.raw(),
+                vk::ImageAspectFlags::DEPTH,
+                ImageBarrier::DEPTH_TO_TRANSFER_SRC,
+            )
+        };
+        // SAFETY: as above; the image is now in TRANSFER_SRC_OPTIMAL, the buffer holds one
+        // texel per pixel in tight rows, and both outlive `submit_and_wait` below.
+        unsafe {
+            crate::commands::copy_image_to_buffer(
+                &self.device,
+                cmd,
+                self.depth.raw(),
+                vk::ImageAspectFlags::DEPTH,
+                buffer.raw(),
+                extent,
+                extent.width,
+            )
+        };
+        once.submit_and_wait()?;
+        let bytes = buffer.mapped()?;
+        Ok(match desc.format {
+            vk::Format::D16_UNORM => bytes
+                .chunks_exact(2)
+                .map(|b| u16::from_le_bytes([b[0], b[1]]) as f32 / 65535.0)
+                .collect(),
+            // The depth aspect of D24_UNORM_S8_UINT copies as 24 bits in a 32-bit word.
+            vk::Format::D24_UNORM_S8_UINT | vk::Format::X8_D24_UNORM_PACK32 => bytes
+                .chunks_exact(4)
+                .map(|b| (u32::from_le_bytes([b[0], b[1], b[2], b[3]]) & 0xff_ffff) as f32 / 16_777_215.0)
+                .collect(),
+            _ => bytes
+                .chunks_exact(4)
+                .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+                .collect(),
+        })
+    }
+}
+
 /// Reads an RGBA8 image in `COLOR_ATTACHMENT_OPTIMAL` layout back to host memory.
 ///
 /// The copy uses the device's optimal row pitch (`optimalBufferCopyRowPitchAlignment`), and
@@ -201,6 +274,7 @@ pub fn read_back_image(
             device,
             cmd,
             image,
+            vk::ImageAspectFlags::COLOR,
             buffer.raw(),
             extent,
             (pitch / 4) as u32,

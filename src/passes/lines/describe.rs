@@ -33,8 +33,8 @@ pub fn describe_extraction(f: &Facts<'_>) -> Option<PassExplanation> {
         .collect();
     Some(PassExplanation {
         name: "extraction".into(),
-        title: "contour and suggestive-contour segments found on the GPU, one invocation per face".into(),
-        source: "src/passes/lines/mod.rs; glsl/segments.comp, report_lines.comp".into(),
+        title: "line segments (contours, suggestive contours and the other line types) found on the GPU, one invocation per face".into(),
+        source: "src/passes/lines/mod.rs; glsl/segments.comp, report_lines.comp, feature_lines.glsl".into(),
         pipelines,
         mappings: vec![
             m(
@@ -66,12 +66,26 @@ pub fn describe_extraction(f: &Facts<'_>) -> Option<PassExplanation> {
 pub fn describe_draw(f: &Facts<'_>) -> Option<PassExplanation> {
     let s = "lines";
     let descs = f.bound(s);
-    let d = *descs.first()?;
+    let d = *descs.iter().find(|d| d.depth.test).or(descs.first())?;
+    let blend = |d: &vk_core::pipeline::PipelineDesc| match d.blend.equation {
+        Some(e) => format!(
+            "'{}': color {:?}·src {:?} {:?}·dst, alpha {:?}·src {:?} {:?}·dst, writeMask {:?}",
+            d.name,
+            e.color.src,
+            e.color.op,
+            e.color.dst,
+            e.alpha.src,
+            e.alpha.op,
+            e.alpha.dst,
+            d.blend.write_mask
+        ),
+        None => format!("'{}': blend off", d.name),
+    };
     let mut mappings = vec![
         m(
             "glLineWidth(2.5); glEnable(GL_LINE_SMOOTH) (rtsc)",
-            "segments.vert expands each segment into a screen-aligned quad of any width (no wideLines needed)",
-            format!("width {} px (style lines.width, in the uniform block)", f.style.lines.width),
+            "segments.vert expands each segment into a screen-aligned quad of any width (no wideLines needed); the fragment shader cuts a round-capped capsule with an antialiased edge",
+            format!("width {} px (style lines.width, per line type in the uniform block)", f.style.lines.width),
         ),
         m(
             "glDepthFunc(GL_LEQUAL); glDepthMask(GL_FALSE)",
@@ -79,9 +93,9 @@ pub fn describe_draw(f: &Facts<'_>) -> Option<PassExplanation> {
             depth_test(d),
         ),
         m(
-            "glEnable(GL_BLEND); glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)",
-            "colorBlend: blendEnable, SRC_ALPHA / ONE_MINUS_SRC_ALPHA (rtsc's fade in the alpha)",
-            format!("blend {}", d.blend.alpha_blend),
+            "glEnable(GL_BLEND); glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) (rtsc's faded, smoothed lines)",
+            "ink: alphaBlendOp = MIN into alpha only (overlapping segments do not darken twice), then a full-screen composite ONE_MINUS_DST_ALPHA / DST_ALPHA; \"over\" for transparent pictures and hidden lines",
+            descs.iter().map(|d| blend(d)).collect::<Vec<_>>().join("; "),
         ),
         m(
             "glDrawArrays(GL_LINES, 0, n) with n counted on the CPU",
@@ -89,7 +103,7 @@ pub fn describe_draw(f: &Facts<'_>) -> Option<PassExplanation> {
             f.recorded(s, "vkCmdDrawIndirect").join("; "),
         ),
     ];
-    if let Some(h) = descs.iter().find(|d| !d.depth.test) {
+    if let Some(h) = descs.iter().find(|d| d.name.contains("hidden")) {
         mappings.push(m(
             "glDisable(GL_DEPTH_TEST) (the hidden lines, drawn first in grey)",
             "a second pipeline with depthTestEnable = false",
@@ -99,7 +113,7 @@ pub fn describe_draw(f: &Facts<'_>) -> Option<PassExplanation> {
     Some(PassExplanation {
         name: s.into(),
         title: "the extracted segments drawn as quads over the model".into(),
-        source: "src/passes/lines/mod.rs; glsl/segments.vert, segments.frag, segments_hidden.frag"
+        source: "src/passes/lines/draw.rs; glsl/segments.vert, segments_body.glsl, segments_ink.frag, segments_composite.frag, segments.frag, segments_hidden.frag"
             .into(),
         pipelines: descs.iter().map(|d| d.to_string()).collect(),
         mappings,

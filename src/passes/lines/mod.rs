@@ -11,22 +11,20 @@
 //!
 //! | GL (rtsc, the report)                               | Vulkan (this file)                              |
 //! |-----------------------------------------------------|-------------------------------------------------|
-//! | CPU loop over faces, `glBegin(GL_LINES)`            | `segments.comp`: one invocation per face, `atomicAdd` into a segment buffer |
-//! | `glLineWidth(2.5)` + `GL_LINE_SMOOTH`               | `segments.vert`: a quad per segment, any width, square caps; MSAA |
-//! | `glDepthFunc(GL_LEQUAL); glDepthMask(GL_FALSE)`     | `depthCompareOp = LESS_OR_EQUAL`, `depthWriteEnable = false` |
-//! | `glEnable(GL_BLEND)` (faded lines)                  | alpha blending, rtsc's fade in the vertex alpha |
-//! | `glDisable(GL_DEPTH_TEST)` (hidden lines pass)      | a second pipeline with the depth test off       |
-//! | `glDrawArrays(GL_LINES, 0, n)` with n from the CPU  | `vkCmdDrawIndirect`: the GPU wrote the count    |
+//! | CPU loop over faces, `glBegin(GL_LINES)`            | `segments.comp`: one invocation per face, writing into a segment buffer |
+//! | `glDrawArrays(GL_LINES, 0, n)` with n from the CPU  | `vkCmdDrawIndirect`: the GPU wrote the count (`draw.rs`) |
 
 mod describe;
+mod draw;
 mod extract;
 mod sizes;
 mod variant;
 
-pub use variant::{ExtractVariant, Phase};
+pub use draw::{pipeline_desc, segment_kinds, uses_segments, InkGroups, SegmentPaint};
+pub use variant::{ExtractVariant, KindSet, Phase};
 
 use sizes::max_segments;
-pub use sizes::{initial_capacity, LineHeader, SEGMENT_BYTES};
+pub use sizes::{initial_capacity, LineHeader, SegmentData, SEGMENT_BYTES};
 
 pub use describe::{describe_draw, describe_extraction};
 
@@ -36,18 +34,16 @@ use std::sync::Arc;
 use vk_core::compute::ComputePipeline;
 use vk_core::descriptors::DescriptorPool;
 use vk_core::device::Device;
-use vk_core::pipeline::{
-    BlendState, DepthBias, DepthState, Pipeline, PipelineDesc, RasterState, VertexInput,
-};
-use vk_core::record::Recorder;
+use vk_core::pipeline::{DepthBias, Pipeline};
 use vk_core::shader::ShaderModule;
 use vk_core::vk;
 
 use super::append::{grown, AppendBuffer, AppendDesc};
-use super::{PassContext, TargetFormat};
+use super::PassContext;
 use crate::gpu_mesh::GpuMesh;
 use crate::shaders;
 use crate::style::{LineMethod, Style};
+use draw::SegmentPipelines;
 
 /// The model pass's depth bias while extracted lines are drawn (rtsc: glPolygonOffset(5, 30)).
 pub const SURFACE_BIAS: DepthBias = DepthBias {
@@ -56,50 +52,13 @@ pub const SURFACE_BIAS: DepthBias = DepthBias {
     clamp: 0.0,
 };
 
-/// Whether `style` draws extracted segments (not the fragment band).
-pub fn uses_segments(style: &Style) -> bool {
-    (style.lines.contours || style.lines.suggestive) && style.lines.method != LineMethod::Band
-}
-
-/// The segment pipeline's state; `hidden` draws through the surface.
-pub fn pipeline_desc(target: TargetFormat, hidden: bool) -> PipelineDesc {
-    PipelineDesc {
-        name: if hidden {
-            "lines (hidden)"
-        } else {
-            "lines (segments)"
-        }
-        .into(),
-        topology: vk::PrimitiveTopology::TRIANGLE_LIST,
-        vertex_input: VertexInput {
-            strides: vec![],
-            attributes: vec![],
-        },
-        raster: RasterState::FILL,
-        depth: DepthState {
-            test: !hidden,
-            write: false,
-            compare: vk::CompareOp::LESS_OR_EQUAL,
-        },
-        blend: BlendState {
-            alpha_blend: true,
-            color_writes: true,
-        },
-        dynamic: vec![],
-        samples: target.samples,
-        color_format: target.color,
-        depth_format: target.depth,
-        specialization: vec![],
-    }
-}
-
 /// What extraction depends on: when it is unchanged, the segments already in the buffer
 /// are right for this frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct ExtractKey {
     variant: ExtractVariant,
     eye: [f32; 3],
-    tests: [f32; 3],
+    tests: [f32; 8],
 }
 
 /// The line pass's plan for one frame.
@@ -111,6 +70,11 @@ pub struct LinePlan {
     pub extract: bool,
     /// Whether hidden lines are drawn too.
     pub hidden: bool,
+    /// Whether the visible lines are drawn as ink (else blended "over": transparent
+    /// pictures).
+    pub ink: bool,
+    /// The ink steps: the line types of each colour.
+    pub groups: InkGroups,
 }
 
 /// The buffers of GPU line extraction for one mesh.
@@ -142,7 +106,8 @@ impl LineBuffers {
                 name: "segments",
                 capacity,
                 item_bytes: SEGMENT_BYTES,
-                usage: vk::BufferUsageFlags::empty(),
+                // TRANSFER_SRC: read back for the SVG output.
+                usage: vk::BufferUsageFlags::TRANSFER_SRC,
                 header_bytes: std::mem::size_of::<LineHeader>() as u64,
                 count_offset: std::mem::offset_of!(LineHeader, instance_count) as u64,
             },
@@ -156,6 +121,11 @@ impl LineBuffers {
             vk_core::MemoryLocation::GpuOnly,
         )?;
         let (pool, set) = super::mesh_set(cx, mesh, [&list.items, &list.header, &offsets])?;
+        log::info!(
+            "feature size of '{}': {:.6} (thresholds are divided by it, as rtsc's)",
+            mesh.name,
+            mesh.feature_size
+        );
         log::info!(
             "line buffers for '{}': {capacity} segments ({:.1} KiB)",
             mesh.name,
@@ -178,8 +148,7 @@ pub struct LinePass {
     /// Overrides [`initial_capacity`] (tests of the growth path).
     pub first_capacity: Option<u32>,
     compute: HashMap<ExtractVariant, ComputePipeline>,
-    visible: Option<Pipeline>,
-    hidden: Option<Pipeline>,
+    pipelines: SegmentPipelines,
     buffers: Option<LineBuffers>,
     frames: usize,
     segments_shader: ShaderModule,
@@ -188,9 +157,6 @@ pub struct LinePass {
     /// Extract in face order (count, scan, write) rather than with one atomic append.
     ordered: bool,
     scan: Option<ComputePipeline>,
-    vertex: ShaderModule,
-    fragment: ShaderModule,
-    hidden_fragment: ShaderModule,
     device: Arc<Device>,
 }
 
@@ -200,8 +166,7 @@ impl LinePass {
         Ok(Self {
             first_capacity: None,
             compute: HashMap::new(),
-            visible: None,
-            hidden: None,
+            pipelines: SegmentPipelines::new(device)?,
             buffers: None,
             frames,
             segments_shader: ShaderModule::new(device, shaders::SEGMENTS_COMP)?,
@@ -209,9 +174,6 @@ impl LinePass {
             scan_shader: ShaderModule::new(device, shaders::LINE_SCAN_COMP)?,
             ordered: true,
             scan: None,
-            vertex: ShaderModule::new(device, shaders::SEGMENTS_VERT)?,
-            fragment: ShaderModule::new(device, shaders::SEGMENTS_FRAG)?,
-            hidden_fragment: ShaderModule::new(device, shaders::SEGMENTS_HIDDEN_FRAG)?,
             device: device.clone(),
         })
     }
@@ -219,7 +181,7 @@ impl LinePass {
     /// Plans frame `slot`: builds the pipelines and buffers the style needs, grows the
     /// segment buffer if the slot's last extraction ran out of room, and decides whether to
     /// extract. The caller has waited for the slot's previous frame. `eye` is the camera in
-    /// object space, `tests` the threshold uniforms (`frame.line_tests`).
+    /// object space, `tests` the threshold uniforms (`frame.line_tests`, `frame.feature_tests`).
     pub fn prepare(
         &mut self,
         cx: &PassContext<'_>,
@@ -227,15 +189,14 @@ impl LinePass {
         mesh: &GpuMesh,
         style: &Style,
         eye: [f32; 3],
-        tests: [f32; 3],
+        tests: [f32; 8],
     ) -> crate::Result<Option<LinePlan>> {
         if !uses_segments(style) {
             return Ok(None);
         }
         let variant = ExtractVariant {
             report: style.lines.method == LineMethod::Report,
-            contours: style.lines.contours,
-            suggestive: style.lines.suggestive,
+            kinds: segment_kinds(style),
             phase: if self.ordered {
                 Phase::Write
             } else {
@@ -278,20 +239,16 @@ impl LinePass {
             )?);
         }
         let hidden = style.lines.hidden;
-        for (built, is_hidden, fragment) in [
-            (&mut self.visible, false, &self.fragment),
-            (&mut self.hidden, true, &self.hidden_fragment),
-        ] {
-            if built.is_none() && (!is_hidden || hidden) {
-                *built = Some(Pipeline::new(
-                    cx.device,
-                    &cx.layouts.lines,
-                    &pipeline_desc(cx.target, is_hidden),
-                    &self.vertex,
-                    Some(fragment),
-                )?);
-            }
-        }
+        let ink = !style.transparent;
+        let groups = InkGroups::of(style, variant.kinds);
+        let plan_shape = LinePlan {
+            variant,
+            extract: false,
+            hidden,
+            ink,
+            groups,
+        };
+        self.pipelines.prepare(cx, &plan_shape)?;
         let wanted = self.buffers.as_mut().and_then(|b| b.list.take_count(slot));
         let stale_mesh = self.buffers.as_ref().map(|b| b.mesh) != Some(mesh.uid);
         let capacity = self.capacity();
@@ -323,9 +280,8 @@ impl LinePass {
             buffers.list.will_count(slot);
         }
         Ok(Some(LinePlan {
-            variant,
             extract,
-            hidden,
+            ..plan_shape
         }))
     }
 
@@ -353,7 +309,7 @@ impl LinePass {
 
     /// The drawing pipelines built so far.
     pub fn pipelines(&self) -> impl Iterator<Item = &Pipeline> {
-        self.hidden.iter().chain(self.visible.iter())
+        self.pipelines.iter()
     }
 
     /// Whether extraction keeps the segments in face order (count, scan, write: the same
@@ -373,27 +329,16 @@ impl LinePass {
         self.compute.values()
     }
 
-    /// Draws the extracted segments (inside rendering, after the model pass): hidden ones
-    /// first if asked for, then the visible ones.
-    pub fn draw(
-        &self,
-        rec: &Recorder<'_>,
-        plan: &LinePlan,
-        frame_set: vk_core::descriptors::DescriptorSet,
-        layouts: &super::Layouts,
-    ) {
-        let b = self.buffers.as_ref().expect("prepared");
-        let hidden = if plan.hidden {
-            self.hidden.as_ref()
-        } else {
-            None
+    /// The segments of the last extraction, read back (the frame that extracted them has
+    /// completed).
+    pub fn read_segments(&self) -> crate::Result<Vec<SegmentData>> {
+        let Some(b) = self.buffers.as_ref() else {
+            return Ok(Vec::new());
         };
-        let visible = self.visible.as_ref().expect("prepared");
-        for pipeline in hidden.into_iter().chain(std::iter::once(visible)) {
-            rec.bind_pipeline(pipeline);
-            rec.bind_descriptor_set(&layouts.lines, 0, frame_set);
-            rec.bind_descriptor_set(&layouts.lines, 1, b.set);
-            rec.draw_indirect(&b.list.header);
-        }
+        let bytes = b.list.header.read_back(std::mem::size_of::<LineHeader>() as u64)?;
+        let header: LineHeader = bytemuck::pod_read_unaligned(&bytes);
+        let n = header.instance_count.min(b.list.capacity) as u64;
+        let bytes = b.list.items.read_back(n * SEGMENT_BYTES)?;
+        Ok(bytemuck::pod_collect_to_vec(&bytes))
     }
 }

@@ -21,8 +21,37 @@ pub struct LineHeader {
     pub max_segments: u32,
 }
 
-/// Bytes per extracted segment: two vec4 (object-space end points with rtsc's fade).
-pub const SEGMENT_BYTES: u64 = 32;
+/// One extracted segment as `glsl/line_buffers.glsl`'s `Segment` stores it.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct SegmentData {
+    /// One end, object space.
+    pub a: [f32; 3],
+    /// The line type ([`crate::style::LineKind`] order).
+    pub kind: u32,
+    /// The other end.
+    pub b: [f32; 3],
+    /// rtsc's fade at a and b, `packUnorm2x16`.
+    pub alpha: u32,
+}
+
+impl SegmentData {
+    /// The fade at each end, 0..1.
+    pub fn alphas(&self) -> [f32; 2] {
+        [
+            (self.alpha & 0xffff) as f32 / 65535.0,
+            (self.alpha >> 16) as f32 / 65535.0,
+        ]
+    }
+
+    /// The line type, if the number is one.
+    pub fn line_kind(&self) -> Option<crate::style::LineKind> {
+        crate::style::LineKind::ALL.get(self.kind as usize).copied()
+    }
+}
+
+/// Bytes per extracted segment (end points, type and fade: [`SegmentData`]).
+pub const SEGMENT_BYTES: u64 = std::mem::size_of::<SegmentData>() as u64;
 
 /// The most segments the list may hold: 4 per face, and no more than one storage-buffer
 /// descriptor can cover on `device` (`maxStorageBufferRange`).

@@ -1,8 +1,10 @@
 //! Which extraction pipeline a frame runs: the shader (rtsc's zero crossings or the
-//! report's per-face test), the lines it looks for and the phase (count or write), as
+//! report's per-face test), the line types it looks for and the phase (count or write), as
 //! specialization constants (`glsl/line_variant.glsl`).
 
 use vk_core::pipeline::SpecConstant;
+
+use crate::style::LineKind;
 
 /// The extraction's phases (`PHASE` in `glsl/line_variant.glsl`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -16,15 +18,54 @@ pub enum Phase {
     Append = 2,
 }
 
+/// A set of line types (one bit per [`LineKind`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct KindSet(pub u16);
+
+impl KindSet {
+    /// The set of `kinds`.
+    pub fn of(kinds: impl IntoIterator<Item = LineKind>) -> Self {
+        Self(kinds.into_iter().fold(0, |m, k| m | 1 << k.index()))
+    }
+
+    /// Whether `kind` is in the set.
+    pub fn contains(self, kind: LineKind) -> bool {
+        self.0 & (1 << kind.index()) != 0
+    }
+
+    /// Whether the set is empty.
+    pub fn is_empty(self) -> bool {
+        self.0 == 0
+    }
+
+    /// The types in the set.
+    pub fn iter(self) -> impl Iterator<Item = LineKind> {
+        LineKind::ALL.into_iter().filter(move |&k| self.contains(k))
+    }
+}
+
+/// The specialization constant of each line type in `glsl/line_variant.glsl`.
+const KIND_CONSTANTS: [(LineKind, u32, &str); 10] = [
+    (LineKind::Contour, 0, "CONTOURS"),
+    (LineKind::Suggestive, 1, "SUGGESTIVE"),
+    (LineKind::Ridge, 3, "RIDGES"),
+    (LineKind::Valley, 4, "VALLEYS"),
+    (LineKind::ApparentRidge, 5, "APPARENT_RIDGES"),
+    (LineKind::PrincipalHighlight, 6, "PRINCIPAL_HIGHLIGHTS"),
+    (LineKind::SuggestiveHighlight, 7, "SUGGESTIVE_HIGHLIGHTS"),
+    (LineKind::Crease, 8, "CREASES"),
+    (LineKind::Boundary, 9, "BOUNDARIES"),
+    (LineKind::MaterialBoundary, 10, "MATERIAL_BOUNDARIES"),
+];
+
 /// Which extraction shader, and which lines it looks for (its specialization constants).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct ExtractVariant {
-    /// `report` (per-face n·v against the neighbours) or `segments` (exact zero crossings).
+    /// `report` (per-face n·v against the neighbours) or `segments` (exact zero crossings)
+    /// for contours and suggestive contours.
     pub report: bool,
-    /// `CONTOURS`.
-    pub contours: bool,
-    /// `SUGGESTIVE`.
-    pub suggestive: bool,
+    /// The line types extracted.
+    pub kinds: KindSet,
     /// `PHASE`: what the pipeline does with the segments it finds.
     pub phase: Phase,
 }
@@ -32,22 +73,22 @@ pub struct ExtractVariant {
 impl ExtractVariant {
     /// The constants of `line_variant.glsl`.
     pub fn constants(&self) -> Vec<SpecConstant> {
-        vec![
-            SpecConstant {
-                id: 0,
-                name: "CONTOURS",
-                value: self.contours as u32,
-            },
-            SpecConstant {
-                id: 1,
-                name: "SUGGESTIVE",
-                value: self.suggestive as u32,
-            },
+        let mut c: Vec<SpecConstant> = KIND_CONSTANTS
+            .iter()
+            .map(|&(kind, id, name)| SpecConstant {
+                id,
+                name,
+                value: self.kinds.contains(kind) as u32,
+            })
+            .collect();
+        c.insert(
+            2,
             SpecConstant {
                 id: 2,
                 name: "PHASE",
                 value: self.phase as u32,
             },
-        ]
+        );
+        c
     }
 }

@@ -2,7 +2,7 @@
 
 use glam::Vec3;
 use toonvk::light::{Light, LightKind};
-use toonvk::style::{Interpolation, Style};
+use toonvk::style::{Interpolation, LineKind, Style, LINE_KINDS};
 use toonvk::Camera;
 use winit::event::MouseButton;
 use winit::keyboard::{Key, NamedKey};
@@ -25,6 +25,14 @@ pub const KEYMAP: &[(&str, &str)] = &[
     ("M", "flat / smooth interpolation"),
     ("C", "contours on/off"),
     ("G", "suggestive contours on/off"),
+    ("1", "ridges on/off"),
+    ("2", "valleys on/off"),
+    ("3", "apparent ridges on/off"),
+    ("4", "principal highlights on/off"),
+    ("5", "suggestive highlights on/off"),
+    ("6", "creases on/off"),
+    ("7", "boundaries on/off"),
+    ("8", "material boundaries on/off"),
     ("arrow keys", "move the light"),
     ("L", "directional / point light"),
     ("Tab", "next built-in style"),
@@ -182,10 +190,8 @@ pub enum Action {
     Texture,
     /// Flat / smooth.
     Flat,
-    /// Toggle contours.
-    Contours,
-    /// Toggle suggestive contours.
-    Suggestive,
+    /// Toggle one line type.
+    Lines(LineKind),
     /// Move the light.
     Light(f32, f32),
     /// Directional / point.
@@ -236,8 +242,16 @@ pub fn action(key: &Key) -> Option<Action> {
             "a" => Action::BandAa,
             "x" => Action::Texture,
             "m" => Action::Flat,
-            "c" => Action::Contours,
-            "g" => Action::Suggestive,
+            "c" => Action::Lines(LineKind::Contour),
+            "g" => Action::Lines(LineKind::Suggestive),
+            "1" => Action::Lines(LineKind::Ridge),
+            "2" => Action::Lines(LineKind::Valley),
+            "3" => Action::Lines(LineKind::ApparentRidge),
+            "4" => Action::Lines(LineKind::PrincipalHighlight),
+            "5" => Action::Lines(LineKind::SuggestiveHighlight),
+            "6" => Action::Lines(LineKind::Crease),
+            "7" => Action::Lines(LineKind::Boundary),
+            "8" => Action::Lines(LineKind::MaterialBoundary),
             "l" => Action::LightKind,
             "s" => Action::Screenshot,
             "k" => Action::SaveCamera,
@@ -269,10 +283,8 @@ pub struct Toggles {
     pub texture: bool,
     /// Flat interpolation.
     pub flat: bool,
-    /// Contours.
-    pub contours: bool,
-    /// Suggestive contours.
-    pub suggestive: bool,
+    /// Each line type on or off ([`LineKind`] order).
+    pub lines: [bool; LINE_KINDS],
 }
 
 impl Toggles {
@@ -288,8 +300,7 @@ impl Toggles {
             band_aa: s.bands.antialias,
             texture: s.texture.enabled,
             flat: s.shading.interpolation == Interpolation::Flat,
-            contours: s.lines.contours,
-            suggestive: s.lines.suggestive,
+            lines: LineKind::ALL.map(|k| s.lines.enabled(k)),
         }
     }
 
@@ -305,8 +316,9 @@ impl Toggles {
         s.bands.count = if self.bands { self.band_count } else { 0 };
         s.bands.antialias = self.band_aa;
         s.texture.enabled = self.texture;
-        s.lines.contours = self.contours;
-        s.lines.suggestive = self.suggestive;
+        for kind in LineKind::ALL {
+            s.lines.set(kind, self.lines[kind.index()]);
+        }
         s.shading.interpolation = if self.flat {
             Interpolation::Flat
         } else {
@@ -330,12 +342,11 @@ impl Toggles {
             (self.bands, bands.as_str()),
             (self.texture, "texture"),
             (self.flat, "flat"),
-            (self.contours, "contours"),
-            (self.suggestive, "suggestive"),
         ]
-        .iter()
+        .into_iter()
+        .chain(LineKind::ALL.map(|k| (self.lines[k.index()], k.name())))
         .filter(|(on, _)| *on)
-        .map(|(_, name)| *name)
+        .map(|(_, name)| name)
         .collect::<Vec<_>>()
         .join(" ")
     }

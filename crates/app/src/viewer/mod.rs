@@ -330,8 +330,7 @@ impl App {
             Action::BandAa => t.band_aa = !t.band_aa,
             Action::Texture => t.texture = !t.texture,
             Action::Flat => t.flat = !t.flat,
-            Action::Contours => t.contours = !t.contours,
-            Action::Suggestive => t.suggestive = !t.suggestive,
+            Action::Lines(kind) => t.lines[kind.index()] = !t.lines[kind.index()],
             Action::Light(da, de) => {
                 self.light.azimuth += da;
                 self.light.elevation = (self.light.elevation + de).clamp(-89.0, 89.0);

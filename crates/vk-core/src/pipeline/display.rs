@@ -60,19 +60,25 @@ impl fmt::Display for PipelineDesc {
             "  depthStencil               = test {} write {} compare {:?}",
             self.depth.test, self.depth.write, self.depth.compare
         )?;
-        writeln!(
-            f,
-            "  colorBlend.alphaBlend      = {}",
-            self.blend.alpha_blend
-        )?;
+        match self.blend.equation {
+            Some(e) => {
+                writeln!(
+                    f,
+                    "  colorBlend.color            = {:?} * src {:?} {:?} * dst",
+                    e.color.src, e.color.op, e.color.dst
+                )?;
+                writeln!(
+                    f,
+                    "  colorBlend.alpha            = {:?} * src {:?} {:?} * dst",
+                    e.alpha.src, e.alpha.op, e.alpha.dst
+                )?;
+            }
+            None => writeln!(f, "  colorBlend                 = off")?,
+        }
         writeln!(
             f,
             "  colorBlend.writeMask       = {}",
-            if self.blend.color_writes {
-                "RGBA"
-            } else {
-                "none"
-            }
+            write_mask(self.blend.write_mask)
         )?;
         writeln!(f, "  multisample.samples        = {:?}", self.samples)?;
         writeln!(f, "  dynamic                    = {:?}", self.dynamic)?;
@@ -88,5 +94,25 @@ impl fmt::Display for PipelineDesc {
             "  rendering                  = colour {:?}, depth {:?}",
             self.color_format, self.depth_format
         )
+    }
+}
+
+/// `RGBA`, `A`, `none`: the channels a write mask lets through.
+fn write_mask(mask: vk::ColorComponentFlags) -> String {
+    let names = [
+        (vk::ColorComponentFlags::R, 'R'),
+        (vk::ColorComponentFlags::G, 'G'),
+        (vk::ColorComponentFlags::B, 'B'),
+        (vk::ColorComponentFlags::A, 'A'),
+    ];
+    let s: String = names
+        .iter()
+        .filter(|(f, _)| mask.contains(*f))
+        .map(|(_, c)| *c)
+        .collect();
+    if s.is_empty() {
+        "none".into()
+    } else {
+        s
     }
 }

@@ -77,20 +77,69 @@ impl RasterState {
     };
 }
 
-/// Colour blending (GL: `glEnable(GL_BLEND)` + `glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)`).
+/// One half of a blend equation: `result = src · srcFactor (op) dst · dstFactor`
+/// (GL: one pair of `glBlendFuncSeparate` and one of `glBlendEquationSeparate`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct BlendFactors {
+    /// The factor of the fragment's value.
+    pub src: vk::BlendFactor,
+    /// The factor of the value already in the attachment.
+    pub dst: vk::BlendFactor,
+    /// How the two are combined (`MIN` and `MAX` ignore the factors).
+    pub op: vk::BlendOp,
+}
+
+/// A blend equation for the colour channels and one for alpha.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct BlendEquation {
+    /// RGB.
+    pub color: BlendFactors,
+    /// A.
+    pub alpha: BlendFactors,
+}
+
+impl BlendEquation {
+    /// Straight-alpha "over" (GL: `glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)`, with
+    /// the destination's alpha kept as coverage: `ONE, ONE_MINUS_SRC_ALPHA`).
+    pub const OVER: Self = Self {
+        color: BlendFactors {
+            src: vk::BlendFactor::SRC_ALPHA,
+            dst: vk::BlendFactor::ONE_MINUS_SRC_ALPHA,
+            op: vk::BlendOp::ADD,
+        },
+        alpha: BlendFactors {
+            src: vk::BlendFactor::ONE,
+            dst: vk::BlendFactor::ONE_MINUS_SRC_ALPHA,
+            op: vk::BlendOp::ADD,
+        },
+    };
+}
+
+/// Colour blending of the one colour attachment (GL: `glEnable(GL_BLEND)`, `glBlendFunc*`,
+/// `glBlendEquation*`, `glColorMask`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct BlendState {
-    /// Straight-alpha "over" blending on.
-    pub alpha_blend: bool,
-    /// Colour writes on (GL: `glColorMask(GL_TRUE, ...)`); off for depth-only passes.
-    pub color_writes: bool,
+    /// The blend equation, or `None` to write the fragment as it is (GL: `glDisable(GL_BLEND)`).
+    pub equation: Option<BlendEquation>,
+    /// The channels written (GL: `glColorMask`); empty for depth-only passes.
+    pub write_mask: vk::ColorComponentFlags,
 }
 
 impl BlendState {
     /// Colour written as it is (GL: `glDisable(GL_BLEND)`).
     pub const OPAQUE: Self = Self {
-        alpha_blend: false,
-        color_writes: true,
+        equation: None,
+        write_mask: vk::ColorComponentFlags::RGBA,
+    };
+    /// No colour written (GL: `glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE)`).
+    pub const NO_COLOR: Self = Self {
+        equation: None,
+        write_mask: vk::ColorComponentFlags::empty(),
+    };
+    /// Straight-alpha "over" blending of all four channels.
+    pub const OVER: Self = Self {
+        equation: Some(BlendEquation::OVER),
+        write_mask: vk::ColorComponentFlags::RGBA,
     };
 }
 
@@ -308,19 +357,16 @@ impl Pipeline {
             .depth_test_enable(desc.depth.test)
             .depth_write_enable(desc.depth.write)
             .depth_compare_op(desc.depth.compare);
+        let eq = desc.blend.equation.unwrap_or(BlendEquation::OVER);
         let blend_attachment = [vk::PipelineColorBlendAttachmentState::default()
-            .blend_enable(desc.blend.alpha_blend)
-            .src_color_blend_factor(vk::BlendFactor::SRC_ALPHA)
-            .dst_color_blend_factor(vk::BlendFactor::ONE_MINUS_SRC_ALPHA)
-            .color_blend_op(vk::BlendOp::ADD)
-            .src_alpha_blend_factor(vk::BlendFactor::ONE)
-            .dst_alpha_blend_factor(vk::BlendFactor::ONE_MINUS_SRC_ALPHA)
-            .alpha_blend_op(vk::BlendOp::ADD)
-            .color_write_mask(if desc.blend.color_writes {
-                vk::ColorComponentFlags::RGBA
-            } else {
-                vk::ColorComponentFlags::empty()
-            })];
+            .blend_enable(desc.blend.equation.is_some())
+            .src_color_blend_factor(eq.color.src)
+            .dst_color_blend_factor(eq.color.dst)
+            .color_blend_op(eq.color.op)
+            .src_alpha_blend_factor(eq.alpha.src)
+            .dst_alpha_blend_factor(eq.alpha.dst)
+            .alpha_blend_op(eq.alpha.op)
+            .color_write_mask(desc.blend.write_mask)];
         let blend = vk::PipelineColorBlendStateCreateInfo::default().attachments(&blend_attachment);
         let mut dynamic_states = vec![vk::DynamicState::VIEWPORT, vk::DynamicState::SCISSOR];
         dynamic_states.extend(desc.dynamic.iter().copied());

@@ -151,6 +151,7 @@ impl Recorder<'_> {
                 self.device,
                 self.cmd,
                 image,
+                vk::ImageAspectFlags::COLOR,
                 buffer.raw(),
                 extent,
                 row_length,
