@@ -8,7 +8,9 @@
 //   principal curvature k1 (> 0 on ridges, < 0 on valleys) is extremal along its own
 //   direction e1, i.e. where e = D_e1 k1 changes sign, kept with a fade where |k1| is above
 //   `lines.ridge_threshold` / fs (frame.feature_tests.x).
-// An edge shared by two faces is drawn by the face with the smaller index only.
+// An edge shared by two faces is drawn by the face with the smaller index only. Ridges and
+// valleys skip faces turned away from the eye (as rtsc does), so they are extracted again
+// when the view changes, with the view-dependent types.
 
 vec3 face_normal(vec3 a, vec3 b, vec3 c) {
     vec3 n = cross(b - a, c - a);
@@ -44,39 +46,28 @@ void edge_lines(uint f, vec3 p[3]) {
     }
 }
 
-// One end of a ridge segment on edge a-b: where e crosses zero (linear in |e|), with the
-// fade of |k1| there.
-void ridge_point(vec3 pa, vec3 pb, float ea, float eb, float ka, float kb, out vec3 p, out float alpha) {
+// One end of an extremum line on edge a-b: where e crosses zero (linear in |e|), with the
+// fade of the strength s there against the threshold t: alpha = (s - t) / s.
+void extremum_point(vec3 pa, vec3 pb, float ea, float eb, float sa, float sb, float t, out vec3 p, out float alpha) {
     float w = abs(ea) / max(abs(ea) + abs(eb), 1e-30);
     p = mix(pa, pb, w);
-    float t = frame.feature_tests.x;
-    float k = max(abs(mix(ka, kb, w)) - t, 0.0);
+    float k = max(mix(sa, sb, w) - t, 0.0);
     alpha = k / max(k + t, 1e-30);
 }
 
-// Ridges (sign = 1) or valleys (sign = -1) across the face.
-void ridge_lines(vec3 p[3], vec3 e1[3], vec2 k[3], vec4 c[3], float sign, uint kind) {
-    for (int i = 0; i < 3; i++) {
-        if (sign * k[i].x <= 0.0) {
-            return;
-        }
-    }
-    // t points the way k1 grows (for valleys, the way |k1| grows); it does not depend on
-    // which way e1 points, since e = C(e1, e1, e1) changes sign with e1.
-    vec3 t[3];
-    float e[3];
-    for (int i = 0; i < 3; i++) {
-        e[i] = c[i].x;
-        t[i] = sign * e[i] * e1[i];
-    }
-    // Edge i runs from corner i to i+1; it crosses a ridge where t turns round along it
-    // and points towards the crossing from both ends (a maximum, not a minimum).
+// The lines across the face where a quantity is at a maximum along a direction (Ohtake et
+// al.'s test, as rtsc uses it for ridges, valleys and apparent ridges): at corner i, e[i]
+// is the quantity's derivative along the direction d[i] and g[i] = e[i] d[i] points the
+// way it grows (whichever way d[i] points). Edge i (corner i to i+1) crosses the line
+// where g turns round along it and points towards the crossing from both ends. s is the
+// strength faded against `threshold`.
+void extremum_lines(vec3 p[3], vec3 g[3], float e[3], float s[3], float threshold, uint kind) {
     bool z[3];
     int crossings = 0;
     for (int i = 0; i < 3; i++) {
         int j = (i + 1) % 3;
         vec3 d = p[j] - p[i];
-        z[i] = dot(t[i], t[j]) <= 0.0 && (dot(t[i], d) >= 0.0 || dot(t[j], d) <= 0.0);
+        z[i] = dot(g[i], g[j]) <= 0.0 && (dot(g[i], d) >= 0.0 || dot(g[j], d) <= 0.0);
         crossings += z[i] ? 1 : 0;
     }
     if (crossings < 2) {
@@ -86,7 +77,7 @@ void ridge_lines(vec3 p[3], vec3 e1[3], vec2 k[3], vec4 c[3], float sign, uint k
     float alpha[3];
     for (int i = 0; i < 3; i++) {
         int j = (i + 1) % 3;
-        ridge_point(p[i], p[j], e[i], e[j], k[i].x, k[j].x, q[i], alpha[i]);
+        extremum_point(p[i], p[j], e[i], e[j], s[i], s[j], threshold, q[i], alpha[i]);
     }
     if (crossings == 2) {
         int a = z[0] ? 0 : 1;
@@ -98,13 +89,30 @@ void ridge_lines(vec3 p[3], vec3 e1[3], vec2 k[3], vec4 c[3], float sign, uint k
     }
     // Three crossings: each to the centroid.
     vec3 m = (p[0] + p[1] + p[2]) / 3.0;
-    float km = abs(k[0].x + k[1].x + k[2].x) / 3.0 - frame.feature_tests.x;
-    float am = max(km, 0.0) / max(max(km, 0.0) + frame.feature_tests.x, 1e-30);
+    float km = max((s[0] + s[1] + s[2]) / 3.0 - threshold, 0.0);
+    float am = km / max(km + threshold, 1e-30);
     for (int i = 0; i < 3; i++) {
         if (alpha[i] > 0.0 || am > 0.0) {
             emit(q[i], alpha[i], m, am, kind);
         }
     }
+}
+
+// Ridges (sign = 1) or valleys (sign = -1) across the face: k1 of that sign at all three
+// corners, extremal along e1 (e = C(e1, e1, e1) = D_e1 k1), faded against |k1|.
+void ridge_lines(vec3 p[3], vec3 e1[3], vec2 k[3], vec4 c[3], float sign, uint kind) {
+    vec3 g[3];
+    float e[3];
+    float s[3];
+    for (int i = 0; i < 3; i++) {
+        if (sign * k[i].x <= 0.0) {
+            return;
+        }
+        e[i] = c[i].x;
+        g[i] = sign * e[i] * e1[i];
+        s[i] = abs(k[i].x);
+    }
+    extremum_lines(p, g, e, s, frame.feature_tests.x, kind);
 }
 
 // Every view-independent line type the pipeline is specialised for, on face f with
@@ -117,16 +125,21 @@ void feature_lines(uint f, uint i[3], vec3 p[3]) {
         vec3 e1[3];
         vec2 k[3];
         vec4 c[3];
+        bool front = false;
         for (int j = 0; j < 3; j++) {
             uint o = 12u * i[j];
+            vec3 n = vec3(surface_data[o], surface_data[o + 1u], surface_data[o + 2u]);
+            front = front || dot(n, frame.eye.xyz - p[j]) > 0.0;
             e1[j] = vec3(surface_data[o + 3u], surface_data[o + 4u], surface_data[o + 5u]);
             k[j] = vec2(surface_data[o + 6u], surface_data[o + 7u]);
             c[j] = vec4(surface_data[o + 8u], surface_data[o + 9u], surface_data[o + 10u], surface_data[o + 11u]);
         }
-        if (RIDGES) {
+        // rtsc's back-face cull: a face turned away entirely has none (its lines would
+        // show through the silhouette where the depth bias lets them).
+        if (RIDGES && front) {
             ridge_lines(p, e1, k, c, 1.0, KIND_RIDGE);
         }
-        if (VALLEYS) {
+        if (VALLEYS && front) {
             ridge_lines(p, e1, k, c, -1.0, KIND_VALLEY);
         }
     }

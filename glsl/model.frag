@@ -117,10 +117,12 @@ float mean_ndotl(vec3 n) {
     return weight > 0.0 ? sum / weight : 0.0;
 }
 
-// Coverage of a band |f| < (w/2) fwidth(f) around the zero set of f: its width is w pixels
-// whatever the distance or the curvature, with a one-pixel anti-aliased edge.
+// Coverage of a band |f| < (w/2) |grad f| around the zero set of f (the gradient in
+// pixels, from dFdx and dFdy: fwidth's |dx| + |dy| would widen diagonal lines by up to
+// sqrt 2): its width is w pixels whatever the distance, the curvature or the direction,
+// with a one-pixel anti-aliased edge.
 float band(float f, float w) {
-    float d = abs(f) / max(fwidth(f), 1e-8);
+    float d = abs(f) / max(length(vec2(dFdx(f), dFdy(f))), 1e-8);
     return 1.0 - smoothstep(0.5 * w - 0.5, 0.5 * w + 0.5, d);
 }
 
@@ -208,7 +210,10 @@ void main() {
         color += frame.rim_color.rgb * f * mask;
     }
     if (BAND_CONTOURS || BAND_SUGGESTIVE) {
-        color = mix(color, frame.line_color.rgb, line_band_coverage());
+        // Coverage in sRGB terms, as the segments' ink (segments_body.glsl) and rtsc's
+        // blending take it: black ink of coverage c leaves 1 - c of the sRGB value.
+        float through = srgb_to_linear(vec3(1.0 - line_band_coverage())).x;
+        color = mix(frame.line_color.rgb, color, through);
     }
     out_color = vec4(color, 1.0);
 }

@@ -7,7 +7,8 @@
 // suggestive highlights (DeCarlo and Rusinkiewicz 2007) the same zero set where
 // -sin(theta) D_w kappa_r is above its threshold; principal highlights where the view
 // lies in the plane of n and e2 (v.e1 = 0) and (k1^2 - k2^2) cos(theta) is above its
-// threshold. The view-independent lines come from feature_lines.glsl.
+// threshold. The view-independent lines come from feature_lines.glsl, apparent ridges
+// from apparent_ridges.glsl.
 #include "frame.glsl"
 #include "lines.glsl"
 #include "line_buffers.glsl"
@@ -15,6 +16,7 @@
 #include "line_kinds.glsl"
 #include "line_emit.glsl"
 #include "feature_lines.glsl"
+#include "apparent_ridges.glsl"
 
 layout(local_size_x = 64) in;
 
@@ -140,6 +142,9 @@ void main() {
     uint i[3] = uint[3](index_data[3 * f], index_data[3 * f + 1], index_data[3 * f + 2]);
     vec3 p[3] = vec3[3](position(i[0]), position(i[1]), position(i[2]));
     feature_lines(f, i, p);
+    if (APPARENT_RIDGES) {
+        apparent_ridges(f, i, p);
+    }
     if (!(CONTOURS || SUGGESTIVE || SUGGESTIVE_HIGHLIGHTS || PRINCIPAL_HIGHLIGHTS)) {
         return;
     }

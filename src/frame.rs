@@ -251,8 +251,12 @@ mod tests {
 
     #[test]
     fn block_size_matches_the_layout() {
-        // 4 mat4, 20 vec4, 8 ramp stops, 16 palette colours, 2 vec4 per light.
-        assert_eq!(FRAME_UNIFORMS_SIZE, 4 * 64 + (20 + 8 + 16 + 2 * 4) * 16);
+        // 4 mat4, 21 vec4, 8 ramp stops, 16 palette colours, 2 vec4 per light, one vec4
+        // per line type.
+        assert_eq!(
+            FRAME_UNIFORMS_SIZE,
+            4 * 64 + (21 + 8 + 16 + 2 * 4 + LINE_KINDS) * 16
+        );
         let u = FrameUniforms::new(
             &Camera::default(),
             &Style::report(),

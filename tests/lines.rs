@@ -249,3 +249,31 @@ fn atomic_and_ordered_extraction_draw_the_same_lines() {
         assert!(mean < 1e-3, "FLIP {mean} between the two extractions");
     });
 }
+
+/// The band method's suggestive contours carry as much ink as the segments' (rtsc's), with
+/// the fade on: sRGB-space coverage in both, so a faded band is no lighter grey smudge.
+#[test]
+fn band_suggestive_contours_are_as_dark_as_segments() {
+    let mesh = mesh::Mesh::load("builtin:bump:200000").unwrap();
+    let ink = |img: &RgbaImage| -> f32 {
+        img.pixels
+            .chunks_exact(4)
+            .map(|p| 1.0 - (p[0] as f32 + p[1] as f32 + p[2] as f32) / (3.0 * 255.0))
+            .sum()
+    };
+    let mut amounts = Vec::new();
+    for method in [LineMethod::Band, LineMethod::Segments] {
+        let mut style = lines_only(method);
+        style.lines.contours = false;
+        style.lines.fade = Style::default().lines.fade;
+        for (at, img) in render(&mesh, camera("0,0,3"), &style) {
+            let dark = img.pixels.chunks_exact(4).filter(|p| p[1] < 128).count();
+            println!("{method:?}{at}: ink {:.1}, {dark} pixels darker than mid-grey", ink(&img));
+            amounts.push(ink(&img));
+        }
+    }
+    let ratio = amounts[0] / amounts[2];
+    println!("suggestive-contour ink, band / segments: {:.1} / {:.1} = {ratio:.3}", amounts[0], amounts[2]);
+    assert!(amounts[2] > 50.0, "segments draw the suggestive contour: {amounts:?}");
+    assert!((0.9..=1.1).contains(&ratio), "band / segments ink {ratio}");
+}

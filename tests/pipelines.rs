@@ -119,7 +119,7 @@ fn a_style_builds_only_the_code_it_uses() {
         headless.draw(&scene(mesh, &s), None).unwrap();
         assert_eq!(headless.renderer().model_variants().len(), 2);
 
-        // Every built-in style is its own variant (ink: unlit with band lines).
+        // Every built-in style is its own variant (ink: unlit, its lines extracted).
         for name in BUILTIN_STYLES {
             let style = builtin(name).unwrap();
             headless.draw(&scene(mesh, &style), None).unwrap();
@@ -131,8 +131,14 @@ fn a_style_builds_only_the_code_it_uses() {
         assert_eq!(constant(&ic, "SHADING_MODEL"), 4);
         assert_eq!(constant(&ic, "LIGHT_COUNT"), 0);
         assert_eq!(constant(&ic, "BAND_MODE"), 0);
-        assert_eq!(constant(&ic, "BAND_CONTOURS"), 1);
-        assert_eq!(constant(&ic, "BAND_SUGGESTIVE"), 1);
+        // Its lines are segments (rtsc's): no band code in the model pass.
+        assert_eq!(constant(&ic, "BAND_CONTOURS"), 0);
+        assert_eq!(constant(&ic, "BAND_SUGGESTIVE"), 0);
+        let mut band = builtin("ink").unwrap();
+        band.lines.method = toonvk::style::LineMethod::Band;
+        let bc = ModelVariant::of(&band, &gpu_mesh).constants();
+        assert_eq!(constant(&bc, "BAND_CONTOURS"), 1);
+        assert_eq!(constant(&bc, "BAND_SUGGESTIVE"), 1);
     });
 }
 

@@ -45,6 +45,8 @@ fn rust_fields() -> Vec<(&'static str, usize)> {
         line_color,
         hidden_color,
         outline,
+        feature_tests,
+        line_kinds,
     )
 }
 
@@ -74,8 +76,8 @@ fn frame_block_offsets_match_the_rust_struct() {
             glsl, rust,
             "{name}: the Frame block (left: GLSL names and offsets from SPIR-V) differs from FrameUniforms (right)"
         );
-        // The last member is a vec4: the block ends 16 bytes after it.
-        let end = members.last().unwrap().offset as usize + 16;
+        // The last member is one vec4 per line type: the block ends there.
+        let end = members.last().unwrap().offset as usize + 16 * toonvk::style::LINE_KINDS;
         assert_eq!(
             end,
             std::mem::size_of::<FrameUniforms>(),

@@ -464,8 +464,13 @@ fn line_and_outline_flags() {
         );
         assert!(o.status.success(), "{method} {mode}: {}", stderr(&o));
     }
-    let o = toonvk(&dir, &["render", "--lines", "ridges"]);
-    assert_clean_error(&o, "ridges");
+    let o = toonvk(&dir, &["render", "--lines", "ridges,wrinkles"]);
+    assert_clean_error(&o, "wrinkles");
+    let o = toonvk(
+        &dir,
+        &["render", "builtin:torus:2000", "--size", "96x64", "--lines", "all", "-o", "all.png"],
+    );
+    assert!(o.status.success(), "--lines all: {}", stderr(&o));
     let o = toonvk(&dir, &["render", "--line-method", "magic"]);
     assert_clean_error(&o, "magic");
     let o = toonvk(&dir, &["render", "--outline-method", "glow"]);

@@ -33,6 +33,14 @@ fn transparent_png_is_clear_exactly_outside_the_drawing() {
     let mut opaque = common.to_vec();
     opaque.extend(["--background", "#00ff00", "-o", "opaque.png"]);
     ok(&dir, &opaque);
+    // The same without lines: where the two differ, segments were drawn. An opaque
+    // picture lays segments down as ink (overlaps at joins darken once), a transparent one
+    // blends them "over" (its alpha is the coverage), so only there the colours may differ.
+    let mut bare = common.to_vec();
+    bare[5] = "none";
+    bare.extend(["--background", "#00ff00", "-o", "bare.png"]);
+    ok(&dir, &bare);
+    let lines_free = rgba(&dir.join("bare.png"));
     let mut clear = common.to_vec();
     clear.extend([
         "--background",
@@ -44,7 +52,7 @@ fn transparent_png_is_clear_exactly_outside_the_drawing() {
     ok(&dir, &clear);
     let (o, t) = (rgba(&dir.join("opaque.png")), rgba(&dir.join("clear.png")));
     let (mut empty, mut covered) = (0, 0);
-    for (p, q) in o.pixels().zip(t.pixels()) {
+    for ((p, q), b) in o.pixels().zip(t.pixels()).zip(lines_free.pixels()) {
         if p.0 == [0, 255, 0, 255] {
             assert_eq!(q.0[3], 0, "alpha must be 0 where nothing is drawn");
             empty += 1;
@@ -54,7 +62,7 @@ fn transparent_png_is_clear_exactly_outside_the_drawing() {
                 "alpha must be above 0 where the model or a line is"
             );
             covered += 1;
-            if q.0[3] == 255 {
+            if q.0[3] == 255 && p == b {
                 // Within rounding: alpha 254.6 stores as 255 and shows a trace of green.
                 let close = (0..3).all(|k| p.0[k].abs_diff(q.0[k]) <= 2);
                 assert!(close, "fully covered pixels keep their colour: {p:?} {q:?}");
@@ -85,9 +93,9 @@ fn transparent_png_is_clear_exactly_outside_the_drawing() {
         (c * 255.0).round() as i32
     };
     let mut partial = 0;
-    for (p, q) in o.pixels().zip(t.pixels()) {
+    for ((p, q), b) in o.pixels().zip(t.pixels()).zip(lines_free.pixels()) {
         let a = q.0[3] as f32 / 255.0;
-        if q.0[3] == 0 || q.0[3] == 255 {
+        if q.0[3] == 0 || q.0[3] == 255 || p != b {
             continue;
         }
         partial += 1;
@@ -307,4 +315,62 @@ fn diff_and_render_reference_compare_with_flip() {
     let o = common::toonvk(&dir, &["diff", "a.png", "missing.png"]);
     assert_eq!(o.status.code(), Some(1));
     assert!(common::stderr(&o).contains("missing.png"));
+}
+
+/// `-o FILE.svg` writes the line drawing alone, `--svg FILE` beside the picture (also for
+/// a multisampled picture, whose lines come from a single-sample frame), and bad
+/// combinations are usage errors before any work.
+#[test]
+fn svg_output_alone_and_beside_the_picture() {
+    let dir = temp_dir("svg");
+    let base = ["render", "builtin:torus:4000", "--style", "ink", "--size", "200x150"];
+    let mut alone = base.to_vec();
+    alone.extend(["-o", "lines.svg"]);
+    ok(&dir, &alone);
+    let mut beside = base.to_vec();
+    beside.extend(["--msaa", "4", "--svg", "beside.svg", "-o", "picture.png"]);
+    ok(&dir, &beside);
+    assert!(dir.join("picture.png").exists());
+    for name in ["lines.svg", "beside.svg"] {
+        let text = std::fs::read_to_string(dir.join(name)).unwrap();
+        let doc = roxmltree::Document::parse(&text).expect("well-formed SVG");
+        let ids: Vec<&str> = doc
+            .root_element()
+            .children()
+            .filter(|n| n.has_tag_name("g"))
+            .filter_map(|n| n.attribute("id"))
+            .collect();
+        assert_eq!(ids, ["outline", "contours", "suggestive"], "{name}");
+        let paths = doc.descendants().filter(|n| n.has_tag_name("path")).count();
+        assert!(paths >= 3, "{name}: {paths} paths");
+    }
+    let lines = |a: &std::path::Path, b: &std::path::Path| {
+        std::fs::read_to_string(a).unwrap() == std::fs::read_to_string(b).unwrap()
+    };
+    assert!(lines(&dir.join("lines.svg"), &dir.join("beside.svg")), "the same lines either way");
+    // A turntable writes one SVG per frame.
+    let mut turn = base.to_vec();
+    turn.extend(["--turntable", "3", "-o", "t-{frame}.png", "--svg", "t-{frame}.svg"]);
+    ok(&dir, &turn);
+    for f in 0..3 {
+        assert!(dir.join(format!("t-{f}.svg")).exists());
+    }
+    for (args, needle) in [
+        (vec!["--svg", "x.png"], "x.png"),
+        (vec!["-o", "a.svg", "--svg", "b.svg"], "already SVG"),
+        (vec!["--turntable", "3", "-o", "t{frame}.png", "--svg", "t.svg"], "{frame}"),
+        (vec!["-o", "a.svg", "--reference", "r.png"], "--reference"),
+    ] {
+        let mut a = base.to_vec();
+        a.extend(args);
+        let o = Command::new(env!("CARGO_BIN_EXE_toonvk"))
+            .args(&a)
+            .current_dir(&dir)
+            .env("MESA_VK_IGNORE_CONFORMANCE_WARNING", "1")
+            .output()
+            .unwrap();
+        let err = common::stderr(&o);
+        assert!(!o.status.success() && err.contains(needle), "{a:?}: {err}");
+        assert!(!err.contains("panicked"), "{err}");
+    }
 }

@@ -282,7 +282,7 @@ fn resize_storm_keys_and_drags() {
         &wid,
         &[
             "Tab", "Tab", "o", "i", "v", "p", "b", "b", "plus", "minus", "a", "x", "m", "c", "g",
-            "Left", "Up", "l", "h", "f", "r",
+            "Left", "Up", "l", "h", "f", "r", "1", "6", "7",
         ],
     );
     // Drags with each button, and the wheel.
@@ -332,7 +332,9 @@ fn resize_storm_keys_and_drags() {
     let start = Instant::now();
     let title = loop {
         let t = String::from_utf8_lossy(&xdotool(&d, &["getwindowname", &wid]).stdout).into_owned();
-        if (t.contains("flat") && t.contains("tf2")) || start.elapsed() > Duration::from_secs(60) {
+        if (t.contains("flat") && t.contains("tf2") && t.contains("boundaries"))
+            || start.elapsed() > Duration::from_secs(60)
+        {
             break t;
         }
         std::thread::sleep(Duration::from_millis(100));
@@ -358,6 +360,11 @@ fn resize_storm_keys_and_drags() {
     // The keys arrived: Tab twice moved from report to tf2, O turned the outline off, M flat.
     assert!(
         title.contains("tf2") && title.contains("flat") && !title.contains("outline"),
+        "title: {title}"
+    );
+    // 1, 6, 7: ridges, creases and boundaries on.
+    assert!(
+        title.contains("ridges") && title.contains("creases") && title.contains("boundaries"),
         "title: {title}"
     );
     let out = String::from_utf8_lossy(&out.stdout);

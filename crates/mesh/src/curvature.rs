@@ -125,8 +125,12 @@ fn project_cubic(u: Vec3, v: Vec3, c: [f32; 4], nu: Vec3, nv: Vec3) -> [f32; 4] 
     [eval(x, x, x), eval(x, x, y), eval(x, y, y), eval(y, y, y)]
 }
 
-/// Mixed-Voronoi corner areas of a triangle (Meyer et al.): Voronoi areas for non-obtuse
-/// triangles; half the area to an obtuse corner and a quarter to the others.
+/// Corner areas of a triangle: each corner's share of the Voronoi regions of the three
+/// vertices, clipped to the triangle. Non-obtuse: the circumcentre's barycentric weights
+/// split the area. Obtuse at corner i: the circumcentre lies outside, and each of the two
+/// other corners keeps the quarter-disc-like region bounded by its edges' perpendicular
+/// bisectors, −¼ l² A / (e_i · e), with the rest going to corner i (as trimesh2 computes
+/// the point areas rtsc's curvatures are weighted by).
 fn corner_areas(p: [Vec3; 3]) -> [f32; 3] {
     let e = [p[2] - p[1], p[0] - p[2], p[1] - p[0]];
     let area = 0.5 * e[0].cross(e[1]).length();
@@ -143,9 +147,16 @@ fn corner_areas(p: [Vec3; 3]) -> [f32; 3] {
     ];
     for i in 0..3 {
         if w[i] <= 0.0 {
-            let mut c = [area * 0.25; 3];
-            c[i] = area * 0.5;
-            return c;
+            let (j, k) = ((i + 1) % 3, (i + 2) % 3);
+            let mut c = [0.0; 3];
+            // Corner j lies between edges k (towards i) and i; l2[k] is |e_k|², etc.
+            c[j] = -0.25 * l2[k] * area / e[i].dot(e[k]);
+            c[k] = -0.25 * l2[j] * area / e[i].dot(e[j]);
+            c[i] = area - c[j] - c[k];
+            if c.iter().all(|a| a.is_finite()) {
+                return c;
+            }
+            return [area / 3.0; 3];
         }
     }
     let s = 0.5 * area / (w[0] + w[1] + w[2]);
@@ -190,10 +201,23 @@ fn compute_unit(vertices: &[Vertex], indices: &[u32]) -> Curvature {
     for (i, v) in vertices.iter().enumerate() {
         pos[welded.id[i] as usize] = Vec3::from(v.position);
     }
-    let smooth = smooth_normals(vertices, indices);
+    let _ = smooth_normals;
+    // Max's (1999) weights, as trimesh2 (and so rtsc) computes the normals its curvature
+    // starts from: each face adds (a x b) / (|a|^2 |b|^2) at a corner with edges a, b.
     let mut normal = vec![Vec3::ZERO; n];
-    for (i, s) in smooth.iter().enumerate() {
-        normal[welded.id[i] as usize] = Vec3::from(*s);
+    for t in indices.chunks_exact(3) {
+        let c = [0, 1, 2].map(|k| welded.id[t[k] as usize] as usize);
+        for k in 0..3 {
+            let (p0, p1, p2) = (pos[c[k]], pos[c[(k + 1) % 3]], pos[c[(k + 2) % 3]]);
+            let (a, b) = ((p1 - p0).as_dvec3(), (p2 - p0).as_dvec3());
+            let w = a.length_squared() * b.length_squared();
+            if w > 0.0 && w.is_finite() {
+                normal[c[k]] += (a.cross(b) / w).as_vec3();
+            }
+        }
+    }
+    for v in &mut normal {
+        *v = v.normalize_or(Vec3::Z);
     }
     let faces: Vec<[usize; 3]> = indices
         .chunks_exact(3)

@@ -1,0 +1,171 @@
+#!/usr/bin/env bash
+# toonvk's lines beside rtsc's (Rusinkiewicz and DeCarlo's program, the reference for
+# contours and suggestive contours) at exactly matched views. Not part of CI.
+#
+#   scripts/compare-rtsc.sh [MODELS_DIR]        (default: ../shared/models)
+#
+# rtsc and trimesh2 are GPL: this script builds them from their public sources in a
+# temporary folder (never in the repository) and only runs them. Sources:
+#   TRIMESH2_SRC  a git URL or clone of trimesh2 (default https://github.com/Forceflow/trimesh2)
+#   RTSC_SRC      a git URL or clone of rtsc     (default https://github.com/mike-at-hypothetic/rtsc;
+#                 its first commit, 89fd368, is the original rtsc.cc untouched)
+# It installs freeglut3-dev, libglu1-mesa-dev, libxi-dev, libxmu-dev, xvfb and xdotool
+# when missing. Both programs run on Mesa's software rasterizers under Xvfb.
+#
+# The views: the skull and the Stanford bunny, front (yaw 0, pitch 0) and three-quarter
+# (yaw 35, pitch 20), the eye at 5 bounding radii (rtsc's default distance), a 1024x1024
+# window (rtsc's drawing area is 1024x992 under its control panel), trimesh2's field of
+# view (0.7 across the diagonal). rtsc reads the camera from MODEL.xf, toonvk from the same
+# numbers (examples/rtsc_compare.rs prints both). Line pixels: darker than 128; matched
+# within 2 px. For each toonvk line method: F1 of the contours, F1 of contours + suggestive
+# contours, and the suggestive contours' ink against rtsc's; then the other line types
+# rtsc draws (apparent ridges, suggestive highlights, principal highlights, ridges and
+# valleys) with toonvk's default method.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+repo=$(pwd)
+models=${1:-../shared/models}
+trimesh_src=${TRIMESH2_SRC:-https://github.com/Forceflow/trimesh2}
+rtsc_src=${RTSC_SRC:-https://github.com/mike-at-hypothetic/rtsc}
+rtsc_commit=89fd368
+
+need=()
+for p in freeglut3-dev libglu1-mesa-dev libxi-dev libxmu-dev xvfb xdotool g++ make; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need+=("$p")
+done
+if [ "${#need[@]}" -gt 0 ]; then
+  sudo=""; [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  echo "compare-rtsc: installing ${need[*]}"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${need[@]}" >/dev/null
+fi
+
+work=$(mktemp -d)
+xvfb_pid=""
+cleanup() {
+  [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null || true
+  rm -rf "$work"
+}
+trap cleanup EXIT
+
+echo "compare-rtsc: building trimesh2 and rtsc in $work"
+git clone -q "$trimesh_src" "$work/trimesh2"
+git clone -q "$rtsc_src" "$work/rtsc"
+git -C "$work/rtsc" checkout -q "$rtsc_commit"
+make -C "$work/trimesh2" -j"$(nproc)" >"$work/trimesh2.log" 2>&1 || { tail -20 "$work/trimesh2.log"; exit 1; }
+g++ -O2 -fopenmp -I"$work/trimesh2/include" -o "$work/rtsc/rtsc" \
+  "$work/rtsc/rtsc.cc" "$work/rtsc/apparentridge.cc" \
+  -L"$work/trimesh2/lib.Linux64" -lgluit -ltrimesh -lGLU -lGL -lX11 -lXi -lXmu
+
+cargo build --release -q -p toonvk-app
+cargo build --release -q -p toonvk --example rtsc_compare
+toonvk="$repo/target/release/toonvk"
+tool="$repo/target/release/examples/rtsc_compare"
+
+display=:$((90 + RANDOM % 100))
+Xvfb "$display" -screen 0 1600x1400x24 -nolisten tcp >/dev/null 2>&1 &
+xvfb_pid=$!
+export DISPLAY=$display
+for _ in $(seq 1 100); do xdotool getdisplaygeometry >/dev/null 2>&1 && break; sleep 0.1; done
+
+# Waits (at most 60 s) until FILE holds PATTERN at least N times (rtsc prints some of its
+# messages without a newline).
+wait_for() {
+  local file=$1 pattern=$2 n=$3
+  for _ in $(seq 1 600); do
+    [ "$(grep -o "$pattern" "$file" 2>/dev/null | wc -l)" -ge "$n" ] && return 0
+    sleep 0.1
+  done
+  echo "compare-rtsc: timed out waiting for '$pattern' x$n in $file" >&2
+  tail -5 "$file" >&2
+  return 1
+}
+
+# rtsc_images DIR MESH: rtsc's pictures, one per key sequence (img0.ppm, img1.ppm, ...):
+# 0 contours + suggestive contours (its defaults), 1 contours, 2 apparent ridges,
+# 3 suggestive highlights, 4 principal highlights, 5 ridges and valleys.
+rtsc_images() {
+  local dir=$1 mesh=$2
+  ( cd "$dir" && exec "$work/rtsc/rtsc" "$mesh" +1024,1024 >rtsc.log 2>&1 ) &
+  local pid=$!
+  local win=""
+  for _ in $(seq 1 600); do
+    win=$(xdotool search --name "RTSC" 2>/dev/null | head -1 || true)
+    [ -n "$win" ] && break
+    sleep 0.1
+  done
+  [ -n "$win" ] || { echo "compare-rtsc: no rtsc window" >&2; return 1; }
+  local drawn=1
+  wait_for "$dir/rtsc.log" "Elapsed time" "$drawn"
+  # Each key redraws (one more "Elapsed time"); a dump comes after the redraw.
+  press() {
+    for k in "$@"; do
+      xdotool key --window "$win" "$k"
+      drawn=$((drawn + 1))
+      wait_for "$dir/rtsc.log" "Elapsed time" "$drawn"
+    done
+  }
+  local shot=0
+  dump() {
+    press I
+    wait_for "$dir/rtsc.log" "Saving image" $((shot + 1))
+    shot=$((shot + 1))
+  }
+  dump                                  # contours + suggestive contours
+  press D; dump                         # contours
+  press d A; dump                       # apparent ridges only
+  press A F; dump                       # suggestive highlights
+  press F r v; dump                     # principal highlights (ridge and valley kinds)
+  press r v ctrl+r ctrl+v; dump         # ridges and valleys
+  xdotool key --window "$win" q || true
+  wait "$pid" 2>/dev/null || true
+}
+
+declare -A rows=()
+printf '\n%-28s %-9s %-30s %-30s %s\n' "view" "method" "contours" "contours + suggestive" "suggestive ink"
+for spec in "skull skull/skull.obj" "bunny bunny/stanford-bunny.obj"; do
+  set -- $spec
+  name=$1 rel=$2
+  [ -f "$models/$rel" ] || { echo "compare-rtsc: no $models/$rel, skipped"; continue; }
+  for view in "front 0 0" "three-quarter 35 20"; do
+    set -- $view
+    vname=$1 yaw=$2 pitch=$3
+    dir="$work/$name-$vname"
+    mkdir -p "$dir"
+    ext=${rel##*.}
+    cp "$models/$rel" "$dir/mesh.$ext"
+    mapfile -t lines < <("$tool" view "$dir/mesh.$ext" "$yaw" "$pitch" 1024 992)
+    echo "${lines[0]}" > "$dir/mesh.xf"
+    read -r -a camera <<< "${lines[1]}"
+    rtsc_images "$dir" "mesh.$ext"
+    render() {
+      "$toonvk" render "$dir/mesh.$ext" "${camera[@]}" --style ink --set outline.enabled=false "$@" >/dev/null
+    }
+    for method in segments band report; do
+      render --line-method "$method" --lines contours,suggestive -o "$dir/ours-$method-cs.png"
+      render --line-method "$method" --lines contours -o "$dir/ours-$method-c.png"
+      c=$("$tool" score "$dir/ours-$method-c.png" "$dir/img1.ppm")
+      cs=$("$tool" score "$dir/ours-$method-cs.png" "$dir/img0.ppm" "$dir/ours-$method-c.png" "$dir/img1.ppm")
+      printf '%-28s %-9s %-30s %-30s %s\n' "$name $vname" "$method" \
+        "$(echo "$c" | sed 's/precision [0-9.]* recall [0-9.]* //')" \
+        "$(echo "$cs" | sed 's/precision [0-9.]* recall [0-9.]* //; s/ suggestive-ink.*//')" \
+        "$(echo "$cs" | sed 's/.*suggestive-ink //')"
+    done
+    i=2
+    for kind in apparent-ridges suggestive-highlights principal-highlights ridges,valleys; do
+      render --lines "$kind" -o "$dir/ours-$kind.png"
+      rows["$name $vname|$kind"]=$("$tool" score "$dir/ours-$kind.png" "$dir/img$i.ppm")
+      i=$((i + 1))
+    done
+    # KEEP_RTSC_PICTURES=DIR keeps both programs' pictures.
+    if [ -n "${KEEP_RTSC_PICTURES:-}" ]; then
+      mkdir -p "$KEEP_RTSC_PICTURES"
+      for f in "$dir"/*.png "$dir"/*.ppm; do cp "$f" "$KEEP_RTSC_PICTURES/$name-$vname-$(basename "$f")"; done
+    fi
+  done
+done
+
+printf '\n%-28s %-24s %s\n' "view" "line type" "against rtsc"
+for key in "${!rows[@]}"; do
+  printf '%-28s %-24s %s\n' "${key%%|*}" "${key##*|}" "${rows[$key]}"
+done | sort
