@@ -100,7 +100,7 @@ rtsc_images() {
   # Each key redraws (one more "Elapsed time"); a dump comes after the redraw.
   press() {
     for k in "$@"; do
-      xdotool key --window "$win" "$k"
+      xdotool key --window "$win" "$k" 2>/dev/null
       drawn=$((drawn + 1))
       wait_for "$dir/rtsc.log" "Elapsed time" "$drawn"
     done
@@ -117,7 +117,7 @@ rtsc_images() {
   press A F; dump                       # suggestive highlights
   press F r v; dump                     # principal highlights (ridge and valley kinds)
   press r v ctrl+r ctrl+v; dump         # ridges and valleys
-  xdotool key --window "$win" q || true
+  xdotool key --window "$win" q >/dev/null 2>&1 || true
   wait "$pid" 2>/dev/null || true
 }
 

@@ -5,7 +5,9 @@
 use glam::{Mat4, Vec3};
 
 use crate::camera::Camera;
-use crate::style::{LineKind, Style, WidthMode, LINE_KINDS, MAX_LIGHTS, MAX_PALETTE, MAX_RAMP_STOPS};
+use crate::style::{
+    LineKind, Style, WidthMode, LINE_KINDS, MAX_LIGHTS, MAX_PALETTE, MAX_RAMP_STOPS,
+};
 
 /// `glsl/frame.glsl`'s `Frame` block, member for member. Every member is a mat4 or a
 /// vec4 (or an array of them), so the std140 layout is the C layout of this struct: no

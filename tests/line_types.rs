@@ -39,7 +39,13 @@ fn vertex(p: Vec3, n: Vec3) -> Vertex {
 
 /// A grid of `(u, v)` samples of `f` (position, normal) into triangles; `flip` reverses
 /// the winding (and the normals).
-fn grid(nu: usize, nv: usize, wrap_u: bool, flip: bool, f: impl Fn(f32, f32) -> (Vec3, Vec3)) -> (Vec<Vertex>, Vec<u32>) {
+fn grid(
+    nu: usize,
+    nv: usize,
+    wrap_u: bool,
+    flip: bool,
+    f: impl Fn(f32, f32) -> (Vec3, Vec3),
+) -> (Vec<Vertex>, Vec<u32>) {
     let mut vertices = Vec::new();
     for j in 0..=nv {
         for i in 0..=nu {
@@ -81,7 +87,10 @@ fn tube(flip: bool) -> Mesh {
         grid(256, 48, true, flip, |u, v| {
             let t = u * std::f32::consts::TAU;
             let z = -1.5 + 3.0 * v;
-            (Vec3::new(a * t.cos(), b * t.sin(), z), Vec3::new(b * t.cos(), a * t.sin(), 0.0))
+            (
+                Vec3::new(a * t.cos(), b * t.sin(), z),
+                Vec3::new(b * t.cos(), a * t.sin(), 0.0),
+            )
         }),
     )
 }
@@ -158,7 +167,10 @@ fn project(camera: &Camera, mesh: &Mesh, curves: &[Vec<Vec3>]) -> Vec<[f32; 2]> 
     let px = |p: Vec3| {
         let c = mvp * p.extend(1.0);
         let n = c.truncate() / c.w;
-        [(n.x + 1.0) * 0.5 * SIZE as f32, (1.0 - n.y) * 0.5 * SIZE as f32]
+        [
+            (n.x + 1.0) * 0.5 * SIZE as f32,
+            (1.0 - n.y) * 0.5 * SIZE as f32,
+        ]
     };
     let mut out = Vec::new();
     for curve in curves {
@@ -239,7 +251,12 @@ fn check(name: &str, mesh: &Mesh, camera: Camera, style: &Style, curves: &[Vec<V
     let images = with_gpu(|gpu| {
         sample_counts(gpu)
             .into_iter()
-            .map(|s| (s.as_raw(), render_samples(gpu, mesh, camera, style, (SIZE, SIZE), s)))
+            .map(|s| {
+                (
+                    s.as_raw(),
+                    render_samples(gpu, mesh, camera, style, (SIZE, SIZE), s),
+                )
+            })
             .collect::<Vec<_>>()
     });
     for (samples, img) in images {
@@ -248,7 +265,10 @@ fn check(name: &str, mesh: &Mesh, camera: Camera, style: &Style, curves: &[Vec<V
         if p < 0.95 || r < 0.95 {
             let path = common::temp_path(&format!("line-types-{name}-{samples}.png"));
             img.save_png(&path).unwrap();
-            panic!("{name} at {samples} sample(s): precision {p}, recall {r} (picture: {})", path.display());
+            panic!(
+                "{name} at {samples} sample(s): precision {p}, recall {r} (picture: {})",
+                path.display()
+            );
         }
     }
 }
@@ -280,15 +300,36 @@ fn an_elliptic_tube_has_ridges_along_its_sharp_sides() {
 #[test]
 fn the_tube_turned_inside_out_has_valleys_there() {
     let mesh = tube(true);
-    let cam = looking(&mesh, Vec3::new(-0.5, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), Vec3::Z);
+    let cam = looking(
+        &mesh,
+        Vec3::new(-0.5, 0.0, 0.0),
+        Vec3::new(1.0, 0.0, 0.0),
+        Vec3::Z,
+    );
     let valley = line(Vec3::new(1.0, 0.0, -1.5), Vec3::new(1.0, 0.0, 1.5));
-    check("tube valleys", &mesh, cam, &only(LineKind::Valley), &[valley]);
+    check(
+        "tube valleys",
+        &mesh,
+        cam,
+        &only(LineKind::Valley),
+        &[valley],
+    );
     // And no ridges at all.
     let img = with_gpu(|gpu| {
-        render_samples(gpu, &mesh, cam, &only(LineKind::Ridge), (SIZE, SIZE), vk_core::vk::SampleCountFlags::TYPE_1)
+        render_samples(
+            gpu,
+            &mesh,
+            cam,
+            &only(LineKind::Ridge),
+            (SIZE, SIZE),
+            vk_core::vk::SampleCountFlags::TYPE_1,
+        )
     });
     let (_, _, n) = score(&img, &[]);
-    assert_eq!(n, 0, "ridges on a tube whose curvature is negative everywhere");
+    assert_eq!(
+        n, 0,
+        "ridges on a tube whose curvature is negative everywhere"
+    );
 }
 
 #[test]
@@ -334,7 +375,13 @@ fn a_disc_has_its_rim_as_boundary() {
     let mesh = disc();
     let cam = camera(&mesh, Vec3::new(0.8, 0.9, 3.0), Vec3::Y);
     let rims = [circle(Vec3::ZERO, 1.0), circle(Vec3::ZERO, 0.02)];
-    check("disc boundary", &mesh, cam, &only(LineKind::Boundary), &rims);
+    check(
+        "disc boundary",
+        &mesh,
+        cam,
+        &only(LineKind::Boundary),
+        &rims,
+    );
 }
 
 #[test]

@@ -268,12 +268,21 @@ fn band_suggestive_contours_are_as_dark_as_segments() {
         style.lines.fade = Style::default().lines.fade;
         for (at, img) in render(&mesh, camera("0,0,3"), &style) {
             let dark = img.pixels.chunks_exact(4).filter(|p| p[1] < 128).count();
-            println!("{method:?}{at}: ink {:.1}, {dark} pixels darker than mid-grey", ink(&img));
+            println!(
+                "{method:?}{at}: ink {:.1}, {dark} pixels darker than mid-grey",
+                ink(&img)
+            );
             amounts.push(ink(&img));
         }
     }
     let ratio = amounts[0] / amounts[2];
-    println!("suggestive-contour ink, band / segments: {:.1} / {:.1} = {ratio:.3}", amounts[0], amounts[2]);
-    assert!(amounts[2] > 50.0, "segments draw the suggestive contour: {amounts:?}");
+    println!(
+        "suggestive-contour ink, band / segments: {:.1} / {:.1} = {ratio:.3}",
+        amounts[0], amounts[2]
+    );
+    assert!(
+        amounts[2] > 50.0,
+        "segments draw the suggestive contour: {amounts:?}"
+    );
     assert!((0.9..=1.1).contains(&ratio), "band / segments ink {ratio}");
 }

@@ -72,7 +72,8 @@ fn cornell_box() {
     compare_with_reference("cornell_box", &img, TOL);
 }
 
-/// Contours and suggestive contours (the `ink` style, band method) on the real models.
+/// Contours and suggestive contours (the `ink` style: segments, rtsc's method) on the real
+/// models; the skull also with the band method.
 #[test]
 fn line_drawings_of_real_models() {
     let cases = [
@@ -87,6 +88,12 @@ fn line_drawings_of_real_models() {
         let camera = Camera::parse(cam).unwrap();
         let img = with_gpu(|gpu| render(gpu, &mesh, camera, &builtin("ink").unwrap(), (400, 400)));
         compare_with_reference(&format!("lines-{name}"), &img, TOL);
+        if name == "skull" {
+            let mut band = builtin("ink").unwrap();
+            band.lines.method = toonvk::style::LineMethod::Band;
+            let img = with_gpu(|gpu| render(gpu, &mesh, camera, &band, (400, 400)));
+            compare_with_reference("lines-skull-band", &img, TOL);
+        }
     }
 }
 

@@ -47,23 +47,35 @@ fn parse(svg: &str) -> usize {
     let root = doc.root_element();
     assert_eq!(root.tag_name().name(), "svg");
     assert_eq!(root.attribute("width"), Some(W.to_string().as_str()));
-    assert_eq!(root.attribute("viewBox"), Some(format!("0 0 {W} {H}").as_str()));
+    assert_eq!(
+        root.attribute("viewBox"),
+        Some(format!("0 0 {W} {H}").as_str())
+    );
     let groups: Vec<&str> = root
         .children()
         .filter(|n| n.has_tag_name("g"))
         .filter_map(|g| g.attribute("id"))
         .collect();
-    assert_eq!(groups, ["outline", "contours", "suggestive"], "one group per line type");
+    assert_eq!(
+        groups,
+        ["outline", "contours", "suggestive"],
+        "one group per line type"
+    );
     let mut paths = 0;
     for g in root.children().filter(|n| n.has_tag_name("g")) {
-        assert!(g.attribute("stroke-width").is_some_and(|w| w.parse::<f32>().is_ok()));
+        assert!(g
+            .attribute("stroke-width")
+            .is_some_and(|w| w.parse::<f32>().is_ok()));
         for p in g.children().filter(|n| n.has_tag_name("path")) {
             paths += 1;
             let d = p.attribute("d").expect("path data");
             assert!(d.starts_with('M'), "{d}");
             for number in d.split(['M', 'L', ' ']).filter(|s| !s.is_empty()) {
                 let v: f32 = number.parse().expect("a coordinate");
-                assert!((-1.0..=(W.max(H) as f32 + 1.0)).contains(&v), "{v} off the picture");
+                assert!(
+                    (-1.0..=(W.max(H) as f32 + 1.0)).contains(&v),
+                    "{v} off the picture"
+                );
             }
             if let Some(o) = p.attribute("stroke-opacity") {
                 let o: f32 = o.parse().unwrap();
@@ -77,7 +89,11 @@ fn parse(svg: &str) -> usize {
 fn rasterise(svg: &str) -> Vec<u8> {
     let tree = resvg::usvg::Tree::from_str(svg, &resvg::usvg::Options::default()).unwrap();
     let mut pixmap = resvg::tiny_skia::Pixmap::new(W, H).unwrap();
-    resvg::render(&tree, resvg::tiny_skia::Transform::identity(), &mut pixmap.as_mut());
+    resvg::render(
+        &tree,
+        resvg::tiny_skia::Transform::identity(),
+        &mut pixmap.as_mut(),
+    );
     // Premultiplied RGBA over the white background rect: already opaque.
     pixmap.data().to_vec()
 }
@@ -96,7 +112,12 @@ fn within(a: &[u8], b: &[u8]) -> f32 {
             let found = (-2..=2i64).any(|dy| {
                 (-2..=2i64).any(|dx| {
                     let (qx, qy) = (x + dx, y + dy);
-                    dx * dx + dy * dy <= 4 && qx >= 0 && qy >= 0 && qx < w && qy < h && at(b, qx, qy)
+                    dx * dx + dy * dy <= 4
+                        && qx >= 0
+                        && qy >= 0
+                        && qx < w
+                        && qy < h
+                        && at(b, qx, qy)
                 })
             });
             hit += found as usize;
@@ -121,18 +142,29 @@ fn check(name: &str, mesh: &mesh::Mesh, camera: &str) {
         std::fs::create_dir_all(&dir).unwrap();
         std::fs::write(dir.join("lines.svg"), &svg).unwrap();
         png.save_png(&dir.join("lines.png")).unwrap();
-        panic!("{name}: SVG precision {precision}, recall {recall} (files in {})", dir.display());
+        panic!(
+            "{name}: SVG precision {precision}, recall {recall} (files in {})",
+            dir.display()
+        );
     }
 }
 
 #[test]
 fn the_sphere_svg_matches_its_picture() {
-    check("sphere", &mesh::Mesh::load("builtin:sphere:20000").unwrap(), "20,10");
+    check(
+        "sphere",
+        &mesh::Mesh::load("builtin:sphere:20000").unwrap(),
+        "20,10",
+    );
 }
 
 #[test]
 fn the_torus_svg_matches_its_picture_without_hidden_lines() {
-    check("torus", &mesh::Mesh::load("builtin:torus:20000").unwrap(), "10,20");
+    check(
+        "torus",
+        &mesh::Mesh::load("builtin:torus:20000").unwrap(),
+        "10,20",
+    );
 }
 
 #[test]

@@ -159,3 +159,34 @@ fn every_frame_member_is_read_by_a_shader() {
         );
     }
 }
+
+/// One extracted segment as the shaders compiled it (`Segment` in
+/// `glsl/line_buffers.glsl`) against `SegmentData`, which the SVG output reads back.
+#[test]
+fn segment_matches_the_rust_struct() {
+    use toonvk::passes::lines::{SegmentData, SEGMENT_BYTES};
+    let rust = vec![
+        ("a", offset_of!(SegmentData, a)),
+        ("kind", offset_of!(SegmentData, kind)),
+        ("b", offset_of!(SegmentData, b)),
+        ("alpha", offset_of!(SegmentData, alpha)),
+    ];
+    for (name, spirv) in [
+        ("segments.comp", shaders::SEGMENTS_COMP),
+        ("report_lines.comp", shaders::REPORT_LINES_COMP),
+        ("segments.vert", shaders::SEGMENTS_VERT),
+    ] {
+        let members =
+            block_members(spirv, "Segment").unwrap_or_else(|| panic!("{name}: no Segment"));
+        let glsl: Vec<(&str, usize)> = members
+            .iter()
+            .map(|m| (m.name.as_str(), m.offset as usize))
+            .collect();
+        assert_eq!(glsl, rust, "{name}: Segment against SegmentData");
+        assert_eq!(
+            members.last().unwrap().offset as u64 + 4,
+            SEGMENT_BYTES,
+            "{name}: size"
+        );
+    }
+}

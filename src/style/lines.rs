@@ -122,10 +122,25 @@ impl Lines {
         color("lines.hidden_color", &self.hidden_color)?;
         range("lines.threshold", self.threshold, 0.0, 10.0)?;
         range("lines.fade", self.fade, 0.0, 10.0)?;
-        range("lines.highlight_threshold", self.highlight_threshold, 0.0, 10.0)?;
-        range("lines.principal_threshold", self.principal_threshold, 0.0, 10.0)?;
+        range(
+            "lines.highlight_threshold",
+            self.highlight_threshold,
+            0.0,
+            10.0,
+        )?;
+        range(
+            "lines.principal_threshold",
+            self.principal_threshold,
+            0.0,
+            10.0,
+        )?;
         range("lines.ridge_threshold", self.ridge_threshold, 0.0, 10.0)?;
-        range("lines.apparent_threshold", self.apparent_threshold, 0.0, 10.0)?;
+        range(
+            "lines.apparent_threshold",
+            self.apparent_threshold,
+            0.0,
+            10.0,
+        )?;
         range("lines.crease_angle", self.crease_angle, 0.0, 180.0)?;
         range("lines.report_ratio", self.report_ratio, 0.0, 1.0)
     }

@@ -203,9 +203,15 @@ mod tests {
         ];
         let lines = chain(&pieces);
         assert_eq!(lines.len(), 2);
-        let long = lines.iter().find(|l| l.points.len() == 4).expect("a 4-point line");
+        let long = lines
+            .iter()
+            .find(|l| l.points.len() == 4)
+            .expect("a 4-point line");
         let xs: Vec<f32> = long.points.iter().map(|p| p[0].round()).collect();
-        assert!(xs == [0.0, 1.0, 2.0, 3.0] || xs == [3.0, 2.0, 1.0, 0.0], "{xs:?}");
+        assert!(
+            xs == [0.0, 1.0, 2.0, 3.0] || xs == [3.0, 2.0, 1.0, 0.0],
+            "{xs:?}"
+        );
     }
 
     #[test]

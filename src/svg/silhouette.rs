@@ -9,7 +9,8 @@ use super::chain::Piece;
 /// The boundary of the covered pixels as pieces (to be chained).
 pub fn trace(depth: &[f32], width: u32, height: u32) -> Vec<Piece> {
     let (w, h) = (width as i64, height as i64);
-    let covered = |x: i64, y: i64| x >= 0 && y >= 0 && x < w && y < h && depth[(y * w + x) as usize] < 1.0;
+    let covered =
+        |x: i64, y: i64| x >= 0 && y >= 0 && x < w && y < h && depth[(y * w + x) as usize] < 1.0;
     let mut out = Vec::new();
     // Cell (x, y) has corners at the centres of pixels (x, y), (x+1, y), (x+1, y+1), (x, y+1).
     for y in -1..h {
@@ -20,7 +21,10 @@ pub fn trace(depth: &[f32], width: u32, height: u32) -> Vec<Piece> {
                 covered(x + 1, y + 1),
                 covered(x, y + 1),
             ];
-            let case = c.iter().enumerate().fold(0, |m, (i, &b)| m | (b as u8) << i);
+            let case = c
+                .iter()
+                .enumerate()
+                .fold(0, |m, (i, &b)| m | (b as u8) << i);
             if case == 0 || case == 15 {
                 continue;
             }
@@ -73,7 +77,10 @@ mod tests {
         let l = &lines[0];
         assert_eq!(l.points.first(), l.points.last(), "closed");
         for p in &l.points {
-            assert!(p[0] >= 2.0 && p[0] <= 6.0 && p[1] >= 2.0 && p[1] <= 6.0, "{p:?}");
+            assert!(
+                p[0] >= 2.0 && p[0] <= 6.0 && p[1] >= 2.0 && p[1] <= 6.0,
+                "{p:?}"
+            );
         }
     }
 }

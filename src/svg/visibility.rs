@@ -69,10 +69,8 @@ impl Screen<'_> {
     /// The visible parts of `s`, in pixels, with the fade interpolated along the screen
     /// (as the GPU's `noperspective` interpolation does).
     pub fn visible_pieces(&self, s: &SegmentData) -> Vec<Piece> {
-        let (Some(a), Some(b)) = (
-            self.project(Vec3::from(s.a)),
-            self.project(Vec3::from(s.b)),
-        ) else {
+        let (Some(a), Some(b)) = (self.project(Vec3::from(s.a)), self.project(Vec3::from(s.b)))
+        else {
             return Vec::new();
         };
         let [fa, fb] = s.alphas();

@@ -42,7 +42,13 @@ fn runs(line: &Polyline) -> Vec<(usize, usize, f32)> {
 fn path_data(points: &[[f32; 2]]) -> String {
     let mut d = String::new();
     for (i, p) in points.iter().enumerate() {
-        let _ = write!(d, "{}{:.2} {:.2}", if i == 0 { "M" } else { "L" }, p[0], p[1]);
+        let _ = write!(
+            d,
+            "{}{:.2} {:.2}",
+            if i == 0 { "M" } else { "L" },
+            p[0],
+            p[1]
+        );
     }
     d
 }

@@ -75,7 +75,9 @@ pub fn plan(args: &RenderArgs) -> Result<OutputPlan> {
     let svg = args.svg.as_ref().map(|p| p.to_string_lossy().into_owned());
     if let Some(t) = &svg {
         if several && !t.contains("{name}") {
-            return usage(format!("--svg {t}: several models need {{name}} in the name"));
+            return usage(format!(
+                "--svg {t}: several models need {{name}} in the name"
+            ));
         }
         if frames > 1 && !t.contains("{frame}") {
             return usage(format!(

@@ -44,7 +44,8 @@ pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> 
         let mut headless = Headless::with_samples(&gpu.device, w, h, samples)?;
         // The SVG's hidden-line removal reads the depth buffer back, which needs one
         // sample: a multisampled picture gets a second, single-sample frame for its lines.
-        let mut capture = match out.wants_svg() && samples != vk_core::vk::SampleCountFlags::TYPE_1 {
+        let mut capture = match out.wants_svg() && samples != vk_core::vk::SampleCountFlags::TYPE_1
+        {
             true => Some(Headless::with_samples(
                 &gpu.device,
                 w,

@@ -468,7 +468,16 @@ fn line_and_outline_flags() {
     assert_clean_error(&o, "wrinkles");
     let o = toonvk(
         &dir,
-        &["render", "builtin:torus:2000", "--size", "96x64", "--lines", "all", "-o", "all.png"],
+        &[
+            "render",
+            "builtin:torus:2000",
+            "--size",
+            "96x64",
+            "--lines",
+            "all",
+            "-o",
+            "all.png",
+        ],
     );
     assert!(o.status.success(), "--lines all: {}", stderr(&o));
     let o = toonvk(&dir, &["render", "--line-method", "magic"]);

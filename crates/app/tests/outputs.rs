@@ -323,7 +323,14 @@ fn diff_and_render_reference_compare_with_flip() {
 #[test]
 fn svg_output_alone_and_beside_the_picture() {
     let dir = temp_dir("svg");
-    let base = ["render", "builtin:torus:4000", "--style", "ink", "--size", "200x150"];
+    let base = [
+        "render",
+        "builtin:torus:4000",
+        "--style",
+        "ink",
+        "--size",
+        "200x150",
+    ];
     let mut alone = base.to_vec();
     alone.extend(["-o", "lines.svg"]);
     ok(&dir, &alone);
@@ -347,10 +354,20 @@ fn svg_output_alone_and_beside_the_picture() {
     let lines = |a: &std::path::Path, b: &std::path::Path| {
         std::fs::read_to_string(a).unwrap() == std::fs::read_to_string(b).unwrap()
     };
-    assert!(lines(&dir.join("lines.svg"), &dir.join("beside.svg")), "the same lines either way");
+    assert!(
+        lines(&dir.join("lines.svg"), &dir.join("beside.svg")),
+        "the same lines either way"
+    );
     // A turntable writes one SVG per frame.
     let mut turn = base.to_vec();
-    turn.extend(["--turntable", "3", "-o", "t-{frame}.png", "--svg", "t-{frame}.svg"]);
+    turn.extend([
+        "--turntable",
+        "3",
+        "-o",
+        "t-{frame}.png",
+        "--svg",
+        "t-{frame}.svg",
+    ]);
     ok(&dir, &turn);
     for f in 0..3 {
         assert!(dir.join(format!("t-{f}.svg")).exists());
@@ -358,7 +375,10 @@ fn svg_output_alone_and_beside_the_picture() {
     for (args, needle) in [
         (vec!["--svg", "x.png"], "x.png"),
         (vec!["-o", "a.svg", "--svg", "b.svg"], "already SVG"),
-        (vec!["--turntable", "3", "-o", "t{frame}.png", "--svg", "t.svg"], "{frame}"),
+        (
+            vec!["--turntable", "3", "-o", "t{frame}.png", "--svg", "t.svg"],
+            "{frame}",
+        ),
         (vec!["-o", "a.svg", "--reference", "r.png"], "--reference"),
     ] {
         let mut a = base.to_vec();

@@ -367,24 +367,16 @@ fn compute_unit(vertices: &[Vertex], indices: &[u32]) -> Curvature {
         }
     }
 
-    // rtsc's feature size: 0.01 over the 10th percentile of |k1| and |k2| at 500 vertices
-    // drawn at random (here from a fixed seed, so a model always gets the same value), at
-    // most 5 % of the bounding sphere's radius.
-    let mut samples: Vec<f32> = Vec::with_capacity(1000);
-    let mut state = 0x9e37_79b9_7f4a_7c15u64;
-    for _ in 0..if n > 0 { 500 } else { 0 } {
-        // SplitMix64: a well-spread index without a dependency.
-        state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^= z >> 31;
-        let i = ((z >> 11) as f64 / (1u64 << 53) as f64 * n as f64) as usize;
-        samples.push(k1[i.min(n - 1)].abs());
-        samples.push(k2[i.min(n - 1)].abs());
+    // rtsc's feature size: 0.01 over the 10th percentile of |k1| and |k2|, at most 5 % of
+    // the bounding sphere's radius. rtsc takes the percentile of 500 vertices drawn at
+    // random; all of them give the same statistic without the sampling noise (±5 % on the
+    // models measured), so a model always gets the same value.
+    let mut samples: Vec<f32> = k1.iter().chain(&k2).map(|k| k.abs()).collect();
+    let tenth = samples.len() / 10;
+    if !samples.is_empty() {
+        samples.select_nth_unstable_by(tenth, f32::total_cmp);
     }
-    samples.sort_by(f32::total_cmp);
-    let k10 = samples.get(samples.len() / 10).copied().unwrap_or(0.0);
+    let k10 = samples.get(tenth).copied().unwrap_or(0.0);
     let bounds = crate::Bounds::of(pos.iter().map(|p| p.to_array()));
     let max_fs = 0.05 * bounds.radius();
     let feature_size = if k10 > 0.0 {

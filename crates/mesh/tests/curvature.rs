@@ -62,8 +62,13 @@ fn rates(name: &str, errors: &[(f32, f32)]) {
             w[0].0, w[1].0, w[0].1, w[1].1
         );
     }
+    // Errors at float rounding (below 1e-4) count as exact: on a sphere, Max's normal
+    // weights are exact at every vertex and so is the fit, at any resolution.
     for w in errors.windows(2) {
-        assert!(w[1].1 < w[0].1, "{name}: error did not fall: {errors:?}");
+        assert!(
+            w[1].1 < w[0].1 || w[1].1 < 1e-4,
+            "{name}: error did not fall: {errors:?}"
+        );
     }
 }
 
@@ -89,6 +94,7 @@ fn sphere_curvatures_approach_one_over_r() {
             c.feature_size
         );
         assert!(e < 0.05, "sphere k error {e}");
+        assert!(e < 1e-3, "Max's weights make the sphere exact: {e}");
         assert!(ed < 0.2, "sphere C should be ~0: {ed}");
         errors.push((edge, e));
     }
@@ -171,4 +177,61 @@ fn torus_curvatures_and_derivative_match_the_closed_form() {
     }
     rates("torus k", &errors);
     rates("torus C", &derr);
+}
+
+/// An irregular sphere (the UV sphere's vertices moved along the surface by up to a third
+/// of an edge, so its triangles are of every shape, obtuse ones included): the curvature
+/// stays 1/R. trimesh2's estimate, which rtsc uses, gives a median k2 of 0.80 on such a mesh
+/// (measured with `scripts/compare-rtsc.sh`'s build); the normal weights and the clipped
+/// Voronoi areas here keep it exact.
+#[test]
+fn an_irregular_sphere_keeps_its_curvature() {
+    let r = 1.5f32;
+    let mut m = shapes::uv_sphere(r, 8000);
+    let mut state = 12345u32;
+    let mut next = || {
+        state = state.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+        (state >> 8) as f32 / (1u32 << 24) as f32 - 0.5
+    };
+    let edge = PI * r / (8000f32 / 4.0).sqrt();
+    for v in &mut m.vertices {
+        let p = Vec3::from(v.position);
+        let moved = (p + Vec3::new(next(), next(), next()) * 0.66 * edge).normalize() * r;
+        v.position = moved.to_array();
+        v.normal = (moved / r).to_array();
+    }
+    // Split vertices (the seam) must move together: weld them again by taking the first.
+    let welded = mesh::weld::weld_positions(
+        shapes::uv_sphere(r, 8000)
+            .vertices
+            .iter()
+            .map(|v| v.position),
+    );
+    let mut first = vec![usize::MAX; welded.count];
+    for (i, &g) in welded.id.iter().enumerate() {
+        if first[g as usize] == usize::MAX {
+            first[g as usize] = i;
+        }
+    }
+    for (i, &g) in welded.id.iter().enumerate() {
+        m.vertices[i].position = m.vertices[first[g as usize]].position;
+    }
+    let c = compute(&m.vertices, &m.indices);
+    // Away from the poles, where the jitter folds the UV sphere's thin triangles over.
+    let mut k: Vec<f32> = c
+        .vertices
+        .iter()
+        .zip(&m.vertices)
+        .filter(|(_, p)| p.position[1].abs() < 0.8 * r)
+        .flat_map(|(v, _)| [v.k1 * r, v.k2 * r])
+        .collect();
+    k.sort_by(f32::total_cmp);
+    let at = |q: f32| k[((k.len() - 1) as f32 * q) as usize];
+    println!(
+        "irregular sphere: k·R percentiles 5 {:.4}, 50 {:.4}, 95 {:.4}",
+        at(0.05),
+        at(0.5),
+        at(0.95)
+    );
+    assert!((at(0.5) - 1.0).abs() < 0.01 && at(0.05) > 0.95 && at(0.95) < 1.05);
 }

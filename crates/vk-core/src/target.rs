@@ -180,7 +180,11 @@ impl OffscreenTarget {
             ));
         }
         let extent = desc.extent;
-        let texel: u64 = if desc.format == vk::Format::D16_UNORM { 2 } else { 4 };
+        let texel: u64 = if desc.format == vk::Format::D16_UNORM {
+            2
+        } else {
+            4
+        };
         let buffer = Buffer::new(
             &self.device,
             "depth read-back",
@@ -224,7 +228,9 @@ impl OffscreenTarget {
             // The depth aspect of D24_UNORM_S8_UINT copies as 24 bits in a 32-bit word.
             vk::Format::D24_UNORM_S8_UINT | vk::Format::X8_D24_UNORM_PACK32 => bytes
                 .chunks_exact(4)
-                .map(|b| (u32::from_le_bytes([b[0], b[1], b[2], b[3]]) & 0xff_ffff) as f32 / 16_777_215.0)
+                .map(|b| {
+                    (u32::from_le_bytes([b[0], b[1], b[2], b[3]]) & 0xff_ffff) as f32 / 16_777_215.0
+                })
                 .collect(),
             _ => bytes
                 .chunks_exact(4)

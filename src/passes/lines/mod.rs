@@ -335,7 +335,10 @@ impl LinePass {
         let Some(b) = self.buffers.as_ref() else {
             return Ok(Vec::new());
         };
-        let bytes = b.list.header.read_back(std::mem::size_of::<LineHeader>() as u64)?;
+        let bytes = b
+            .list
+            .header
+            .read_back(std::mem::size_of::<LineHeader>() as u64)?;
         let header: LineHeader = bytemuck::pod_read_unaligned(&bytes);
         let n = header.instance_count.min(b.list.capacity) as u64;
         let bytes = b.list.items.read_back(n * SEGMENT_BYTES)?;

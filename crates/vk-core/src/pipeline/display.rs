@@ -64,12 +64,12 @@ impl fmt::Display for PipelineDesc {
             Some(e) => {
                 writeln!(
                     f,
-                    "  colorBlend.color            = {:?} * src {:?} {:?} * dst",
+                    "  colorBlend.color           = {:?} * src {:?} {:?} * dst",
                     e.color.src, e.color.op, e.color.dst
                 )?;
                 writeln!(
                     f,
-                    "  colorBlend.alpha            = {:?} * src {:?} {:?} * dst",
+                    "  colorBlend.alpha           = {:?} * src {:?} {:?} * dst",
                     e.alpha.src, e.alpha.op, e.alpha.dst
                 )?;
             }
