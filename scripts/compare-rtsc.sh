@@ -20,7 +20,8 @@
 # within 2 px. For each toonvk line method: F1 of the contours, F1 of contours + suggestive
 # contours, and the suggestive contours' ink against rtsc's; then the other line types
 # rtsc draws (apparent ridges, suggestive highlights, principal highlights, ridges and
-# valleys) with toonvk's default method.
+# valleys) with toonvk's default method. "rtsc-blend" rows blend every segment on its own
+# (lines.ink = false), as rtsc's GL lines do, instead of toonvk's ink.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repo=$(pwd)
@@ -141,9 +142,12 @@ for spec in "skull skull/skull.obj" "bunny bunny/stanford-bunny.obj"; do
     render() {
       "$toonvk" render "$dir/mesh.$ext" "${camera[@]}" --style ink --set outline.enabled=false "$@" >/dev/null
     }
-    for method in segments band report; do
-      render --line-method "$method" --lines contours,suggestive -o "$dir/ours-$method-cs.png"
-      render --line-method "$method" --lines contours -o "$dir/ours-$method-c.png"
+    for method in segments band report rtsc-blend; do
+      # rtsc-blend: segments, each blended on its own as rtsc's GL lines are (lines.ink = false).
+      how=(--line-method "${method/rtsc-blend/segments}")
+      [ "$method" = rtsc-blend ] && how+=(--set lines.ink=false)
+      render "${how[@]}" --lines contours,suggestive -o "$dir/ours-$method-cs.png"
+      render "${how[@]}" --lines contours -o "$dir/ours-$method-c.png"
       c=$("$tool" score "$dir/ours-$method-c.png" "$dir/img1.ppm")
       cs=$("$tool" score "$dir/ours-$method-cs.png" "$dir/img0.ppm" "$dir/ours-$method-c.png" "$dir/img1.ppm")
       printf '%-28s %-9s %-30s %-30s %s\n' "$name $vname" "$method" \
@@ -154,7 +158,9 @@ for spec in "skull skull/skull.obj" "bunny bunny/stanford-bunny.obj"; do
     i=2
     for kind in apparent-ridges suggestive-highlights principal-highlights ridges,valleys; do
       render --lines "$kind" -o "$dir/ours-$kind.png"
+      render --lines "$kind" --set lines.ink=false -o "$dir/ours-$kind-rtsc-blend.png"
       rows["$name $vname|$kind"]=$("$tool" score "$dir/ours-$kind.png" "$dir/img$i.ppm")
+      rows["$name $vname|$kind (rtsc-blend)"]=$("$tool" score "$dir/ours-$kind-rtsc-blend.png" "$dir/img$i.ppm")
       i=$((i + 1))
     done
     # KEEP_RTSC_PICTURES=DIR keeps both programs' pictures.

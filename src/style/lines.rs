@@ -73,6 +73,10 @@ pub struct Lines {
     pub crease_angle: f32,
     /// Each line type in its own colour (rtsc's "draw in color"; default false: `color`).
     pub colored: bool,
+    /// Lay the lines down as ink: where segments overlap (at every join) the darker
+    /// counts once (default true). False blends every segment on its own, as rtsc's GL
+    /// lines do: faded lines darken where they overlap (its beads).
+    pub ink: bool,
     /// The report's method: a face is a suggestive contour when its n·v is below this
     /// fraction of its neighbours' mean (default 0.5).
     pub report_ratio: f32,
@@ -107,6 +111,7 @@ impl Default for Lines {
             apparent_threshold: 0.1,
             crease_angle: 45.0,
             colored: false,
+            ink: true,
             report_ratio: 0.5,
             hidden: false,
             hidden_color: [0.6; 3],

@@ -112,7 +112,7 @@ pub fn describe_draw(f: &Facts<'_>) -> Option<PassExplanation> {
     }
     Some(PassExplanation {
         name: s.into(),
-        title: "the extracted segments drawn as quads over the model".into(),
+        title: "the extracted segments drawn as capsules over the model, as ink".into(),
         source: "src/passes/lines/draw.rs; glsl/segments.vert, segments_body.glsl, segments_ink.frag, segments_composite.frag, segments.frag, segments_hidden.frag"
             .into(),
         pipelines: descs.iter().map(|d| d.to_string()).collect(),

@@ -239,7 +239,7 @@ impl LinePass {
             )?);
         }
         let hidden = style.lines.hidden;
-        let ink = !style.transparent;
+        let ink = style.lines.ink && !style.transparent;
         let groups = InkGroups::of(style, variant.kinds);
         let plan_shape = LinePlan {
             variant,
