@@ -147,7 +147,18 @@ impl FrameUniforms {
             specular: v3(l.specular, l.shininess),
             terminator: [t.low, t.high, t.amount, 0.0],
             bands: [style.bands.count as f32, l.clamp[0], l.clamp[1], 0.0],
-            outline_color: style.outline.color,
+            // Opaque pictures keep alpha 1 everywhere: the line pass's ink uses the alpha
+            // channel (passes/lines/draw.rs).
+            outline_color: if style.transparent {
+                style.outline.color
+            } else {
+                [
+                    style.outline.color[0],
+                    style.outline.color[1],
+                    style.outline.color[2],
+                    1.0,
+                ]
+            },
             rim_color: v3(r.color, 0.0),
             rim: [r.power, r.lift, r.light_mask, r.up_bias],
             up: [up.x, up.y, up.z, 0.0],
