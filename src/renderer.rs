@@ -230,7 +230,7 @@ impl Renderer {
             self.outline.prepare(&cx, draw)?;
         }
         let (t, f) = (uniforms.line_tests, uniforms.feature_tests);
-        let lines = self.lines.prepare(
+        let mut lines = self.lines.prepare(
             &cx,
             slot,
             mesh,
@@ -238,6 +238,12 @@ impl Renderer {
             [e[0], e[1], e[2]],
             [t[0], t[1], t[2], t[3], f[0], f[1], f[2], f[3]],
         )?;
+        if let Some(plan) = &mut lines {
+            let m = |a: [[f32; 4]; 4]| glam::Mat4::from_cols_array_2d(&a);
+            let mvp = m(uniforms.proj) * m(uniforms.view) * m(uniforms.model);
+            let widest = uniforms.line_kinds.iter().map(|k| k[3]).fold(0.0, f32::max);
+            plan.limit_to(mvp, &mesh.bounds, extent, 0.5 * widest + 2.0);
+        }
         Ok(FramePlan {
             slot,
             model,

@@ -286,3 +286,19 @@ fn band_suggestive_contours_are_as_dark_as_segments() {
     );
     assert!((0.9..=1.1).contains(&ratio), "band / segments ink {ratio}");
 }
+
+/// The ink composite runs only over the model's projected bounds, and puts alpha back to 1
+/// wherever a segment wrote ink: an opaque picture with lines is opaque everywhere, and
+/// its lines are drawn (ink left in alpha without its composite would show as alpha < 1).
+#[test]
+fn ink_is_composited_wherever_lines_are() {
+    let mesh = mesh::Mesh::load("builtin:torus:20000").unwrap();
+    let mut style = lines_only(LineMethod::Segments);
+    style.lines.width = 6.0;
+    for (at, img) in render(&mesh, camera("20,30"), &style) {
+        let alpha_off = img.pixels.chunks_exact(4).filter(|p| p[3] != 255).count();
+        let dark = img.pixels.chunks_exact(4).filter(|p| p[1] < 128).count();
+        assert_eq!(alpha_off, 0, "{at}: pixels with alpha below 1");
+        assert!(dark > 1000, "{at}: {dark} line pixels");
+    }
+}

@@ -253,12 +253,70 @@ impl LinePass {
             segments(SegmentPaint::Over, all);
             return;
         }
+        let [x, y, width, height] = plan.area;
+        let area = vk::Rect2D {
+            offset: vk::Offset2D {
+                x: x as i32,
+                y: y as i32,
+            },
+            extent: vk::Extent2D { width, height },
+        };
         for &(mask, color) in plan.groups.iter() {
             segments(SegmentPaint::Ink, mask);
+            // The composite only where lines can be: the rest of the target is untouched.
+            rec.set_scissor(area);
             rec.bind_pipeline(self.pipelines.get(SegmentPaint::Composite));
             push(mask, color);
             rec.draw(3);
+            rec.set_scissor(vk::Rect2D {
+                offset: vk::Offset2D::default(),
+                extent: plan.extent,
+            });
         }
+    }
+}
+
+impl LinePlan {
+    /// Limits the ink composite to where lines can be drawn: the screen rectangle of
+    /// `bounds` under `mvp` (object to clip space), widened by `margin` pixels, within
+    /// `extent`. The whole target where a corner is behind the eye.
+    pub fn limit_to(
+        &mut self,
+        mvp: glam::Mat4,
+        bounds: &mesh::Bounds,
+        extent: vk::Extent2D,
+        margin: f32,
+    ) {
+        self.extent = extent;
+        let (lo, hi) = (glam::Vec3::from(bounds.min), glam::Vec3::from(bounds.max));
+        let (mut min, mut max) = (glam::Vec2::splat(f32::MAX), glam::Vec2::splat(f32::MIN));
+        for i in 0..8 {
+            let p = glam::Vec3::new(
+                if i & 1 == 0 { lo.x } else { hi.x },
+                if i & 2 == 0 { lo.y } else { hi.y },
+                if i & 4 == 0 { lo.z } else { hi.z },
+            );
+            let c = mvp * p.extend(1.0);
+            if c.w <= 1e-6 {
+                self.area = [0, 0, extent.width, extent.height];
+                return;
+            }
+            let px = glam::Vec2::new(
+                (c.x / c.w + 1.0) * 0.5 * extent.width as f32,
+                (1.0 - c.y / c.w) * 0.5 * extent.height as f32,
+            );
+            min = min.min(px);
+            max = max.max(px);
+        }
+        let size = glam::Vec2::new(extent.width as f32, extent.height as f32);
+        let min = (min - margin).clamp(glam::Vec2::ZERO, size).floor();
+        let max = (max + margin).clamp(glam::Vec2::ZERO, size).ceil();
+        self.area = [
+            min.x as u32,
+            min.y as u32,
+            (max.x - min.x) as u32,
+            (max.y - min.y) as u32,
+        ];
     }
 }
 

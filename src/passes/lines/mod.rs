@@ -75,6 +75,11 @@ pub struct LinePlan {
     pub ink: bool,
     /// The ink steps: the line types of each colour.
     pub groups: InkGroups,
+    /// Where the ink composite runs: x, y, width, height in pixels (the model's projected
+    /// bounds and the lines' width, set by [`LinePlan::limit_to`]).
+    pub area: [u32; 4],
+    /// The target's size (the scissor goes back to it after the composite).
+    pub extent: vk::Extent2D,
 }
 
 /// The buffers of GPU line extraction for one mesh.
@@ -247,6 +252,8 @@ impl LinePass {
             hidden,
             ink,
             groups,
+            area: [0, 0, 0, 0],
+            extent: vk::Extent2D::default(),
         };
         self.pipelines.prepare(cx, &plan_shape)?;
         let wanted = self.buffers.as_mut().and_then(|b| b.list.take_count(slot));

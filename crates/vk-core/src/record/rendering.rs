@@ -190,6 +190,20 @@ impl Recorder<'_> {
         }
     }
 
+    /// Limits drawing to `rect` (pixels from the top left; GL: `glScissor` with
+    /// `GL_SCISSOR_TEST`), until the next `set_scissor` or `set_viewport_gl`.
+    pub fn set_scissor(&self, rect: vk::Rect2D) {
+        self.log("vkCmdSetScissor", || {
+            format!(
+                "x {}, y {}, width {}, height {}",
+                rect.offset.x, rect.offset.y, rect.extent.width, rect.extent.height
+            )
+        });
+        // SAFETY: recording (`Recorder::new`); the scissor is dynamic in every pipeline, and
+        // a rectangle with a non-negative offset is valid whatever its size.
+        unsafe { self.device.raw().cmd_set_scissor(self.cmd, 0, &[rect]) };
+    }
+
     /// A barrier on one of the target's attachments.
     fn attachment_barrier(
         &self,
