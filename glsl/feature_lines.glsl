@@ -115,11 +115,37 @@ void ridge_lines(vec3 p[3], vec3 e1[3], vec2 k[3], vec4 c[3], float sign, uint k
     extremum_lines(p, g, e, s, frame.feature_tests.x, kind);
 }
 
+// Silhouette edges for the outline: on a face turned to the eye, each edge whose face
+// across is turned away (or missing), from corner k to k+1, so that the face lies on the
+// left of the segment on the screen (its corners run counter-clockwise there).
+void outline_edges(uint f, vec3 p[3]) {
+    vec3 nf = face_normal(p[0], p[1], p[2]);
+    vec3 centre = (p[0] + p[1] + p[2]) / 3.0;
+    if (dot(nf, frame.eye.xyz - centre) <= 0.0) {
+        return;
+    }
+    for (int k = 0; k < 3; k++) {
+        int g = adjacency[3 * f + uint(k)];
+        bool away = true;
+        if (g >= 0) {
+            uint j = 3u * uint(g);
+            vec3 q0 = position(index_data[j]), q1 = position(index_data[j + 1u]), q2 = position(index_data[j + 2u]);
+            away = dot(face_normal(q0, q1, q2), frame.eye.xyz - (q0 + q1 + q2) / 3.0) <= 0.0;
+        }
+        if (away) {
+            emit(p[k], 1.0, p[(k + 1) % 3], 1.0, KIND_OUTLINE);
+        }
+    }
+}
+
 // Every view-independent line type the pipeline is specialised for, on face f with
 // corners p and vertex indices i.
 void feature_lines(uint f, uint i[3], vec3 p[3]) {
     if (BOUNDARIES || CREASES || MATERIAL_BOUNDARIES) {
         edge_lines(f, p);
+    }
+    if (OUTLINE_EDGES) {
+        outline_edges(f, p);
     }
     if (RIDGES || VALLEYS) {
         vec3 e1[3];

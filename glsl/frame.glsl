@@ -40,7 +40,7 @@ layout(set = 0, binding = 0, std140) uniform Frame {
     vec4 line_tests;    // x: SC threshold / fs^2; y: fade / fs^2; z: report ratio; w: SH threshold / fs^2
     vec4 line_color;    // rgb
     vec4 hidden_color;  // rgb
-    vec4 outline;       // x: hull offset px; y: hull offset in model units
+    vec4 outline;       // x: hull offset px; y: hull offset in model units; z: edges outline width px; w: its depth offset
     vec4 feature_tests; // x: ridge threshold / fs; y: PH threshold / fs^2; z: AR threshold / fs^2; w: cos(crease angle)
     vec4 line_kinds[LINE_KINDS]; // per line type (line_kinds.glsl): rgb colour, w: width px
 } frame;

@@ -10,3 +10,6 @@
 #define KIND_CREASE 7u
 #define KIND_BOUNDARY 8u
 #define KIND_MATERIAL_BOUNDARY 9u
+// Not a line type of the style: silhouette edges for `outline.method = "edges"`, drawn in
+// the outline's colour as a band outside the silhouette.
+#define KIND_OUTLINE 10u

@@ -14,3 +14,4 @@ layout(constant_id = 7) const bool SUGGESTIVE_HIGHLIGHTS = false;
 layout(constant_id = 8) const bool CREASES = false;
 layout(constant_id = 9) const bool BOUNDARIES = false;
 layout(constant_id = 10) const bool MATERIAL_BOUNDARIES = false;
+layout(constant_id = 11) const bool OUTLINE_EDGES = false;

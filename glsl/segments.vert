@@ -7,6 +7,7 @@
 #include "frame.glsl"
 #include "line_buffers.glsl"
 #include "line_draw.glsl"
+#include "line_kinds.glsl"
 
 // Where this corner is relative to the segment, in pixels: x along it from end a, y across.
 layout(location = 0) noperspective out vec2 v_local;
@@ -27,8 +28,16 @@ void main() {
     }
     vec2 corner = CORNERS[gl_VertexIndex];
     mat4 mvp = frame.proj * frame.view * frame.model;
-    vec4 ca = mvp * vec4(s.a, 1.0);
-    vec4 cb = mvp * vec4(s.b, 1.0);
+    vec3 pa = s.a, pb = s.b;
+    if (s.kind == KIND_OUTLINE) {
+        // Behind the surface by frame.outline.w (model units, along the view ray): the
+        // model's own faces next to a jagged silhouette hide the band, the background and
+        // farther folds do not (the report's back-face lines lie on the back faces).
+        pa += normalize(pa - frame.eye.xyz) * frame.outline.w;
+        pb += normalize(pb - frame.eye.xyz) * frame.outline.w;
+    }
+    vec4 ca = mvp * vec4(pa, 1.0);
+    vec4 cb = mvp * vec4(pb, 1.0);
     vec2 half_size = 0.5 * frame.viewport.xy;
     vec2 sa = ca.xy / ca.w * half_size;
     vec2 sb = cb.xy / cb.w * half_size;
@@ -36,11 +45,20 @@ void main() {
     float len = length(dir);
     dir = len > 1e-6 ? dir / len : vec2(1.0, 0.0);
     vec2 normal = vec2(-dir.y, dir.x);
-    float half_width = 0.5 * frame.line_kinds[s.kind].w;
+    float half_width;
+    // Outline edges: a band w/2 wide just outside the silhouette (the part of the report's
+    // w-wide back-face lines that shows), on the right of a -> b, where the face is not.
+    vec2 shift = vec2(0.0);
+    if (s.kind == KIND_OUTLINE) {
+        half_width = 0.25 * frame.outline.z;
+        shift = -normal * half_width;
+    } else {
+        half_width = 0.5 * frame.line_kinds[s.kind].w;
+    }
     float r = half_width + 1.0;
     bool at_a = corner.x < 0.5;
     vec4 c = at_a ? ca : cb;
-    vec2 offset_px = normal * corner.y * r + dir * (at_a ? -r : r);
+    vec2 offset_px = shift + normal * corner.y * r + dir * (at_a ? -r : r);
     c.xy += offset_px / half_size * c.w;
     gl_Position = c;
     v_local = vec2(at_a ? -r : len + r, corner.y * r);

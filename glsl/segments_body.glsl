@@ -9,6 +9,7 @@
 //   neither: the line type's colour, blended "over" (transparent pictures).
 #include "frame.glsl"
 #include "color.glsl"
+#include "line_kinds.glsl"
 
 layout(location = 0) noperspective in vec2 v_local;
 layout(location = 1) flat in vec4 v_shape;
@@ -34,7 +35,7 @@ void main() {
 #ifdef HIDDEN
     vec3 c = frame.hidden_color.rgb;
 #else
-    vec3 c = frame.line_kinds[v_kind].rgb;
+    vec3 c = v_kind == KIND_OUTLINE ? frame.outline_color.rgb : frame.line_kinds[v_kind].rgb;
 #endif
     out_color = vec4(c, 1.0 - through);
 #endif

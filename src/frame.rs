@@ -69,7 +69,8 @@ pub struct FrameUniforms {
     pub line_color: [f32; 4],
     /// Hidden-line colour (rgb).
     pub hidden_color: [f32; 4],
-    /// Hull offset in pixels, hull offset in model units.
+    /// Hull offset in pixels, hull offset in model units, the edges outline's width in
+    /// pixels and how far behind the surface it lies (model units).
     pub outline: [f32; 4],
     /// Ridge threshold / fs, principal-highlight threshold / fs², apparent-ridge threshold
     /// / fs², cosine of the crease angle.
@@ -201,8 +202,8 @@ impl FrameUniforms {
         for kind in LineKind::ALL {
             u.line_kinds[kind.index()] = v3(li.color_of(kind), li.width_of(kind));
         }
-        let (_, hull_px, hull_world) = outline_widths(camera, style, bounds, size);
-        u.outline = [hull_px, hull_world, 0.0, 0.0];
+        let (line_px, hull_px, hull_world) = outline_widths(camera, style, bounds, size);
+        u.outline = [hull_px, hull_world, line_px, 0.02 * bounds.radius()];
         u
     }
 

@@ -359,7 +359,7 @@ impl Renderer {
                 variant,
                 mesh,
                 scene.style,
-                plan.lines.is_some(),
+                plan.lines.is_some_and(|l| !l.variant.kinds.is_empty()),
             );
         }
         mark(2, true);

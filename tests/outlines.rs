@@ -47,7 +47,11 @@ fn thickness(gpu: &Gpu, method: OutlineMethod, mode: WidthMode, d: f32) -> f32 {
 #[test]
 fn pixel_width_is_constant_and_world_width_scales_with_distance() {
     with_gpu(|gpu| {
-        for method in [OutlineMethod::Lines, OutlineMethod::Hull] {
+        for method in [
+            OutlineMethod::Lines,
+            OutlineMethod::Hull,
+            OutlineMethod::Edges,
+        ] {
             // 1.5, 2.25 and 3 times the fitting distance: far enough that a hull of constant
             // world thickness is not magnified much by perspective at the limb.
             let distances = [1.5f32, 2.25, 3.0];
@@ -65,8 +69,8 @@ fn pixel_width_is_constant_and_world_width_scales_with_distance() {
             }
             for (k, &d) in distances.iter().enumerate() {
                 let expected = match method {
-                    // Lines: the line width itself scales as 1/distance.
-                    OutlineMethod::Lines => world[0] * distances[0] / d,
+                    // Lines and edges: the line width itself scales as 1/distance.
+                    OutlineMethod::Lines | OutlineMethod::Edges => world[0] * distances[0] / d,
                     // The hull is a fixed offset δ in model units: its image is the sphere of
                     // radius 1 + δ minus the sphere of radius 1, which perspective magnifies
                     // slightly near the limb. Compare with that exact answer.
@@ -78,7 +82,7 @@ fn pixel_width_is_constant_and_world_width_scales_with_distance() {
                     world[k]
                 );
             }
-            // Both show half the style's 20-px width outside the silhouette.
+            // All show half the style's 20-px width outside the silhouette.
             assert!(
                 (px[0] - 10.0).abs() < 1.0,
                 "{method:?}: visible width {}",
@@ -185,7 +189,19 @@ fn artifact_count(
     constant: f32,
     slope: f32,
 ) -> (usize, usize) {
+    artifact_count_with(gpu, mesh, camera, constant, slope, OutlineMethod::Lines)
+}
+
+fn artifact_count_with(
+    gpu: &Gpu,
+    mesh: &mesh::Mesh,
+    camera: Camera,
+    constant: f32,
+    slope: f32,
+    method: OutlineMethod,
+) -> (usize, usize) {
     let mut style: Style = lit(builtin("report").unwrap(), "dir:0.3,-0.4,-1");
+    style.outline.method = method;
     style.bands.count = 0;
     style.outline.depth_bias_constant = constant;
     style.outline.depth_bias_slope = slope;
@@ -292,6 +308,9 @@ fn new_depth_bias_removes_interior_outline_artifacts() {
             (0, 0),
             "the new default must show no interior outline pixels on the torus"
         );
+        let edges = artifact_count_with(gpu, &torus, cam, 0.0, 0.0, OutlineMethod::Edges);
+        println!("torus: silhouette-edge outline: {edges:?}");
+        assert_eq!(edges, (0, 0), "the edges outline must show none either");
         // The positive control: a bias that pulls the back-face lines towards the camera
         // puts them over the front surface, and the counter must see it (so the zeros
         // above are measured, not a counter that cannot count).
@@ -311,6 +330,14 @@ fn new_depth_bias_removes_interior_outline_artifacts() {
             assert!(
                 new.1 * 10 <= report.1,
                 "the new default should remove the report's jaw artifacts: {new:?} vs {report:?}"
+            );
+            // The edges outline: about half the report's own interior pixels, all in the
+            // teeth, where small folds run deeper than its offset behind the surface.
+            let edges = artifact_count_with(gpu, skull, cam, 0.0, 0.0, OutlineMethod::Edges);
+            println!("skull: silhouette-edge outline: {edges:?}");
+            assert!(
+                edges.1 * 3 <= report.1 * 2,
+                "edges outline: {edges:?} vs {report:?}"
             );
         }
     });

@@ -67,6 +67,19 @@ fn outline_radius_matches_the_analytic_silhouette() {
     }
 }
 
+/// The silhouette-edge outline (`outline.method = "edges"`): the same picture, the band
+/// from r to r + w/2, drawn from the extracted silhouette edges instead of every back face.
+#[test]
+fn edges_outline_radius_matches_the_analytic_silhouette() {
+    let mesh = sphere();
+    let mut style = Style::report();
+    style.outline.method = toonvk::style::OutlineMethod::Edges;
+    let w = style.outline.width;
+    for (samples, img) in renders(&mesh, &lit(style.clone(), "dir:0,0,-1")) {
+        check_outline(samples, w, &img);
+    }
+}
+
 /// The sphere at each sample count of 1 and 4 the device has.
 fn renders(mesh: &mesh::Mesh, style: &Style) -> Vec<(u32, toonvk::RgbaImage)> {
     with_gpu(|gpu| {

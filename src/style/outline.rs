@@ -13,6 +13,11 @@ pub enum OutlineMethod {
     Lines,
     /// An inverted hull: back faces pushed out along smoothed normals, filled.
     Hull,
+    /// Silhouette edges (between a face turned to the eye and one turned away), found by
+    /// the line extraction and drawn as a band just outside them, behind the surface by a
+    /// fiftieth of the model's radius: the look of `lines` for the cost of the few
+    /// edges on the silhouette.
+    Edges,
 }
 
 /// Whether the outline width is in pixels or in model units.

@@ -155,11 +155,12 @@ fn configurations(base: &Style) -> Vec<(String, Style)> {
         s.lines.method = method;
         s
     };
-    use toonvk::style::OutlineMethod::{Hull, Lines};
+    use toonvk::style::OutlineMethod::{Edges, Hull, Lines};
     vec![
         ("model pass only".into(), model_only.clone()),
         ("model + outline (back-face lines)".into(), outline(Lines)),
         ("model + outline (inverted hull)".into(), outline(Hull)),
+        ("model + outline (silhouette edges)".into(), outline(Edges)),
         (
             "model + outline + band lines".into(),
             with_lines(LineMethod::Band),

@@ -33,9 +33,10 @@ pub struct SceneArgs {
     #[arg(long)]
     pub no_outline: bool,
 
-    /// Outline method: `lines` (the report's back-face wide lines) or `hull` (inverted hull on
-    /// smoothed normals) [default: the style's, lines].
-    #[arg(long, value_name = "lines|hull", value_parser = ["lines", "hull"])]
+    /// Outline method: `lines` (the report's back-face wide lines), `hull` (inverted hull on
+    /// smoothed normals) or `edges` (silhouette edges found on the GPU, drawn as a band
+    /// outside them) [default: the style's, lines].
+    #[arg(long, value_name = "lines|hull|edges", value_parser = ["lines", "hull", "edges"])]
     pub outline_method: Option<String>,
 
     /// Outline width in pixels (`px`, constant on screen) or model units (`world`: the width

@@ -544,7 +544,7 @@ fn bench_reports_medians_and_ratios() {
         );
     }
     let results = json["results"].as_array().unwrap();
-    assert_eq!(results.len(), 6, "{json}");
+    assert_eq!(results.len(), 7, "{json}");
     for r in results.iter().chain([&json["floor"]]) {
         for stat in ["gpu_ms", "cpu_ms", "wall_ms"] {
             let (m, p) = (

@@ -124,7 +124,7 @@ struct LineDraw {
 /// The ink steps of a frame: each distinct line colour with the types that have it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct InkGroups {
-    groups: [(KindSet, [f32; 3]); LINE_KINDS],
+    groups: [(KindSet, [f32; 3]); LINE_KINDS + 1],
     count: usize,
 }
 
@@ -132,9 +132,15 @@ impl InkGroups {
     /// The groups of `kinds` by their colour under `style`.
     pub fn of(style: &Style, kinds: KindSet) -> Self {
         let mut out = Self {
-            groups: [(KindSet::default(), [0.0; 3]); LINE_KINDS],
+            groups: [(KindSet::default(), [0.0; 3]); LINE_KINDS + 1],
             count: 0,
         };
+        // The outline's edges first, in the outline's colour.
+        if kinds.0 & KindSet::OUTLINE != 0 {
+            let c = style.outline.color;
+            out.groups[0] = (KindSet(KindSet::OUTLINE), [c[0], c[1], c[2]]);
+            out.count = 1;
+        }
         for kind in kinds.iter() {
             let color = style.lines.color_of(kind);
             match out.groups[..out.count].iter_mut().find(|g| g.1 == color) {
@@ -245,9 +251,12 @@ impl LinePass {
             push(mask, [0.0; 3]);
             rec.draw_indirect(&b.list.header);
         };
-        let all = plan.variant.kinds;
+        let mut all = plan.variant.kinds;
+        if plan.variant.outline {
+            all.0 |= KindSet::OUTLINE;
+        }
         if plan.hidden {
-            segments(SegmentPaint::Hidden, all);
+            segments(SegmentPaint::Hidden, plan.variant.kinds);
         }
         if !plan.ink {
             segments(SegmentPaint::Over, all);
@@ -320,9 +329,14 @@ impl LinePlan {
     }
 }
 
-/// Whether `style` draws any extracted segments.
+/// Whether `style` draws any extracted segments (lines, or the outline's edges).
 pub fn uses_segments(style: &Style) -> bool {
-    style.lines.segment_kinds().next().is_some()
+    style.lines.segment_kinds().next().is_some() || outline_edges(style)
+}
+
+/// Whether `style`'s outline is drawn from extracted silhouette edges.
+pub fn outline_edges(style: &Style) -> bool {
+    style.outline.enabled && style.outline.method == crate::style::OutlineMethod::Edges
 }
 
 /// The line types `style` extracts as segments.

@@ -20,7 +20,9 @@ mod extract;
 mod sizes;
 mod variant;
 
-pub use draw::{pipeline_desc, segment_kinds, uses_segments, InkGroups, SegmentPaint};
+pub use draw::{
+    outline_edges, pipeline_desc, segment_kinds, uses_segments, InkGroups, SegmentPaint,
+};
 pub use variant::{ExtractVariant, KindSet, Phase};
 
 use sizes::max_segments;
@@ -202,6 +204,7 @@ impl LinePass {
         let variant = ExtractVariant {
             report: style.lines.method == LineMethod::Report,
             kinds: segment_kinds(style),
+            outline: outline_edges(style),
             phase: if self.ordered {
                 Phase::Write
             } else {
@@ -245,7 +248,11 @@ impl LinePass {
         }
         let hidden = style.lines.hidden;
         let ink = style.lines.ink && !style.transparent;
-        let groups = InkGroups::of(style, variant.kinds);
+        let mut drawn = variant.kinds;
+        if variant.outline {
+            drawn.0 |= KindSet::OUTLINE;
+        }
+        let groups = InkGroups::of(style, drawn);
         let plan_shape = LinePlan {
             variant,
             extract: false,

@@ -23,6 +23,10 @@ pub enum Phase {
 pub struct KindSet(pub u16);
 
 impl KindSet {
+    /// The bit of the outline's silhouette edges (`KIND_OUTLINE` in `glsl/line_kinds.glsl`),
+    /// after the line types.
+    pub const OUTLINE: u16 = 1 << crate::style::LINE_KINDS;
+
     /// The set of `kinds`.
     pub fn of(kinds: impl IntoIterator<Item = LineKind>) -> Self {
         Self(kinds.into_iter().fold(0, |m, k| m | 1 << k.index()))
@@ -66,6 +70,8 @@ pub struct ExtractVariant {
     pub report: bool,
     /// The line types extracted.
     pub kinds: KindSet,
+    /// `OUTLINE_EDGES`: the silhouette edges of `outline.method = "edges"` too.
+    pub outline: bool,
     /// `PHASE`: what the pipeline does with the segments it finds.
     pub phase: Phase,
 }
@@ -89,6 +95,11 @@ impl ExtractVariant {
                 value: self.phase as u32,
             },
         );
+        c.push(SpecConstant {
+            id: 11,
+            name: "OUTLINE_EDGES",
+            value: self.outline as u32,
+        });
         c
     }
 }

@@ -102,7 +102,8 @@ pub enum OutlineDraw {
 impl OutlineDraw {
     /// The outline `outline` asks for on `device`, with lines `width` pixels wide.
     pub fn of(outline: &Outline, device: &Device, width: f32) -> Option<Self> {
-        if !outline.enabled {
+        if !outline.enabled || outline.method == OutlineMethod::Edges {
+            // Edges are drawn with the extracted lines (passes/lines/).
             return None;
         }
         Some(
