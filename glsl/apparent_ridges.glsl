@@ -52,6 +52,15 @@ void view_curvature(uint i, out float q1, out vec3 dir) {
 // Where the ray from pv along t crosses the segment a-b (in the plane of the three), as
 // the parameter r along a-b; false if it does not (or runs backwards).
 bool ray_crosses(vec3 pv, vec3 t, vec3 a, vec3 b, out float r) {
+    // In units of the face's size, so that no product overflows or underflows f32 at any
+    // model scale; r does not depend on the unit.
+    float unit = max(length(a - pv), length(b - pv));
+    if (!(unit > 0.0) || isinf(unit)) {
+        return false;
+    }
+    pv /= unit;
+    a /= unit;
+    b /= unit;
     vec3 n = cross(a - pv, b - pv);
     float nn = dot(n, n);
     if (nn < 1e-30) {

@@ -12,10 +12,28 @@
 // valleys skip faces turned away from the eye (as rtsc does), so they are extracted again
 // when the view changes, with the view-dependent types.
 
+// The unit normal of triangle a b c (zero if degenerate), from unit edge vectors: the
+// cross product of raw edges overflows f32 in its length for a model 1e11 units across.
 vec3 face_normal(vec3 a, vec3 b, vec3 c) {
-    vec3 n = cross(b - a, c - a);
+    vec3 u = b - a, v = c - a;
+    float lu = length(u), lv = length(v);
+    if (!(lu > 0.0 && lv > 0.0) || isinf(lu) || isinf(lv)) {
+        // length() itself can overflow: scale first.
+        float m = max(max(abs(u.x), abs(u.y)), max(max(abs(u.z), abs(v.x)), max(abs(v.y), abs(v.z))));
+        if (!(m > 0.0)) {
+            return vec3(0.0);
+        }
+        u /= m;
+        v /= m;
+        lu = length(u);
+        lv = length(v);
+        if (!(lu > 0.0 && lv > 0.0)) {
+            return vec3(0.0);
+        }
+    }
+    vec3 n = cross(u / lu, v / lv);
     float len = length(n);
-    return len > 1e-30 ? n / len : vec3(0.0);
+    return len > 1e-12 ? n / len : vec3(0.0);
 }
 
 void edge_lines(uint f, vec3 p[3]) {

@@ -58,7 +58,8 @@ pub fn builtin(name: &str) -> Option<Style> {
             };
             s.outline.width = 4.0;
         }
-        // Ink: white fill, lines only (for line drawings).
+        // Ink: white fill, lines only (for line drawings); the outline from the silhouette
+        // edges, like the other lines (the back-face lines' picture at a fraction of the cost).
         "ink" => {
             s.shading.model = ShadingModel::Unlit;
             s.shading.base_color = Some([1.0; 3]);
@@ -66,6 +67,7 @@ pub fn builtin(name: &str) -> Option<Style> {
             s.bands.count = 0;
             s.texture.enabled = false;
             s.outline.width = 3.0;
+            s.outline.method = OutlineMethod::Edges;
             s.lines.contours = true;
             s.lines.suggestive = true;
         }

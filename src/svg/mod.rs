@@ -1,7 +1,7 @@
 //! Line drawings as SVG: the segments the GPU extracted, with their hidden parts removed
 //! against the depth buffer of the same frame, chained into polylines, one group per line
-//! type, plus the outline: the boundary of the depth buffer's coverage (the model and the
-//! outline pass's wide lines), its band clipped to the inside as the picture shows it.
+//! type, plus the outline: the boundary of the depth buffer's coverage, its band clipped to
+//! the side the picture shows it on ([`Clip`]).
 //!
 //! - [`visibility`]: each segment projected and cut where the depth buffer is nearer
 //! - [`chain`]: pieces that share end points joined into polylines
@@ -57,10 +57,21 @@ pub struct Group {
     pub width: f32,
     /// The polylines.
     pub lines: Vec<Polyline>,
-    /// Clip the strokes to the inside of the group's own closed polylines (even-odd): the
-    /// outline's boundary is traced where the outline pass's wide lines end, half their
-    /// width outside the model, so the visible band lies inside it.
-    pub clip_inside: bool,
+    /// Clip the strokes to one side of the group's own closed polylines (even-odd).
+    pub clip: Clip,
+}
+
+/// Which side of a group's closed polylines its strokes keep.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Clip {
+    /// No clipping.
+    None,
+    /// Inside: the back-face lines and the hull write depth, so the coverage boundary is
+    /// where their band ends, half a width outside the model, and the band lies inside it.
+    Inside,
+    /// Outside: the silhouette-edge band writes no depth, so the coverage boundary is the
+    /// model's own and the band lies outside it.
+    Outside,
 }
 
 /// A frame's lines as vector paths.
@@ -105,7 +116,11 @@ impl LineDrawing {
                 ],
                 width: style.outline.width,
                 lines,
-                clip_inside: true,
+                clip: if style.outline.method == crate::style::OutlineMethod::Edges {
+                    Clip::Outside
+                } else {
+                    Clip::Inside
+                },
             });
         }
         for kind in LineKind::ALL {
@@ -123,7 +138,7 @@ impl LineDrawing {
                 color: style.lines.color_of(kind),
                 width: style.lines.width_of(kind),
                 lines: chain::simplify_all(chain::chain(&pieces), 0.05),
-                clip_inside: false,
+                clip: Clip::None,
             });
         }
         Self {

@@ -5,7 +5,7 @@
 
 use std::fmt::Write;
 
-use super::{LineDrawing, Polyline};
+use super::{Clip, LineDrawing, Polyline};
 
 /// Opacity steps a faded polyline is cut into.
 const LEVELS: f32 = 16.0;
@@ -73,18 +73,22 @@ pub fn svg(drawing: &LineDrawing) -> String {
     for g in &drawing.groups {
         let id = escape(&g.id);
         let mut clip = String::new();
-        if g.clip_inside {
-            let d: String = g
+        if g.clip != Clip::None {
+            let mut d: String = g
                 .lines
                 .iter()
                 .filter(|l| l.points.len() > 2 && l.points.first() == l.points.last())
                 .map(|l| path_data(&l.points) + "Z")
                 .collect();
+            if g.clip == Clip::Outside {
+                // The picture's rectangle around the loops: even-odd keeps what is outside them.
+                d = format!("M-1 -1L{} -1L{} {}L-1 {}Z{d}", w + 1, w + 1, h + 1, h + 1);
+            }
             let _ = writeln!(
                 s,
-                r#"<defs><clipPath id="{id}-inside"><path clip-rule="evenodd" d="{d}"/></clipPath></defs>"#
+                r#"<defs><clipPath id="{id}-clip"><path clip-rule="evenodd" d="{d}"/></clipPath></defs>"#
             );
-            clip = format!(r#" clip-path="url(#{id}-inside)""#);
+            clip = format!(r#" clip-path="url(#{id}-clip)""#);
         }
         let _ = writeln!(
             s,
