@@ -15,16 +15,8 @@ rounds=${1:-3}
 size=${2:-800x600}
 frames=300
 
-need=()
-for p in glmark2-x11 glmark2-data assimp-utils xvfb; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need+=("$p")
-done
-if [ "${#need[@]}" -gt 0 ]; then
-  sudo=""; [ "$(id -u)" -ne 0 ] && sudo="sudo"
-  echo "bench-peers: installing ${need[*]}"
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${need[@]}" >/dev/null
-fi
+. scripts/need-packages.sh
+need_packages bench-peers glmark2-x11 glmark2-data assimp-utils xvfb
 
 work=$(mktemp -d)
 xvfb_pid=""

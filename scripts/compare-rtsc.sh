@@ -30,16 +30,8 @@ trimesh_src=${TRIMESH2_SRC:-https://github.com/Forceflow/trimesh2}
 rtsc_src=${RTSC_SRC:-https://github.com/mike-at-hypothetic/rtsc}
 rtsc_commit=89fd368
 
-need=()
-for p in freeglut3-dev libglu1-mesa-dev libxi-dev libxmu-dev xvfb xdotool g++ make; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need+=("$p")
-done
-if [ "${#need[@]}" -gt 0 ]; then
-  sudo=""; [ "$(id -u)" -ne 0 ] && sudo="sudo"
-  echo "compare-rtsc: installing ${need[*]}"
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${need[@]}" >/dev/null
-fi
+. scripts/need-packages.sh
+need_packages compare-rtsc freeglut3-dev libglu1-mesa-dev libxi-dev libxmu-dev xvfb xdotool g++ make
 
 work=$(mktemp -d)
 xvfb_pid=""

@@ -122,10 +122,7 @@ impl Prober {
         Ok(PipelineDesc {
             name: name.into(),
             topology: vk::PrimitiveTopology::TRIANGLE_LIST,
-            vertex_input: VertexInput {
-                strides: vec![],
-                attributes: vec![],
-            },
+            vertex_input: VertexInput::none(),
             raster: RasterState::FILL,
             depth: DepthState {
                 test: false,

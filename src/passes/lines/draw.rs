@@ -93,10 +93,7 @@ pub fn pipeline_desc(target: TargetFormat, paint: SegmentPaint) -> PipelineDesc 
     PipelineDesc {
         name: name.into(),
         topology: vk::PrimitiveTopology::TRIANGLE_LIST,
-        vertex_input: VertexInput {
-            strides: vec![],
-            attributes: vec![],
-        },
+        vertex_input: VertexInput::none(),
         raster: RasterState::FILL,
         depth: DepthState {
             test: depth_test,

@@ -102,6 +102,17 @@ pub struct VertexInput {
     pub attributes: Vec<VertexAttribute>,
 }
 
+impl VertexInput {
+    /// No vertex buffers: the vertex shader builds its vertices from `gl_VertexIndex` and
+    /// storage buffers (GL: a draw with an empty VAO bound).
+    pub fn none() -> Self {
+        Self {
+            strides: vec![],
+            attributes: vec![],
+        }
+    }
+}
+
 /// One specialization constant: a value fixed when the pipeline is built
 /// (`layout(constant_id = ID) const ...` in GLSL).
 ///
