@@ -133,13 +133,31 @@ void ridge_lines(vec3 p[3], vec3 e1[3], vec2 k[3], vec4 c[3], float sign, uint k
     extremum_lines(p, g, e, s, frame.feature_tests.x, kind);
 }
 
+// The largest absolute component of v (a positive scale that keeps a product's sign).
+float max_abs(vec3 v) {
+    vec3 a = abs(v);
+    return max(max(a.x, a.y), a.z);
+}
+
+// Whether triangle a b c (counter-clockwise) is turned towards the eye: the sign of the
+// triple product (b - a) x (c - a) . (eye - a), each factor scaled to at most 1 first (a
+// positive scale keeps the sign; unscaled, the product overflows f32 at 1e13 units and
+// underflows at 1e-13). No square roots: this runs four times per face every frame.
+bool faces_eye(vec3 a, vec3 b, vec3 c) {
+    vec3 u = b - a, v = c - a, w = frame.eye.xyz - a;
+    float su = max(max_abs(u), max_abs(v));
+    float sw = max_abs(w);
+    if (!(su > 0.0) || !(sw > 0.0)) {
+        return false;
+    }
+    return dot(cross(u / su, v / su), w / sw) > 0.0;
+}
+
 // Silhouette edges for the outline: on a face turned to the eye, each edge whose face
 // across is turned away (or missing), from corner k to k+1, so that the face lies on the
 // left of the segment on the screen (its corners run counter-clockwise there).
 void outline_edges(uint f, vec3 p[3]) {
-    vec3 nf = face_normal(p[0], p[1], p[2]);
-    vec3 centre = (p[0] + p[1] + p[2]) / 3.0;
-    if (dot(nf, frame.eye.xyz - centre) <= 0.0) {
+    if (!faces_eye(p[0], p[1], p[2])) {
         return;
     }
     for (int k = 0; k < 3; k++) {
@@ -147,8 +165,7 @@ void outline_edges(uint f, vec3 p[3]) {
         bool away = true;
         if (g >= 0) {
             uint j = 3u * uint(g);
-            vec3 q0 = position(index_data[j]), q1 = position(index_data[j + 1u]), q2 = position(index_data[j + 2u]);
-            away = dot(face_normal(q0, q1, q2), frame.eye.xyz - (q0 + q1 + q2) / 3.0) <= 0.0;
+            away = !faces_eye(position(index_data[j]), position(index_data[j + 1u]), position(index_data[j + 2u]));
         }
         if (away) {
             emit(p[k], 1.0, p[(k + 1) % 3], 1.0, KIND_OUTLINE);

@@ -39,9 +39,11 @@ glmark() {
   glmark2 --off-screen -s "$size" -b shading:shading=cel:duration=5 2>&1 |
     sed -n 's/.*FPS: \([0-9.]*\).*/\1/p' | head -n1
 }
-view() { # MODEL SIZE [options...]: the frame rate toonvk view prints at exit
+view() { # MODEL SIZE [options...]: the frame rate toonvk view prints at exit. The camera
+  # turns 1 degree a frame, as glmark2 turns its model, so view-dependent work (line
+  # extraction) runs every frame; `spin=0 view ...` keeps it still.
   local model=$1 sz=$2; shift 2
-  "$toonvk" view "$model" --size "$sz" --frames "$frames" --present-mode immediate "$@" 2>&1 |
+  "$toonvk" view "$model" --size "$sz" --frames "$frames" --present-mode immediate --spin "${spin:-1}" "$@" 2>&1 |
     sed -n 's/^frames: .*ms, \([0-9.]*\) fps.*/\1/p'
 }
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (b > 0) printf "%.2f", a / b; else print "-" }'; }
@@ -58,6 +60,6 @@ done
 skull=../shared/models/skull/skull.obj
 if [ -f "$skull" ]; then
   for r in $(seq "$rounds"); do
-    echo "skull (100k triangles), ink style, 1280x720, round $r: $(view "$skull" 1280x720 --style ink) fps"
+    echo "skull (100k triangles), ink style, 1280x720, round $r: $(view "$skull" 1280x720 --style ink) fps turning, $(spin=0 view "$skull" 1280x720 --style ink) fps still"
   done
 fi

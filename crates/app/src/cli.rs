@@ -327,6 +327,16 @@ pub struct ViewArgs {
     #[arg(long, value_name = "FILE", requires = "frames")]
     pub screenshot: Option<std::path::PathBuf>,
 
+    /// Turn the camera this many degrees about the model each frame, as glmark2 turns its
+    /// model (so view-dependent work such as line extraction runs every frame when measured).
+    #[arg(
+        long,
+        value_name = "DEG",
+        default_value_t = 0.0,
+        allow_negative_numbers = true
+    )]
+    pub spin: f32,
+
     /// Where the K key saves the camera (a file `render --camera-file` reads).
     #[arg(long, value_name = "FILE", default_value = "toonvk-camera.toml")]
     pub save_camera: std::path::PathBuf,

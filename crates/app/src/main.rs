@@ -9,6 +9,7 @@ mod devices_cmd;
 mod diff_cmd;
 mod explain_cmd;
 mod heap;
+mod malloc_trim;
 mod outputs;
 mod parse;
 mod pipeline_cache;
@@ -25,6 +26,7 @@ use clap::Parser;
 static HEAP: heap::Counting = heap::Counting;
 
 fn main() -> ExitCode {
+    malloc_trim::keep_freed_memory();
     let cli = cli::Cli::parse();
     env_logger::Builder::from_env(env_logger::Env::default().default_filter_or(cli.log_level()))
         .format_timestamp(None)

@@ -14,8 +14,10 @@
 //! Sign: convex is positive for outward normals (a sphere of radius R has 1/R).
 
 use glam::Vec3;
+use rayon::prelude::*;
 
 use crate::normals::smooth_normals;
+use crate::runs::scatter_faces;
 use crate::vertex::Vertex;
 use crate::weld::weld_positions;
 
@@ -192,7 +194,8 @@ pub fn compute(vertices: &[Vertex], indices: &[u32]) -> Curvature {
     out
 }
 
-/// [`compute`] for a model of about unit size.
+/// [`compute`] for a model of about unit size. The loops over faces run on every core
+/// (`runs.rs`); the result does not depend on how many there are.
 fn compute_unit(vertices: &[Vertex], indices: &[u32]) -> Curvature {
     let welded = weld_positions(vertices.iter().map(|v| v.position));
     let n = welded.count;
@@ -204,21 +207,24 @@ fn compute_unit(vertices: &[Vertex], indices: &[u32]) -> Curvature {
     let _ = smooth_normals;
     // Max's (1999) weights, as trimesh2 (and so rtsc) computes the normals its curvature
     // starts from: each face adds (a x b) / (|a|^2 |b|^2) at a corner with edges a, b.
-    let mut normal = vec![Vec3::ZERO; n];
-    for t in indices.chunks_exact(3) {
-        let c = [0, 1, 2].map(|k| welded.id[t[k] as usize] as usize);
-        for k in 0..3 {
-            let (p0, p1, p2) = (pos[c[k]], pos[c[(k + 1) % 3]], pos[c[(k + 2) % 3]]);
-            let (a, b) = ((p1 - p0).as_dvec3(), (p2 - p0).as_dvec3());
-            let w = a.length_squared() * b.length_squared();
-            if w > 0.0 && w.is_finite() {
-                normal[c[k]] += (a.cross(b) / w).as_vec3();
+    let normal: Vec<Vec3> =
+        scatter_faces(indices.len() / 3, n, |faces, normal: &mut [[f32; 3]]| {
+            for t in indices[3 * faces.start..3 * faces.end].chunks_exact(3) {
+                let c = [0, 1, 2].map(|k| welded.id[t[k] as usize] as usize);
+                for k in 0..3 {
+                    let (p0, p1, p2) = (pos[c[k]], pos[c[(k + 1) % 3]], pos[c[(k + 2) % 3]]);
+                    let (a, b) = ((p1 - p0).as_dvec3(), (p2 - p0).as_dvec3());
+                    let w = a.length_squared() * b.length_squared();
+                    if w > 0.0 && w.is_finite() {
+                        let sum = Vec3::from(normal[c[k]]) + (a.cross(b) / w).as_vec3();
+                        normal[c[k]] = sum.into();
+                    }
+                }
             }
-        }
-    }
-    for v in &mut normal {
-        *v = v.normalize_or(Vec3::Z);
-    }
+        })
+        .into_par_iter()
+        .map(|v| Vec3::from(v).normalize_or(Vec3::Z))
+        .collect();
     let faces: Vec<[usize; 3]> = indices
         .chunks_exact(3)
         .map(|t| [0, 1, 2].map(|k| welded.id[t[k] as usize] as usize))
@@ -238,15 +244,19 @@ fn compute_unit(vertices: &[Vertex], indices: &[u32]) -> Curvature {
     let mut pdir2: Vec<Vec3> = (0..n).map(|i| normal[i].cross(pdir1[i])).collect();
 
     let corners: Vec<[f32; 3]> = faces
-        .iter()
+        .par_iter()
         .map(|f| corner_areas(f.map(|i| pos[i])))
         .collect();
-    let mut point_area = vec![0.0f32; n];
-    for (f, c) in faces.iter().zip(&corners) {
-        for k in 0..3 {
-            point_area[f[k]] += c[k];
+    let point_area: Vec<f32> = scatter_faces(faces.len(), n, |run, area: &mut [[f32; 1]]| {
+        for (f, c) in faces[run.clone()].iter().zip(&corners[run]) {
+            for k in 0..3 {
+                area[f[k]][0] += c[k];
+            }
         }
-    }
+    })
+    .into_iter()
+    .map(|[a]| a)
+    .collect();
 
     // Face frame: t along an edge, b in the plane, nf the face normal.
     let frame = |f: &[usize; 3]| {
@@ -258,43 +268,44 @@ fn compute_unit(vertices: &[Vertex], indices: &[u32]) -> Curvature {
     };
 
     // Second fundamental form per face, accumulated into vertex frames.
-    let mut tensor = vec![[0.0f32; 3]; n];
-    for (f, c) in faces.iter().zip(&corners) {
-        let (p, t, b, nf) = frame(f);
-        let mut m = [[0.0f64; 3]; 3];
-        let mut rhs = [0.0f64; 3];
-        for k in 0..3 {
-            let (i, j) = (f[(k + 1) % 3], f[(k + 2) % 3]);
-            let e = p[(k + 2) % 3] - p[(k + 1) % 3];
-            let dn = normal[j] - normal[i];
-            let (u, v) = (e.dot(t) as f64, e.dot(b) as f64);
-            let (dnu, dnv) = (dn.dot(t) as f64, dn.dot(b) as f64);
-            // Rows [u v 0]·(e f g) = dnu and [0 u v]·(e f g) = dnv.
-            m[0][0] += u * u;
-            m[0][1] += u * v;
-            m[1][1] += u * u + v * v;
-            m[1][2] += u * v;
-            m[2][2] += v * v;
-            rhs[0] += dnu * u;
-            rhs[1] += dnu * v + dnv * u;
-            rhs[2] += dnv * v;
-        }
-        m[1][0] = m[0][1];
-        m[2][1] = m[1][2];
-        let [e, ff, g] = solve(m, rhs).map(|x| x as f32);
-        for k in 0..3 {
-            let vi = f[k];
-            if point_area[vi] <= 0.0 {
-                continue;
+    let tensor = scatter_faces(faces.len(), n, |run, tensor: &mut [[f32; 3]]| {
+        for (f, c) in faces[run.clone()].iter().zip(&corners[run]) {
+            let (p, t, b, nf) = frame(f);
+            let mut m = [[0.0f64; 3]; 3];
+            let mut rhs = [0.0f64; 3];
+            for k in 0..3 {
+                let (i, j) = (f[(k + 1) % 3], f[(k + 2) % 3]);
+                let e = p[(k + 2) % 3] - p[(k + 1) % 3];
+                let dn = normal[j] - normal[i];
+                let (u, v) = (e.dot(t) as f64, e.dot(b) as f64);
+                let (dnu, dnv) = (dn.dot(t) as f64, dn.dot(b) as f64);
+                // Rows [u v 0]·(e f g) = dnu and [0 u v]·(e f g) = dnv.
+                m[0][0] += u * u;
+                m[0][1] += u * v;
+                m[1][1] += u * u + v * v;
+                m[1][2] += u * v;
+                m[2][2] += v * v;
+                rhs[0] += dnu * u;
+                rhs[1] += dnu * v + dnv * u;
+                rhs[2] += dnv * v;
             }
-            let w = c[k] / point_area[vi];
-            let (tu, tv) = rotate_frame(t, b, nf, normal[vi]);
-            let (a, bb, cc) = project_tensor(tu, tv, e, ff, g, pdir1[vi], pdir2[vi]);
-            tensor[vi][0] += w * a;
-            tensor[vi][1] += w * bb;
-            tensor[vi][2] += w * cc;
+            m[1][0] = m[0][1];
+            m[2][1] = m[1][2];
+            let [e, ff, g] = solve(m, rhs).map(|x| x as f32);
+            for k in 0..3 {
+                let vi = f[k];
+                if point_area[vi] <= 0.0 {
+                    continue;
+                }
+                let w = c[k] / point_area[vi];
+                let (tu, tv) = rotate_frame(t, b, nf, normal[vi]);
+                let (a, bb, cc) = project_tensor(tu, tv, e, ff, g, pdir1[vi], pdir2[vi]);
+                tensor[vi][0] += w * a;
+                tensor[vi][1] += w * bb;
+                tensor[vi][2] += w * cc;
+            }
         }
-    }
+    });
 
     // Diagonalise: principal curvatures and directions, |k1| ≥ |k2|.
     let mut k1 = vec![0.0f32; n];
@@ -319,53 +330,54 @@ fn compute_unit(vertices: &[Vertex], indices: &[u32]) -> Curvature {
     }
 
     // Derivative of curvature: fit C to the change of the curvature tensor along edges.
-    let mut dcurv = vec![[0.0f32; 4]; n];
-    for (f, c) in faces.iter().zip(&corners) {
-        let (p, t, b, nf) = frame(f);
-        // Each vertex's tensor in the face frame.
-        let fcurv: [[f32; 3]; 3] = [0, 1, 2].map(|k| {
-            let vi = f[k];
-            let (pu, pv) = rotate_frame(pdir1[vi], pdir2[vi], normal[vi], nf);
-            let (a, bb, cc) = project_tensor(pu, pv, k1[vi], 0.0, k2[vi], t, b);
-            [a, bb, cc]
-        });
-        let mut m = [[0.0f64; 4]; 4];
-        let mut rhs = [0.0f64; 4];
-        for k in 0..3 {
-            let (i, j) = ((k + 1) % 3, (k + 2) % 3);
-            let e = p[j] - p[i];
-            let (u, v) = (e.dot(t) as f64, e.dot(b) as f64);
-            let d = [0, 1, 2].map(|q| (fcurv[j][q] - fcurv[i][q]) as f64);
-            // Δe = a u + b v; Δf = b u + c v; Δg = c u + d v.
-            m[0][0] += u * u;
-            m[0][1] += u * v;
-            m[1][1] += 2.0 * u * u + v * v;
-            m[1][2] += 2.0 * u * v;
-            m[2][2] += u * u + 2.0 * v * v;
-            m[2][3] += u * v;
-            m[3][3] += v * v;
-            rhs[0] += u * d[0];
-            rhs[1] += v * d[0] + 2.0 * u * d[1];
-            rhs[2] += 2.0 * v * d[1] + u * d[2];
-            rhs[3] += v * d[2];
-        }
-        m[1][0] = m[0][1];
-        m[2][1] = m[1][2];
-        m[3][2] = m[2][3];
-        let cf = solve(m, rhs).map(|x| x as f32);
-        for k in 0..3 {
-            let vi = f[k];
-            if point_area[vi] <= 0.0 {
-                continue;
+    let dcurv = scatter_faces(faces.len(), n, |run, dcurv: &mut [[f32; 4]]| {
+        for (f, c) in faces[run.clone()].iter().zip(&corners[run]) {
+            let (p, t, b, nf) = frame(f);
+            // Each vertex's tensor in the face frame.
+            let fcurv: [[f32; 3]; 3] = [0, 1, 2].map(|k| {
+                let vi = f[k];
+                let (pu, pv) = rotate_frame(pdir1[vi], pdir2[vi], normal[vi], nf);
+                let (a, bb, cc) = project_tensor(pu, pv, k1[vi], 0.0, k2[vi], t, b);
+                [a, bb, cc]
+            });
+            let mut m = [[0.0f64; 4]; 4];
+            let mut rhs = [0.0f64; 4];
+            for k in 0..3 {
+                let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+                let e = p[j] - p[i];
+                let (u, v) = (e.dot(t) as f64, e.dot(b) as f64);
+                let d = [0, 1, 2].map(|q| (fcurv[j][q] - fcurv[i][q]) as f64);
+                // Δe = a u + b v; Δf = b u + c v; Δg = c u + d v.
+                m[0][0] += u * u;
+                m[0][1] += u * v;
+                m[1][1] += 2.0 * u * u + v * v;
+                m[1][2] += 2.0 * u * v;
+                m[2][2] += u * u + 2.0 * v * v;
+                m[2][3] += u * v;
+                m[3][3] += v * v;
+                rhs[0] += u * d[0];
+                rhs[1] += v * d[0] + 2.0 * u * d[1];
+                rhs[2] += 2.0 * v * d[1] + u * d[2];
+                rhs[3] += v * d[2];
             }
-            let w = c[k] / point_area[vi];
-            let (tu, tv) = rotate_frame(t, b, nf, normal[vi]);
-            let proj = project_cubic(tu, tv, cf, pdir1[vi], pdir2[vi]);
-            for q in 0..4 {
-                dcurv[vi][q] += w * proj[q];
+            m[1][0] = m[0][1];
+            m[2][1] = m[1][2];
+            m[3][2] = m[2][3];
+            let cf = solve(m, rhs).map(|x| x as f32);
+            for k in 0..3 {
+                let vi = f[k];
+                if point_area[vi] <= 0.0 {
+                    continue;
+                }
+                let w = c[k] / point_area[vi];
+                let (tu, tv) = rotate_frame(t, b, nf, normal[vi]);
+                let proj = project_cubic(tu, tv, cf, pdir1[vi], pdir2[vi]);
+                for q in 0..4 {
+                    dcurv[vi][q] += w * proj[q];
+                }
             }
         }
-    }
+    });
 
     // rtsc's feature size: 0.01 over the 10th percentile of |k1| and |k2|, at most 5 % of
     // the bounding sphere's radius. rtsc takes the percentile of 500 vertices drawn at
@@ -387,7 +399,7 @@ fn compute_unit(vertices: &[Vertex], indices: &[u32]) -> Curvature {
 
     let vertices = welded
         .id
-        .iter()
+        .par_iter()
         .map(|&g| {
             let g = g as usize;
             VertexCurvature {

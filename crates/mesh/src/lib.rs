@@ -27,6 +27,7 @@ pub mod normals;
 pub mod obj;
 pub mod orient;
 pub mod ply;
+mod runs;
 pub mod shapes;
 pub mod stl;
 pub mod vertex;

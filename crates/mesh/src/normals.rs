@@ -6,6 +6,7 @@
 //! so vertices split by UV seams get the same normal.
 
 use glam::Vec3;
+use rayon::prelude::*;
 
 use crate::hash::FastMap;
 use crate::vertex::Vertex;
@@ -95,20 +96,25 @@ pub fn corner_normals(
     let mut face_n = vec![Vec3::ZERO; faces];
     let mut angle = vec![0.0f32; 3 * faces];
     // In f64: a face of a model at 1e11 has a cross product whose squared length overflows
-    // f32, one at 1e-9 one that underflows.
-    for f in 0..faces {
-        let p = [0, 1, 2]
-            .map(|k| glam::DVec3::from(Vec3::from(vertices[indices[3 * f + k] as usize].position)));
-        let n = (p[1] - p[0]).cross(p[2] - p[0]);
-        if n.length_squared() == 0.0 || !n.is_finite() {
-            continue;
-        }
-        face_n[f] = n.normalize().as_vec3();
-        for k in 0..3 {
-            let a = (p[(k + 1) % 3] - p[k]).angle_between(p[(k + 2) % 3] - p[k]);
-            angle[3 * f + k] = if a.is_finite() { a as f32 } else { 0.0 };
-        }
-    }
+    // f32, one at 1e-9 one that underflows. Each face on its own: on every core.
+    face_n
+        .par_iter_mut()
+        .zip(angle.par_chunks_mut(3))
+        .enumerate()
+        .for_each(|(f, (face_n, angle))| {
+            let p = [0, 1, 2].map(|k| {
+                glam::DVec3::from(Vec3::from(vertices[indices[3 * f + k] as usize].position))
+            });
+            let n = (p[1] - p[0]).cross(p[2] - p[0]);
+            if n.length_squared() == 0.0 || !n.is_finite() {
+                return;
+            }
+            *face_n = n.normalize().as_vec3();
+            for k in 0..3 {
+                let a = (p[(k + 1) % 3] - p[k]).angle_between(p[(k + 2) % 3] - p[k]);
+                angle[k] = if a.is_finite() { a as f32 } else { 0.0 };
+            }
+        });
     let rings = Rings::new(&corner_pos, welded.count);
     let cos_limit = match smoothing {
         Smoothing::Crease(deg) if deg < 180.0 => deg.max(0.0).to_radians().cos() - 1e-6,

@@ -235,3 +235,33 @@ fn an_irregular_sphere_keeps_its_curvature() {
     );
     assert!((at(0.5) - 1.0).abs() < 0.01 && at(0.05) > 0.95 && at(0.95) < 1.05);
 }
+
+/// The per-face sums run on every core; the faces are cut into a fixed number of runs, so
+/// the result is the same bits on one thread as on several (a picture does not change with
+/// the machine it is rendered on).
+#[test]
+fn curvature_does_not_depend_on_the_thread_count() {
+    let m = shapes::blob(20_000);
+    let on = |threads: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("a thread pool")
+            .install(|| compute(&m.vertices, &m.indices))
+    };
+    let one = on(1);
+    for threads in [2, 3, 7] {
+        let many = on(threads);
+        assert_eq!(one.feature_size.to_bits(), many.feature_size.to_bits());
+        let differ = one
+            .vertices
+            .iter()
+            .zip(&many.vertices)
+            .filter(|(a, b)| a != b)
+            .count();
+        assert_eq!(
+            differ, 0,
+            "{differ} vertices differ between 1 and {threads} threads"
+        );
+    }
+}

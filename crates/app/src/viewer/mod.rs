@@ -423,6 +423,7 @@ impl App {
                 println!("screenshot: {}", p.display());
             }
             self.frames += 1;
+            self.orbit.camera.yaw_deg += self.args.spin;
             self.stats.presented();
             self.fps.1 += 1;
             let dt = self.fps.0.elapsed().as_secs_f32();
