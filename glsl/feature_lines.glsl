@@ -153,20 +153,17 @@ bool faces_eye(vec3 a, vec3 b, vec3 c) {
     return dot(cross(u / su, v / su), w / sw) > 0.0;
 }
 
-// Silhouette edges for the outline: on a face turned to the eye, each edge whose face
+// Silhouette edges for the outline (faces_eye evaluated once per face by line_view.comp): on a face turned to the eye, each edge whose face
 // across is turned away (or missing), from corner k to k+1, so that the face lies on the
 // left of the segment on the screen (its corners run counter-clockwise there).
 void outline_edges(uint f, vec3 p[3]) {
-    if (!faces_eye(p[0], p[1], p[2])) {
+    // Each face's facing, from line_view.comp (faces_eye).
+    if (view_data[f] == 0.0) {
         return;
     }
     for (int k = 0; k < 3; k++) {
         int g = adjacency[3 * f + uint(k)];
-        bool away = true;
-        if (g >= 0) {
-            uint j = 3u * uint(g);
-            away = !faces_eye(position(index_data[j]), position(index_data[j + 1u]), position(index_data[j + 2u]));
-        }
+        bool away = g < 0 || view_data[uint(g)] == 0.0;
         if (away) {
             emit(p[k], 1.0, p[(k + 1) % 3], 1.0, KIND_OUTLINE);
         }

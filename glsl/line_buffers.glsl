@@ -28,3 +28,13 @@ layout(set = 1, binding = 5, std430) readonly buffer Adjacency { int adjacency[]
 layout(set = 1, binding = 6, std430) buffer Offsets { uint offsets[]; };
 // Per face: its material (the index of its draw range), for material boundaries.
 layout(set = 1, binding = 7, std430) readonly buffer FaceMaterials { uint face_material[]; };
+// What the view makes of the mesh, written by line_view.comp before each extraction: per
+// face (the first face_count entries) 1.0 where it is turned to the eye (outline edges),
+// then per vertex three floats, n.v, kr and num (lines.glsl), for the view-dependent lines.
+// Each is computed once instead of once per face that reads it (a vertex has about six).
+layout(set = 1, binding = 8, std430) buffer ViewData { float view_data[]; };
+
+// The number of vertices (the surface buffer holds 12 floats for each).
+uint vertex_count() {
+    return uint(surface_data.length()) / 12u;
+}

@@ -8,7 +8,8 @@
 // -sin(theta) D_w kappa_r is above its threshold; principal highlights where the view
 // lies in the plane of n and e2 (v.e1 = 0) and (k1^2 - k2^2) cos(theta) is above its
 // threshold. The view-independent lines come from feature_lines.glsl, apparent ridges
-// from apparent_ridges.glsl.
+// from apparent_ridges.glsl. Per-vertex n.v, kr and num, and each face's facing, come
+// from line_view.comp (view_data), run just before.
 #include "frame.glsl"
 #include "lines.glsl"
 #include "line_buffers.glsl"
@@ -20,13 +21,14 @@
 
 layout(local_size_x = 64) in;
 
+// Vertex i's per-view quantities, as line_view.comp computed them for this view.
 PerView quantities(uint i) {
-    uint o = 12 * i;
-    vec3 n = normalize(vec3(surface_data[o], surface_data[o + 1], surface_data[o + 2]));
-    vec3 pdir1 = vec3(surface_data[o + 3], surface_data[o + 4], surface_data[o + 5]);
-    vec2 k = vec2(surface_data[o + 6], surface_data[o + 7]);
-    vec4 c = vec4(surface_data[o + 8], surface_data[o + 9], surface_data[o + 10], surface_data[o + 11]);
-    return per_view(position(i), n, pdir1, k, c, frame.eye.xyz);
+    uint o = draw.face_count + 3u * i;
+    PerView q;
+    q.ndotv = view_data[o];
+    q.kr = view_data[o + 1u];
+    q.num = view_data[o + 2u];
+    return q;
 }
 
 // Where the linear function with values fa, fb at a, b crosses zero.

@@ -30,6 +30,8 @@ pub const SEGMENTS_HIDDEN_FRAG: &[u8] = spirv!("segments_hidden.frag");
 pub const PROBE_VERT: &[u8] = spirv!("probe.vert");
 /// `glsl/probe.frag`.
 pub const PROBE_FRAG: &[u8] = spirv!("probe.frag");
+/// `glsl/line_view.comp`.
+pub const LINE_VIEW_COMP: &[u8] = spirv!("line_view.comp");
 /// `glsl/line_scan.comp`.
 pub const LINE_SCAN_COMP: &[u8] = spirv!("line_scan.comp");
 /// `glsl/segments_ink.frag`.

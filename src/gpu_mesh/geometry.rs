@@ -196,6 +196,8 @@ pub struct GpuGeometry {
     pub bounds: mesh::Bounds,
     /// Triangles in total.
     pub triangles: usize,
+    /// Vertices in total (the vertex and surface streams' length).
+    pub vertex_count: usize,
     /// Where it came from.
     pub name: String,
 }
@@ -250,6 +252,7 @@ impl GpuGeometry {
             uid: NEXT_UID.fetch_add(1, Ordering::Relaxed),
             bounds: mesh.bounds,
             triangles: mesh.triangle_count(),
+            vertex_count: mesh.vertices.len(),
             name: mesh.name.clone(),
         }))
     }

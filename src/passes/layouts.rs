@@ -26,7 +26,8 @@ pub struct Layouts {
     /// Set 1 of the model pass: the material's texture.
     pub material_set: DescriptorSetLayout,
     /// Set 1 of the line pipelines: vertices, surface, indices, segments, the indirect
-    /// draw, adjacency, per-face offsets, per-face materials (storage buffers 0–7).
+    /// draw, adjacency, per-face offsets, per-face materials, the view data (storage
+    /// buffers 0–8).
     pub line_set: DescriptorSetLayout,
 }
 
@@ -46,7 +47,7 @@ impl Layouts {
                 )],
         )?;
         let material_set = material_set_layout(device)?;
-        let bindings: Vec<_> = (0..8)
+        let bindings: Vec<_> = (0..9)
             .map(|b| {
                 vk::DescriptorSetLayoutBinding::default()
                     .binding(b)

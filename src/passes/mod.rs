@@ -32,14 +32,14 @@ pub use layouts::Layouts;
 pub fn mesh_set(
     cx: &PassContext<'_>,
     mesh: &crate::gpu_mesh::GpuMesh,
-    outputs: [&vk_core::buffer::Buffer; 3],
+    outputs: [&vk_core::buffer::Buffer; 4],
 ) -> crate::Result<(vk_core::descriptors::DescriptorPool, DescriptorSet)> {
     let pool = vk_core::descriptors::DescriptorPool::new(
         cx.device,
         1,
         &[vk::DescriptorPoolSize {
             ty: vk::DescriptorType::STORAGE_BUFFER,
-            descriptor_count: 8,
+            descriptor_count: 9,
         }],
     )?;
     let buffers = [
@@ -51,6 +51,7 @@ pub fn mesh_set(
         &mesh.adjacency,
         outputs[2],
         &mesh.face_materials,
+        outputs[3],
     ];
     let writes: Vec<(u32, Write<'_>)> = buffers
         .iter()

@@ -32,6 +32,17 @@ impl LinePass {
         b.list.record_reset(rec, bytemuck::bytes_of(&header));
         rec.bind_compute_descriptor_set(&layouts.lines, 0, frame_set);
         rec.bind_compute_descriptor_set(&layouts.lines, 1, b.set);
+        if plan.variant.needs_view_pass() {
+            // Facing per face, n·v, kr and num per vertex, once each (line_view.comp).
+            rec.bind_compute_pipeline(&self.view[&plan.variant.view_pass()]);
+            rec.dispatch(b.faces.max(b.vertices).div_ceil(64));
+            rec.memory_barrier(
+                vk::PipelineStageFlags2::COMPUTE_SHADER,
+                vk::AccessFlags2::SHADER_STORAGE_WRITE,
+                vk::PipelineStageFlags2::COMPUTE_SHADER,
+                vk::AccessFlags2::SHADER_STORAGE_READ,
+            );
+        }
         if plan.variant.phase != Phase::Append {
             self.record_count_and_scan(rec, plan, b.faces);
         }

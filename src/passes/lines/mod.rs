@@ -93,6 +93,10 @@ struct LineBuffers {
     list: AppendBuffer,
     /// Per face: its segment count, then (after the scan) where its segments start.
     _offsets: vk_core::buffer::Buffer,
+    /// Per face its facing, per vertex its view quantities (`glsl/line_view.comp`).
+    _view: vk_core::buffer::Buffer,
+    /// Vertices of the mesh (the view pass covers faces and vertices).
+    vertices: u32,
     extracted: Option<ExtractKey>,
     set: vk_core::descriptors::DescriptorSet,
     // After `set`: the pool frees it.
@@ -127,7 +131,15 @@ impl LineBuffers {
             vk::BufferUsageFlags::STORAGE_BUFFER,
             vk_core::MemoryLocation::GpuOnly,
         )?;
-        let (pool, set) = super::mesh_set(cx, mesh, [&list.items, &list.header, &offsets])?;
+        // Per face its facing, then per vertex n.v, kr and num (line_view.comp).
+        let view = vk_core::buffer::Buffer::new(
+            cx.device,
+            "view data",
+            4 * (mesh.triangles as u64 + 3 * mesh.vertex_count as u64).max(1),
+            vk::BufferUsageFlags::STORAGE_BUFFER,
+            vk_core::MemoryLocation::GpuOnly,
+        )?;
+        let (pool, set) = super::mesh_set(cx, mesh, [&list.items, &list.header, &offsets, &view])?;
         log::info!(
             "feature size of '{}': {:.6} (thresholds are divided by it, as rtsc's)",
             mesh.name,
@@ -143,6 +155,8 @@ impl LineBuffers {
             faces: mesh.triangles as u32,
             list,
             _offsets: offsets,
+            _view: view,
+            vertices: mesh.vertex_count as u32,
             extracted: None,
             set,
             _pool: pool,
@@ -155,12 +169,15 @@ pub struct LinePass {
     /// Overrides [`initial_capacity`] (tests of the growth path).
     pub first_capacity: Option<u32>,
     compute: HashMap<ExtractVariant, ComputePipeline>,
+    /// The view pass before extraction (`line_view.comp`), per variant (phase `Append`).
+    view: HashMap<ExtractVariant, ComputePipeline>,
     pipelines: SegmentPipelines,
     buffers: Option<LineBuffers>,
     frames: usize,
     segments_shader: ShaderModule,
     report_shader: ShaderModule,
     scan_shader: ShaderModule,
+    view_shader: ShaderModule,
     /// Extract in face order (count, scan, write) rather than with one atomic append.
     ordered: bool,
     scan: Option<ComputePipeline>,
@@ -173,12 +190,14 @@ impl LinePass {
         Ok(Self {
             first_capacity: None,
             compute: HashMap::new(),
+            view: HashMap::new(),
             pipelines: SegmentPipelines::new(device)?,
             buffers: None,
             frames,
             segments_shader: ShaderModule::new(device, shaders::SEGMENTS_COMP)?,
             report_shader: ShaderModule::new(device, shaders::REPORT_LINES_COMP)?,
             scan_shader: ShaderModule::new(device, shaders::LINE_SCAN_COMP)?,
+            view_shader: ShaderModule::new(device, shaders::LINE_VIEW_COMP)?,
             ordered: true,
             scan: None,
             device: device.clone(),
@@ -236,6 +255,17 @@ impl LinePass {
             let pipeline =
                 ComputePipeline::new(cx.device, name, &cx.layouts.lines, shader, &v.constants())?;
             self.compute.insert(v, pipeline);
+        }
+        let view_variant = variant.view_pass();
+        if variant.needs_view_pass() && !self.view.contains_key(&view_variant) {
+            let pipeline = ComputePipeline::new(
+                cx.device,
+                "lines extraction (the view pass: facing per face, n·v, kr, num per vertex)",
+                &cx.layouts.lines,
+                &self.view_shader,
+                &view_variant.constants(),
+            )?;
+            self.view.insert(view_variant, pipeline);
         }
         if self.scan.is_none() {
             self.scan = Some(ComputePipeline::new(

@@ -77,6 +77,34 @@ pub struct ExtractVariant {
 }
 
 impl ExtractVariant {
+    /// The variant of the view pass that runs before this extraction (`line_view.comp`):
+    /// the outline's facing, and the per-vertex quantities for the types the segments
+    /// shader reads them for (the report's shader reads only the facing).
+    pub fn view_pass(&self) -> Self {
+        let reads_quantities = KindSet::of([
+            LineKind::Contour,
+            LineKind::Suggestive,
+            LineKind::SuggestiveHighlight,
+            LineKind::PrincipalHighlight,
+        ]);
+        Self {
+            report: false,
+            kinds: KindSet(if self.report {
+                0
+            } else {
+                self.kinds.0 & reads_quantities.0
+            }),
+            outline: self.outline,
+            phase: Phase::Append,
+        }
+    }
+
+    /// Whether this extraction reads anything the view pass writes.
+    pub fn needs_view_pass(&self) -> bool {
+        let v = self.view_pass();
+        v.outline || !v.kinds.is_empty()
+    }
+
     /// The constants of `line_variant.glsl`.
     pub fn constants(&self) -> Vec<SpecConstant> {
         let mut c: Vec<SpecConstant> = KIND_CONSTANTS
