@@ -175,6 +175,36 @@ fn screenshot_matches_the_headless_render() {
     assert!(mean <= 0.001, "FLIP mean {mean}");
 }
 
+/// `--spin DEG` turns the camera DEG degrees after each frame: the fourth frame of
+/// `--spin 15` is the headless render from 45 degrees further round.
+#[test]
+fn spin_turns_the_camera_each_frame() {
+    let Some(d) = display(false) else { return };
+    let dir = temp_dir("spin");
+    let o = toonvk(&d, &dir)
+        .args(["view", "--size", "320x240", "--frames", "4", "--spin", "15"])
+        .args(["--screenshot", "spun.png"])
+        .output()
+        .unwrap();
+    check(&o);
+    for (yaw, name) in [(25 + 45, "turned.png"), (25, "still.png")] {
+        let o = toonvk(&d, &dir)
+            .args(["render", "--size", "320x240", "-o", name])
+            .args(["--camera", &format!("{yaw},15")])
+            .output()
+            .unwrap();
+        check(&o);
+    }
+    let turned = flip_mean(&dir.join("turned.png"), &dir.join("spun.png"));
+    let still = flip_mean(&dir.join("still.png"), &dir.join("spun.png"));
+    println!("spun vs turned 45 degrees: FLIP mean {turned:.6}; vs not turned {still:.6}");
+    assert!(
+        turned <= 0.001,
+        "FLIP mean {turned} against the camera 45 degrees round"
+    );
+    assert!(still > 0.01, "FLIP mean {still}: the camera did not turn");
+}
+
 #[test]
 fn five_frames_print_their_statistics() {
     let Some(d) = display(false) else { return };
