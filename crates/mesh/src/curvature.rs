@@ -194,6 +194,24 @@ pub fn compute(vertices: &[Vertex], indices: &[u32]) -> Curvature {
     out
 }
 
+/// Face `f`'s corners with a point area: the vertex, its corner's weight (corner area over
+/// point area) and the face frame (t, b, normal nf) turned into the vertex's tangent plane.
+fn in_vertex_frames<'a>(
+    f: &'a [usize; 3],
+    c: &'a [f32; 3],
+    point_area: &'a [f32],
+    (t, b, nf): (Vec3, Vec3, Vec3),
+    normal: &'a [Vec3],
+) -> impl Iterator<Item = (usize, f32, Vec3, Vec3)> + 'a {
+    (0..3)
+        .filter(move |&k| point_area[f[k]] > 0.0)
+        .map(move |k| {
+            let vi = f[k];
+            let (tu, tv) = rotate_frame(t, b, nf, normal[vi]);
+            (vi, c[k] / point_area[vi], tu, tv)
+        })
+}
+
 /// [`compute`] for a model of about unit size. The loops over faces run on every core
 /// (`runs.rs`); the result does not depend on how many there are.
 fn compute_unit(vertices: &[Vertex], indices: &[u32]) -> Curvature {
@@ -292,13 +310,7 @@ fn compute_unit(vertices: &[Vertex], indices: &[u32]) -> Curvature {
             m[1][0] = m[0][1];
             m[2][1] = m[1][2];
             let [e, ff, g] = solve(m, rhs).map(|x| x as f32);
-            for k in 0..3 {
-                let vi = f[k];
-                if point_area[vi] <= 0.0 {
-                    continue;
-                }
-                let w = c[k] / point_area[vi];
-                let (tu, tv) = rotate_frame(t, b, nf, normal[vi]);
+            for (vi, w, tu, tv) in in_vertex_frames(f, c, &point_area, (t, b, nf), &normal) {
                 let (a, bb, cc) = project_tensor(tu, tv, e, ff, g, pdir1[vi], pdir2[vi]);
                 tensor[vi][0] += w * a;
                 tensor[vi][1] += w * bb;
@@ -364,13 +376,7 @@ fn compute_unit(vertices: &[Vertex], indices: &[u32]) -> Curvature {
             m[2][1] = m[1][2];
             m[3][2] = m[2][3];
             let cf = solve(m, rhs).map(|x| x as f32);
-            for k in 0..3 {
-                let vi = f[k];
-                if point_area[vi] <= 0.0 {
-                    continue;
-                }
-                let w = c[k] / point_area[vi];
-                let (tu, tv) = rotate_frame(t, b, nf, normal[vi]);
+            for (vi, w, tu, tv) in in_vertex_frames(f, c, &point_area, (t, b, nf), &normal) {
                 let proj = project_cubic(tu, tv, cf, pdir1[vi], pdir2[vi]);
                 for q in 0..4 {
                     dcurv[vi][q] += w * proj[q];
