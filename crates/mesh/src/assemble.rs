@@ -96,11 +96,34 @@ pub(crate) fn build(
     let mut indices: Vec<u32> = Vec::with_capacity(3 * triangles);
     let mut face_group: Vec<u64> = Vec::with_capacity(triangles);
     let mut seen: FastMap<(Corner, u64), u32> = FastMap::default();
+    // A file of bare positions (no `vt`, no `vn`) smoothed by angle: a corner's vertex is
+    // its position's, found in a table instead of the hash map (the same vertices).
+    let by_position = data.texcoords.is_empty()
+        && data.normals.is_empty()
+        && matches!(smoothing, Smoothing::Crease(_));
+    let mut position_vertex = vec![NONE; if by_position { data.positions.len() } else { 0 }];
+    if !by_position {
+        seen.reserve(data.positions.len());
+    }
     for &t in &order {
         let t = t as usize;
         let key = key_of(t);
         face_group.push(key);
         for c in &data.corners[3 * t..3 * t + 3] {
+            if by_position {
+                let slot = &mut position_vertex[c.v as usize];
+                if *slot == NONE {
+                    *slot = vertices.len() as u32;
+                    vertices.push(Vertex {
+                        position: data.positions[c.v as usize],
+                        normal: [0.0; 3],
+                        uvw: [0.0; 3],
+                    });
+                    missing.push(true);
+                }
+                indices.push(*slot);
+                continue;
+            }
             // Corners with a file normal do not depend on the smoothing group.
             let k = if c.vn == NONE { key } else { 0 };
             let next = vertices.len() as u32;

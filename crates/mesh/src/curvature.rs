@@ -16,6 +16,7 @@
 use glam::Vec3;
 use rayon::prelude::*;
 
+use crate::frames::{project_cubic, project_tensor, transpose, FaceFrame};
 use crate::normals::smooth_normals;
 use crate::runs::scatter_faces;
 use crate::vertex::Vertex;
@@ -77,54 +78,6 @@ fn solve<const N: usize>(mut a: [[f64; N]; N], mut b: [f64; N]) -> [f64; N] {
         x[row] = s / a[row][row];
     }
     x
-}
-
-/// Rotates the frame (u, v) with normal `from` so its normal becomes `to` (the rotation
-/// about from × to), keeping it tangent to the new normal.
-fn rotate_frame(u: Vec3, v: Vec3, from: Vec3, to: Vec3) -> (Vec3, Vec3) {
-    let d = from.dot(to);
-    if d <= -0.9999 {
-        return (-u, -v);
-    }
-    let perp_raw = to - from * d;
-    let sin = perp_raw.length();
-    if sin < 1e-12 {
-        return (u, v);
-    }
-    let perp = perp_raw / sin;
-    // The rotation maps from → to and perp → perp·d − from·sin, and fixes from × to.
-    let perp_rot = perp * d - from * sin;
-    let turn = |w: Vec3| {
-        let (a, b) = (w.dot(from), w.dot(perp));
-        w - from * a - perp * b + to * a + perp_rot * b
-    };
-    (turn(u), turn(v))
-}
-
-/// Re-expresses the 2-D symmetric tensor (e, f, g) given in frame (u, v) in frame (nu, nv)
-/// (all four tangent to the same plane).
-fn project_tensor(u: Vec3, v: Vec3, e: f32, f: f32, g: f32, nu: Vec3, nv: Vec3) -> (f32, f32, f32) {
-    let (u1, v1) = (nu.dot(u), nu.dot(v));
-    let (u2, v2) = (nv.dot(u), nv.dot(v));
-    (
-        u1 * u1 * e + 2.0 * u1 * v1 * f + v1 * v1 * g,
-        u1 * u2 * e + (u1 * v2 + u2 * v1) * f + v1 * v2 * g,
-        u2 * u2 * e + 2.0 * u2 * v2 * f + v2 * v2 * g,
-    )
-}
-
-/// Re-expresses the symmetric 3-tensor (a, b, c, d) given in frame (u, v) in frame (nu, nv).
-fn project_cubic(u: Vec3, v: Vec3, c: [f32; 4], nu: Vec3, nv: Vec3) -> [f32; 4] {
-    let x = [nu.dot(u), nu.dot(v)];
-    let y = [nv.dot(u), nv.dot(v)];
-    // C(p, q, r) for 2-vectors in the old frame.
-    let eval = |p: [f32; 2], q: [f32; 2], r: [f32; 2]| {
-        c[0] * p[0] * q[0] * r[0]
-            + c[1] * (p[0] * q[0] * r[1] + p[0] * q[1] * r[0] + p[1] * q[0] * r[0])
-            + c[2] * (p[0] * q[1] * r[1] + p[1] * q[0] * r[1] + p[1] * q[1] * r[0])
-            + c[3] * p[1] * q[1] * r[1]
-    };
-    [eval(x, x, x), eval(x, x, y), eval(x, y, y), eval(y, y, y)]
 }
 
 /// Corner areas of a triangle: each corner's share of the Voronoi regions of the three
@@ -194,24 +147,6 @@ pub fn compute(vertices: &[Vertex], indices: &[u32]) -> Curvature {
     out
 }
 
-/// Face `f`'s corners with a point area: the vertex, its corner's weight (corner area over
-/// point area) and the face frame (t, b, normal nf) turned into the vertex's tangent plane.
-fn in_vertex_frames<'a>(
-    f: &'a [usize; 3],
-    c: &'a [f32; 3],
-    point_area: &'a [f32],
-    (t, b, nf): (Vec3, Vec3, Vec3),
-    normal: &'a [Vec3],
-) -> impl Iterator<Item = (usize, f32, Vec3, Vec3)> + 'a {
-    (0..3)
-        .filter(move |&k| point_area[f[k]] > 0.0)
-        .map(move |k| {
-            let vi = f[k];
-            let (tu, tv) = rotate_frame(t, b, nf, normal[vi]);
-            (vi, c[k] / point_area[vi], tu, tv)
-        })
-}
-
 /// [`compute`] for a model of about unit size. The loops over faces run on every core
 /// (`runs.rs`); the result does not depend on how many there are.
 fn compute_unit(vertices: &[Vertex], indices: &[u32]) -> Curvature {
@@ -276,27 +211,30 @@ fn compute_unit(vertices: &[Vertex], indices: &[u32]) -> Curvature {
     .map(|[a]| a)
     .collect();
 
-    // Face frame: t along an edge, b in the plane, nf the face normal.
-    let frame = |f: &[usize; 3]| {
-        let p = f.map(|i| pos[i]);
-        let t = (p[1] - p[0]).normalize_or_zero();
-        let nf = (p[1] - p[0]).cross(p[2] - p[0]).normalize_or_zero();
-        let b = nf.cross(t);
-        (p, t, b, nf)
+    // Face frames, and their copies in the corners' vertex frames.
+    let frames: Vec<FaceFrame> = faces
+        .par_iter()
+        .map(|f| FaceFrame::new(f.map(|i| pos[i]), f, &normal))
+        .collect();
+    // A corner's weight in its vertex's sums: its area over the vertex's point area.
+    let weight = |f: &[usize; 3], c: &[f32; 3], k: usize| {
+        let a = point_area[f[k]];
+        (a > 0.0).then(|| c[k] / a)
     };
 
     // Second fundamental form per face, accumulated into vertex frames.
     let tensor = scatter_faces(faces.len(), n, |run, tensor: &mut [[f32; 3]]| {
-        for (f, c) in faces[run.clone()].iter().zip(&corners[run]) {
-            let (p, t, b, nf) = frame(f);
+        let runs = faces[run.clone()].iter().zip(&corners[run.clone()]);
+        for ((f, c), fr) in runs.zip(&frames[run]) {
+            let p = f.map(|i| pos[i]);
             let mut m = [[0.0f64; 3]; 3];
             let mut rhs = [0.0f64; 3];
             for k in 0..3 {
                 let (i, j) = (f[(k + 1) % 3], f[(k + 2) % 3]);
                 let e = p[(k + 2) % 3] - p[(k + 1) % 3];
                 let dn = normal[j] - normal[i];
-                let (u, v) = (e.dot(t) as f64, e.dot(b) as f64);
-                let (dnu, dnv) = (dn.dot(t) as f64, dn.dot(b) as f64);
+                let (u, v) = (e.dot(fr.t) as f64, e.dot(fr.b) as f64);
+                let (dnu, dnv) = (dn.dot(fr.t) as f64, dn.dot(fr.b) as f64);
                 // Rows [u v 0]·(e f g) = dnu and [0 u v]·(e f g) = dnv.
                 m[0][0] += u * u;
                 m[0][1] += u * v;
@@ -310,11 +248,16 @@ fn compute_unit(vertices: &[Vertex], indices: &[u32]) -> Curvature {
             m[1][0] = m[0][1];
             m[2][1] = m[1][2];
             let [e, ff, g] = solve(m, rhs).map(|x| x as f32);
-            for (vi, w, tu, tv) in in_vertex_frames(f, c, &point_area, (t, b, nf), &normal) {
-                let (a, bb, cc) = project_tensor(tu, tv, e, ff, g, pdir1[vi], pdir2[vi]);
-                tensor[vi][0] += w * a;
-                tensor[vi][1] += w * bb;
-                tensor[vi][2] += w * cc;
+            for k in 0..3 {
+                let vi = f[k];
+                if let Some(w) = weight(f, c, k) {
+                    // The face's tensor in the vertex frame: basis rows are the frame's axes.
+                    let b = fr.basis(k, pdir1[vi], pdir2[vi]);
+                    let (a, bb, cc) = project_tensor(transpose(b), e, ff, g);
+                    tensor[vi][0] += w * a;
+                    tensor[vi][1] += w * bb;
+                    tensor[vi][2] += w * cc;
+                }
             }
         }
     });
@@ -343,13 +286,13 @@ fn compute_unit(vertices: &[Vertex], indices: &[u32]) -> Curvature {
 
     // Derivative of curvature: fit C to the change of the curvature tensor along edges.
     let dcurv = scatter_faces(faces.len(), n, |run, dcurv: &mut [[f32; 4]]| {
-        for (f, c) in faces[run.clone()].iter().zip(&corners[run]) {
-            let (p, t, b, nf) = frame(f);
+        let runs = faces[run.clone()].iter().zip(&corners[run.clone()]);
+        for ((f, c), fr) in runs.zip(&frames[run]) {
+            let p = f.map(|i| pos[i]);
+            let bases = [0, 1, 2].map(|k| fr.basis(k, pdir1[f[k]], pdir2[f[k]]));
             // Each vertex's tensor in the face frame.
             let fcurv: [[f32; 3]; 3] = [0, 1, 2].map(|k| {
-                let vi = f[k];
-                let (pu, pv) = rotate_frame(pdir1[vi], pdir2[vi], normal[vi], nf);
-                let (a, bb, cc) = project_tensor(pu, pv, k1[vi], 0.0, k2[vi], t, b);
+                let (a, bb, cc) = project_tensor(bases[k], k1[f[k]], 0.0, k2[f[k]]);
                 [a, bb, cc]
             });
             let mut m = [[0.0f64; 4]; 4];
@@ -357,7 +300,7 @@ fn compute_unit(vertices: &[Vertex], indices: &[u32]) -> Curvature {
             for k in 0..3 {
                 let (i, j) = ((k + 1) % 3, (k + 2) % 3);
                 let e = p[j] - p[i];
-                let (u, v) = (e.dot(t) as f64, e.dot(b) as f64);
+                let (u, v) = (e.dot(fr.t) as f64, e.dot(fr.b) as f64);
                 let d = [0, 1, 2].map(|q| (fcurv[j][q] - fcurv[i][q]) as f64);
                 // Δe = a u + b v; Δf = b u + c v; Δg = c u + d v.
                 m[0][0] += u * u;
@@ -376,10 +319,12 @@ fn compute_unit(vertices: &[Vertex], indices: &[u32]) -> Curvature {
             m[2][1] = m[1][2];
             m[3][2] = m[2][3];
             let cf = solve(m, rhs).map(|x| x as f32);
-            for (vi, w, tu, tv) in in_vertex_frames(f, c, &point_area, (t, b, nf), &normal) {
-                let proj = project_cubic(tu, tv, cf, pdir1[vi], pdir2[vi]);
-                for q in 0..4 {
-                    dcurv[vi][q] += w * proj[q];
+            for k in 0..3 {
+                if let Some(w) = weight(f, c, k) {
+                    let proj = project_cubic(transpose(bases[k]), cf);
+                    for q in 0..4 {
+                        dcurv[f[k]][q] += w * proj[q];
+                    }
                 }
             }
         }

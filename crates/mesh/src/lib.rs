@@ -20,6 +20,7 @@ pub mod curvature;
 pub mod error;
 pub mod files;
 pub mod format;
+mod frames;
 pub mod gltf;
 pub mod hash;
 pub mod material;

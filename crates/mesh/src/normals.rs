@@ -123,69 +123,93 @@ pub fn corner_normals(
     // Position by position: the faces around it are gathered once into `local`, then each
     // corner there sums the ones it shares a surface with. Around a position with very many
     // faces (a fan's centre, or a hostile file with 100,000 faces on one vertex) that would
-    // be quadratic: there corners take the sum of their group, or of all faces.
-    let mut local: Vec<(Vec3, f32, u64)> = Vec::new();
-    let mut group_sums: FastMap<u64, Vec3> = FastMap::default();
-    let mut assigned = vec![false; vertices.len()];
-    let mut splits: FastMap<(u32, [u32; 3]), u32> = FastMap::default();
-    for w in 0..welded.count {
-        let ring = rings.at(w);
-        if !ring.iter().any(|&o| missing[indices[o as usize] as usize]) {
-            continue;
-        }
-        local.clear();
-        local.extend(ring.iter().map(|&o| {
-            let f = o as usize / 3;
-            (face_n[f], angle[o as usize], face_group[f])
-        }));
-        let total: Vec3 = local.iter().map(|(n, a, _)| *n * *a).sum();
-        let hub = ring.len() > MAX_RING;
-        if hub && smoothing == Smoothing::Groups {
-            group_sums.clear();
-            for (n, a, g) in &local {
-                *group_sums.entry(*g).or_insert(Vec3::ZERO) += *n * *a;
-            }
-        }
-        for (k, &o) in ring.iter().enumerate() {
-            let c = o as usize;
-            let i = indices[c] as usize;
-            if !missing[i] {
+    // be quadratic: there corners take the sum of their group, or of all faces. The
+    // positions are cut into blocks that run on every core, each writing the normals of its
+    // own rings' corners (`ring_normal`, in ring order).
+    const BLOCK: usize = 2048;
+    let mut ring_normal = vec![[0.0f32; 3]; rings.corners.len()];
+    let mut blocks = Vec::new();
+    let mut rest = ring_normal.as_mut_slice();
+    for w0 in (0..welded.count).step_by(BLOCK) {
+        let w1 = (w0 + BLOCK).min(welded.count);
+        let len = (rings.start[w1] - rings.start[w0]) as usize;
+        let (block, tail) = rest.split_at_mut(len);
+        blocks.push((w0..w1, block));
+        rest = tail;
+    }
+    blocks.into_par_iter().for_each(|(positions, out)| {
+        let mut local: Vec<(Vec3, f32, u64)> = Vec::new();
+        let mut group_sums: FastMap<u64, Vec3> = FastMap::default();
+        let first = rings.start[positions.start] as usize;
+        for w in positions {
+            let ring = rings.at(w);
+            if !ring.iter().any(|&o| missing[indices[o as usize] as usize]) {
                 continue;
             }
-            let (nf, _, gf) = local[k];
-            let mut sum = match (hub, smoothing) {
-                (true, Smoothing::Groups) => group_sums[&gf],
-                (true, Smoothing::Crease(_)) => total,
-                (false, Smoothing::Groups) => local
-                    .iter()
-                    .filter(|(_, _, g)| *g == gf)
-                    .map(|(n, a, _)| *n * *a)
-                    .sum(),
-                (false, Smoothing::Crease(_)) => local
-                    .iter()
-                    .filter(|(n, _, _)| n.dot(nf) >= cos_limit)
-                    .map(|(n, a, _)| *n * *a)
-                    .sum(),
-            };
-            if sum.length_squared() == 0.0 {
-                // A degenerate face: take its neighbours' direction.
-                sum = total;
+            local.clear();
+            local.extend(ring.iter().map(|&o| {
+                let f = o as usize / 3;
+                (face_n[f], angle[o as usize], face_group[f])
+            }));
+            let total: Vec3 = local.iter().map(|(n, a, _)| *n * *a).sum();
+            let hub = ring.len() > MAX_RING;
+            if hub && smoothing == Smoothing::Groups {
+                group_sums.clear();
+                for (n, a, g) in &local {
+                    *group_sums.entry(*g).or_insert(Vec3::ZERO) += *n * *a;
+                }
             }
-            let n: [f32; 3] = sum.normalize_or(Vec3::Z).into();
-            if !assigned[i] {
-                assigned[i] = true;
-                vertices[i].normal = n;
-            } else if vertices[i].normal != n {
-                let key = (i as u32, n.map(f32::to_bits));
-                let next = vertices.len() as u32;
-                let j = *splits.entry(key).or_insert_with(|| {
-                    let mut v = vertices[i];
-                    v.normal = n;
-                    vertices.push(v);
-                    next
-                });
-                indices[c] = j;
+            let row = rings.start[w] as usize - first;
+            for (k, &o) in ring.iter().enumerate() {
+                if !missing[indices[o as usize] as usize] {
+                    continue;
+                }
+                let (nf, _, gf) = local[k];
+                let mut sum = match (hub, smoothing) {
+                    (true, Smoothing::Groups) => group_sums[&gf],
+                    (true, Smoothing::Crease(_)) => total,
+                    (false, Smoothing::Groups) => local
+                        .iter()
+                        .filter(|(_, _, g)| *g == gf)
+                        .map(|(n, a, _)| *n * *a)
+                        .sum(),
+                    (false, Smoothing::Crease(_)) => local
+                        .iter()
+                        .filter(|(n, _, _)| n.dot(nf) >= cos_limit)
+                        .map(|(n, a, _)| *n * *a)
+                        .sum(),
+                };
+                if sum.length_squared() == 0.0 {
+                    // A degenerate face: take its neighbours' direction.
+                    sum = total;
+                }
+                out[row + k] = sum.normalize_or(Vec3::Z).into();
             }
+        }
+    });
+    // In order: a vertex takes its first corner's normal, and is split where another of
+    // its corners has a different one.
+    let mut assigned = vec![false; vertices.len()];
+    let mut splits: FastMap<(u32, [u32; 3]), u32> = FastMap::default();
+    for (&o, &n) in rings.corners.iter().zip(&ring_normal) {
+        let c = o as usize;
+        let i = indices[c] as usize;
+        if !missing[i] {
+            continue;
+        }
+        if !assigned[i] {
+            assigned[i] = true;
+            vertices[i].normal = n;
+        } else if vertices[i].normal != n {
+            let key = (i as u32, n.map(f32::to_bits));
+            let next = vertices.len() as u32;
+            let j = *splits.entry(key).or_insert_with(|| {
+                let mut v = vertices[i];
+                v.normal = n;
+                vertices.push(v);
+                next
+            });
+            indices[c] = j;
         }
     }
     (vertices, indices)

@@ -1,8 +1,8 @@
 //! Wavefront OBJ + MTL loading.
 //!
 //! The files are read through [`crate::files::read_file`] (regular files under a size cap),
-//! parsed line by line ([`parse`], [`mtl`]) so that every error and warning names its file
-//! and line, triangulated as fans, and turned into single-index vertices: each distinct
+//! parsed line by line ([`parse`]; in pieces on every core, [`pieces`]; [`mtl`]) so that
+//! every error and warning names its file and line, triangulated as fans, and turned into single-index vertices: each distinct
 //! (position, texture coordinate, normal) triple is one vertex, faces are grouped by
 //! material into index ranges. Where the file has no normals they are computed: smoothing
 //! groups (`s N`) decide where surfaces are smooth when the file uses them, else faces that
@@ -13,6 +13,7 @@
 
 pub mod mtl;
 pub mod parse;
+pub mod pieces;
 pub mod text;
 
 use std::path::Path;
@@ -41,7 +42,7 @@ pub fn load(path: &Path, options: &LoadOptions) -> Result<Loaded, MeshError> {
 /// Loads OBJ text already read from `path` (its material libraries are read from `path`'s
 /// folder).
 pub fn load_bytes(path: &Path, bytes: Vec<u8>, options: &LoadOptions) -> Result<Loaded, MeshError> {
-    let data = parse::parse(&bytes, &options.limits).map_err(|(line, what)| MeshError::Parse {
+    let data = pieces::parse(&bytes, &options.limits).map_err(|(line, what)| MeshError::Parse {
         path: path.to_owned(),
         line,
         what,

@@ -1,11 +1,12 @@
-//! The OBJ statements toonvk uses, read line by line with errors and warnings that name
+//! The OBJ statements toonvk uses, read line by line (`pieces.rs` runs this on pieces of
+//! the file on every core) with errors and warnings that name
 //! the line: `v`, `vt`, `vn`, `f` (triangulated as a fan, indices resolved, negative ones
 //! relative), `s` (smoothing groups), `usemtl` and `mtllib`. Lines and points (`l`, `p`),
 //! groups and object names are skipped; free-form geometry is skipped with a warning.
 
 use std::collections::HashMap;
 
-use super::text::{lines, split_key, Repeated};
+use super::text::{lines_at, split_key, Repeated};
 use crate::files::{count, Limits};
 
 /// Marks a corner without a texture coordinate or normal.
@@ -92,21 +93,59 @@ fn numbers<const N: usize>(rest: &str, line: &str, required: usize) -> Result<[f
     Ok(out)
 }
 
-/// Parses OBJ `bytes`.
-pub fn parse(bytes: &[u8], limits: &Limits) -> Result<ObjData, ParseError> {
+/// A corner index that counts back from the end of its piece (a negative OBJ index in a
+/// piece after the first, `pieces.rs`): the piece's count plus the index, biased by
+/// [`REL_BIAS`].
+pub(super) const REL_BIT: u32 = 1 << 31;
+pub(super) const REL_BIAS: i64 = 1 << 30;
+
+/// One piece of a file as read on its own, or the whole file.
+pub(super) struct Piece {
+    pub(super) d: ObjData,
+    /// Positive indices past the vertices read so far: checked against the totals at the
+    /// end (one pass over the whole file only).
+    pub(super) forward: Vec<(usize, u8, i64)>,
+    /// Pieces: the largest positive index of each kind and its line.
+    pub(super) largest: [(i64, usize); 3],
+    /// Pieces: whether some corner counts back from the piece's end ([`REL_BIT`]).
+    pub(super) relative: bool,
+    /// Pieces: triangles before the first `usemtl` and `s` (they take the previous
+    /// piece's), and the material and group the piece ends with (`None`: unchanged).
+    pub(super) lead_material: usize,
+    pub(super) lead_group: usize,
+    pub(super) last_material: Option<u32>,
+    pub(super) last_group: Option<u32>,
+    pub(super) polygons: u32,
+    pub(super) dropped: Repeated,
+    pub(super) unknown: Repeated,
+    pub(super) bad_s: Repeated,
+    pub(super) freeform: Option<usize>,
+}
+
+/// Reads the lines of `bytes`, the first of which is line `first_line`. A `piece` leaves
+/// what depends on earlier pieces (negative indices, the material and smoothing group in
+/// force, the polygon count) for `pieces::join`.
+pub(super) fn read(
+    bytes: &[u8],
+    first_line: usize,
+    limits: &Limits,
+    piece: bool,
+) -> Result<Piece, ParseError> {
     let mut d = ObjData::default();
     let mut material = NONE;
     let mut group = 0u32;
     let mut polygons = 0u32;
     let mut names: HashMap<String, u32> = HashMap::new();
-    // Positive indices past the vertices read so far: checked against the totals at the end.
     let mut forward: Vec<(usize, u8, i64)> = Vec::new();
+    let mut largest = [(0i64, 0usize); 3];
+    let mut relative = false;
+    let (mut lead_material, mut lead_group) = (None, None);
     let mut dropped = Repeated::default();
     let mut unknown = Repeated::default();
     let mut bad_s = Repeated::default();
     let mut freeform: Option<usize> = None;
     let mut polygon = Vec::new();
-    for line in lines(bytes) {
+    for line in lines_at(bytes, first_line) {
         let line = line.map_err(|(n, what)| (Some(n), what))?;
         let number = line.number;
         let err = |what: String| (Some(number), what);
@@ -168,15 +207,34 @@ pub fn parse(bytes: &[u8], limits: &Limits) -> Result<ObjData, ParseError> {
                             1 => (d.texcoords.len(), "texture coordinate"),
                             _ => (d.normals.len(), "normal"),
                         };
-                        let resolved = if i < 0 {
-                            have as i64 + i
-                        } else if i == 0 {
+                        if i == 0 {
                             return Err(err(format!(
                                 "face '{text}' refers to {name} 0 (OBJ indices start at 1)"
                             )));
-                        } else {
-                            i - 1
-                        };
+                        }
+                        if piece {
+                            // Counted back from this piece's end, or absolute: resolved by
+                            // `pieces::join` (anything out of its range sends the file to one pass).
+                            let code = if i < 0 {
+                                let r = have as i64 + i;
+                                if !(-REL_BIAS..REL_BIAS - 1).contains(&r) {
+                                    return Err(err("index out of range".into()));
+                                }
+                                relative = true;
+                                REL_BIT | (r + REL_BIAS) as u32
+                            } else {
+                                if i > REL_BIT as i64 {
+                                    return Err(err("index out of range".into()));
+                                }
+                                if i > largest[slot].0 {
+                                    largest[slot] = (i, number);
+                                }
+                                (i - 1) as u32
+                            };
+                            corner[slot] = code;
+                            continue;
+                        }
+                        let resolved = if i < 0 { have as i64 + i } else { i - 1 };
                         if resolved < 0 {
                             return Err(err(format!(
                                 "face refers to {name} {i}, but only {} come before this line",
@@ -209,20 +267,24 @@ pub fn parse(bytes: &[u8], limits: &Limits) -> Result<ObjData, ParseError> {
                     )));
                 }
             }
-            "s" => match rest {
-                "off" | "0" => group = 0,
-                r => match r.parse::<u32>() {
-                    Ok(g) => {
-                        group = g;
-                        d.groups_used = true;
-                    }
-                    Err(_) => bad_s.add(
-                        number,
-                        format!("'{text}': smoothing group must be a number or 'off'; ignored"),
-                    ),
-                },
-            },
+            "s" => {
+                lead_group.get_or_insert(d.tri_group.len());
+                match rest {
+                    "off" | "0" => group = 0,
+                    r => match r.parse::<u32>() {
+                        Ok(g) => {
+                            group = g;
+                            d.groups_used = true;
+                        }
+                        Err(_) => bad_s.add(
+                            number,
+                            format!("'{text}': smoothing group must be a number or 'off'; ignored"),
+                        ),
+                    },
+                }
+            }
             "usemtl" => {
+                lead_material.get_or_insert(d.tri_material.len());
                 let next = names.len() as u32;
                 material = *names.entry(rest.to_owned()).or_insert_with(|| {
                     d.material_names.push((rest.to_owned(), number));
@@ -241,41 +303,70 @@ pub fn parse(bytes: &[u8], limits: &Limits) -> Result<ObjData, ParseError> {
             other => unknown.add(number, format!("unknown statement '{other}'; ignored")),
         }
     }
-    for (number, slot, i) in forward {
-        let (have, name) = match slot {
-            0 => (d.positions.len(), "vertex"),
-            1 => (d.texcoords.len(), "texture coordinate"),
-            _ => (d.normals.len(), "normal"),
-        };
-        if i as usize > have {
-            return Err((
-                Some(number),
-                format!(
-                    "face refers to {name} {i}, but the file has {}",
-                    count(have, name, &plural(name))
-                ),
+    let triangles = d.tri_material.len();
+    Ok(Piece {
+        forward,
+        largest,
+        relative,
+        lead_material: lead_material.unwrap_or(triangles),
+        lead_group: lead_group.unwrap_or(triangles),
+        last_material: lead_material.map(|_| material),
+        last_group: lead_group.map(|_| group),
+        polygons,
+        dropped,
+        unknown,
+        bad_s,
+        freeform,
+        d,
+    })
+}
+
+impl Piece {
+    /// The end of a parse: forward references checked, warnings listed, the file's faces
+    /// counted.
+    pub(super) fn finish(self) -> Result<ObjData, ParseError> {
+        let mut d = self.d;
+        for (number, slot, i) in self.forward {
+            let (have, name) = match slot {
+                0 => (d.positions.len(), "vertex"),
+                1 => (d.texcoords.len(), "texture coordinate"),
+                _ => (d.normals.len(), "normal"),
+            };
+            if i as usize > have {
+                return Err((
+                    Some(number),
+                    format!(
+                        "face refers to {name} {i}, but the file has {}",
+                        count(have, name, &plural(name))
+                    ),
+                ));
+            }
+        }
+        let none = d.tri_material.is_empty();
+        let first_dropped = self.dropped.first.first().cloned();
+        self.dropped
+            .flush(&mut d.warnings, "faces with fewer than 3 vertices dropped");
+        self.unknown
+            .flush(&mut d.warnings, "unknown statements ignored");
+        self.bad_s
+            .flush(&mut d.warnings, "bad smoothing groups ignored");
+        if let Some(line) = self.freeform {
+            d.warnings.push(format!(
+                "line {line}: free-form curves and surfaces are not supported; ignored"
             ));
         }
-    }
-    let none = d.tri_material.is_empty();
-    let first_dropped = dropped.first.first().cloned();
-    dropped.flush(&mut d.warnings, "faces with fewer than 3 vertices dropped");
-    unknown.flush(&mut d.warnings, "unknown statements ignored");
-    bad_s.flush(&mut d.warnings, "bad smoothing groups ignored");
-    if let Some(line) = freeform {
-        d.warnings.push(format!(
-            "line {line}: free-form curves and surfaces are not supported; ignored"
-        ));
-    }
-    if none {
-        if let Some(first) = first_dropped {
-            return Err((
-                None,
-                format!("contains no faces: every face has fewer than 3 vertices (first: {first})"),
-            ));
+        if none {
+            if let Some(first) = first_dropped {
+                return Err((
+                    None,
+                    format!(
+                        "contains no faces: every face has fewer than 3 vertices (first: {first})"
+                    ),
+                ));
+            }
         }
+        Ok(d)
     }
-    Ok(d)
 }
 
 fn plural(name: &str) -> String {

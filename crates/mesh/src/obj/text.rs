@@ -15,8 +15,25 @@ pub struct Line<'a> {
 /// Splits `bytes` into logical lines. Returns an error naming the line if it holds binary
 /// data (control bytes other than tab, carriage return and form feed outside comments).
 pub fn lines(bytes: &[u8]) -> impl Iterator<Item = Result<Line<'_>, (usize, String)>> {
-    let bytes = bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(bytes);
-    let mut physical = bytes.split(|&b| b == b'\n').enumerate().peekable();
+    lines_at(without_bom(bytes), 1)
+}
+
+/// `bytes` without a leading UTF-8 byte-order mark.
+pub fn without_bom(bytes: &[u8]) -> &[u8] {
+    bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(bytes)
+}
+
+/// [`lines`] of a piece of a file that starts at physical line `first_line` (no
+/// byte-order mark is looked for).
+pub fn lines_at(
+    bytes: &[u8],
+    first_line: usize,
+) -> impl Iterator<Item = Result<Line<'_>, (usize, String)>> {
+    let mut physical = bytes
+        .split(|&b| b == b'\n')
+        .enumerate()
+        .map(move |(k, line)| (k + first_line - 1, line))
+        .peekable();
     std::iter::from_fn(move || loop {
         let (k, first) = physical.next()?;
         let mut raw: Cow<[u8]> = Cow::Borrowed(strip_comment(first));
@@ -54,6 +71,11 @@ pub fn lines(bytes: &[u8]) -> impl Iterator<Item = Result<Line<'_>, (usize, Stri
         };
         return Some(Ok(Line { number, text }));
     })
+}
+
+/// Whether the physical line `line` continues on the next (ends with `\`, outside a comment).
+pub fn continues(line: &[u8]) -> bool {
+    strip_comment(line).trim_ascii_end().ends_with(b"\\")
 }
 
 /// The line up to a `#` that starts the line or follows white space.
@@ -102,6 +124,12 @@ impl Repeated {
         if self.first.len() < LISTED {
             self.first.push(format!("line {line}: {what}"));
         }
+    }
+    /// Adds the warnings of a later part of the file.
+    pub fn extend(&mut self, later: Repeated) {
+        self.seen += later.seen;
+        let room = LISTED - self.first.len();
+        self.first.extend(later.first.into_iter().take(room));
     }
     /// Moves the kept warnings into `out`, and a line counting the rest.
     pub fn flush(self, out: &mut Vec<String>, summary: &str) {
