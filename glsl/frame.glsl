@@ -18,6 +18,8 @@ layout(set = 0, binding = 0, std140) uniform Frame {
     mat4 proj;          // view -> clip (depth 0..1; +Y up, the viewport flips it)
     mat4 model;         // object -> world
     mat4 normal_matrix; // object -> view, for normals (inverse transpose of view * model)
+    mat4 model_view;    // object -> view (view * model, multiplied once on the CPU)
+    mat4 mvp;           // object -> clip (proj * view * model): every vertex stage's position
     vec4 viewport;      // x, y: size in pixels; z, w: 1 / size
     vec4 ambient;       // rgb: ambient light
     vec4 specular;      // rgb: specular light colour; w: shininess

@@ -15,10 +15,10 @@ layout(location = 3) in vec3 in_smooth_normal;
 void main() {
     vec3 n = normalize(in_smooth_normal);
     if (WORLD_WIDTH) {
-        gl_Position = frame.proj * frame.view * frame.model * vec4(in_position + n * frame.outline.y, 1.0);
+        gl_Position = frame.mvp * vec4(in_position + n * frame.outline.y, 1.0);
         return;
     }
-    vec4 clip = frame.proj * frame.view * frame.model * vec4(in_position, 1.0);
+    vec4 clip = frame.mvp * vec4(in_position, 1.0);
     vec3 nv = mat3(frame.normal_matrix) * n;
     // The normal's direction on screen, in pixels; offset by outline.x pixels along it.
     vec2 dir = (frame.proj * vec4(nv, 0.0)).xy * frame.viewport.xy;

@@ -14,7 +14,8 @@ layout(set = 1, binding = 0, std430) readonly buffer Vertices { float vertex_dat
 layout(set = 1, binding = 1, std430) readonly buffer Surface { float surface_data[]; };  // 12 floats each
 layout(set = 1, binding = 2, std430) readonly buffer Indices { uint index_data[]; };
 layout(set = 1, binding = 3, std430) buffer Segments { Segment segments[]; };
-// A VkDrawIndirectCommand (6 vertices, one instance per segment), then the limits.
+// A VkDrawIndirectCommand (one instance of 6 vertices per segment: the extraction adds 6
+// to vertex_count for each segment it finds), then the limits.
 layout(set = 1, binding = 4, std430) buffer Draw {
     uint vertex_count;
     uint instance_count;

@@ -18,7 +18,7 @@ void emit(vec3 a, float alpha_a, vec3 b, float alpha_b, uint kind) {
     }
     uint slot;
     if (PHASE == 2) {
-        slot = atomicAdd(draw.instance_count, 1u);
+        slot = atomicAdd(draw.vertex_count, 6u) / 6u;
     } else {
         slot = offsets[face] + emitted;
         emitted++;

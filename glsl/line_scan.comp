@@ -30,7 +30,7 @@ void main() {
             partial[k] = sum;
             sum += c;
         }
-        draw.instance_count = sum;
+        draw.vertex_count = 6u * sum;
     }
     barrier();
     uint run = partial[i];

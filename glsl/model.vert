@@ -21,13 +21,14 @@ layout(location = 3) out vec2 v_uv;
 layout(location = 4) out vec4 v_lines; // ndotv, kr, SC test (num - t ndotv), ndotv for the fade
 
 void main() {
-    vec4 view_pos = frame.view * frame.model * vec4(in_position, 1.0);
+    vec4 view_pos = frame.model_view * vec4(in_position, 1.0);
     v_position = view_pos.xyz;
     v_normal = mat3(frame.normal_matrix) * in_normal;
     v_flat_normal = v_normal;
     // OBJ's v axis points up, Vulkan's image rows go down.
     v_uv = vec2(in_uvw.x, 1.0 - in_uvw.y);
-    gl_Position = frame.proj * view_pos;
+    // The same product as every other pass (outline, floor, lines), so depths agree.
+    gl_Position = frame.mvp * vec4(in_position, 1.0);
     v_lines = vec4(0.0);
     if (BAND_CONTOURS || BAND_SUGGESTIVE) {
         PerView q = per_view(in_position, normalize(in_smooth_normal), in_pdir1, in_k, in_dcurv, frame.eye.xyz);

@@ -5,5 +5,5 @@
 layout(location = 0) in vec3 in_position;
 
 void main() {
-    gl_Position = frame.proj * frame.view * frame.model * vec4(in_position, 1.0);
+    gl_Position = frame.mvp * vec4(in_position, 1.0);
 }

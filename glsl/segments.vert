@@ -1,6 +1,9 @@
 #version 450
-// Segment drawing: each instance is one extracted segment, expanded here into a
-// screen-aligned quad around it, one pixel wider than the line on every side; the fragment
+// Segment drawing: every 6 vertices are one extracted segment (vertex i is corner i % 6
+// of segment i / 6), all in one instance: lavapipe pays a fixed cost per instance, which
+// for tens of thousands of one-quad instances was most of the line drawing. (A fixed
+// index buffer that draws 4 vertices per quad was measured too: no faster on lavapipe.)
+// Each segment is expanded here into a screen-aligned quad around it, one pixel wider than the line on every side; the fragment
 // shader cuts the quad down to a capsule (round caps, so consecutive segments join
 // smoothly) with an antialiased edge. (GL: what glLineWidth + GL_LINE_SMOOTH did in rtsc,
 // without the width limit; the draw leaves out the kinds not in its mask.)
@@ -18,16 +21,16 @@ layout(location = 2) flat out uint v_kind;
 const vec2 CORNERS[6] = vec2[6](vec2(0, -1), vec2(1, -1), vec2(1, 1), vec2(0, -1), vec2(1, 1), vec2(0, 1));
 
 void main() {
-    Segment s = segments[min(uint(gl_InstanceIndex), draw.max_segments - 1u)];
+    uint index = uint(gl_VertexIndex) / 6u;
+    Segment s = segments[min(index, draw.max_segments - 1u)];
     v_kind = s.kind;
-    if (uint(gl_InstanceIndex) >= draw.max_segments || (line_draw.kind_mask & (1u << s.kind)) == 0u) {
+    if (index >= draw.max_segments || (line_draw.kind_mask & (1u << s.kind)) == 0u) {
         gl_Position = vec4(0.0, 0.0, 2.0, 1.0); // past the far plane: clipped
         v_local = vec2(0.0);
         v_shape = vec4(0.0);
         return;
     }
-    vec2 corner = CORNERS[gl_VertexIndex];
-    mat4 mvp = frame.proj * frame.view * frame.model;
+    vec2 corner = CORNERS[uint(gl_VertexIndex) % 6u];
     vec3 pa = s.a, pb = s.b;
     if (s.kind == KIND_OUTLINE) {
         // Behind the surface by frame.outline.w (model units, along the view ray): the
@@ -36,8 +39,8 @@ void main() {
         pa += normalize(pa - frame.eye.xyz) * frame.outline.w;
         pb += normalize(pb - frame.eye.xyz) * frame.outline.w;
     }
-    vec4 ca = mvp * vec4(pa, 1.0);
-    vec4 cb = mvp * vec4(pb, 1.0);
+    vec4 ca = frame.mvp * vec4(pa, 1.0);
+    vec4 cb = frame.mvp * vec4(pb, 1.0);
     vec2 half_size = 0.5 * frame.viewport.xy;
     vec2 sa = ca.xy / ca.w * half_size;
     vec2 sb = cb.xy / cb.w * half_size;

@@ -24,6 +24,10 @@ pub struct FrameUniforms {
     pub model: [[f32; 4]; 4],
     /// Object to view for normals (inverse transpose of view · model).
     pub normal_matrix: [[f32; 4]; 4],
+    /// Object to view (view · model), multiplied once here instead of in every vertex.
+    pub model_view: [[f32; 4]; 4],
+    /// Object to clip (proj · view · model): the position every vertex stage computes.
+    pub mvp: [[f32; 4]; 4],
     /// Size in pixels, then 1 / size.
     pub viewport: [f32; 4],
     /// Ambient light (rgb).
@@ -138,6 +142,8 @@ impl FrameUniforms {
             proj: proj.to_cols_array_2d(),
             model: model.to_cols_array_2d(),
             normal_matrix: normal_matrix.to_cols_array_2d(),
+            model_view: (view * model).to_cols_array_2d(),
+            mvp: (proj * view * model).to_cols_array_2d(),
             viewport: [
                 size[0] as f32,
                 size[1] as f32,
@@ -265,11 +271,11 @@ mod tests {
 
     #[test]
     fn block_size_matches_the_layout() {
-        // 4 mat4, 21 vec4, 8 ramp stops, 16 palette colours, 2 vec4 per light, one vec4
+        // 6 mat4, 21 vec4, 8 ramp stops, 16 palette colours, 2 vec4 per light, one vec4
         // per line type.
         assert_eq!(
             FRAME_UNIFORMS_SIZE,
-            4 * 64 + (21 + 8 + 16 + 2 * 4 + LINE_KINDS) * 16
+            6 * 64 + (21 + 8 + 16 + 2 * 4 + LINE_KINDS) * 16
         );
         let u = FrameUniforms::new(
             &Camera::default(),

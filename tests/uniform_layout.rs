@@ -22,6 +22,8 @@ fn rust_fields() -> Vec<(&'static str, usize)> {
         proj,
         model,
         normal_matrix,
+        model_view,
+        mvp,
         viewport,
         ambient,
         specular,

@@ -22,6 +22,7 @@ pub struct AppendBuffer {
     /// How many items fit.
     pub capacity: u32,
     count_offset: u64,
+    count_per_item: u32,
     counts: Vec<Buffer>,
     counted: Vec<bool>,
 }
@@ -41,6 +42,9 @@ pub struct AppendDesc<'a> {
     pub header_bytes: u64,
     /// Where in the header the u32 counter the host reads back is.
     pub count_offset: u64,
+    /// How much the counter grows per item (the vertices of one item, where the counter
+    /// is an indirect draw's vertex count).
+    pub count_per_item: u32,
 }
 
 impl AppendBuffer {
@@ -53,6 +57,7 @@ impl AppendBuffer {
             usage,
             header_bytes,
             count_offset,
+            count_per_item,
         } = *desc;
         let items = Buffer::new(
             device,
@@ -87,6 +92,7 @@ impl AppendBuffer {
             header,
             capacity,
             count_offset,
+            count_per_item: count_per_item.max(1),
             counts,
             counted: vec![false; frames],
         })
@@ -142,13 +148,14 @@ impl AppendBuffer {
         );
     }
 
-    /// The counter slot `slot`'s last append reached, once, after that frame completed.
+    /// The items slot `slot`'s last append reached (its counter over `count_per_item`),
+    /// once, after that frame completed.
     pub fn take_count(&mut self, slot: usize) -> Option<u32> {
         if !std::mem::take(&mut self.counted[slot]) {
             return None;
         }
         let bytes = self.counts[slot].mapped().ok()?;
-        Some(u32::from_ne_bytes(bytes[..4].try_into().ok()?))
+        Some(u32::from_ne_bytes(bytes[..4].try_into().ok()?) / self.count_per_item)
     }
 }
 

@@ -24,7 +24,7 @@ impl LinePass {
         }
         let b = self.buffers.as_ref().expect("prepared");
         let header = LineHeader {
-            vertex_count: 6,
+            instance_count: 1,
             face_count: b.faces,
             max_segments: b.list.capacity,
             ..Default::default()

@@ -88,7 +88,7 @@ pub struct LinePlan {
 struct LineBuffers {
     mesh: u64,
     faces: u32,
-    /// Segments; the header is a `VkDrawIndirectCommand` (6 vertices, one instance per
+    /// Segments; the header is a `VkDrawIndirectCommand` (one instance, 6 vertices per
     /// segment), then the face count and the capacity.
     list: AppendBuffer,
     /// Per face: its segment count, then (after the scan) where its segments start.
@@ -110,7 +110,7 @@ impl LineBuffers {
         frames: usize,
         capacity: u32,
     ) -> crate::Result<Self> {
-        // instance_count (offset 4) counts every segment found, kept or not.
+        // vertex_count (offset 0) counts 6 for every segment found, kept or not.
         let list = AppendBuffer::new(
             cx.device,
             &AppendDesc {
@@ -120,7 +120,8 @@ impl LineBuffers {
                 // TRANSFER_SRC: read back for the SVG output.
                 usage: vk::BufferUsageFlags::TRANSFER_SRC,
                 header_bytes: std::mem::size_of::<LineHeader>() as u64,
-                count_offset: std::mem::offset_of!(LineHeader, instance_count) as u64,
+                count_offset: std::mem::offset_of!(LineHeader, vertex_count) as u64,
+                count_per_item: sizes::VERTICES_PER_SEGMENT,
             },
             frames,
         )?;
@@ -384,7 +385,7 @@ impl LinePass {
             .header
             .read_back(std::mem::size_of::<LineHeader>() as u64)?;
         let header: LineHeader = bytemuck::pod_read_unaligned(&bytes);
-        let n = header.instance_count.min(b.list.capacity) as u64;
+        let n = (header.vertex_count / sizes::VERTICES_PER_SEGMENT).min(b.list.capacity) as u64;
         let bytes = b.list.items.read_back(n * SEGMENT_BYTES)?;
         Ok(bytemuck::pod_collect_to_vec(&bytes))
     }

@@ -2,14 +2,15 @@
 //! fills), bytes per segment, and how many segments a mesh's list starts with and may grow to.
 
 /// The segment list's header, `glsl/line_buffers.glsl`'s `Draw` block: the
-/// `VkDrawIndirectCommand` the extraction fills (6 vertices, one instance per segment),
+/// `VkDrawIndirectCommand` the extraction fills (one instance, 6 vertices per segment),
 /// then its limits. `tests/uniform_layout.rs` checks it against the compiled SPIR-V.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct LineHeader {
-    /// Vertices per segment quad: 6.
+    /// 6 per segment found ([`VERTICES_PER_SEGMENT`]; the shader counts past the end:
+    /// the host reads it to grow).
     pub vertex_count: u32,
-    /// Segments found (the shader counts past the end: the host reads it to grow).
+    /// 1.
     pub instance_count: u32,
     /// 0.
     pub first_vertex: u32,
@@ -20,6 +21,9 @@ pub struct LineHeader {
     /// Segments the list holds.
     pub max_segments: u32,
 }
+
+/// Vertices drawn per segment (two triangles of a quad).
+pub const VERTICES_PER_SEGMENT: u32 = 6;
 
 /// One extracted segment as `glsl/line_buffers.glsl`'s `Segment` stores it.
 #[repr(C)]
