@@ -268,19 +268,21 @@ pub(super) fn read(
                 }
             }
             "s" => {
-                lead_group.get_or_insert(d.tri_group.len());
-                match rest {
-                    "off" | "0" => group = 0,
-                    r => match r.parse::<u32>() {
-                        Ok(g) => {
-                            group = g;
-                            d.groups_used = true;
-                        }
-                        Err(_) => bad_s.add(
-                            number,
-                            format!("'{text}': smoothing group must be a number or 'off'; ignored"),
-                        ),
-                    },
+                // A bad group changes nothing: the one in force (maybe a previous piece's)
+                // stays, so only a valid line ends a piece's lead.
+                let set = match rest {
+                    "off" | "0" => Some(0),
+                    r => r.parse::<u32>().ok().inspect(|_| d.groups_used = true),
+                };
+                match set {
+                    Some(g) => {
+                        lead_group.get_or_insert(d.tri_group.len());
+                        group = g;
+                    }
+                    None => bad_s.add(
+                        number,
+                        format!("'{text}': smoothing group must be a number or 'off'; ignored"),
+                    ),
                 }
             }
             "usemtl" => {

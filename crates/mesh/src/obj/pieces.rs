@@ -232,6 +232,9 @@ mod tests {
             if i % 11 == 0 {
                 s += "bogus statement\nf 1 2\n";
             }
+            if i % 13 == 0 {
+                s += "s maybe\n"; // a bad group: the one in force stays
+            }
             if i >= 3 {
                 s += "f -1/-1/-1 -2/-2/-2 \\\n -3/-3/-3 # a comment\n";
                 s += &format!("f {} {}//1 {}/1\n", i + 1, i, i - 1);
