@@ -57,14 +57,11 @@ fn cut(body: &[u8], piece_bytes: usize) -> Vec<(std::ops::Range<usize>, usize)> 
         let mut end = (body.len() * k / pieces).max(start);
         // To the end of the line, and past any line it continues on.
         loop {
-            match body[end..].iter().position(|&b| b == b'\n') {
+            match memchr::memchr(b'\n', &body[end..]) {
                 Some(i) => end += i + 1,
                 None => end = body.len(),
             }
-            let last_start = body[..end - 1]
-                .iter()
-                .rposition(|&b| b == b'\n')
-                .map_or(0, |i| i + 1);
+            let last_start = memchr::memrchr(b'\n', &body[..end - 1]).map_or(0, |i| i + 1);
             if end == body.len() || !continues(&body[last_start..end - 1]) {
                 break;
             }
@@ -73,7 +70,7 @@ fn cut(body: &[u8], piece_bytes: usize) -> Vec<(std::ops::Range<usize>, usize)> 
             break;
         }
         out.push((start..end, line));
-        line += body[start..end].iter().filter(|&&b| b == b'\n').count();
+        line += memchr::memchr_iter(b'\n', &body[start..end]).count();
         start = end;
     }
     out.push((start..body.len(), line));

@@ -29,8 +29,7 @@ pub fn lines_at(
     bytes: &[u8],
     first_line: usize,
 ) -> impl Iterator<Item = Result<Line<'_>, (usize, String)>> {
-    let mut physical = bytes
-        .split(|&b| b == b'\n')
+    let mut physical = physical_lines(bytes)
         .enumerate()
         .map(move |(k, line)| (k + first_line - 1, line))
         .peekable();
@@ -73,6 +72,25 @@ pub fn lines_at(
     })
 }
 
+/// The physical lines of `bytes`, split at `\n` (as `split` would, found with `memchr`: a
+/// model file is megabytes of lines).
+fn physical_lines(bytes: &[u8]) -> impl Iterator<Item = &[u8]> {
+    let mut rest = Some(bytes);
+    std::iter::from_fn(move || {
+        let r = rest?;
+        match memchr::memchr(b'\n', r) {
+            Some(i) => {
+                rest = Some(&r[i + 1..]);
+                Some(&r[..i])
+            }
+            None => {
+                rest = None;
+                Some(r)
+            }
+        }
+    })
+}
+
 /// Whether the physical line `line` continues on the next (ends with `\`, outside a comment).
 pub fn continues(line: &[u8]) -> bool {
     strip_comment(line).trim_ascii_end().ends_with(b"\\")
@@ -80,6 +98,9 @@ pub fn continues(line: &[u8]) -> bool {
 
 /// The line up to a `#` that starts the line or follows white space.
 fn strip_comment(line: &[u8]) -> &[u8] {
+    if memchr::memchr(b'#', line).is_none() {
+        return line;
+    }
     let mut prev_space = true;
     for (i, &b) in line.iter().enumerate() {
         if b == b'#' && prev_space {
