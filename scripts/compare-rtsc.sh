@@ -22,6 +22,12 @@
 # rtsc draws (apparent ridges, suggestive highlights, principal highlights, ridges and
 # valleys) with toonvk's default method. "rtsc-blend" rows blend every segment on its own
 # (lines.ink = false), as rtsc's GL lines do, instead of toonvk's ink.
+#
+# rtsc is built twice (the "rtsc" column): "2.12-solve", on trimesh2 with the linear solver
+# of its releases up to 2.12 (rtsc 1.6 predates TriMesh 2.13), and "published", on trimesh2
+# exactly as published, whose 3x3 solver shortcut (2.13) biases every curvature rtsc draws
+# from (see the build step below). RTSC_VARIANTS picks one or both; RTSC_METHODS and
+# RTSC_KINDS fewer rows.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repo=$(pwd)
@@ -46,9 +52,32 @@ git clone -q "$trimesh_src" "$work/trimesh2"
 git clone -q "$rtsc_src" "$work/rtsc"
 git -C "$work/rtsc" checkout -q "$rtsc_commit"
 make -C "$work/trimesh2" -j"$(nproc)" >"$work/trimesh2.log" 2>&1 || { tail -20 "$work/trimesh2.log"; exit 1; }
-g++ -O2 -fopenmp -I"$work/trimesh2/include" -o "$work/rtsc/rtsc" \
-  "$work/rtsc/rtsc.cc" "$work/rtsc/apparentridge.cc" \
-  -L"$work/trimesh2/lib.Linux64" -lgluit -ltrimesh -lGLU -lGL -lX11 -lXi -lXmu
+# The second build: trimesh2 with the solver of its releases up to 2.12. TriMesh 2.13
+# (Forceflow's commit 097034c) gave ldltdc a shortcut for N <= 3 that takes the last pivot
+# d2 = A22 - A20^2/d0 - A21^2/d1 before it has filled in A20 and A21, while its callers fill
+# only the upper triangle. The 3x3 fit of the second fundamental form then solves with
+# d2 = w22 instead of w22 - w12^2/d1, and every curvature rtsc draws from is off wherever
+# a face's edges are not symmetric about its frame: the skull's median |k1| comes out 13 %
+# low. 2.12's general loop, which the shortcut skips, is exact (toonvk's curvatures agree
+# with it to 1e-5). The patch turns the shortcut off; nothing else changes.
+cp -a "$work/trimesh2" "$work/trimesh2-2.12-solve"
+sed -i 's/} else if (N <= 3) {/} else if (false) {/' "$work/trimesh2-2.12-solve/include/lineqn.h"
+grep -q '} else if (false) {' "$work/trimesh2-2.12-solve/include/lineqn.h" \
+  || { echo "compare-rtsc: trimesh2's ldltdc shortcut not found; the patch needs a look" >&2; exit 1; }
+make -C "$work/trimesh2-2.12-solve/libsrc" -j"$(nproc)" >"$work/trimesh2-2.12-solve.log" 2>&1 \
+  || { tail -20 "$work/trimesh2-2.12-solve.log"; exit 1; }
+# rtsc_build NAME TRIMESH_DIR: rtsc linked against one trimesh2 build.
+rtsc_build() {
+  g++ -O2 -fopenmp -I"$2/include" -o "$work/rtsc/$1" \
+    "$work/rtsc/rtsc.cc" "$work/rtsc/apparentridge.cc" \
+    -L"$2/lib.Linux64" -lgluit -ltrimesh -lGLU -lGL -lX11 -lXi -lXmu
+}
+rtsc_build rtsc-published "$work/trimesh2"
+# gluit comes from the first build (it does not use the solver).
+cp "$work/trimesh2/lib.Linux64/libgluit.a" "$work/trimesh2-2.12-solve/lib.Linux64/"
+rtsc_build rtsc-2.12-solve "$work/trimesh2-2.12-solve"
+# Which rtsc the table is scored against: 2.12-solve (default) or published.
+variants=${RTSC_VARIANTS:-2.12-solve published}
 
 cargo build --release -q -p toonvk-app
 cargo build --release -q -p toonvk --example rtsc_compare
@@ -74,12 +103,12 @@ wait_for() {
   return 1
 }
 
-# rtsc_images DIR MESH: rtsc's pictures, one per key sequence (img0.ppm, img1.ppm, ...):
+# rtsc_images DIR MESH VARIANT: rtsc's pictures, one per key sequence (img0.ppm, img1.ppm, ...):
 # 0 contours + suggestive contours (its defaults), 1 contours, 2 apparent ridges,
 # 3 suggestive highlights, 4 principal highlights, 5 ridges and valleys.
 rtsc_images() {
-  local dir=$1 mesh=$2
-  ( cd "$dir" && exec "$work/rtsc/rtsc" "$mesh" +1024,1024 >rtsc.log 2>&1 ) &
+  local dir=$1 mesh=$2 variant=$3
+  ( cd "$dir" && exec "$work/rtsc/rtsc-$variant" "$mesh" +1024,1024 >rtsc.log 2>&1 ) &
   local pid=$!
   local win=""
   for _ in $(seq 1 600); do
@@ -87,7 +116,7 @@ rtsc_images() {
     [ -n "$win" ] && break
     sleep 0.1
   done
-  [ -n "$win" ] || { echo "compare-rtsc: no rtsc window" >&2; return 1; }
+  [ -n "$win" ] || { echo "compare-rtsc: no rtsc window; its log:" >&2; tail -5 "$dir/rtsc.log" >&2; return 1; }
   local drawn=1
   wait_for "$dir/rtsc.log" "Elapsed time" "$drawn"
   # Each key redraws (one more "Elapsed time"); a dump comes after the redraw.
@@ -114,8 +143,10 @@ rtsc_images() {
   wait "$pid" 2>/dev/null || true
 }
 
+methods=${RTSC_METHODS:-segments band report rtsc-blend}
+kinds=${RTSC_KINDS:-apparent-ridges suggestive-highlights principal-highlights ridges,valleys}
 declare -A rows=()
-printf '\n%-28s %-9s %-30s %-30s %s\n' "view" "method" "contours" "contours + suggestive" "suggestive ink"
+printf '\n%-20s %-11s %-10s %-12s %-12s %s\n' "view" "rtsc" "method" "contours" "contours+sug" "suggestive ink"
 for spec in "skull skull/skull.obj" "bunny bunny/stanford-bunny.obj"; do
   set -- $spec
   name=$1 rel=$2
@@ -130,40 +161,56 @@ for spec in "skull skull/skull.obj" "bunny bunny/stanford-bunny.obj"; do
     mapfile -t lines < <("$tool" view "$dir/mesh.$ext" "$yaw" "$pitch" 1024 992)
     echo "${lines[0]}" > "$dir/mesh.xf"
     read -r -a camera <<< "${lines[1]}"
-    rtsc_images "$dir" "mesh.$ext"
+    for variant in $variants; do
+      mkdir -p "$dir/$variant"
+      cp "$dir/mesh.$ext" "$dir/mesh.xf" "$dir/$variant/"
+      rtsc_images "$dir/$variant" "mesh.$ext" "$variant"
+    done
     render() {
       "$toonvk" render "$dir/mesh.$ext" "${camera[@]}" --style ink --set outline.enabled=false "$@" >/dev/null
     }
-    for method in segments band report rtsc-blend; do
+    for method in $methods; do
       # rtsc-blend: segments, each blended on its own as rtsc's GL lines are (lines.ink = false).
       how=(--line-method "${method/rtsc-blend/segments}")
       [ "$method" = rtsc-blend ] && how+=(--set lines.ink=false)
       render "${how[@]}" --lines contours,suggestive -o "$dir/ours-$method-cs.png"
       render "${how[@]}" --lines contours -o "$dir/ours-$method-c.png"
-      c=$("$tool" score "$dir/ours-$method-c.png" "$dir/img1.ppm")
-      cs=$("$tool" score "$dir/ours-$method-cs.png" "$dir/img0.ppm" "$dir/ours-$method-c.png" "$dir/img1.ppm")
-      printf '%-28s %-9s %-30s %-30s %s\n' "$name $vname" "$method" \
-        "$(echo "$c" | sed 's/precision [0-9.]* recall [0-9.]* //')" \
-        "$(echo "$cs" | sed 's/precision [0-9.]* recall [0-9.]* //; s/ suggestive-ink.*//')" \
-        "$(echo "$cs" | sed 's/.*suggestive-ink //')"
+      for variant in $variants; do
+        r="$dir/$variant"
+        c=$("$tool" score "$dir/ours-$method-c.png" "$r/img1.ppm")
+        cs=$("$tool" score "$dir/ours-$method-cs.png" "$r/img0.ppm" "$dir/ours-$method-c.png" "$r/img1.ppm")
+        printf '%-20s %-11s %-10s %-12s %-12s %s\n' "$name $vname" "$variant" "$method" \
+          "$(echo "$c" | sed 's/precision [0-9.]* recall [0-9.]* //')" \
+          "$(echo "$cs" | sed 's/precision [0-9.]* recall [0-9.]* //; s/ suggestive-ink.*//')" \
+          "$(echo "$cs" | sed 's/.*suggestive-ink //')"
+      done
     done
     i=2
     for kind in apparent-ridges suggestive-highlights principal-highlights ridges,valleys; do
+      case " $kinds " in *" $kind "*) ;; *) i=$((i + 1)); continue ;; esac
       render --lines "$kind" -o "$dir/ours-$kind.png"
       render --lines "$kind" --set lines.ink=false -o "$dir/ours-$kind-rtsc-blend.png"
-      rows["$name $vname|$kind"]=$("$tool" score "$dir/ours-$kind.png" "$dir/img$i.ppm")
-      rows["$name $vname|$kind (rtsc-blend)"]=$("$tool" score "$dir/ours-$kind-rtsc-blend.png" "$dir/img$i.ppm")
+      for variant in $variants; do
+        rows["$name $vname|$variant|$kind"]=$("$tool" score "$dir/ours-$kind.png" "$dir/$variant/img$i.ppm")
+        rows["$name $vname|$variant|$kind (rtsc-blend)"]=$("$tool" score "$dir/ours-$kind-rtsc-blend.png" "$dir/$variant/img$i.ppm")
+      done
       i=$((i + 1))
     done
     # KEEP_RTSC_PICTURES=DIR keeps both programs' pictures.
     if [ -n "${KEEP_RTSC_PICTURES:-}" ]; then
       mkdir -p "$KEEP_RTSC_PICTURES"
-      for f in "$dir"/*.png "$dir"/*.ppm; do cp "$f" "$KEEP_RTSC_PICTURES/$name-$vname-$(basename "$f")"; done
+      for f in "$dir"/*.png; do cp "$f" "$KEEP_RTSC_PICTURES/$name-$vname-$(basename "$f")"; done
+      for variant in $variants; do
+        for f in "$dir/$variant"/*.ppm; do
+          cp "$f" "$KEEP_RTSC_PICTURES/$name-$vname-$variant-$(basename "$f")"
+        done
+      done
     fi
   done
 done
 
-printf '\n%-28s %-24s %s\n' "view" "line type" "against rtsc"
+printf '\n%-20s %-11s %-36s %s\n' "view" "rtsc" "line type" "against rtsc"
 for key in "${!rows[@]}"; do
-  printf '%-28s %-24s %s\n' "${key%%|*}" "${key##*|}" "${rows[$key]}"
+  IFS='|' read -r v var kind <<< "$key"
+  printf '%-20s %-11s %-36s %s\n' "$v" "$var" "$kind" "${rows[$key]}"
 done | sort

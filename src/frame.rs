@@ -64,7 +64,8 @@ pub struct FrameUniforms {
     pub lights: [[[f32; 4]; 2]; MAX_LIGHTS],
     /// The camera position in object space.
     pub eye: [f32; 4],
-    /// Line width in pixels.
+    /// Line width in pixels; 1 where segments are drawn as GL's smooth lines (butt ends,
+    /// each blended on its own: `lines.ink = false`), else 0.
     pub lines: [f32; 4],
     /// Suggestive-contour threshold / fs², fade / fs², the report method's ratio,
     /// suggestive-highlight threshold / fs².
@@ -190,7 +191,8 @@ impl FrameUniforms {
         }
         let eye = camera.eye(bounds, aspect);
         u.eye = [eye.x, eye.y, eye.z, 1.0];
-        u.lines = [li.width, 0.0, 0.0, 0.0];
+        let gl_lines = !li.ink && !style.transparent;
+        u.lines = [li.width, if gl_lines { 1.0 } else { 0.0 }, 0.0, 0.0];
         let fs2 = (feature_size * feature_size).max(f32::MIN_POSITIVE);
         let fs = feature_size.max(f32::MIN_POSITIVE);
         u.line_tests = [

@@ -147,6 +147,7 @@ fn two_material_sphere() -> Mesh {
             },
         ],
         bounds,
+        feature_sample: Vec::new(),
     }
 }
 

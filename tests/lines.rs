@@ -302,3 +302,39 @@ fn ink_is_composited_wherever_lines_are() {
         assert!(dark > 1000, "{at}: {dark} line pixels");
     }
 }
+
+/// `lines.ink = false` draws segments as GL's smooth lines (what rtsc's glLineWidth +
+/// GL_LINE_SMOOTH gave on Mesa): butt ends with a one-pixel ramp, each segment blended on
+/// its own. Where two segments meet they cover the ramp c and 1 − c, which blends to less
+/// than full ink, so an opaque contour comes out a little lighter than the ink drawing's,
+/// never darker (round ends blended on their own would bead: darker at every join). The
+/// contour stays on the analytic circle.
+#[test]
+fn gl_lines_dip_where_segments_meet() {
+    let mesh = mesh::Mesh::load("builtin:sphere:100000").unwrap();
+    let d = 4.0f32;
+    let radius = focal() / (d * d - 1.0).sqrt();
+    let ink = |img: &RgbaImage| -> f32 {
+        img.pixels
+            .chunks_exact(4)
+            .map(|p| 1.0 - p[1] as f32 / 255.0)
+            .sum()
+    };
+    let smooth = render(
+        &mesh,
+        camera(&format!("0,0,{d}")),
+        &lines_only(LineMethod::Segments),
+    );
+    let mut gl_style = lines_only(LineMethod::Segments);
+    gl_style.lines.ink = false;
+    let gl = render(&mesh, camera(&format!("0,0,{d}")), &gl_style);
+    for ((at, a), (_, b)) in smooth.iter().zip(&gl) {
+        check(&format!("sphere, GL lines{at}"), b, &[radius]);
+        let ratio = ink(b) / ink(a);
+        println!("sphere contour{at}: ink of GL lines / ink drawing = {ratio:.3}");
+        assert!(
+            (0.85..0.995).contains(&ratio),
+            "{at}: GL lines / ink {ratio}"
+        );
+    }
+}

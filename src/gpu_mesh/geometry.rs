@@ -35,7 +35,7 @@ pub struct SurfaceVertex {
 /// The surface stream of `mesh` (binding 1), for lines and the inverted hull, and the
 /// feature size.
 pub fn surface_stream(mesh: &mesh::Mesh) -> (Vec<SurfaceVertex>, f32) {
-    let c = mesh::curvature::compute(&mesh.vertices, &mesh.indices);
+    let c = mesh::curvature::compute_with(&mesh.vertices, &mesh.indices, &mesh.feature_sample);
     let out = c
         .vertices
         .iter()

@@ -73,9 +73,10 @@ pub struct Lines {
     pub crease_angle: f32,
     /// Each line type in its own colour (rtsc's "draw in color"; default false: `color`).
     pub colored: bool,
-    /// Lay the lines down as ink: where segments overlap (at every join) the darker
-    /// counts once (default true). False blends every segment on its own, as rtsc's GL
-    /// lines do: faded lines darken where they overlap (its beads).
+    /// Lay the lines down as ink: segments with round ends, where they overlap (at every
+    /// join) the darker counts once (default true). False draws them as rtsc's GL lines
+    /// were drawn on Mesa (GL_LINE_SMOOTH: butt ends with a one-pixel ramp, each blended
+    /// on its own), which dip slightly where two segments meet: rtsc's pictures exactly.
     pub ink: bool,
     /// The report's method: a face is a suggestive contour when its n·v is below this
     /// fraction of its neighbours' mean (default 0.5).

@@ -8,6 +8,7 @@ use std::path::Path;
 use glam::Vec3;
 
 use crate::error::MeshError;
+use crate::feature_size;
 use crate::hash::FastMap;
 use crate::material::Material;
 use crate::normals::{corner_normals, Smoothing};
@@ -105,6 +106,18 @@ pub(crate) fn build(
     if !by_position {
         seen.reserve(data.positions.len());
     }
+    // rtsc's feature-size draw over the file's vertices: the first vertex made at each
+    // drawn position (those no face uses stay UNUSED).
+    let mut drawn: FastMap<u32, u32> = feature_size::draws(data.positions.len())
+        .map(|j| (j as u32, feature_size::UNUSED))
+        .collect();
+    let mut made = |v: u32, vertex: u32| {
+        if let Some(slot) = drawn.get_mut(&v) {
+            if *slot == feature_size::UNUSED {
+                *slot = vertex;
+            }
+        }
+    };
     for &t in &order {
         let t = t as usize;
         let key = key_of(t);
@@ -114,6 +127,7 @@ pub(crate) fn build(
                 let slot = &mut position_vertex[c.v as usize];
                 if *slot == NONE {
                     *slot = vertices.len() as u32;
+                    made(c.v, *slot);
                     vertices.push(Vertex {
                         position: data.positions[c.v as usize],
                         normal: [0.0; 3],
@@ -144,12 +158,17 @@ pub(crate) fn build(
                     uvw: [uv[0], uv[1], 0.0],
                 });
                 missing.push(normal.iter().all(|&x| x == 0.0));
+                made(c.v, next);
                 next
             });
             indices.push(i);
         }
     }
     drop(seen);
+    // Splitting below keeps every vertex where it is (copies go at the end).
+    let feature_sample = feature_size::draws(data.positions.len())
+        .map(|j| drawn[&(j as u32)])
+        .collect();
 
     // Nothing to draw if every triangle has zero area.
     let area = |t: &[u32]| {
@@ -195,5 +214,6 @@ pub(crate) fn build(
         materials,
         ranges,
         bounds,
+        feature_sample,
     })
 }

@@ -16,6 +16,7 @@
 use glam::Vec3;
 use rayon::prelude::*;
 
+use crate::feature_size;
 use crate::frames::{project_cubic, project_tensor, transpose, FaceFrame};
 use crate::normals::smooth_normals;
 use crate::runs::scatter_faces;
@@ -118,15 +119,22 @@ fn corner_areas(p: [Vec3; 3]) -> [f32; 3] {
     [s * (w[1] + w[2]), s * (w[0] + w[2]), s * (w[0] + w[1])]
 }
 
-/// Computes curvature and its derivative for every vertex of `vertices`/`indices`.
+/// Computes curvature and its derivative for every vertex of `vertices`/`indices`, with
+/// the feature size from rtsc's draw over `vertices`.
 pub fn compute(vertices: &[Vertex], indices: &[u32]) -> Curvature {
+    compute_with(vertices, indices, &[])
+}
+
+/// [`compute`], with the feature size from the vertices in `sample` (as
+/// [`crate::Mesh::feature_sample`]: rtsc's draw from the file; empty: from `vertices`).
+pub fn compute_with(vertices: &[Vertex], indices: &[u32], sample: &[u32]) -> Curvature {
     // Computed on the model moved to the origin and scaled to unit size, then scaled back:
     // the squared lengths and thresholds below would overflow or vanish in f32 for models
     // at 1e10 or 1e-9 (curvature scales as 1/size, its derivative as 1/size²).
     let bounds = crate::Bounds::of(vertices.iter().map(|v| v.position));
     let (c, r) = (bounds.center(), bounds.radius());
     if !(r > 0.0 && r.is_finite()) {
-        return compute_unit(vertices, indices);
+        return compute_unit(vertices, indices, sample);
     }
     let unit: Vec<Vertex> = vertices
         .iter()
@@ -135,7 +143,7 @@ pub fn compute(vertices: &[Vertex], indices: &[u32]) -> Curvature {
             ..*v
         })
         .collect();
-    let mut out = compute_unit(&unit, indices);
+    let mut out = compute_unit(&unit, indices, sample);
     for v in &mut out.vertices {
         v.k1 /= r;
         v.k2 /= r;
@@ -149,7 +157,7 @@ pub fn compute(vertices: &[Vertex], indices: &[u32]) -> Curvature {
 
 /// [`compute`] for a model of about unit size. The loops over faces run on every core
 /// (`runs.rs`); the result does not depend on how many there are.
-fn compute_unit(vertices: &[Vertex], indices: &[u32]) -> Curvature {
+fn compute_unit(vertices: &[Vertex], indices: &[u32], sample: &[u32]) -> Curvature {
     let welded = weld_positions(vertices.iter().map(|v| v.position));
     let n = welded.count;
     // Welded positions, normals and faces.
@@ -330,23 +338,27 @@ fn compute_unit(vertices: &[Vertex], indices: &[u32]) -> Curvature {
         }
     });
 
-    // rtsc's feature size: 0.01 over the 10th percentile of |k1| and |k2|, at most 5 % of
-    // the bounding sphere's radius. rtsc takes the percentile of 500 vertices drawn at
-    // random; all of them give the same statistic without the sampling noise (±5 % on the
-    // models measured), so a model always gets the same value.
-    let mut samples: Vec<f32> = k1.iter().chain(&k2).map(|k| k.abs()).collect();
-    let tenth = samples.len() / 10;
-    if !samples.is_empty() {
-        samples.select_nth_unstable_by(tenth, f32::total_cmp);
-    }
-    let k10 = samples.get(tenth).copied().unwrap_or(0.0);
-    let bounds = crate::Bounds::of(pos.iter().map(|p| p.to_array()));
-    let max_fs = 0.05 * bounds.radius();
-    let feature_size = if k10 > 0.0 {
-        (0.01 / k10).min(max_fs)
-    } else {
-        max_fs
+    // rtsc's feature size, from the vertices rtsc draws (feature_size.rs): the file's, as
+    // `sample` records them, or else these vertices in order.
+    let at = |i: usize| {
+        [
+            k1[welded.id[i] as usize].abs(),
+            k2[welded.id[i] as usize].abs(),
+        ]
     };
+    let samples: Vec<f32> = if sample.is_empty() {
+        feature_size::draws(vertices.len()).flat_map(at).collect()
+    } else {
+        sample
+            .iter()
+            .flat_map(|&i| match i as usize {
+                i if i < vertices.len() => at(i),
+                _ => [0.0, 0.0], // a vertex no face uses: flat, as trimesh2 has it
+            })
+            .collect()
+    };
+    let bounds = crate::Bounds::of(pos.iter().map(|p| p.to_array()));
+    let feature_size = feature_size::from_samples(samples, bounds.radius());
 
     let vertices = welded
         .id

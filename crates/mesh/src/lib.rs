@@ -11,6 +11,7 @@
 //! - [`weld`]: grouping vertices that share a position (UV seams, hard edges)
 //! - [`normals`]: smooth, angle-weighted normals across welded positions
 //! - [`curvature`]: principal curvatures, directions and their derivative (Rusinkiewicz 2004)
+//! - [`feature_size`]: rtsc's feature size, from the same 500 vertices rtsc draws
 //! - [`bounds`]: axis-aligned bounds and the bounding sphere the camera frames
 //! - [`shapes`]: generated models (`builtin:NAME[:TRIANGLES]`)
 
@@ -18,6 +19,7 @@ mod assemble;
 pub mod bounds;
 pub mod curvature;
 pub mod error;
+pub mod feature_size;
 pub mod files;
 pub mod format;
 mod frames;
@@ -68,6 +70,11 @@ pub struct Mesh {
     pub ranges: Vec<MaterialRange>,
     /// Bounds of the vertices.
     pub bounds: Bounds,
+    /// Where rtsc's feature-size draw lands ([`feature_size`]): for each vertex it draws from
+    /// the file's vertex list, the index of a vertex in `vertices` at that position, or
+    /// [`feature_size::UNUSED`] where no face uses it. Empty for a mesh with no file (the
+    /// draw is then over `vertices`).
+    pub feature_sample: Vec<u32>,
 }
 
 impl Mesh {
@@ -91,6 +98,7 @@ impl Mesh {
                 count,
             }],
             bounds,
+            feature_sample: Vec::new(),
         }
     }
 

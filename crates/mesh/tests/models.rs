@@ -356,3 +356,71 @@ fn one_mtllib_line_can_name_several_libraries() {
     assert_eq!(names, ["red", "blue"]);
     assert_eq!(loaded.mesh.ranges.len(), 2);
 }
+
+/// The OBJ text of `mesh` (positions and faces), with `unused` extra `v` lines no face uses.
+fn obj_text(mesh: &Mesh, unused: usize) -> String {
+    let mut s = String::new();
+    for v in &mesh.vertices {
+        let [x, y, z] = v.position;
+        s += &format!("v {x} {y} {z}\n");
+    }
+    for _ in 0..unused {
+        s += "v 0 0 0\n";
+    }
+    for t in mesh.indices.chunks_exact(3) {
+        s += &format!("f {} {} {}\n", t[0] + 1, t[1] + 1, t[2] + 1);
+    }
+    s
+}
+
+fn feature_size(mesh: &Mesh) -> f32 {
+    mesh::curvature::compute_with(&mesh.vertices, &mesh.indices, &mesh.feature_sample).feature_size
+}
+
+/// rtsc's feature size is drawn from the file's vertex list, where a vertex no face uses
+/// is flat (zero curvature in trimesh2): a unit sphere gets 0.01 / 1; with as many unused
+/// vertices as used ones, about half the draws are zeros, the 10th percentile is 0 and the
+/// size is its cap, 5 % of the bounding radius.
+#[test]
+fn unused_file_vertices_count_as_flat_in_the_feature_size() {
+    let sphere = mesh::shapes::uv_sphere(1.0, 4000);
+    let n = sphere.vertices.len();
+    let plain = Mesh::load(
+        write_temp("fs-sphere.obj", &obj_text(&sphere, 0))
+            .to_str()
+            .unwrap(),
+    )
+    .unwrap();
+    let padded = Mesh::load(
+        write_temp("fs-sphere-unused.obj", &obj_text(&sphere, n))
+            .to_str()
+            .unwrap(),
+    )
+    .unwrap();
+    assert_eq!(plain.vertices.len(), padded.vertices.len());
+    let (a, b) = (feature_size(&plain), feature_size(&padded));
+    println!("unit sphere: feature size {a}; with {n} unused vertices {b}");
+    assert!((a - 0.01).abs() < 0.0005, "{a}");
+    let cap = 0.05 * padded.bounds.radius();
+    assert!((b - cap).abs() < 1e-6 * cap, "{b} against the cap {cap}");
+}
+
+/// The feature sizes rtsc itself computes for the shared models (rtsc's draw over
+/// trimesh2's curvatures, trimesh2 built with its 2.12 solver; scripts/compare-rtsc.sh):
+/// the same 500 vertices give the same value (within 0.1 %: the curvatures agree to about
+/// 1e-5 at the median, a little less at single vertices).
+#[test]
+fn feature_sizes_are_rtscs() {
+    for (rel, rtsc) in [
+        ("skull/skull.obj", 0.082_982_04f32),
+        ("bunny/stanford-bunny.obj", 0.002_137_63),
+    ] {
+        let Some(m) = load(rel) else { return };
+        let fs = feature_size(&m);
+        println!("{rel}: feature size {fs} (rtsc {rtsc})");
+        assert!(
+            (fs / rtsc - 1.0).abs() < 1e-3,
+            "{rel}: {fs} against rtsc's {rtsc}"
+        );
+    }
+}

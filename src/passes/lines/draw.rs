@@ -2,11 +2,12 @@
 //! hidden lines first (faint, no depth test) if asked for, then the visible ones.
 //!
 //! Visible lines are drawn as ink in two steps, so that segments that overlap at their
-//! joins do not blend twice (the beads of rtsc's GL_LINE_SMOOTH lines): every segment
+//! joins do not blend twice (beads, had the ends been round and blended): every segment
 //! writes the light its ink lets through into the alpha channel with `blendOp = MIN`, then
 //! one full-screen triangle lays the line colour down in proportion to it and puts alpha
 //! back to 1. Line types of different colours take one ink step each. Transparent pictures
-//! need their alpha, so there the segments blend "over" directly.
+//! need their alpha, so there the segments blend "over" directly. With `lines.ink = false`
+//! they blend "over" too, drawn as Mesa draws rtsc's GL_LINE_SMOOTH lines (butt ends).
 //!
 //! | GL (rtsc)                                          | Vulkan (this file)                              |
 //! |----------------------------------------------------|-------------------------------------------------|
