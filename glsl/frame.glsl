@@ -38,7 +38,7 @@ layout(set = 0, binding = 0, std140) uniform Frame {
     vec4 palette[MAX_PALETTE]; // rgb, sRGB-encoded
     LightData lights[MAX_LIGHTS];
     vec4 eye;           // xyz: the camera position in object space
-    vec4 lines;         // x: line width px; y: 1 = segments as GL smooth lines (butt ends)
+    vec4 lines;         // x: line width px; y: 1 = segments as GL smooth lines (butt ends); z: SH ink strength
     vec4 line_tests;    // x: SC threshold / fs^2; y: fade / fs^2; z: report ratio; w: SH threshold / fs^2
     vec4 line_color;    // rgb
     vec4 hidden_color;  // rgb

@@ -91,8 +91,10 @@ void kr_lines(vec3 p[3], vec3 kr, vec3 ndotv, vec3 s, uint kind) {
     float sb = mix(s[odd], s[k], w2);
     float da = mix(ndotv[odd], ndotv[j], w1);
     float db = mix(ndotv[odd], ndotv[k], w2);
-    // Only front-facing parts (cos theta > 0) with the test passed.
-    emit_clipped(a, b, min(sa, da), min(sb, db), fade_alpha(sa, da), fade_alpha(sb, db), kind);
+    // Only front-facing parts (cos theta > 0) with the test passed. Suggestive highlights
+    // in rtsc's grey: their ink at frame.lines.z.
+    float ink = kind == KIND_SUGGESTIVE_HIGHLIGHT ? frame.lines.z : 1.0;
+    emit_clipped(a, b, min(sa, da), min(sb, db), ink * fade_alpha(sa, da), ink * fade_alpha(sb, db), kind);
 }
 
 // Principal highlights: the zero set of v.e1 (e1 turned to agree with the corner of the

@@ -27,7 +27,7 @@
 # of its releases up to 2.12 (rtsc 1.6 predates TriMesh 2.13), and "published", on trimesh2
 # exactly as published, whose 3x3 solver shortcut (2.13) biases every curvature rtsc draws
 # from (see the build step below). RTSC_VARIANTS picks one or both; RTSC_METHODS and
-# RTSC_KINDS fewer rows.
+# RTSC_KINDS fewer rows (empty: none).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repo=$(pwd)
@@ -108,15 +108,24 @@ wait_for() {
 # 3 suggestive highlights, 4 principal highlights, 5 ridges and valleys.
 rtsc_images() {
   local dir=$1 mesh=$2 variant=$3
-  ( cd "$dir" && exec "$work/rtsc/rtsc-$variant" "$mesh" +1024,1024 >rtsc.log 2>&1 ) &
-  local pid=$!
-  local win=""
-  for _ in $(seq 1 600); do
-    win=$(xdotool search --name "RTSC" 2>/dev/null | head -1 || true)
+  local pid win="" start
+  # Now and then freeglut fails to start under Xvfb: up to three starts.
+  for start in 1 2 3; do
+    ( cd "$dir" && exec "$work/rtsc/rtsc-$variant" "$mesh" +1024,1024 >rtsc.log 2>&1 ) &
+    pid=$!
+    for _ in $(seq 1 600); do
+      win=$(xdotool search --name "RTSC" 2>/dev/null | head -1 || true)
+      [ -n "$win" ] && break
+      kill -0 "$pid" 2>/dev/null || break
+      sleep 0.1
+    done
     [ -n "$win" ] && break
-    sleep 0.1
+    echo "compare-rtsc: no rtsc window (start $start); its log:" >&2
+    cat "$dir/rtsc.log" >&2
+    kill "$pid" 2>/dev/null || true
+    wait "$pid" 2>/dev/null || true
   done
-  [ -n "$win" ] || { echo "compare-rtsc: no rtsc window; its log:" >&2; tail -5 "$dir/rtsc.log" >&2; return 1; }
+  [ -n "$win" ] || return 1
   local drawn=1
   wait_for "$dir/rtsc.log" "Elapsed time" "$drawn"
   # Each key redraws (one more "Elapsed time"); a dump comes after the redraw.
@@ -128,23 +137,53 @@ rtsc_images() {
     done
   }
   local shot=0
+  # dump NAME: rtsc saves the first free img<k>.ppm; each is moved away at once, so that is
+  # always img0.ppm; kept as NAME.ppm once all are taken.
+  # It prints "Saving image" when it opens the file and "Done." when it has written it.
   dump() {
+    local done
+    done=$(grep -o "Done\." "$dir/rtsc.log" | wc -l)
     press I
     wait_for "$dir/rtsc.log" "Saving image" $((shot + 1))
+    wait_for "$dir/rtsc.log" "Done\." $((done + 1))
     shot=$((shot + 1))
+    mv "$dir/img0.ppm" "$dir/shot-$1.ppm"
   }
-  dump                                  # contours + suggestive contours
-  press D; dump                         # contours
-  press d A; dump                       # apparent ridges only
-  press A F; dump                       # suggestive highlights
-  press F r v; dump                     # principal highlights (ridge and valley kinds)
-  press r v ctrl+r ctrl+v; dump         # ridges and valleys
+  dump img0                             # contours + suggestive contours
+  press D; dump img1                    # contours
+  press d A; dump img2                  # apparent ridges only
+  press A F; dump img3                  # suggestive highlights
+  press F r v; dump img4                # principal highlights (ridge and valley kinds)
+  # Under Xvfb rtsc now and then takes a Ctrl+key without acting on it (the next picture
+  # is then the same as the one before, as in some earlier runs of this script, which
+  # compared toonvk's ridges and valleys with rtsc's ridges alone). toggle KEY NAME BEFORE
+  # presses KEY, dumps NAME and presses again while NAME equals BEFORE.
+  toggle() {
+    local try
+    for try in 1 2 3; do
+      press "$1"; dump "$2"
+      cmp -s "$dir/shot-$2.ppm" "$dir/shot-$3.ppm" || return 0
+      echo "compare-rtsc: rtsc did not act on $1 (try $try); pressing it again" >&2
+    done
+    echo "compare-rtsc: rtsc ignored $1 three times" >&2
+    return 1
+  }
+  press r v; dump plain                 # principal highlights off again
+  toggle ctrl+r ridges plain            # ridges
+  toggle ctrl+v img5 ridges             # ridges and valleys
   xdotool key --window "$win" q >/dev/null 2>&1 || true
   wait "$pid" 2>/dev/null || true
+  # The next rtsc must not find this window.
+  for _ in $(seq 1 100); do
+    [ -z "$(xdotool search --name "RTSC" 2>/dev/null || true)" ] && break
+    sleep 0.1
+  done
+  local f
+  for f in "$dir"/shot-*.ppm; do mv "$f" "$dir/${f##*/shot-}"; done
 }
 
-methods=${RTSC_METHODS:-segments band report rtsc-blend}
-kinds=${RTSC_KINDS:-apparent-ridges suggestive-highlights principal-highlights ridges,valleys}
+methods=${RTSC_METHODS-segments band report rtsc-blend}
+kinds=${RTSC_KINDS-apparent-ridges suggestive-highlights principal-highlights ridges,valleys}
 declare -A rows=()
 printf '\n%-20s %-11s %-10s %-12s %-12s %s\n' "view" "rtsc" "method" "contours" "contours+sug" "suggestive ink"
 for spec in "skull skull/skull.obj" "bunny bunny/stanford-bunny.obj"; do

@@ -65,7 +65,8 @@ pub struct FrameUniforms {
     /// The camera position in object space.
     pub eye: [f32; 4],
     /// Line width in pixels; 1 where segments are drawn as GL's smooth lines (butt ends,
-    /// each blended on its own: `lines.ink = false`), else 0.
+    /// each blended on its own: `lines.ink = false`), else 0; the suggestive highlights'
+    /// ink strength (rtsc's 0.3 grey: 0.7).
     pub lines: [f32; 4],
     /// Suggestive-contour threshold / fs², fade / fs², the report method's ratio,
     /// suggestive-highlight threshold / fs².
@@ -192,7 +193,12 @@ impl FrameUniforms {
         let eye = camera.eye(bounds, aspect);
         u.eye = [eye.x, eye.y, eye.z, 1.0];
         let gl_lines = !li.ink && !style.transparent;
-        u.lines = [li.width, if gl_lines { 1.0 } else { 0.0 }, 0.0, 0.0];
+        u.lines = [
+            li.width,
+            if gl_lines { 1.0 } else { 0.0 },
+            li.ink_of(LineKind::SuggestiveHighlight),
+            0.0,
+        ];
         let fs2 = (feature_size * feature_size).max(f32::MIN_POSITIVE);
         let fs = feature_size.max(f32::MIN_POSITIVE);
         u.line_tests = [
@@ -289,5 +295,30 @@ mod tests {
         );
         assert_eq!(u.as_bytes().len(), FRAME_UNIFORMS_SIZE);
         assert_eq!(u.palette[0], [1.0, 0.0, 0.0, 1.0]);
+    }
+
+    /// `lines.y`: GL lines only for `lines.ink = false` in an opaque picture; `lines.z`:
+    /// suggestive highlights in rtsc's 0.3 grey (ink 0.7) in one colour, full in colours.
+    #[test]
+    fn line_drawing_flags_follow_the_style() {
+        let of = |style: &Style| {
+            FrameUniforms::new(
+                &Camera::default(),
+                style,
+                &mesh::Bounds::of([[0.0; 3], [1.0; 3]]),
+                [64, 64],
+                &[],
+                0.01,
+            )
+            .lines
+        };
+        let mut style = crate::style::builtin("ink").unwrap();
+        assert_eq!(of(&style)[1..3], [0.0, 0.7]);
+        style.lines.ink = false;
+        assert_eq!(of(&style)[1], 1.0);
+        style.transparent = true;
+        assert_eq!(of(&style)[1], 0.0);
+        style.lines.colored = true;
+        assert_eq!(of(&style)[2], 1.0);
     }
 }

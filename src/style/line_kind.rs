@@ -109,6 +109,15 @@ impl LineKind {
             _ => 1.0,
         }
     }
+
+    /// rtsc's strength of the type's ink in one colour: suggestive highlights are drawn in
+    /// 0.3 grey (ink at 0.7 over white paper), every other type in black.
+    pub fn relative_ink(self) -> f32 {
+        match self {
+            LineKind::SuggestiveHighlight => 0.7,
+            _ => 1.0,
+        }
+    }
 }
 
 impl std::fmt::Display for LineKind {

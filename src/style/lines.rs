@@ -206,6 +206,16 @@ impl Lines {
         }
     }
 
+    /// How strong the ink of `kind` is, 0 to 1: rtsc's grey for suggestive highlights in
+    /// one colour ([`LineKind::relative_ink`]), full in the colour mode (rtsc's too).
+    pub fn ink_of(&self, kind: LineKind) -> f32 {
+        if self.colored {
+            1.0
+        } else {
+            kind.relative_ink()
+        }
+    }
+
     /// The width of lines of `kind` in pixels.
     pub fn width_of(&self, kind: LineKind) -> f32 {
         self.width * kind.relative_width()
