@@ -35,8 +35,9 @@ for _ in $(seq 100); do [ -s "$work/display" ] && break; sleep 0.1; done
 export DISPLAY=":$(head -n1 "$work/display")"
 export MESA_VK_IGNORE_CONFORMANCE_WARNING=1
 
-glmark() {
-  glmark2 --off-screen -s "$size" -b shading:shading=cel:duration=5 2>&1 |
+glmark() { # [--off-screen]: glmark2's cel scene off-screen (the issue's measure) or in a
+  # window (presented through GLX, as toonvk view presents).
+  glmark2 "$@" -s "$size" -b shading:shading=cel:duration=5 2>&1 |
     sed -n 's/.*FPS: \([0-9.]*\).*/\1/p' | head -n1
 }
 view() { # MODEL SIZE [options...]: the frame rate toonvk view prints at exit. The camera
@@ -49,12 +50,16 @@ view() { # MODEL SIZE [options...]: the frame rate toonvk view prints at exit. T
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (b > 0) printf "%.2f", a / b; else print "-" }'; }
 
 echo "bench-peers: cat (14,348 triangles) at $size, $rounds rounds, $("$toonvk" devices 2>/dev/null | grep -m1 -o 'llvmpipe[^)]*)' || echo lavapipe)"
-printf '%-6s %12s %14s %8s %22s %8s\n' round "glmark2 cel" "toonvk report" ratio "report + lines (segm.)" ratio
+# Ratios are to glmark2 off-screen. toonvk view presents in software on lavapipe
+# (`--present-path auto`); the swapchain column is the same frame through lavapipe's WSI.
+printf '%-6s %12s %12s %14s %8s %20s %22s %8s\n' round "glmark2 cel" "(in window)" "toonvk report" ratio "(swapchain present)" "report + lines (segm.)" ratio
 for r in $(seq "$rounds"); do
-  g=$(glmark)
+  g=$(glmark --off-screen)
+  gw=$(glmark)
   t=$(view "$work/cat.obj" "$size")
+  ts=$(view "$work/cat.obj" "$size" --present-path swapchain)
   l=$(view "$work/cat.obj" "$size" --lines contours,suggestive --line-method segments)
-  printf '%-6s %12s %14s %8s %22s %8s\n' "$r" "$g" "$t" "$(ratio "$t" "$g")" "$l" "$(ratio "$l" "$g")"
+  printf '%-6s %12s %12s %14s %8s %20s %22s %8s\n' "$r" "$g" "$gw" "$t" "$(ratio "$t" "$g")" "$ts" "$l" "$(ratio "$l" "$g")"
 done
 
 skull=../shared/models/skull/skull.obj

@@ -319,6 +319,14 @@ pub struct ViewArgs {
     #[arg(long, value_enum, default_value = "fifo")]
     pub present_mode: PresentMode,
 
+    /// How frames reach the window: `software` copies each frame out and puts it in the
+    /// window through shared memory (softbuffer: MIT-SHM on X11, wl_shm on Wayland; no
+    /// vsync, --present-mode does not apply), `swapchain` presents with Vulkan WSI, `auto`
+    /// takes software on CPU devices (lavapipe's X11 swapchain sends each frame down the
+    /// X socket) and the swapchain on GPUs.
+    #[arg(long, value_enum, default_value = "auto")]
+    pub present_path: PresentPath,
+
     /// Render N frames, then exit (for tests and benchmarks).
     #[arg(long, value_name = "N")]
     pub frames: Option<u64>,
@@ -392,6 +400,17 @@ pub enum PresentMode {
     Mailbox,
     /// No vsync, may tear.
     Immediate,
+}
+
+/// How the viewer's frames reach the window (`--present-path`).
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PresentPath {
+    /// Software on CPU devices, the swapchain on GPUs.
+    Auto,
+    /// Vulkan WSI.
+    Swapchain,
+    /// Copied out and put in the window with shared memory (softbuffer).
+    Software,
 }
 
 impl From<PresentMode> for vk_core::vk::PresentModeKHR {

@@ -654,3 +654,101 @@ fn a_style_switch_keeps_the_geometry() {
         "four style switches: one geometry upload, new materials for ink: {line}"
     );
 }
+
+/// What the X server shows in window `wid` (`w`×`h`), as RGB bytes: a depth-24 window's
+/// Z-pixmap is B, G, R, pad per pixel.
+fn window_pixels(display: &Display, wid: &str, w: u16, h: u16) -> Vec<u8> {
+    use x11rb::connection::Connection;
+    use x11rb::protocol::xproto::{ConnectionExt, ImageFormat};
+    let (conn, _) = x11rb::connect(Some(&display.name)).expect("connecting to the X server");
+    let id: u32 = wid.parse().expect("a window id");
+    let reply = conn
+        .get_image(ImageFormat::Z_PIXMAP, id, 0, 0, w, h, !0)
+        .expect("GetImage")
+        .reply()
+        .expect("GetImage reply");
+    conn.flush().ok();
+    assert_eq!(
+        reply.data.len(),
+        w as usize * h as usize * 4,
+        "depth {}: 32 bits a pixel expected",
+        reply.depth
+    );
+    reply
+        .data
+        .chunks_exact(4)
+        .flat_map(|p| [p[2], p[1], p[0]])
+        .collect()
+}
+
+/// Both ways to the window (`--present-path software`, lavapipe's default, and the Vulkan
+/// swapchain) put the frame in the window: what the X server holds in it is the frame's
+/// screenshot.
+#[test]
+fn the_window_shows_the_frame_on_both_present_paths() {
+    let Some(d) = display(true) else { return };
+    if Command::new("xdotool").arg("version").output().is_err() {
+        println!("skipped: no xdotool (scripts/setup.sh installs it)");
+        return;
+    }
+    for (path, named) in [
+        ("software", "software present"),
+        ("swapchain", "swapchain"),
+        ("auto", "software present"),
+    ] {
+        let dir = temp_dir(&format!("present-{path}"));
+        let mut child = spawn_view(
+            &d,
+            &dir,
+            &[
+                "builtin:torus:4000",
+                "--size",
+                "320x240",
+                "--present-path",
+                path,
+            ],
+        );
+        let live = LiveOutput::new(&mut child);
+        let wid = window_id(&d);
+        assert!(!wid.is_empty(), "no toonvk window appeared");
+        keys(&d, &wid, &["s"]);
+        let out = live.wait_for("screenshot: ", false, Duration::from_secs(60));
+        // The camera stands still: every frame since the screenshot's is the same picture.
+        let shown = window_pixels(&d, &wid, 320, 240);
+        keys(&d, &wid, &["q"]);
+        let status = wait_exit(
+            &mut child,
+            Duration::from_secs(60),
+            "the viewer did not quit on q",
+        );
+        check(&Output {
+            status,
+            stdout: live.out.lock().unwrap().clone().into_bytes(),
+            stderr: live.err.lock().unwrap().clone().into_bytes(),
+        });
+        let start = out
+            .lines()
+            .find(|l| l.starts_with("toonvk view: "))
+            .unwrap_or("");
+        assert!(start.contains(named), "--present-path {path}: {start}");
+        let shot = out
+            .lines()
+            .find_map(|l| l.strip_prefix("screenshot: "))
+            .expect("a screenshot path");
+        let (w, h, frame) = rgb(&dir.join(shot.trim()));
+        assert_eq!((w, h), (320, 240));
+        let differing = frame
+            .chunks_exact(3)
+            .zip(shown.chunks_exact(3))
+            .filter(|(a, b)| a.iter().zip(b.iter()).any(|(x, y)| x.abs_diff(*y) > 1))
+            .count();
+        println!(
+            "--present-path {path}: {differing} of {} pixels differ",
+            w * h
+        );
+        assert!(
+            differing == 0,
+            "--present-path {path}: the window shows another picture than the frame ({differing} pixels differ)"
+        );
+    }
+}

@@ -205,6 +205,28 @@ pub(crate) unsafe fn submit_and_wait(device: &Arc<Device>, cmd: vk::CommandBuffe
     fence.wait()
 }
 
+/// Submits `cmd` (ended here) alone, with `fence` signalled at completion and no
+/// semaphores (a frame that no presentation engine waits for).
+///
+/// # Safety
+///
+/// `cmd` was allocated from a pool of `device`, is recording, and is ours alone; everything
+/// recorded into it stays alive until `fence` signals; `fence` is unsignalled.
+pub(crate) unsafe fn submit_with_fence(
+    device: &Device,
+    cmd: vk::CommandBuffer,
+    fence: &Fence,
+) -> Result<()> {
+    let raw = device.raw();
+    // SAFETY: the caller's contract: `cmd` is recording and ours alone.
+    unsafe { raw.end_command_buffer(cmd) }.check("vkEndCommandBuffer")?;
+    let cmds = [vk::CommandBufferSubmitInfo::default().command_buffer(cmd)];
+    let submit = vk::SubmitInfo2::default().command_buffer_infos(&cmds);
+    let queue = device.queue();
+    // SAFETY: the queue is locked; `cmd` is executable; the fence is unsignalled (caller).
+    unsafe { raw.queue_submit2(*queue, &[submit], fence.raw()) }.check("vkQueueSubmit2")
+}
+
 /// One image layout transition with its memory dependency (synchronization2).
 #[derive(Clone, Copy, Debug)]
 pub struct ImageBarrier {

@@ -10,6 +10,7 @@
 
 pub mod controls;
 mod frame_stats;
+mod software_output;
 mod window_renderer;
 
 use std::path::PathBuf;
@@ -31,9 +32,10 @@ use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
 use winit::raw_window_handle::{HasDisplayHandle, HasWindowHandle};
 use winit::window::{Window, WindowId};
 
-use crate::cli::ViewArgs;
+use crate::cli::{PresentPath, ViewArgs};
 use controls::{Action, LightControl, Orbit, Toggles};
-use window_renderer::{Drawn, WindowRenderer};
+use software_output::SoftwareOutput;
+use window_renderer::{Drawn, WindowRenderer, WindowTarget};
 
 /// Everything that exists once the window does. Field order is drop order: GPU objects
 /// before the device, the surface before the window.
@@ -42,7 +44,7 @@ struct Live {
     mesh: GpuMesh,
     _surface: Arc<Surface>,
     device: Arc<Device>,
-    window: Window,
+    window: Arc<Window>,
 }
 
 struct App {
@@ -155,11 +157,13 @@ pub fn run(args: ViewArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
 impl App {
     fn start(&mut self, event_loop: &ActiveEventLoop) -> Result<()> {
         let (w, h) = self.args.size;
-        let window = event_loop.create_window(
-            Window::default_attributes()
-                .with_title("toonvk")
-                .with_inner_size(PhysicalSize::new(w, h)),
-        )?;
+        let window = Arc::new(
+            event_loop.create_window(
+                Window::default_attributes()
+                    .with_title("toonvk")
+                    .with_inner_size(PhysicalSize::new(w, h)),
+            )?,
+        );
         let display = window.display_handle()?.as_raw();
         let instance = Instance::new(&InstanceDesc {
             validation: self.validate,
@@ -178,12 +182,22 @@ impl App {
         )?;
         let mesh = GpuMesh::upload(&device, &self.mesh_source, &self.style.texture)?;
         let samples = toonvk::headless::sample_count(&device, self.style.passes.msaa)?;
-        let renderer =
-            WindowRenderer::new(&device, &surface, self.args.present_mode.into(), samples)?;
+        let software = match self.args.present_path {
+            PresentPath::Software => true,
+            PresentPath::Swapchain => false,
+            PresentPath::Auto => device.info().device_type == vk_core::vk::PhysicalDeviceType::CPU,
+        };
+        let target = if software {
+            WindowTarget::Software(SoftwareOutput::new(&window)?)
+        } else {
+            WindowTarget::Swapchain(surface.clone(), self.args.present_mode.into())
+        };
+        let renderer = WindowRenderer::new(&device, target, samples)?;
         println!(
-            "toonvk view: {} on {} (H for keys)",
+            "toonvk view: {} on {}, {} (H for keys)",
             self.mesh_source.name,
-            device.info().name
+            device.info().name,
+            renderer.output_name()
         );
         self.live = Some(Live {
             renderer,
@@ -524,7 +538,10 @@ impl ApplicationHandler for App {
 
     fn exiting(&mut self, _event_loop: &ActiveEventLoop) {
         // Wait for the GPU, then destroy in order (see `Live`).
-        if let Some(live) = &self.live {
+        if let Some(live) = &mut self.live {
+            if let Err(e) = live.renderer.finish() {
+                log::warn!("the last frame: {e:#}");
+            }
             let _ = live.device.wait_idle();
             crate::pipeline_cache::save(&live.device);
         }

@@ -1,9 +1,11 @@
-//! Drawing into the window: the swapchain, two frames in flight, recreation, screenshots.
+//! Drawing into the window: the swapchain (or the software output), two frames in
+//! flight, recreation, screenshots.
 //!
 //! Per frame in flight: a command buffer, a fence and an "image acquired" semaphore. Per
 //! swapchain image: a "render finished" semaphore (indexed by the acquired image, as
 //! current validation layers require). The same `Renderer::record` as the headless path
-//! draws the scene; only the target differs.
+//! draws the scene; only the target differs. On CPU devices the picture goes to the
+//! window through [`super::software_output`] instead of a swapchain.
 
 use std::path::Path;
 use std::sync::Arc;
@@ -19,6 +21,8 @@ use vk_core::surface::Surface;
 use vk_core::swapchain::{Acquired, Swapchain};
 use vk_core::target::Attachments;
 use vk_core::{vk, MemoryLocation};
+
+use super::software_output::{self, SoftwareOutput};
 
 /// Frames the CPU may record ahead of the GPU.
 pub const FRAMES_IN_FLIGHT: usize = 2;
@@ -38,30 +42,53 @@ pub enum Drawn {
     Skipped,
 }
 
-/// The window's swapchain and everything that depends on its size and format.
-pub struct WindowRenderer {
-    // Field order is drop order (after `Drop::drop` waits for the device).
-    renderer: Option<Renderer>,
+/// Where the window's frames go.
+pub enum WindowTarget {
+    /// A Vulkan swapchain on the window's surface (WSI), with its present mode.
+    Swapchain(Arc<Surface>, vk::PresentModeKHR),
+    /// Copied out and put in the window by the CPU ([`SoftwareOutput`]).
+    Software(SoftwareOutput),
+}
+
+/// The swapchain and what is made with it.
+struct SwapchainOutput {
+    // Field order is drop order.
     attachments: Option<Attachments>,
     render_finished: Vec<Semaphore>,
     swapchain: Option<Swapchain>,
+    present_mode: vk::PresentModeKHR,
+    surface: Arc<Surface>,
+}
+
+enum Output {
+    Swapchain(Box<SwapchainOutput>),
+    Software {
+        out: SoftwareOutput,
+        /// The slot of the frame submitted last and not yet put in the window.
+        pending: Option<usize>,
+    },
+}
+
+/// The window's frames in flight, its output and everything that depends on its size and
+/// format.
+pub struct WindowRenderer {
+    // Field order is drop order (after `Drop::drop` waits for the device).
+    renderer: Option<Renderer>,
+    output: Output,
     slots: Vec<FrameSlot>,
     _pool: CommandPool,
     frame: usize,
-    present_mode: vk::PresentModeKHR,
     samples: vk::SampleCountFlags,
     stale: bool,
-    surface: Arc<Surface>,
     device: Arc<Device>,
 }
 
 impl WindowRenderer {
-    /// Sets up frames in flight; the swapchain is made on the first draw, with `samples`
-    /// MSAA samples (checked by the caller).
+    /// Sets up frames in flight for `target`; the swapchain or the software targets are
+    /// made on the first draw, with `samples` MSAA samples (checked by the caller).
     pub fn new(
         device: &Arc<Device>,
-        surface: &Arc<Surface>,
-        present_mode: vk::PresentModeKHR,
+        target: WindowTarget,
         samples: vk::SampleCountFlags,
     ) -> Result<Self> {
         let pool = CommandPool::new(device)?;
@@ -76,20 +103,36 @@ impl WindowRenderer {
                 })
             })
             .collect::<Result<Vec<_>>>()?;
+        let output = match target {
+            WindowTarget::Swapchain(surface, present_mode) => {
+                Output::Swapchain(Box::new(SwapchainOutput {
+                    attachments: None,
+                    render_finished: Vec::new(),
+                    swapchain: None,
+                    present_mode,
+                    surface,
+                }))
+            }
+            WindowTarget::Software(out) => Output::Software { out, pending: None },
+        };
         Ok(Self {
             renderer: None,
-            attachments: None,
-            render_finished: Vec::new(),
-            swapchain: None,
+            output,
             slots,
             _pool: pool,
             frame: 0,
-            present_mode,
             samples,
             stale: true,
-            surface: surface.clone(),
             device: device.clone(),
         })
+    }
+
+    /// Which output frames go to, in words (for the viewer's start line).
+    pub fn output_name(&self) -> &'static str {
+        match self.output {
+            Output::Swapchain(_) => "swapchain",
+            Output::Software { .. } => "software present (softbuffer)",
+        }
     }
 
     /// Marks the swapchain for recreation (the window was resized).
@@ -106,32 +149,8 @@ impl WindowRenderer {
         }
     }
 
-    fn recreate(&mut self, size: (u32, u32)) -> Result<bool> {
-        self.device.wait_idle()?;
-        self.attachments = None;
-        let new = Swapchain::new(
-            &self.device,
-            &self.surface,
-            size,
-            self.present_mode,
-            self.swapchain.as_ref(),
-        )?;
-        self.swapchain = None;
-        let Some(swapchain) = new else {
-            return Ok(false); // zero area: minimised
-        };
-        let samples = self.samples;
-        let attachments = Attachments::new(
-            &self.device,
-            swapchain.extent(),
-            swapchain.format(),
-            samples,
-        )?;
-        let format = TargetFormat {
-            color: swapchain.format(),
-            depth: attachments.depth_format(),
-            samples,
-        };
+    /// Keeps the renderer if it draws `format`, else makes one that does.
+    fn renderer_for(&mut self, format: TargetFormat) -> Result<()> {
         if self.renderer.as_ref().map(Renderer::target) != Some(format) {
             let mut renderer = Renderer::new(&self.device, format, FRAMES_IN_FLIGHT)?;
             // A window redraws as the view moves: the one-pass atomic extraction, about
@@ -139,11 +158,59 @@ impl WindowRenderer {
             renderer.set_ordered_lines(false);
             self.renderer = Some(renderer);
         }
-        while self.render_finished.len() < swapchain.images().len() {
-            self.render_finished.push(Semaphore::new(&self.device)?);
-        }
-        self.attachments = Some(attachments);
-        self.swapchain = Some(swapchain);
+        Ok(())
+    }
+
+    fn recreate(&mut self, size: (u32, u32)) -> Result<bool> {
+        self.device.wait_idle()?;
+        let samples = self.samples;
+        let format = match &mut self.output {
+            Output::Software { out, pending } => {
+                *pending = None;
+                let extent = vk::Extent2D {
+                    width: size.0,
+                    height: size.1,
+                };
+                let depth = out.resize(&self.device, extent, samples, FRAMES_IN_FLIGHT)?;
+                TargetFormat {
+                    color: software_output::FORMAT,
+                    depth,
+                    samples,
+                }
+            }
+            Output::Swapchain(sc) => {
+                sc.attachments = None;
+                let new = Swapchain::new(
+                    &self.device,
+                    &sc.surface,
+                    size,
+                    sc.present_mode,
+                    sc.swapchain.as_ref(),
+                )?;
+                sc.swapchain = None;
+                let Some(swapchain) = new else {
+                    return Ok(false); // zero area: minimised
+                };
+                let attachments = Attachments::new(
+                    &self.device,
+                    swapchain.extent(),
+                    swapchain.format(),
+                    samples,
+                )?;
+                while sc.render_finished.len() < swapchain.images().len() {
+                    sc.render_finished.push(Semaphore::new(&self.device)?);
+                }
+                let format = TargetFormat {
+                    color: swapchain.format(),
+                    depth: attachments.depth_format(),
+                    samples,
+                };
+                sc.attachments = Some(attachments);
+                sc.swapchain = Some(swapchain);
+                format
+            }
+        };
+        self.renderer_for(format)?;
         self.stale = false;
         Ok(true)
     }
@@ -159,13 +226,77 @@ impl WindowRenderer {
         if size.0 == 0 || size.1 == 0 {
             return Ok(Drawn::Skipped);
         }
-        if (self.stale || self.swapchain.is_none()) && !self.recreate(size)? {
+        let missing = match &self.output {
+            Output::Swapchain(sc) => sc.swapchain.is_none(),
+            Output::Software { out, .. } => {
+                !out.ready() || out.extent() != vk::Extent2D::default().width(size.0).height(size.1)
+            }
+        };
+        if (self.stale || missing) && !self.recreate(size)? {
             return Ok(Drawn::Skipped);
         }
+        if matches!(self.output, Output::Software { .. }) {
+            self.draw_software(scene, screenshot)
+        } else {
+            self.draw_swapchain(scene, screenshot)
+        }
+    }
+
+    /// A frame into slot `frame % FRAMES_IN_FLIGHT`'s target, copied out; then the frame
+    /// before it (done by now, or finishing while this one waits its turn on the queue) is
+    /// put in the window, so that the CPU's copy overlaps the device's next frame.
+    fn draw_software(&mut self, scene: &Scene<'_>, screenshot: Option<&Path>) -> Result<Drawn> {
         let slot_index = self.frame % FRAMES_IN_FLIGHT;
         let slot = &self.slots[slot_index];
         slot.fence.wait()?;
-        let swapchain = self.swapchain.as_ref().expect("made above");
+        slot.fence.reset()?;
+        let Output::Software { out, pending } = &mut self.output else {
+            unreachable!("draw_software is called for the software output")
+        };
+        let extent = out.extent();
+        let views = out.views(slot_index);
+        let renderer = self.renderer.as_mut().expect("made with the targets");
+        let plan = renderer.prepare(slot_index, scene, extent)?;
+        // SAFETY: `slot.cmd` belongs to this frame slot's pool, its fence was waited for
+        // above, and the mesh, target and pipelines recorded outlive the frame in flight
+        // (the renderer waits for the device before dropping any of them).
+        let rec = unsafe { Recorder::new(&self.device, slot.cmd) };
+        rec.begin()?;
+        renderer.record(&rec, &plan, &views, scene, None);
+        out.record_copy(&rec, slot_index);
+        rec.submit_with_fence(&slot.fence)?;
+        self.frame += 1;
+        if let Some(previous) = pending.replace(slot_index) {
+            self.slots[previous].fence.wait()?;
+            out.present(previous)?;
+        }
+        if let Some(path) = screenshot {
+            slot.fence.wait()?;
+            save_screenshot(out.picture(slot_index)?, path)?;
+        }
+        Ok(Drawn::Presented)
+    }
+
+    /// Puts the last frame drawn in the window (the software output shows each frame
+    /// when the next is submitted); a no-op for the swapchain.
+    pub fn finish(&mut self) -> Result<()> {
+        if let Output::Software { out, pending } = &mut self.output {
+            if let Some(slot) = pending.take() {
+                self.slots[slot].fence.wait()?;
+                out.present(slot)?;
+            }
+        }
+        Ok(())
+    }
+
+    fn draw_swapchain(&mut self, scene: &Scene<'_>, screenshot: Option<&Path>) -> Result<Drawn> {
+        let Output::Swapchain(sc) = &mut self.output else {
+            unreachable!("draw_swapchain is called for the swapchain output")
+        };
+        let slot_index = self.frame % FRAMES_IN_FLIGHT;
+        let slot = &self.slots[slot_index];
+        slot.fence.wait()?;
+        let swapchain = sc.swapchain.as_ref().expect("made above");
         let (index, suboptimal) = match swapchain.acquire(&slot.acquired)? {
             Acquired::Image { index, suboptimal } => (index, suboptimal),
             Acquired::OutOfDate => {
@@ -176,7 +307,7 @@ impl WindowRenderer {
         slot.fence.reset()?;
         let extent = swapchain.extent();
         let image = swapchain.images()[index as usize];
-        let views = self
+        let views = sc
             .attachments
             .as_ref()
             .expect("made with the swapchain")
@@ -223,7 +354,7 @@ impl WindowRenderer {
             )
         };
         rec.image_barrier(image, vk::ImageAspectFlags::COLOR, present);
-        let finished = &self.render_finished[index as usize];
+        let finished = &sc.render_finished[index as usize];
         rec.submit_frame(
             &slot.acquired,
             vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT,
@@ -248,16 +379,23 @@ impl WindowRenderer {
             for p in pixels.chunks_exact_mut(4) {
                 p[3] = 255; // the swapchain's alpha is not meaningful (opaque composite)
             }
-            RgbaImage {
-                width: extent.width,
-                height: extent.height,
-                pixels,
-            }
-            .save_png(path)
-            .with_context(|| "saving the screenshot".to_string())?;
+            save_screenshot(
+                RgbaImage {
+                    width: extent.width,
+                    height: extent.height,
+                    pixels,
+                },
+                path,
+            )?;
         }
         Ok(Drawn::Presented)
     }
+}
+
+fn save_screenshot(picture: RgbaImage, path: &Path) -> Result<()> {
+    picture
+        .save_png(path)
+        .with_context(|| "saving the screenshot".to_string())
 }
 
 impl Drop for WindowRenderer {

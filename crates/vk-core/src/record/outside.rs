@@ -200,6 +200,14 @@ impl Recorder<'_> {
         }
     }
 
+    /// Ends the command buffer and submits it with only `fence` to signal (a frame copied
+    /// out by the CPU instead of presented: see the viewer's software output).
+    pub fn submit_with_fence(&self, fence: &Fence) -> Result<()> {
+        // SAFETY: `self.cmd` is recording and ours ([`Recorder::new`]), and what it recorded
+        // stays alive until `fence` signals by the same contract.
+        unsafe { crate::commands::submit_with_fence(self.device, self.cmd, fence) }
+    }
+
     fn same_device(&self, device: &Device) -> Result<()> {
         if device.raw().handle() == self.device.raw().handle() {
             Ok(())
