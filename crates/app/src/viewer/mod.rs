@@ -182,15 +182,22 @@ impl App {
         )?;
         let mesh = GpuMesh::upload(&device, &self.mesh_source, &self.style.texture)?;
         let samples = toonvk::headless::sample_count(&device, self.style.passes.msaa)?;
-        let software = match self.args.present_path {
-            PresentPath::Software => true,
-            PresentPath::Swapchain => false,
-            PresentPath::Auto => device.info().device_type == vk_core::vk::PhysicalDeviceType::CPU,
-        };
-        let target = if software {
-            WindowTarget::Software(SoftwareOutput::new(&window)?)
-        } else {
-            WindowTarget::Swapchain(surface.clone(), self.args.present_mode.into())
+        let swapchain = || WindowTarget::Swapchain(surface.clone(), self.args.present_mode.into());
+        let target = match self.args.present_path {
+            PresentPath::Software => WindowTarget::Software(SoftwareOutput::new(&window)?),
+            PresentPath::Swapchain => swapchain(),
+            PresentPath::Auto
+                if device.info().device_type == vk_core::vk::PhysicalDeviceType::CPU =>
+            {
+                match SoftwareOutput::new(&window) {
+                    Ok(out) => WindowTarget::Software(out),
+                    Err(e) => {
+                        log::warn!("{e:#}: presenting through the swapchain instead");
+                        swapchain()
+                    }
+                }
+            }
+            PresentPath::Auto => swapchain(),
         };
         let renderer = WindowRenderer::new(&device, target, samples)?;
         println!(
