@@ -224,6 +224,17 @@ fn five_frames_print_their_statistics() {
     );
 }
 
+/// A display of our own for a test that types keys with xdotool; None (skipped, with the
+/// reason printed) without Xvfb or xdotool.
+fn keyboard_display() -> Option<Display> {
+    let d = display(true)?;
+    if Command::new("xdotool").arg("version").output().is_err() {
+        println!("skipped: no xdotool (scripts/setup.sh installs it)");
+        return None;
+    }
+    Some(d)
+}
+
 fn xdotool(display: &Display, args: &[&str]) -> Output {
     Command::new("xdotool")
         .args(args)
@@ -284,11 +295,7 @@ fn keys(display: &Display, wid: &str, keys: &[&str]) {
 
 #[test]
 fn resize_storm_keys_and_drags() {
-    let Some(d) = display(true) else { return };
-    if Command::new("xdotool").arg("version").output().is_err() {
-        println!("skipped: no xdotool (scripts/setup.sh installs it)");
-        return;
-    }
+    let Some(d) = keyboard_display() else { return };
     let dir = temp_dir("storm");
     let mut child = spawn_view(&d, &dir, &["builtin:torus:20000", "--size", "400x300"]);
     // No frame budget to race against: the viewer runs until the test has seen its keys
@@ -505,11 +512,7 @@ impl LiveOutput {
 
 #[test]
 fn a_style_file_is_reloaded_when_it_changes() {
-    let Some(d) = display(true) else { return };
-    if Command::new("xdotool").arg("version").output().is_err() {
-        println!("skipped: no xdotool (scripts/setup.sh installs it)");
-        return;
-    }
+    let Some(d) = keyboard_display() else { return };
     let dir = temp_dir("reload");
     let style = dir.join("live.toml");
     std::fs::write(&style, "background = [1.0, 1.0, 1.0]\n").unwrap();
@@ -558,11 +561,7 @@ fn a_style_file_is_reloaded_when_it_changes() {
 
 #[test]
 fn a_camera_saved_on_k_renders_the_same_picture() {
-    let Some(d) = display(true) else { return };
-    if Command::new("xdotool").arg("version").output().is_err() {
-        println!("skipped: no xdotool (scripts/setup.sh installs it)");
-        return;
-    }
+    let Some(d) = keyboard_display() else { return };
     let dir = temp_dir("save-camera");
     let view = [
         "builtin:torus:6000",
@@ -624,11 +623,7 @@ fn a_camera_saved_on_k_renders_the_same_picture() {
 
 #[test]
 fn a_style_switch_keeps_the_geometry() {
-    let Some(d) = display(true) else { return };
-    if Command::new("xdotool").arg("version").output().is_err() {
-        println!("skipped: no xdotool (scripts/setup.sh installs it)");
-        return;
-    }
+    let Some(d) = keyboard_display() else { return };
     let dir = temp_dir("restyle");
     let mut child = spawn_view(&d, &dir, &["builtin:torus:4000", "--size", "240x180"]);
     let live = LiveOutput::new(&mut child);
@@ -686,11 +681,7 @@ fn window_pixels(display: &Display, wid: &str, w: u16, h: u16) -> Vec<u8> {
 /// screenshot.
 #[test]
 fn the_window_shows_the_frame_on_both_present_paths() {
-    let Some(d) = display(true) else { return };
-    if Command::new("xdotool").arg("version").output().is_err() {
-        println!("skipped: no xdotool (scripts/setup.sh installs it)");
-        return;
-    }
+    let Some(d) = keyboard_display() else { return };
     for (path, named) in [
         ("software", "software present"),
         ("swapchain", "swapchain"),
