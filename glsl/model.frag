@@ -10,11 +10,31 @@
 #include "color.glsl"
 #include "cel.glsl"
 
+// Only the inputs of this interface variant are declared (see model.vert); the code that
+// reads a missing one is never live in a pipeline built on that variant, and reads a
+// constant here so that every variant compiles.
+#if HAS_SURFACE
 layout(location = 0) in vec3 v_position;
 layout(location = 1) in vec3 v_normal;
+#else
+#define v_position vec3(0.0, 0.0, -1.0)
+#define v_normal vec3(0.0, 0.0, 1.0)
+#endif
+#if HAS_FLAT
 layout(location = 2) flat in vec3 v_flat_normal;
+#else
+#define v_flat_normal vec3(0.0, 0.0, 1.0)
+#endif
+#if HAS_UV
 layout(location = 3) in vec2 v_uv;
+#else
+#define v_uv vec2(0.0)
+#endif
+#if HAS_LINES
 layout(location = 4) in vec4 v_lines;
+#else
+#define v_lines vec4(0.0)
+#endif
 
 layout(set = 1, binding = 0) uniform sampler2D material_texture;
 

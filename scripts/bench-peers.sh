@@ -52,19 +52,23 @@ ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (b > 0) printf "%.2f", a / b; else
 echo "bench-peers: cat (14,348 triangles) at $size, $rounds rounds, $("$toonvk" devices 2>/dev/null | grep -m1 -o 'llvmpipe[^)]*)' || echo lavapipe)"
 # Ratios are to glmark2 off-screen. toonvk view presents in software on lavapipe
 # (`--present-path auto`); the swapchain column is the same frame through lavapipe's WSI.
-printf '%-6s %12s %12s %14s %8s %20s %22s %8s\n' round "glmark2 cel" "(in window)" "toonvk report" ratio "(swapchain present)" "report + lines (segm.)" ratio
+# The one-sided column draws front faces only (`shading.two_sided = false`), the state
+# glmark2 draws its cat in (glEnable(GL_CULL_FACE) in its canvas): the cat is open, and
+# toonvk's default also draws and lights its inside.
+printf '%-6s %12s %12s %14s %8s %20s %22s %8s %12s %8s\n' round "glmark2 cel" "(in window)" "toonvk report" ratio "(swapchain present)" "report + lines (segm.)" ratio "(one-sided)" ratio
 for r in $(seq "$rounds"); do
   g=$(glmark --off-screen)
   gw=$(glmark)
   t=$(view "$work/cat.obj" "$size")
   ts=$(view "$work/cat.obj" "$size" --present-path swapchain)
   l=$(view "$work/cat.obj" "$size" --lines contours,suggestive --line-method segments)
-  printf '%-6s %12s %12s %14s %8s %20s %22s %8s\n' "$r" "$g" "$gw" "$t" "$(ratio "$t" "$g")" "$ts" "$l" "$(ratio "$l" "$g")"
+  o=$(view "$work/cat.obj" "$size" --set shading.two_sided=false)
+  printf '%-6s %12s %12s %14s %8s %20s %22s %8s %12s %8s\n' "$r" "$g" "$gw" "$t" "$(ratio "$t" "$g")" "$ts" "$l" "$(ratio "$l" "$g")" "$o" "$(ratio "$o" "$g")"
 done
 
 skull=../shared/models/skull/skull.obj
 if [ -f "$skull" ]; then
   for r in $(seq "$rounds"); do
-    echo "skull (100k triangles), ink style, 1280x720, round $r: $(view "$skull" 1280x720 --style ink) fps turning, $(spin=0 view "$skull" 1280x720 --style ink) fps still"
+    echo "skull (100k triangles), ink style, 1280x720, round $r: $(view "$skull" 1280x720 --style ink) fps turning, $(spin=0 view "$skull" 1280x720 --style ink) fps still; report style turning: $(view "$skull" 1280x720) fps ($(view "$skull" 1280x720 --set outline.cull=false) fps drawing every back face's lines)"
   done
 fi

@@ -90,6 +90,8 @@ pub struct Renderer {
     slots: Vec<FrameSlot>,
     /// Store the depth attachment at the end of rendering (for its read-back).
     keep_depth: bool,
+    /// Whether the last frame prepared culls the outline.
+    culls: bool,
     _pool: DescriptorPool,
     layouts: Layouts,
 }
@@ -131,6 +133,7 @@ impl Renderer {
             floor: FloorPass::new(device)?,
             slots,
             keep_depth: false,
+            culls: false,
             _pool: pool,
             layouts,
         })
@@ -156,9 +159,15 @@ impl Renderer {
         self.model.pipelines().map(|(v, _)| *v).collect()
     }
 
-    /// The compute pipelines (line extraction) built so far.
+    /// The compute pipelines (line extraction, outline culling) built so far.
     pub fn compute_descs(&self) -> Vec<&vk_core::compute::ComputePipeline> {
         let mut out: Vec<_> = self.lines.compute().collect();
+        out.extend(
+            self.outline
+                .culling()
+                .into_iter()
+                .flat_map(|c| c.pipelines()),
+        );
         out.sort_by(|a, b| a.name().cmp(b.name()));
         out
     }
@@ -225,10 +234,11 @@ impl Renderer {
         };
         let e = uniforms.eye;
         let (line_width, _, _) = outline_widths(&scene.camera, style, &mesh.bounds, size);
-        let outline = OutlineDraw::of(&style.outline, &self.device, line_width);
+        let outline = OutlineDraw::of(&style.outline, &self.device, self.target, line_width);
         if let Some(draw) = outline {
-            self.outline.prepare(&cx, draw)?;
+            self.outline.prepare(&cx, draw, mesh, extent)?;
         }
+        self.culls = matches!(outline, Some(OutlineDraw::Lines { cull: true, .. }));
         let (t, f) = (uniforms.line_tests, uniforms.feature_tests);
         let mut lines = self.lines.prepare(
             &cx,
@@ -261,6 +271,7 @@ impl Renderer {
         extent: vk::Extent2D,
     ) -> crate::Result<FramePlan> {
         self.write_uniforms(slot, scene, extent)?;
+        self.culls = false;
         let cx = PassContext {
             device: &self.device,
             layouts: &self.layouts,
@@ -343,13 +354,14 @@ impl Renderer {
             [bg[0], bg[1], bg[2], 1.0]
         };
         rec.section("frame");
-        rec.begin_rendering(views, Some(clear), split || self.keep_depth);
+        let cull = matches!(plan.outline, Some(OutlineDraw::Lines { cull: true, .. }));
+        rec.begin_rendering(views, Some(clear), split || self.keep_depth || cull);
         rec.set_viewport_gl(views.extent);
         rec.bind_vertex_buffers(&[&mesh.vertices, &mesh.surface]);
         rec.bind_index_buffer(&mesh.indices);
         rec.bind_descriptor_set(&self.layouts.model, 0, set);
         if plan.floor {
-            self.floor.record(rec, mesh);
+            self.floor.record(rec, mesh, scene.style.shading.two_sided);
         }
         if let Some(variant) = &plan.model {
             rec.section("model");
@@ -364,6 +376,13 @@ impl Renderer {
         }
         mark(2, true);
         if let Some(draw) = plan.outline {
+            if cull {
+                // The culling reads the model's depth: rendering pauses for it.
+                rec.end_rendering();
+                self.outline
+                    .record_cull(rec, draw, views, set, &self.layouts);
+                rec.begin_rendering(views, None, split || self.keep_depth);
+            }
             rec.section("outline");
             self.outline.record(rec, draw, mesh, &scene.style.outline);
         }
@@ -375,6 +394,15 @@ impl Renderer {
         rec.section("end");
         rec.end_rendering();
         mark(4, false);
+    }
+
+    /// How many faces the outline culling kept in the last frame (read once it has
+    /// completed), of how many; None when that frame did not cull.
+    pub fn outline_kept_faces(&self) -> crate::Result<Option<(u32, u32)>> {
+        match self.outline.culling() {
+            Some(c) if self.culls => c.kept_faces(),
+            _ => Ok(None),
+        }
     }
 
     /// The device.

@@ -6,8 +6,36 @@ macro_rules! spirv {
     };
 }
 
-/// `glsl/model.vert`.
+/// The 16 interface variants build.rs compiles of a model stage (15: every switch on).
+macro_rules! variants {
+    ($name:literal) => {
+        [
+            include_bytes!(concat!(env!("OUT_DIR"), "/", $name, ".0.spv")),
+            include_bytes!(concat!(env!("OUT_DIR"), "/", $name, ".1.spv")),
+            include_bytes!(concat!(env!("OUT_DIR"), "/", $name, ".2.spv")),
+            include_bytes!(concat!(env!("OUT_DIR"), "/", $name, ".3.spv")),
+            include_bytes!(concat!(env!("OUT_DIR"), "/", $name, ".4.spv")),
+            include_bytes!(concat!(env!("OUT_DIR"), "/", $name, ".5.spv")),
+            include_bytes!(concat!(env!("OUT_DIR"), "/", $name, ".6.spv")),
+            include_bytes!(concat!(env!("OUT_DIR"), "/", $name, ".7.spv")),
+            include_bytes!(concat!(env!("OUT_DIR"), "/", $name, ".8.spv")),
+            include_bytes!(concat!(env!("OUT_DIR"), "/", $name, ".9.spv")),
+            include_bytes!(concat!(env!("OUT_DIR"), "/", $name, ".10.spv")),
+            include_bytes!(concat!(env!("OUT_DIR"), "/", $name, ".11.spv")),
+            include_bytes!(concat!(env!("OUT_DIR"), "/", $name, ".12.spv")),
+            include_bytes!(concat!(env!("OUT_DIR"), "/", $name, ".13.spv")),
+            include_bytes!(concat!(env!("OUT_DIR"), "/", $name, ".14.spv")),
+            spirv!($name),
+        ]
+    };
+}
+
+/// `glsl/model.vert` with every interface switch on (all outputs).
 pub const MODEL_VERT: &[u8] = spirv!("model.vert");
+/// `glsl/model.vert` per interface variant (index: `passes::model::ModelInterface::bits`).
+pub const MODEL_VERT_VARIANTS: [&[u8]; 16] = variants!("model.vert");
+/// `glsl/model.frag` per interface variant (index: `passes::model::ModelInterface::bits`).
+pub const MODEL_FRAG_VARIANTS: [&[u8]; 16] = variants!("model.frag");
 /// `glsl/model.frag`.
 pub const MODEL_FRAG: &[u8] = spirv!("model.frag");
 /// `glsl/outline.vert`.
@@ -40,3 +68,7 @@ pub const SEGMENTS_INK_FRAG: &[u8] = spirv!("segments_ink.frag");
 pub const SEGMENTS_COMPOSITE_FRAG: &[u8] = spirv!("segments_composite.frag");
 /// `glsl/fullscreen.vert`.
 pub const FULLSCREEN_VERT: &[u8] = spirv!("fullscreen.vert");
+/// Outline culling: the farthest depth per tile and per block of tiles.
+pub const OUTLINE_TILES_COMP: &[u8] = spirv!("outline_tiles.comp");
+/// Outline culling: the back faces whose lines can show.
+pub const OUTLINE_CULL_COMP: &[u8] = spirv!("outline_cull.comp");

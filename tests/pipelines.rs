@@ -142,6 +142,55 @@ fn a_style_builds_only_the_code_it_uses() {
     });
 }
 
+#[test]
+fn model_stages_carry_only_the_varyings_the_style_reads() {
+    use toonvk::passes::model::ModelInterface;
+    use toonvk::shaders::{MODEL_FRAG_VARIANTS, MODEL_VERT_VARIANTS};
+    use vk_core::reflect::{input_locations, output_locations};
+    // Bit k of a variant adds the locations of its k-th switch to both stages.
+    let switch_locations: [&[u32]; 4] = [&[0, 1], &[2], &[3], &[4]];
+    for bits in 0..16 {
+        let expected: Vec<u32> = (0..4)
+            .filter(|k| bits >> k & 1 == 1)
+            .flat_map(|k| switch_locations[k].iter().copied())
+            .collect();
+        let frag = input_locations(MODEL_FRAG_VARIANTS[bits]).unwrap();
+        let vert = output_locations(MODEL_VERT_VARIANTS[bits]).unwrap();
+        assert_eq!(frag, expected, "fragment inputs of variant {bits}");
+        assert_eq!(vert, expected, "vertex outputs of variant {bits}");
+    }
+    let mesh = mesh::Mesh::load(mesh::DEFAULT_MODEL).unwrap();
+    with_gpu(|gpu| {
+        let gpu_mesh = GpuMesh::upload(&gpu.device, &mesh, &Style::report().texture).unwrap();
+        let interface = |style: &Style| ModelInterface::of(&ModelVariant::of(style, &gpu_mesh));
+        // ink is unlit: nothing to interpolate, and only the position to fetch.
+        let ink = builtin("ink").unwrap();
+        assert_eq!(interface(&ink).bits(), 0);
+        let mut headless = Headless::new(&gpu.device, 64, 48).unwrap();
+        headless.draw(&scene(&gpu_mesh, &ink), None).unwrap();
+        let descs = headless.renderer().pipeline_descs();
+        let model = descs.iter().find(|d| d.name.starts_with("model")).unwrap();
+        assert!(model.name.ends_with("varyings: none)"), "{}", model.name);
+        let locations: Vec<u32> = model
+            .vertex_input
+            .attributes
+            .iter()
+            .map(|a| a.location)
+            .collect();
+        assert_eq!(locations, [0], "{}", model.name);
+        // The report lights a smooth surface: position and normal only.
+        let report = interface(&Style::report());
+        assert!(report.surface && !report.flat && !report.uv && !report.lines);
+        // The band line method adds the line quantities, flat shading the flat normal.
+        let mut band = ink.clone();
+        band.lines.method = LineMethod::Band;
+        assert!(interface(&band).lines && !interface(&band).surface);
+        let mut flat = Style::report();
+        flat.shading.interpolation = toonvk::style::Interpolation::Flat;
+        assert!(interface(&flat).flat);
+    });
+}
+
 fn segments_style() -> Style {
     let mut s = builtin("ink").unwrap();
     s.lines.method = LineMethod::Segments;

@@ -317,3 +317,43 @@ fn the_normals_model_shows_each_pixel_s_view_space_normal() {
         );
     });
 }
+
+/// `shading.two_sided = false` culls back faces (GL: `glEnable(GL_CULL_FACE)`): an open
+/// plate seen from behind disappears, and a closed model looks the same either way.
+#[test]
+fn one_sided_drawing_leaves_out_back_faces_only() {
+    with_gpu(|gpu| {
+        let mut style = builtin("report").unwrap();
+        style.outline.enabled = false;
+        let one = vk::SampleCountFlags::TYPE_1;
+        let model_pixels = |img: &RgbaImage| {
+            img.pixels
+                .chunks_exact(4)
+                .filter(|p| p[..3] != [255, 255, 255])
+                .count()
+        };
+        let bump = mesh::Mesh::load("builtin:bump").unwrap();
+        let behind = Camera::parse("200,30").unwrap();
+        let both = render_samples(gpu, &bump, behind, &style, (160, 120), one);
+        let mut front_only = style.clone();
+        front_only.shading.two_sided = false;
+        let culled = render_samples(gpu, &bump, behind, &front_only, (160, 120), one);
+        assert!(model_pixels(&both) > 2000, "{}", model_pixels(&both));
+        assert_eq!(model_pixels(&culled), 0);
+        let front = Camera::parse("20,30").unwrap();
+        let a = render_samples(gpu, &bump, front, &style, (160, 120), one);
+        let b = render_samples(gpu, &bump, front, &front_only, (160, 120), one);
+        assert_eq!(
+            a.pixels, b.pixels,
+            "the plate's front looks different one-sided"
+        );
+        let blob = mesh::Mesh::load("builtin:blob").unwrap();
+        let cam = Camera::default();
+        let a = render_samples(gpu, &blob, cam, &style, (160, 120), one);
+        let b = render_samples(gpu, &blob, cam, &front_only, (160, 120), one);
+        assert_eq!(
+            a.pixels, b.pixels,
+            "a closed model looks different one-sided"
+        );
+    });
+}

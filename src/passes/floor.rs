@@ -74,10 +74,11 @@ impl FloorPass {
         self.pipeline.as_ref()
     }
 
-    /// Records the draw (set 0 and the vertex buffers are bound by the caller).
-    pub fn record(&self, rec: &Recorder<'_>, mesh: &GpuMesh) {
+    /// Records the draw of the sides the model pass draws (`two_sided`: both sides of an
+    /// open mesh; set 0 and the vertex buffers are bound by the caller).
+    pub fn record(&self, rec: &Recorder<'_>, mesh: &GpuMesh, two_sided: bool) {
         rec.bind_pipeline(self.pipeline.as_ref().expect("prepared"));
-        rec.set_cull_mode(if mesh.closed {
+        rec.set_cull_mode(if mesh.closed || !two_sided {
             vk::CullModeFlags::BACK
         } else {
             vk::CullModeFlags::NONE

@@ -21,6 +21,9 @@ pub struct Layouts {
     pub model: PipelineLayout,
     /// Set 0 + the line set + push constants: extraction and segment pipelines.
     pub lines: PipelineLayout,
+    /// Set 0 + the cull set + the lines' reach (compute push constant): the outline's
+    /// occlusion culling (`outline/cull.rs`).
+    pub cull: PipelineLayout,
     /// Set 0: the frame's uniform buffer (vertex, fragment and compute stages).
     pub frame_set: DescriptorSetLayout,
     /// Set 1 of the model pass: the material's texture.
@@ -29,6 +32,10 @@ pub struct Layouts {
     /// draw, adjacency, per-face offsets, per-face materials, the view data (storage
     /// buffers 0–8).
     pub line_set: DescriptorSetLayout,
+    /// Set 1 of the outline culling: vertices, indices, the depth copy, its two max-depth
+    /// levels, the faces kept, their indirect draw and the column maxima (storage
+    /// buffers 0–7).
+    pub cull_set: DescriptorSetLayout,
 }
 
 impl Layouts {
@@ -57,18 +64,26 @@ impl Layouts {
             })
             .collect();
         let line_set = DescriptorSetLayout::new(device, &bindings)?;
+        let cull_set = DescriptorSetLayout::new(device, &bindings[..8])?;
         let push = [vk::PushConstantRange::default()
             .stage_flags(vk::ShaderStageFlags::VERTEX | vk::ShaderStageFlags::FRAGMENT)
             .offset(0)
             .size(PUSH_CONSTANT_BYTES)];
         let model = PipelineLayout::new(device, &[&frame_set, &material_set], &push)?;
         let lines = PipelineLayout::new(device, &[&frame_set, &line_set], &push)?;
+        let reach = [vk::PushConstantRange::default()
+            .stage_flags(vk::ShaderStageFlags::COMPUTE)
+            .offset(0)
+            .size(16)];
+        let cull = PipelineLayout::new(device, &[&frame_set, &cull_set], &reach)?;
         Ok(Self {
             model,
             lines,
+            cull,
             frame_set,
             material_set,
             line_set,
+            cull_set,
         })
     }
 }

@@ -51,6 +51,9 @@ pub struct Outline {
     pub depth_bias_constant: f32,
     /// Depth bias slope factor (default 4).
     pub depth_bias_slope: f32,
+    /// `lines` only: draw only the back faces whose lines can show, found from the model
+    /// pass's depth (default true; the picture is the same, `outline/cull.rs`).
+    pub cull: bool,
 }
 
 impl Default for Outline {
@@ -63,6 +66,7 @@ impl Default for Outline {
             color: [0.0, 0.0, 0.0, 1.0],
             depth_bias_constant: 8.0,
             depth_bias_slope: 4.0,
+            cull: true,
         }
     }
 }

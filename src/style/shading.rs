@@ -50,6 +50,11 @@ pub struct Shading {
     /// than this angle (degrees) get a hard edge; 180 smooths everything (default 60).
     /// The inverted hull and the lines keep fully smoothed normals.
     pub crease_angle: f32,
+    /// Draw and light both sides of open meshes, so that their inside shows (default
+    /// true; GL: `glDisable(GL_CULL_FACE)`). `false` draws front faces only
+    /// (`glEnable(GL_CULL_FACE); glCullFace(GL_BACK)`, as glmark2 and most viewers do):
+    /// cheaper where a model is open, but what shows through its holes is gone.
+    pub two_sided: bool,
 }
 
 impl Default for Shading {
@@ -59,6 +64,7 @@ impl Default for Shading {
             interpolation: Interpolation::Smooth,
             base_color: None,
             crease_angle: mesh::DEFAULT_CREASE_DEGREES,
+            two_sided: true,
         }
     }
 }

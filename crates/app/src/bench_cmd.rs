@@ -56,6 +56,8 @@ struct Measured {
     cpu: Stats,
     wall: Stats,
     passes: Vec<(&'static str, f64)>,
+    /// Faces the outline culling kept in the last frame, of all faces.
+    kept: Option<(u32, u32)>,
 }
 
 impl Measured {
@@ -119,7 +121,13 @@ fn measure(
             times.push((t[p + 1] - t[p]) / 1e6);
         }
     }
+    let kept = if floor {
+        None
+    } else {
+        headless.renderer().outline_kept_faces()?
+    };
     Ok(Measured {
+        kept,
         name: name.to_owned(),
         first_ms,
         gpu: Stats::of(&gpu),
@@ -159,6 +167,11 @@ fn configurations(base: &Style) -> Vec<(String, Style)> {
     vec![
         ("model pass only".into(), model_only.clone()),
         ("model + outline (back-face lines)".into(), outline(Lines)),
+        ("model + outline (back-face lines, all faces)".into(), {
+            let mut s = outline(Lines);
+            s.outline.cull = false;
+            s
+        }),
         ("model + outline (inverted hull)".into(), outline(Hull)),
         ("model + outline (silhouette edges)".into(), outline(Edges)),
         (
@@ -196,8 +209,12 @@ fn print_row(m: &Measured, base: f64, floor: Option<f64>) {
         m.fps(),
         m.gpu.median / base
     );
+    let kept = m
+        .kept
+        .map(|(k, n)| format!("; outline culling kept {k} of {n} faces"))
+        .unwrap_or_default();
     println!(
-        "  {:<38} per pass (split rendering, ms): {}; first frame {:.1} ms",
+        "  {:<38} per pass (split rendering, ms): {}; first frame {:.1} ms{kept}",
         "",
         passes.join(", "),
         m.first_ms
@@ -215,6 +232,7 @@ fn measured_json(m: &Measured, base: f64, floor: Option<f64>) -> Value {
         "passes_split_ms": m.passes.iter().map(|(n, t)| (n.to_string(), json!(t))).collect::<serde_json::Map<_, _>>(),
         "ratio_to_model_pass": m.gpu.median / base,
         "ratio_to_floor": floor.map(|f| m.gpu.median / f),
+        "outline_faces_kept": m.kept.map(|(k, n)| json!({ "kept": k, "faces": n })),
     })
 }
 

@@ -544,7 +544,17 @@ fn bench_reports_medians_and_ratios() {
         );
     }
     let results = json["results"].as_array().unwrap();
-    assert_eq!(results.len(), 7, "{json}");
+    assert_eq!(results.len(), 8, "{json}");
+    // The report's back-face lines are culled on lavapipe (one sample): how many faces
+    // were kept is reported; the configuration with every face has no count.
+    let kept = &results[1]["outline_faces_kept"];
+    assert_eq!(results[1]["config"], "model + outline (back-face lines)");
+    let (k, n) = (
+        kept["kept"].as_u64().unwrap(),
+        kept["faces"].as_u64().unwrap(),
+    );
+    assert!(k <= n && n == json["triangles"].as_u64().unwrap(), "{kept}");
+    assert!(results[2]["outline_faces_kept"].is_null(), "{}", results[2]);
     for r in results.iter().chain([&json["floor"]]) {
         for stat in ["gpu_ms", "cpu_ms", "wall_ms"] {
             let (m, p) = (

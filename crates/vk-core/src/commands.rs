@@ -255,6 +255,23 @@ impl ImageBarrier {
         dst_access: vk::AccessFlags2::TRANSFER_READ,
     };
 
+    /// A depth attachment copied out (the outline's occlusion culling) goes back to being
+    /// drawn into: its copy must finish before the fragment tests read and write it again.
+    pub const TRANSFER_SRC_TO_DEPTH: Self = Self {
+        old_layout: vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
+        new_layout: vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL,
+        src_stage: vk::PipelineStageFlags2::COPY,
+        src_access: vk::AccessFlags2::NONE,
+        dst_stage: vk::PipelineStageFlags2::from_raw(
+            vk::PipelineStageFlags2::EARLY_FRAGMENT_TESTS.as_raw()
+                | vk::PipelineStageFlags2::LATE_FRAGMENT_TESTS.as_raw(),
+        ),
+        dst_access: vk::AccessFlags2::from_raw(
+            vk::AccessFlags2::DEPTH_STENCIL_ATTACHMENT_READ.as_raw()
+                | vk::AccessFlags2::DEPTH_STENCIL_ATTACHMENT_WRITE.as_raw(),
+        ),
+    };
+
     /// A rendered colour image becomes a copy source (screenshots, read-back).
     pub const RENDERED_TO_TRANSFER_SRC: Self = Self {
         old_layout: vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,

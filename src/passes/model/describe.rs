@@ -46,11 +46,19 @@ pub fn describe(f: &Facts<'_>) -> Option<PassExplanation> {
                 "polygonMode",
                 format!("{:?}", d.raster.polygon_mode),
             ),
-            m(
-                "glDisable(GL_CULL_FACE) (both sides lit)",
-                "dynamic CULL_MODE, vkCmdSetCullMode: front faces first, then back faces (hidden back faces fail the depth test before shading); a closed mesh draws its front faces only",
-                cull_mode(d, &f.recorded(s, "vkCmdSetCullMode")),
-            ),
+            if f.style.shading.two_sided {
+                m(
+                    "glDisable(GL_CULL_FACE) (both sides lit)",
+                    "dynamic CULL_MODE, vkCmdSetCullMode: front faces first, then back faces (hidden back faces fail the depth test before shading); a closed mesh draws its front faces only",
+                    cull_mode(d, &f.recorded(s, "vkCmdSetCullMode")),
+                )
+            } else {
+                m(
+                    "glEnable(GL_CULL_FACE); glCullFace(GL_BACK) (style shading.two_sided = false)",
+                    "dynamic CULL_MODE, vkCmdSetCullMode(BACK)",
+                    cull_mode(d, &f.recorded(s, "vkCmdSetCullMode")),
+                )
+            },
             m(
                 "glEnable(GL_DEPTH_TEST); glDepthFunc(GL_LESS)",
                 "depthTestEnable, depthWriteEnable, depthCompareOp",

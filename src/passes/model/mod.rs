@@ -13,15 +13,18 @@
 //! | `glPolygonOffset(5, 30)` when lines are extracted    | dynamic `DEPTH_BIAS`, `vkCmdSetDepthBias(30, 0, 5)` (else 0) |
 //! | `glEnable(GL_DEPTH_TEST); glDepthFunc(GL_LESS)`     | `depthTestEnable`, `depthWriteEnable`, `compareOp = LESS` |
 //! | `glUniform1i(u_model, ...)` and the other switches   | specialization constants, fixed per pipeline    |
+//! | `glLinkProgram` (one set of varyings for all)       | one of 16 stage pairs declaring only the varyings the style reads ([`ModelInterface`]) |
 //! | `glUniform4fv(u_diffuse, Kd)` per material          | `vkCmdPushConstants` (32 bytes: Kd, Ks, Ns)     |
 //! | `glActiveTexture(GL_TEXTURE0); glBindTexture(...)`  | `vkCmdBindDescriptorSets` set 1 per material    |
 //! | `glShadeModel(GL_FLAT)` (the report's flat look)    | a `flat` normal, chosen by the `FLAT` constant  |
 //! | `glUseProgram(model); glDrawElements(...)`          | `vkCmdBindPipeline`, `vkCmdDrawIndexed` per material |
 
 mod describe;
+mod interface;
 mod variant;
 
 pub use describe::describe;
+pub use interface::ModelInterface;
 
 use std::collections::HashMap;
 use std::sync::Arc;
@@ -37,7 +40,6 @@ pub use variant::{BandVariant, ModelVariant};
 use super::{PassContext, TargetFormat};
 use crate::frame::MaterialConstants;
 use crate::gpu_mesh::GpuMesh;
-use crate::shaders;
 use crate::style::Style;
 
 /// No depth bias (the model pass without extracted lines).
@@ -50,9 +52,21 @@ const NO_BIAS: DepthBias = DepthBias {
 /// The model pipeline's state for `variant`.
 pub fn pipeline_desc(target: TargetFormat, variant: &ModelVariant) -> PipelineDesc {
     PipelineDesc {
-        name: format!("model ({})", variant.features().join(", ")),
+        name: format!(
+            "model ({}; varyings: {})",
+            variant.features().join(", "),
+            match ModelInterface::of(variant).names() {
+                n if n.is_empty() => "none".to_owned(),
+                n => n.join(", "),
+            }
+        ),
         topology: vk::PrimitiveTopology::TRIANGLE_LIST,
-        vertex_input: super::vertex_input(&[0, 1, 2, 3, 4, 5, 6]),
+        // The attributes this interface variant's vertex stage reads, read back from its
+        // SPIR-V (the compiler drops an input no live code uses).
+        vertex_input: super::vertex_input(
+            &vk_core::reflect::input_locations(ModelInterface::of(variant).vertex_spirv())
+                .expect("build.rs wrote SPIR-V"),
+        ),
         raster: RasterState {
             polygon_mode: vk::PolygonMode::FILL,
             // Set per draw (dynamic): front faces first, then back faces.
@@ -73,20 +87,21 @@ pub fn pipeline_desc(target: TargetFormat, variant: &ModelVariant) -> PipelineDe
     }
 }
 
-/// The model pass: its shaders and one pipeline per variant drawn so far.
+/// The model pass: one pipeline per variant drawn so far, and the stages of each
+/// interface variant they use.
 pub struct ModelPass {
     pipelines: HashMap<ModelVariant, Pipeline>,
-    vertex: ShaderModule,
-    fragment: ShaderModule,
+    /// Vertex and fragment modules by [`ModelInterface::bits`], loaded when first needed.
+    stages: HashMap<usize, (ShaderModule, ShaderModule)>,
 }
 
 impl ModelPass {
-    /// Loads the shaders; pipelines are built by [`ModelPass::prepare`].
-    pub fn new(device: &Arc<Device>) -> crate::Result<Self> {
+    /// An empty pass; pipelines (and the shader modules they need) are made by
+    /// [`ModelPass::prepare`].
+    pub fn new(_device: &Arc<Device>) -> crate::Result<Self> {
         Ok(Self {
             pipelines: HashMap::new(),
-            vertex: ShaderModule::new(device, shaders::MODEL_VERT)?,
-            fragment: ShaderModule::new(device, shaders::MODEL_FRAG)?,
+            stages: HashMap::new(),
         })
     }
 
@@ -97,13 +112,15 @@ impl ModelPass {
         }
         let t = std::time::Instant::now();
         let desc = pipeline_desc(cx.target, variant);
-        let pipeline = Pipeline::new(
-            cx.device,
-            &cx.layouts.model,
-            &desc,
-            &self.vertex,
-            Some(&self.fragment),
-        )?;
+        let interface = ModelInterface::of(variant);
+        let (vertex, fragment) = match self.stages.entry(interface.bits()) {
+            std::collections::hash_map::Entry::Occupied(e) => e.into_mut(),
+            std::collections::hash_map::Entry::Vacant(e) => e.insert((
+                ShaderModule::new(cx.device, interface.vertex_spirv())?,
+                ShaderModule::new(cx.device, interface.fragment_spirv())?,
+            )),
+        };
+        let pipeline = Pipeline::new(cx.device, &cx.layouts.model, &desc, vertex, Some(fragment))?;
         log::info!(
             "built pipeline '{}' in {:.1} ms",
             desc.name,
@@ -143,7 +160,8 @@ impl ModelPass {
         // Drawn in index order instead, the hidden back faces are shaded and overwritten,
         // which costs a CPU rasterizer about twice the whole pass. A closed mesh's back
         // faces can never show from outside, so only its front faces are drawn.
-        let sides: &[vk::CullModeFlags] = if mesh.closed {
+        // `shading.two_sided = false` draws the front faces of any mesh.
+        let sides: &[vk::CullModeFlags] = if mesh.closed || !style.shading.two_sided {
             &[vk::CullModeFlags::BACK]
         } else {
             &[vk::CullModeFlags::BACK, vk::CullModeFlags::FRONT]

@@ -53,12 +53,28 @@ pub fn describe(f: &Facts<'_>) -> Option<PassExplanation> {
             "outline_color in the Frame uniform block",
             format!("{:?} (style outline.color)", f.style.outline.color),
         ),
-        m(
+    ];
+    let culling = f.commands("outline culling");
+    if culling.is_empty() {
+        mappings.push(m(
             "glDrawElements(GL_TRIANGLES, …) per material",
             "vkCmdDrawIndexed per material",
             f.recorded(s, "vkCmdDrawIndexed").join("; "),
-        ),
-    ];
+        ));
+    } else {
+        mappings.push(m(
+            "(no GL 3 call: GL 3 drew every back face; an occlusion query per object was the nearest thing)",
+            "occlusion culling (src/passes/outline/cull.rs): rendering ends, the depth is copied to a buffer, \
+             compute passes take its farthest depth per 8x8 tile and 64x64 block and keep the back \
+             faces whose lines can be nearer than that; the picture is the same (style outline.cull)",
+            culling.join("; "),
+        ));
+        mappings.push(m(
+            "glDrawElements(GL_TRIANGLES, …) per material",
+            "vkCmdDrawIndexedIndirect of the faces kept (index count written by the culling)",
+            f.recorded(s, "vkCmdDrawIndexedIndirect").join("; "),
+        ));
+    }
     if !lines {
         mappings.push(m(
             "(no GL 3 call: the inverted hull of rtsc and Sascha Willems' toon example)",
@@ -70,7 +86,7 @@ pub fn describe(f: &Facts<'_>) -> Option<PassExplanation> {
         name: s.into(),
         title: "back faces drawn as wide lines behind the model (the report's outline render loop)"
             .into(),
-        source: "src/passes/outline/mod.rs; glsl/outline.vert, outline.frag, hull.vert".into(),
+        source: "src/passes/outline/mod.rs, cull.rs; glsl/outline.vert, outline.frag, hull.vert, outline_tiles.comp, outline_cull.comp".into(),
         pipelines: f.bound(s).iter().map(|d| d.to_string()).collect(),
         mappings,
         commands: f.commands(s),

@@ -16,8 +16,10 @@
 //! | `glEnable(GL_DEPTH_TEST); glDepthFunc(GL_LESS)`    | `depthTestEnable`, `depthWriteEnable`, `compareOp = LESS` |
 //! | `glUseProgram(outline); glDrawElements(...)`       | `vkCmdBindPipeline`, `vkCmdDrawIndexed` per material |
 
+pub mod cull;
 mod describe;
 
+pub use cull::OutlineCull;
 pub use describe::describe;
 
 use std::sync::Arc;
@@ -91,6 +93,8 @@ pub enum OutlineDraw {
     Lines {
         /// Line width in pixels.
         width: f32,
+        /// Only the faces whose lines can show, found after the model pass (`cull.rs`).
+        cull: bool,
     },
     /// The inverted hull (also where the device cannot draw lines).
     Hull {
@@ -100,15 +104,24 @@ pub enum OutlineDraw {
 }
 
 impl OutlineDraw {
-    /// The outline `outline` asks for on `device`, with lines `width` pixels wide.
-    pub fn of(outline: &Outline, device: &Device, width: f32) -> Option<Self> {
+    /// The outline `outline` asks for on `device` drawing into `target`, with lines
+    /// `width` pixels wide.
+    pub fn of(
+        outline: &Outline,
+        device: &Device,
+        target: TargetFormat,
+        width: f32,
+    ) -> Option<Self> {
         if !outline.enabled || outline.method == OutlineMethod::Edges {
             // Edges are drawn with the extracted lines (passes/lines/).
             return None;
         }
         Some(
             match (outline.method, device.features().fill_mode_non_solid) {
-                (OutlineMethod::Lines, true) => OutlineDraw::Lines { width },
+                (OutlineMethod::Lines, true) => OutlineDraw::Lines {
+                    width,
+                    cull: cull::applies(outline, target),
+                },
                 _ => OutlineDraw::Hull {
                     world: outline.width_mode == WidthMode::World,
                 },
@@ -120,6 +133,7 @@ impl OutlineDraw {
 /// The outline pass: shaders and its three possible pipelines, built when first needed.
 pub struct OutlinePass {
     lines: Option<Pipeline>,
+    cull: Option<OutlineCull>,
     hull: [Option<Pipeline>; 2],
     vertex: ShaderModule,
     hull_vertex: ShaderModule,
@@ -131,6 +145,7 @@ impl OutlinePass {
     pub fn new(device: &Arc<Device>) -> crate::Result<Self> {
         Ok(Self {
             lines: None,
+            cull: None,
             hull: [None, None],
             vertex: ShaderModule::new(device, shaders::OUTLINE_VERT)?,
             hull_vertex: ShaderModule::new(device, shaders::HULL_VERT)?,
@@ -138,8 +153,22 @@ impl OutlinePass {
         })
     }
 
-    /// Builds the pipeline `draw` needs unless it exists.
-    pub fn prepare(&mut self, cx: &PassContext<'_>, draw: OutlineDraw) -> crate::Result<()> {
+    /// Builds the pipeline `draw` needs unless it exists, and the culling's buffers for
+    /// `mesh` at `extent` when it culls.
+    pub fn prepare(
+        &mut self,
+        cx: &PassContext<'_>,
+        draw: OutlineDraw,
+        mesh: &GpuMesh,
+        extent: vk::Extent2D,
+    ) -> crate::Result<()> {
+        if let OutlineDraw::Lines { cull: true, .. } = draw {
+            if self.cull.is_none() {
+                self.cull = Some(OutlineCull::new(cx)?);
+            }
+            let cull = self.cull.as_mut().expect("just made");
+            cull.prepare(cx, mesh, extent)?;
+        }
         let (built, desc, vertex) = match draw {
             OutlineDraw::Lines { .. } => (&mut self.lines, pipeline_desc(cx.target), &self.vertex),
             OutlineDraw::Hull { world } => (
@@ -165,10 +194,34 @@ impl OutlinePass {
         self.lines.iter().chain(self.hull.iter().flatten())
     }
 
+    /// The culling (None until a frame culled).
+    pub fn culling(&self) -> Option<&OutlineCull> {
+        self.cull.as_ref()
+    }
+
+    /// Records the culling of `draw` if it culls (outside rendering, after the model pass
+    /// stored its depth). `reach`: pixels a face's lines reach past its corners.
+    pub fn record_cull(
+        &self,
+        rec: &Recorder<'_>,
+        draw: OutlineDraw,
+        views: &vk_core::target::TargetViews,
+        frame_set: vk_core::descriptors::DescriptorSet,
+        layouts: &super::Layouts,
+    ) {
+        if let OutlineDraw::Lines { width, cull: true } = draw {
+            // Half the width, the half pixel lavapipe's lines reach past their ends, and
+            // a pixel for rounding (more is only slower, never wrong).
+            let reach = 0.5 * width + 2.0;
+            let cull = self.cull.as_ref().expect("prepared");
+            cull.record(rec, views, frame_set, layouts, reach);
+        }
+    }
+
     /// Records the outline draws (set 0 and the vertex buffers are bound by the caller).
     pub fn record(&self, rec: &Recorder<'_>, draw: OutlineDraw, mesh: &GpuMesh, outline: &Outline) {
         match draw {
-            OutlineDraw::Lines { width } => {
+            OutlineDraw::Lines { width, cull } => {
                 rec.bind_pipeline(self.lines.as_ref().expect("prepared"));
                 rec.set_line_width(width);
                 rec.set_depth_bias(DepthBias {
@@ -176,6 +229,10 @@ impl OutlinePass {
                     slope: outline.depth_bias_slope,
                     clamp: 0.0,
                 });
+                if cull {
+                    self.cull.as_ref().expect("prepared").record_draw(rec, mesh);
+                    return;
+                }
             }
             OutlineDraw::Hull { world } => {
                 rec.bind_pipeline(self.hull[world as usize].as_ref().expect("prepared"));

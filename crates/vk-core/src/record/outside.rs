@@ -159,6 +159,29 @@ impl Recorder<'_> {
         };
     }
 
+    /// Copies the depth aspect of a single-sample `D32_SFLOAT` image in
+    /// `TRANSFER_SRC_OPTIMAL` into `buffer`, one float per texel in tight rows, top row first
+    /// (GL: `glReadPixels(GL_DEPTH_COMPONENT, GL_FLOAT)` into a pixel-pack buffer).
+    pub fn copy_depth_to_buffer(&self, image: vk::Image, buffer: &Buffer, extent: vk::Extent2D) {
+        self.log("vkCmdCopyImageToBuffer", || {
+            format!("depth, {}x{} texels", extent.width, extent.height)
+        });
+        // SAFETY: recording (`Recorder::new`), and by the same contract `image` is a live
+        // image of this device, here in TRANSFER_SRC_OPTIMAL; `buffer` is a live buffer the
+        // caller sized for 4 bytes per texel.
+        unsafe {
+            crate::commands::copy_image_to_buffer(
+                self.device,
+                self.cmd,
+                image,
+                vk::ImageAspectFlags::DEPTH,
+                buffer.raw(),
+                extent,
+                extent.width,
+            )
+        };
+    }
+
     /// Records `barrier` for all mips and layers of `image` (a raw handle: a swapchain
     /// image, under [`Recorder::new`]'s contract; GL did layout changes itself).
     pub fn image_barrier(

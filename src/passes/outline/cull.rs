@@ -1,0 +1,321 @@
+//! Occlusion culling of the back-face lines: only the back faces whose wide lines can show
+//! are drawn, and the picture is the one all of them give.
+//!
+//! The report's outline draws every back face as three 5-pixel lines. On a CPU rasterizer
+//! that is the frame's most expensive pass, and it is paid per line, not per pixel
+//! (lavapipe turns each triangle into lines and each line into a quad on the CPU): on the
+//! cat, 5-pixel and 1-pixel lines cost the same. Yet the model is drawn first, and almost
+//! every back-face line lies behind it, failing the depth test everywhere. Those are
+//! found before drawing and left out:
+//!
+//! 1. the depth the model pass left is copied into a buffer (single-sample `D32_SFLOAT`);
+//! 2. `glsl/outline_tiles.comp` takes the farthest depth of each 8×8 tile (through its
+//!    columns), then of each 8×8 block of tiles (two levels of a max-depth pyramid);
+//! 3. `glsl/outline_cull.comp` drops each face that faces the eye (the pipeline culls
+//!    those anyway) or whose lines' nearest possible depth is no nearer than the farthest
+//!    depth under the box they can reach. The others are appended to an index buffer,
+//!    which the outline pipeline draws with `vkCmdDrawIndexedIndirect`.
+//!
+//! Why the picture is exactly the same: a dropped face's lines would have failed the depth
+//! test (LESS) at every pixel, and the depth bias only pushes them further back (culling is
+//! off for a negative bias), so they wrote nothing. The kept faces come in a different
+//! order, but opaque lines of one colour tested LESS leave the same colour and the same
+//! depth (the nearest) whatever their order. `tests/outlines.rs` compares the two pictures
+//! pixel for pixel.
+//!
+//! | GL 3                                                      | Vulkan (this file)                            |
+//! |-----------------------------------------------------------|-----------------------------------------------|
+//! | `glReadPixels(GL_DEPTH_COMPONENT)` into a pixel-pack buffer | `vkCmdCopyImageToBuffer` (depth aspect)     |
+//! | (no compute stage in GL 3; an occlusion query per object)   | `vkCmdDispatch` ×4 with barriers            |
+//! | `glDrawElements` of every face                              | `vkCmdDrawIndexedIndirect` of the faces kept |
+
+use vk_core::buffer::Buffer;
+use vk_core::commands::ImageBarrier;
+use vk_core::compute::ComputePipeline;
+use vk_core::descriptors::{DescriptorPool, DescriptorSet, Write};
+use vk_core::pipeline::SpecConstant;
+use vk_core::record::Recorder;
+use vk_core::shader::ShaderModule;
+use vk_core::target::TargetViews;
+use vk_core::{vk, MemoryLocation};
+
+use super::super::{PassContext, TargetFormat};
+use crate::gpu_mesh::GpuMesh;
+use crate::shaders;
+use crate::style::Outline;
+
+/// Pixels of the depth tiles and of the blocks of tiles (`glsl/outline_cull.glsl`).
+const TILE: u32 = 8;
+
+/// Bytes of the indirect command and the face count (`Draw` in `outline_cull.glsl`).
+const DRAW_BYTES: u64 = 24;
+
+/// Whether the back-face lines of `outline` can be culled on `target`: the style asks for
+/// it, the bias only pushes lines back, and the depth can be copied out as floats
+/// (single-sample `D32_SFLOAT`; a multisampled depth image cannot be copied, and GPUs,
+/// which default to 4 samples, draw wide lines cheaply).
+pub fn applies(outline: &Outline, target: TargetFormat) -> bool {
+    outline.cull
+        && outline.depth_bias_constant >= 0.0
+        && outline.depth_bias_slope >= 0.0
+        && target.samples == vk::SampleCountFlags::TYPE_1
+        && target.depth == vk::Format::D32_SFLOAT
+}
+
+/// The culling's pipelines and, once prepared, the buffers for one mesh at one size.
+pub struct OutlineCull {
+    columns: ComputePipeline,
+    tiles: ComputePipeline,
+    blocks: ComputePipeline,
+    faces: ComputePipeline,
+    buffers: Option<CullBuffers>,
+}
+
+/// What the culling writes for one mesh at one target size.
+struct CullBuffers {
+    mesh: u64,
+    extent: vk::Extent2D,
+    faces: u32,
+    depth: Buffer,
+    _tiles: Buffer,
+    _blocks: Buffer,
+    _columns: Buffer,
+    kept: Buffer,
+    draw: Buffer,
+    set: DescriptorSet,
+    // After `set`: the pool frees it.
+    _pool: DescriptorPool,
+}
+
+impl OutlineCull {
+    /// Builds the three compute pipelines.
+    pub fn new(cx: &PassContext<'_>) -> crate::Result<Self> {
+        let tiles_shader = ShaderModule::new(cx.device, shaders::OUTLINE_TILES_COMP)?;
+        let faces_shader = ShaderModule::new(cx.device, shaders::OUTLINE_CULL_COMP)?;
+        let level = |level: u32, name: &str| {
+            ComputePipeline::new(
+                cx.device,
+                name,
+                &cx.layouts.cull,
+                &tiles_shader,
+                &[SpecConstant {
+                    id: 0,
+                    name: "LEVEL",
+                    value: level,
+                }],
+            )
+        };
+        Ok(Self {
+            columns: level(0, "outline culling: farthest depth per 8-pixel tile column")?,
+            tiles: level(1, "outline culling: farthest depth per 8x8 tile")?,
+            blocks: level(2, "outline culling: farthest depth per 64x64 block")?,
+            faces: ComputePipeline::new(
+                cx.device,
+                "outline culling: faces whose lines can show",
+                &cx.layouts.cull,
+                &faces_shader,
+                &[],
+            )?,
+            buffers: None,
+        })
+    }
+
+    /// The compute pipelines, for printing.
+    pub fn pipelines(&self) -> impl Iterator<Item = &ComputePipeline> {
+        [&self.columns, &self.tiles, &self.blocks, &self.faces].into_iter()
+    }
+
+    /// Makes the buffers for `mesh` at `extent` unless they exist (a new mesh or a new
+    /// size makes new ones; nothing is allocated per frame).
+    pub fn prepare(
+        &mut self,
+        cx: &PassContext<'_>,
+        mesh: &GpuMesh,
+        extent: vk::Extent2D,
+    ) -> crate::Result<()> {
+        if self
+            .buffers
+            .as_ref()
+            .is_some_and(|b| b.mesh == mesh.uid && b.extent == extent)
+        {
+            return Ok(());
+        }
+        // The old buffers may be in use by a frame in flight.
+        if self.buffers.is_some() {
+            cx.device.wait_idle()?;
+        }
+        self.buffers = None;
+        let floats = |n: u32| 4 * n as u64;
+        let storage = vk::BufferUsageFlags::STORAGE_BUFFER;
+        let gpu =
+            |name, size, usage| Buffer::new(cx.device, name, size, usage, MemoryLocation::GpuOnly);
+        let tiles_x = extent.width.div_ceil(TILE);
+        let tiles_y = extent.height.div_ceil(TILE);
+        let faces = mesh.triangles as u32;
+        let depth = gpu(
+            "outline culling depth",
+            floats(extent.width * extent.height),
+            storage | vk::BufferUsageFlags::TRANSFER_DST,
+        )?;
+        let tiles = gpu("outline culling tiles", floats(tiles_x * tiles_y), storage)?;
+        let columns = gpu(
+            "outline culling columns",
+            floats(extent.width * tiles_y),
+            storage,
+        )?;
+        let blocks = gpu(
+            "outline culling blocks",
+            floats(tiles_x.div_ceil(TILE) * tiles_y.div_ceil(TILE)),
+            storage,
+        )?;
+        let kept = gpu(
+            "outline culling kept faces",
+            floats(3 * faces),
+            storage | vk::BufferUsageFlags::INDEX_BUFFER,
+        )?;
+        // Host-visible: tests and the benchmark read how many faces were kept.
+        let draw = Buffer::new(
+            cx.device,
+            "outline culling draw",
+            DRAW_BYTES,
+            storage | vk::BufferUsageFlags::INDIRECT_BUFFER | vk::BufferUsageFlags::TRANSFER_DST,
+            MemoryLocation::GpuToCpu,
+        )?;
+        let pool = DescriptorPool::new(
+            cx.device,
+            1,
+            &[vk::DescriptorPoolSize {
+                ty: vk::DescriptorType::STORAGE_BUFFER,
+                descriptor_count: 8,
+            }],
+        )?;
+        let buffers = [
+            &mesh.vertices,
+            &mesh.indices,
+            &depth,
+            &tiles,
+            &blocks,
+            &kept,
+            &draw,
+            &columns,
+        ];
+        let writes: Vec<(u32, Write<'_>)> = buffers
+            .iter()
+            .enumerate()
+            .map(|(b, buf)| (b as u32, Write::Storage(buf)))
+            .collect();
+        let set = pool.allocate(&cx.layouts.cull_set, &writes)?;
+        self.buffers = Some(CullBuffers {
+            mesh: mesh.uid,
+            extent,
+            faces,
+            depth,
+            _tiles: tiles,
+            _blocks: blocks,
+            _columns: columns,
+            kept,
+            draw,
+            set,
+            _pool: pool,
+        });
+        Ok(())
+    }
+
+    /// Records the culling, outside rendering, after the model pass stored its depth:
+    /// the depth copied out, its two levels, the faces tested. `reach` is how far (pixels)
+    /// a face's lines reach past its corners. Leaves the depth image in
+    /// `DEPTH_ATTACHMENT_OPTIMAL` and the kept faces ready for [`OutlineCull::record_draw`].
+    pub fn record(
+        &self,
+        rec: &Recorder<'_>,
+        views: &TargetViews,
+        frame_set: DescriptorSet,
+        layouts: &crate::passes::Layouts,
+        reach: f32,
+    ) {
+        let b = self.buffers.as_ref().expect("prepared");
+        rec.section("outline culling");
+        // The previous frame's culling and draw may still read these buffers (one set of
+        // buffers serves every frame in flight): they finish before this frame writes.
+        rec.memory_barrier(
+            vk::PipelineStageFlags2::COMPUTE_SHADER
+                | vk::PipelineStageFlags2::DRAW_INDIRECT
+                | vk::PipelineStageFlags2::INDEX_INPUT,
+            vk::AccessFlags2::NONE,
+            vk::PipelineStageFlags2::COPY | vk::PipelineStageFlags2::CLEAR,
+            vk::AccessFlags2::NONE,
+        );
+        rec.image_barrier(
+            views.depth_image,
+            vk::ImageAspectFlags::DEPTH,
+            ImageBarrier::DEPTH_TO_TRANSFER_SRC,
+        );
+        rec.copy_depth_to_buffer(views.depth_image, &b.depth, views.extent);
+        rec.image_barrier(
+            views.depth_image,
+            vk::ImageAspectFlags::DEPTH,
+            ImageBarrier::TRANSFER_SRC_TO_DEPTH,
+        );
+        let header: [u32; 6] = [0, 1, 0, 0, 0, b.faces];
+        rec.update_buffer(&b.draw, 0, bytemuck::cast_slice(&header));
+        rec.memory_barrier(
+            vk::PipelineStageFlags2::COPY | vk::PipelineStageFlags2::CLEAR,
+            vk::AccessFlags2::TRANSFER_WRITE,
+            vk::PipelineStageFlags2::COMPUTE_SHADER,
+            vk::AccessFlags2::SHADER_STORAGE_READ | vk::AccessFlags2::SHADER_STORAGE_WRITE,
+        );
+        rec.bind_compute_descriptor_set(&layouts.cull, 0, frame_set);
+        rec.bind_compute_descriptor_set(&layouts.cull, 1, b.set);
+        rec.push_constants(
+            &layouts.cull,
+            vk::ShaderStageFlags::COMPUTE,
+            bytemuck::cast_slice(&[reach, 0.0, 0.0, 0.0]),
+        );
+        let between = |rec: &Recorder<'_>| {
+            rec.memory_barrier(
+                vk::PipelineStageFlags2::COMPUTE_SHADER,
+                vk::AccessFlags2::SHADER_STORAGE_WRITE,
+                vk::PipelineStageFlags2::COMPUTE_SHADER,
+                vk::AccessFlags2::SHADER_STORAGE_READ,
+            )
+        };
+        let tiles_x = views.extent.width.div_ceil(TILE);
+        let tiles_y = views.extent.height.div_ceil(TILE);
+        rec.bind_compute_pipeline(&self.columns);
+        rec.dispatch((views.extent.width * tiles_y).div_ceil(64));
+        between(rec);
+        rec.bind_compute_pipeline(&self.tiles);
+        rec.dispatch((tiles_x * tiles_y).div_ceil(64));
+        between(rec);
+        rec.bind_compute_pipeline(&self.blocks);
+        rec.dispatch((tiles_x.div_ceil(TILE) * tiles_y.div_ceil(TILE)).div_ceil(64));
+        between(rec);
+        rec.bind_compute_pipeline(&self.faces);
+        rec.dispatch(b.faces.div_ceil(64));
+        rec.memory_barrier(
+            vk::PipelineStageFlags2::COMPUTE_SHADER,
+            vk::AccessFlags2::SHADER_STORAGE_WRITE,
+            vk::PipelineStageFlags2::DRAW_INDIRECT | vk::PipelineStageFlags2::INDEX_INPUT,
+            vk::AccessFlags2::INDIRECT_COMMAND_READ | vk::AccessFlags2::INDEX_READ,
+        );
+    }
+
+    /// Draws the kept faces with the pipeline bound (inside rendering), then binds the
+    /// mesh's own index buffer again for the passes after.
+    pub fn record_draw(&self, rec: &Recorder<'_>, mesh: &GpuMesh) {
+        let b = self.buffers.as_ref().expect("prepared");
+        rec.bind_index_buffer(&b.kept);
+        rec.draw_indexed_indirect(&b.draw);
+        rec.bind_index_buffer(&mesh.indices);
+    }
+
+    /// How many faces the last completed frame kept, of how many (None before any).
+    pub fn kept_faces(&self) -> crate::Result<Option<(u32, u32)>> {
+        let Some(b) = &self.buffers else {
+            return Ok(None);
+        };
+        let bytes = b.draw.mapped()?;
+        let indices = u32::from_le_bytes([bytes[0], bytes[1], bytes[2], bytes[3]]);
+        Ok(Some((indices / 3, b.faces)))
+    }
+}

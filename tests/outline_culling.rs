@@ -1,0 +1,233 @@
+//! The outline's occlusion culling (`src/passes/outline/cull.rs`) leaves the picture
+//! exactly as drawing every back face does, and culls: closed models, an open one seen
+//! from both sides, views with big faces, faces off the image and behind the eye, odd
+//! target sizes (partial tiles) and wide lines.
+
+mod common;
+
+use common::{shared_model, with_gpu};
+use toonvk::gpu_mesh::GpuMesh;
+use toonvk::headless::Headless;
+use toonvk::style::{builtin, Style};
+use toonvk::{Camera, Gpu, RgbaImage, Scene};
+use vk_core::vk;
+
+/// Renders with one sample (culling needs a depth copy) and returns the picture and the
+/// faces the culling kept (None when it did not run).
+fn render(
+    gpu: &Gpu,
+    mesh: &GpuMesh,
+    camera: Camera,
+    style: &Style,
+    size: (u32, u32),
+) -> (RgbaImage, Option<(u32, u32)>) {
+    let mut headless =
+        Headless::with_samples(&gpu.device, size.0, size.1, vk::SampleCountFlags::TYPE_1)
+            .expect("target");
+    let scene = Scene {
+        mesh,
+        camera,
+        style,
+    };
+    let image = headless.render(&scene).expect("render");
+    let kept = headless.renderer().outline_kept_faces().expect("count");
+    (image, kept)
+}
+
+fn differing_pixels(a: &RgbaImage, b: &RgbaImage) -> usize {
+    assert_eq!((a.width, a.height), (b.width, b.height));
+    a.pixels
+        .chunks_exact(4)
+        .zip(b.pixels.chunks_exact(4))
+        .filter(|(p, q)| p != q)
+        .count()
+}
+
+/// One case: a model, a camera, a size and a line width.
+struct Case {
+    name: String,
+    mesh: mesh::Mesh,
+    camera: Camera,
+    size: (u32, u32),
+    width: f32,
+    /// The largest share of all faces the culling may keep (it must cull something).
+    max_kept: f32,
+}
+
+fn camera(yaw: f32, pitch: f32, fit_times: Option<f32>, mesh: &mesh::Mesh) -> Camera {
+    let mut c = Camera::parse(&format!("{yaw},{pitch}")).unwrap();
+    if let Some(k) = fit_times {
+        c.distance = Some(c.fit_distance(&mesh.bounds, 1.0) * k);
+    }
+    c
+}
+
+fn cases() -> Vec<Case> {
+    let mut out = Vec::new();
+    let mut add = |name: &str, mesh: &mesh::Mesh, cam: Camera, size, width, max_kept| {
+        out.push(Case {
+            name: name.to_owned(),
+            mesh: mesh.clone(),
+            camera: cam,
+            size,
+            width,
+            max_kept,
+        })
+    };
+    let blob = mesh::Mesh::load("builtin:blob").unwrap();
+    add(
+        "blob",
+        &blob,
+        camera(30.0, 20.0, None, &blob),
+        (320, 240),
+        5.0,
+        0.45,
+    );
+    add(
+        "blob, odd size, wide lines",
+        &blob,
+        camera(-70.0, -35.0, None, &blob),
+        (203, 157),
+        14.0,
+        0.45,
+    );
+    // Close: big faces, part of the model off the image.
+    add(
+        "blob close up",
+        &blob,
+        camera(10.0, 5.0, Some(0.55), &blob),
+        (320, 240),
+        5.0,
+        0.1,
+    );
+    let torus = mesh::Mesh::load("builtin:torus").unwrap();
+    add(
+        "torus",
+        &torus,
+        camera(0.0, 35.0, None, &torus),
+        (320, 240),
+        5.0,
+        0.35,
+    );
+    // 200 triangles: faces far bigger than 16 tiles (kept without a test).
+    let coarse = mesh::Mesh::load("builtin:sphere:200").unwrap();
+    add(
+        "coarse sphere",
+        &coarse,
+        camera(15.0, 10.0, None, &coarse),
+        (320, 240),
+        5.0,
+        0.8,
+    );
+    // Open: a height field (a plate facing +Z) seen from its front and from behind, where
+    // every face in view is a back face.
+    let bump = mesh::Mesh::load("builtin:bump").unwrap();
+    add(
+        "bump from the front",
+        &bump,
+        camera(20.0, 30.0, None, &bump),
+        (320, 240),
+        5.0,
+        0.05,
+    );
+    add(
+        "bump from behind",
+        &bump,
+        camera(200.0, 30.0, None, &bump),
+        (320, 240),
+        5.0,
+        1.0,
+    );
+    // A turn around the torus with wide lines: the views put silhouettes at every offset
+    // within the 8-pixel tiles, so a box that did not reach as far as the lines would
+    // drop a line that shows in some of them.
+    for yaw in (0..360).step_by(20) {
+        add(
+            &format!("torus at {yaw} degrees, 11-px lines"),
+            &torus,
+            camera(yaw as f32, 25.0, None, &torus),
+            (256, 192),
+            11.0,
+            0.5,
+        );
+    }
+    for (rel, yaw) in [("spot/spot.obj", 40.0), ("skull/skull.obj", -20.0)] {
+        if let Some(m) = shared_model(rel) {
+            add(rel, &m, camera(yaw, 10.0, None, &m), (400, 300), 5.0, 0.4);
+        }
+    }
+    out
+}
+
+#[test]
+fn culled_back_face_lines_draw_exactly_the_same_picture() {
+    with_gpu(|gpu| {
+        for case in cases() {
+            let mut style = builtin("report").unwrap();
+            style.outline.width = case.width;
+            let gpu_mesh = GpuMesh::upload(&gpu.device, &case.mesh, &style.texture).unwrap();
+            let (culled, kept) = render(gpu, &gpu_mesh, case.camera, &style, case.size);
+            style.outline.cull = false;
+            let (all, none) = render(gpu, &gpu_mesh, case.camera, &style, case.size);
+            assert_eq!(none, None, "{}: cull = false still culled", case.name);
+            let (kept, faces) = kept.unwrap_or_else(|| panic!("{}: no culling ran", case.name));
+            let share = kept as f32 / faces as f32;
+            let differ = differing_pixels(&culled, &all);
+            println!(
+                "{}: kept {kept} of {faces} faces ({:.0} %), {differ} pixels differ",
+                case.name,
+                100.0 * share
+            );
+            if differ > 0 {
+                culled.save_png(&common::temp_path("culled.png")).unwrap();
+                all.save_png(&common::temp_path("all-faces.png")).unwrap();
+            }
+            assert_eq!(
+                differ,
+                0,
+                "{}: the culled outline differs (pictures in {})",
+                case.name,
+                common::temp_path("").display()
+            );
+            assert!(
+                share <= case.max_kept,
+                "{}: kept {:.0} % of the faces",
+                case.name,
+                100.0 * share
+            );
+        }
+    });
+}
+
+#[test]
+fn culling_runs_only_where_it_cannot_change_the_picture() {
+    with_gpu(|gpu| {
+        let mesh = mesh::Mesh::load("builtin:blob").unwrap();
+        let cam = camera(0.0, 0.0, None, &mesh);
+        let report = builtin("report").unwrap();
+        let gpu_mesh = GpuMesh::upload(&gpu.device, &mesh, &report.texture).unwrap();
+        let culls = |style: &Style, samples| {
+            let mut h = Headless::with_samples(&gpu.device, 64, 48, samples).unwrap();
+            let scene = Scene {
+                mesh: &gpu_mesh,
+                camera: cam,
+                style,
+            };
+            h.render(&scene).unwrap();
+            h.renderer().outline_kept_faces().unwrap().is_some()
+        };
+        let one = vk::SampleCountFlags::TYPE_1;
+        assert!(culls(&report, one));
+        // A bias that pulls lines forward could show a line the depth test rules out.
+        let mut forward = report.clone();
+        forward.outline.depth_bias_constant = -8.0;
+        assert!(!culls(&forward, one));
+        let mut hull = report.clone();
+        hull.outline.method = toonvk::style::OutlineMethod::Hull;
+        assert!(!culls(&hull, one));
+        // A multisampled depth image cannot be copied out.
+        if gpu.device.supports_samples(vk::SampleCountFlags::TYPE_4) {
+            assert!(!culls(&report, vk::SampleCountFlags::TYPE_4));
+        }
+    });
+}
