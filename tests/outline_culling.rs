@@ -62,98 +62,125 @@ fn camera(yaw: f32, pitch: f32, fit_times: Option<f32>, mesh: &mesh::Mesh) -> Ca
     c
 }
 
-fn cases() -> Vec<Case> {
-    let mut out = Vec::new();
-    let mut add = |name: &str, mesh: &mesh::Mesh, cam: Camera, size, width, max_kept| {
-        out.push(Case {
-            name: name.to_owned(),
-            mesh: mesh.clone(),
-            camera: cam,
-            size,
-            width,
-            max_kept,
-        })
-    };
-    let blob = mesh::Mesh::load("builtin:blob").unwrap();
-    add(
+/// Generated cases: name, model, yaw, pitch, distance (times the fitting one), size, line
+/// width, the largest share of faces kept.
+type Row = (
+    &'static str,
+    &'static str,
+    f32,
+    f32,
+    Option<f32>,
+    (u32, u32),
+    f32,
+    f32,
+);
+const ROWS: &[Row] = &[
+    (
         "blob",
-        &blob,
-        camera(30.0, 20.0, None, &blob),
+        "builtin:blob",
+        30.0,
+        20.0,
+        None,
         (320, 240),
         5.0,
         0.45,
-    );
-    add(
+    ),
+    (
         "blob, odd size, wide lines",
-        &blob,
-        camera(-70.0, -35.0, None, &blob),
+        "builtin:blob",
+        -70.0,
+        -35.0,
+        None,
         (203, 157),
         14.0,
         0.45,
-    );
+    ),
     // Close: big faces, part of the model off the image.
-    add(
+    (
         "blob close up",
-        &blob,
-        camera(10.0, 5.0, Some(0.55), &blob),
+        "builtin:blob",
+        10.0,
+        5.0,
+        Some(0.55),
         (320, 240),
         5.0,
         0.1,
-    );
-    let torus = mesh::Mesh::load("builtin:torus").unwrap();
-    add(
+    ),
+    (
         "torus",
-        &torus,
-        camera(0.0, 35.0, None, &torus),
+        "builtin:torus",
+        0.0,
+        35.0,
+        None,
         (320, 240),
         5.0,
         0.35,
-    );
-    // 200 triangles: faces far bigger than 16 tiles (kept without a test).
-    let coarse = mesh::Mesh::load("builtin:sphere:200").unwrap();
-    add(
+    ),
+    // 168 faces: faces far bigger than 16 tiles (kept without a test).
+    (
         "coarse sphere",
-        &coarse,
-        camera(15.0, 10.0, None, &coarse),
+        "builtin:sphere:200",
+        15.0,
+        10.0,
+        None,
         (320, 240),
         5.0,
         0.8,
-    );
+    ),
     // Open: a height field (a plate facing +Z) seen from its front and from behind, where
     // every face in view is a back face.
-    let bump = mesh::Mesh::load("builtin:bump").unwrap();
-    add(
+    (
         "bump from the front",
-        &bump,
-        camera(20.0, 30.0, None, &bump),
+        "builtin:bump",
+        20.0,
+        30.0,
+        None,
         (320, 240),
         5.0,
         0.05,
-    );
-    add(
+    ),
+    (
         "bump from behind",
-        &bump,
-        camera(200.0, 30.0, None, &bump),
+        "builtin:bump",
+        200.0,
+        30.0,
+        None,
         (320, 240),
         5.0,
         1.0,
-    );
+    ),
+];
+
+fn cases() -> Vec<Case> {
+    let case = |name: String, mesh: &mesh::Mesh, cam: Camera, size, width, max_kept| Case {
+        name,
+        mesh: mesh.clone(),
+        camera: cam,
+        size,
+        width,
+        max_kept,
+    };
+    let mut out: Vec<Case> = ROWS
+        .iter()
+        .map(|&(name, model, yaw, pitch, fit, size, width, max_kept)| {
+            let m = mesh::Mesh::load(model).unwrap();
+            let cam = camera(yaw, pitch, fit, &m);
+            case(name.to_owned(), &m, cam, size, width, max_kept)
+        })
+        .collect();
     // A turn around the torus with wide lines: the views put silhouettes at every offset
     // within the 8-pixel tiles, so a box that did not reach as far as the lines would
     // drop a line that shows in some of them.
+    let torus = mesh::Mesh::load("builtin:torus").unwrap();
     for yaw in (0..360).step_by(20) {
-        add(
-            &format!("torus at {yaw} degrees, 11-px lines"),
-            &torus,
-            camera(yaw as f32, 25.0, None, &torus),
-            (256, 192),
-            11.0,
-            0.5,
-        );
+        let cam = camera(yaw as f32, 25.0, None, &torus);
+        let name = format!("torus at {yaw} degrees, 11-px lines");
+        out.push(case(name, &torus, cam, (256, 192), 11.0, 0.5));
     }
     for (rel, yaw) in [("spot/spot.obj", 40.0), ("skull/skull.obj", -20.0)] {
         if let Some(m) = shared_model(rel) {
-            add(rel, &m, camera(yaw, 10.0, None, &m), (400, 300), 5.0, 0.4);
+            let cam = camera(yaw, 10.0, None, &m);
+            out.push(case(rel.to_owned(), &m, cam, (400, 300), 5.0, 0.4));
         }
     }
     out

@@ -34,31 +34,44 @@ pub fn mesh_set(
     mesh: &crate::gpu_mesh::GpuMesh,
     outputs: [&vk_core::buffer::Buffer; 4],
 ) -> crate::Result<(vk_core::descriptors::DescriptorPool, DescriptorSet)> {
+    storage_set(
+        cx,
+        &cx.layouts.line_set,
+        &[
+            &mesh.vertices,
+            &mesh.surface,
+            &mesh.indices,
+            outputs[0],
+            outputs[1],
+            &mesh.adjacency,
+            outputs[2],
+            &mesh.face_materials,
+            outputs[3],
+        ],
+    )
+}
+
+/// A descriptor set of `layout` with `buffers` as storage buffers at bindings 0, 1, …, and
+/// the pool that holds it (drop the set's users before the pool).
+pub fn storage_set(
+    cx: &PassContext<'_>,
+    layout: &vk_core::descriptors::DescriptorSetLayout,
+    buffers: &[&vk_core::buffer::Buffer],
+) -> crate::Result<(vk_core::descriptors::DescriptorPool, DescriptorSet)> {
     let pool = vk_core::descriptors::DescriptorPool::new(
         cx.device,
         1,
         &[vk::DescriptorPoolSize {
             ty: vk::DescriptorType::STORAGE_BUFFER,
-            descriptor_count: 9,
+            descriptor_count: buffers.len() as u32,
         }],
     )?;
-    let buffers = [
-        &mesh.vertices,
-        &mesh.surface,
-        &mesh.indices,
-        outputs[0],
-        outputs[1],
-        &mesh.adjacency,
-        outputs[2],
-        &mesh.face_materials,
-        outputs[3],
-    ];
     let writes: Vec<(u32, Write<'_>)> = buffers
         .iter()
         .enumerate()
         .map(|(b, buf)| (b as u32, Write::Storage(buf)))
         .collect();
-    let set = pool.allocate(&cx.layouts.line_set, &writes)?;
+    let set = pool.allocate(layout, &writes)?;
     Ok((pool, set))
 }
 

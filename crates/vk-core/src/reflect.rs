@@ -40,30 +40,19 @@ pub struct Member {
 /// declaration order. Needs the module's debug names (`-g`); `None` if the name is absent
 /// or the bytes are not SPIR-V.
 pub fn block_members(spirv: &[u8], block: &str) -> Option<Vec<Member>> {
-    let words = words(spirv)?;
     let mut struct_id = None;
     let mut names: HashMap<(u32, u32), String> = HashMap::new();
     let mut offsets: HashMap<(u32, u32), u32> = HashMap::new();
-    let mut i = 5; // after the header
-    while i < words.len() {
-        let count = (words[i] >> 16) as usize;
-        let op = words[i] & 0xffff;
-        if count == 0 || i + count > words.len() {
-            return None;
+    for_each_instruction(spirv, |op, args| match op {
+        OP_NAME if args.len() >= 2 && string(&args[1..]) == block => struct_id = Some(args[0]),
+        OP_MEMBER_NAME if args.len() >= 3 => {
+            names.insert((args[0], args[1]), string(&args[2..]));
         }
-        let args = &words[i + 1..i + count];
-        match op {
-            OP_NAME if args.len() >= 2 && string(&args[1..]) == block => struct_id = Some(args[0]),
-            OP_MEMBER_NAME if args.len() >= 3 => {
-                names.insert((args[0], args[1]), string(&args[2..]));
-            }
-            OP_MEMBER_DECORATE if args.len() >= 4 && args[2] == DECORATION_OFFSET => {
-                offsets.insert((args[0], args[1]), args[3]);
-            }
-            _ => {}
+        OP_MEMBER_DECORATE if args.len() >= 4 && args[2] == DECORATION_OFFSET => {
+            offsets.insert((args[0], args[1]), args[3]);
         }
-        i += count;
-    }
+        _ => {}
+    })?;
     let id = struct_id?;
     let mut members: Vec<(u32, Member)> = names
         .iter()
@@ -99,32 +88,37 @@ pub fn output_locations(spirv: &[u8]) -> Option<Vec<u32>> {
 
 /// The locations of the variables of `storage` class.
 fn locations(spirv: &[u8], storage: u32) -> Option<Vec<u32>> {
-    let words = words(spirv)?;
     let mut locations: HashMap<u32, u32> = HashMap::new();
-    let mut inputs = Vec::new();
-    let mut i = 5; // after the header
-    while i < words.len() {
-        let count = (words[i] >> 16) as usize;
-        let op = words[i] & 0xffff;
-        if count == 0 || i + count > words.len() {
-            return None;
+    let mut variables = Vec::new();
+    for_each_instruction(spirv, |op, args| match op {
+        OP_DECORATE if args.len() >= 3 && args[1] == DECORATION_LOCATION => {
+            locations.insert(args[0], args[2]);
         }
-        let args = &words[i + 1..i + count];
-        match op {
-            OP_DECORATE if args.len() >= 3 && args[1] == DECORATION_LOCATION => {
-                locations.insert(args[0], args[2]);
-            }
-            OP_VARIABLE if args.len() >= 3 && args[2] == storage => inputs.push(args[1]),
-            _ => {}
-        }
-        i += count;
-    }
-    let mut out: Vec<u32> = inputs
+        OP_VARIABLE if args.len() >= 3 && args[2] == storage => variables.push(args[1]),
+        _ => {}
+    })?;
+    let mut out: Vec<u32> = variables
         .iter()
         .filter_map(|id| locations.get(id).copied())
         .collect();
     out.sort_unstable();
     Some(out)
+}
+
+/// Calls `f(opcode, operands)` for each instruction after the header; `None` if the bytes
+/// are not SPIR-V or an instruction runs past the end.
+fn for_each_instruction(spirv: &[u8], mut f: impl FnMut(u32, &[u32])) -> Option<()> {
+    let words = words(spirv)?;
+    let mut i = 5; // after the header
+    while i < words.len() {
+        let count = (words[i] >> 16) as usize;
+        if count == 0 || i + count > words.len() {
+            return None;
+        }
+        f(words[i] & 0xffff, &words[i + 1..i + count]);
+        i += count;
+    }
+    Some(())
 }
 
 /// The module's words, if it is SPIR-V (the magic number, a whole header).

@@ -32,7 +32,7 @@
 use vk_core::buffer::Buffer;
 use vk_core::commands::ImageBarrier;
 use vk_core::compute::ComputePipeline;
-use vk_core::descriptors::{DescriptorPool, DescriptorSet, Write};
+use vk_core::descriptors::{DescriptorPool, DescriptorSet};
 use vk_core::pipeline::SpecConstant;
 use vk_core::record::Recorder;
 use vk_core::shader::ShaderModule;
@@ -181,30 +181,20 @@ impl OutlineCull {
             storage | vk::BufferUsageFlags::INDIRECT_BUFFER | vk::BufferUsageFlags::TRANSFER_DST,
             MemoryLocation::GpuToCpu,
         )?;
-        let pool = DescriptorPool::new(
-            cx.device,
-            1,
-            &[vk::DescriptorPoolSize {
-                ty: vk::DescriptorType::STORAGE_BUFFER,
-                descriptor_count: 8,
-            }],
+        let (pool, set) = super::super::storage_set(
+            cx,
+            &cx.layouts.cull_set,
+            &[
+                &mesh.vertices,
+                &mesh.indices,
+                &depth,
+                &tiles,
+                &blocks,
+                &kept,
+                &draw,
+                &columns,
+            ],
         )?;
-        let buffers = [
-            &mesh.vertices,
-            &mesh.indices,
-            &depth,
-            &tiles,
-            &blocks,
-            &kept,
-            &draw,
-            &columns,
-        ];
-        let writes: Vec<(u32, Write<'_>)> = buffers
-            .iter()
-            .enumerate()
-            .map(|(b, buf)| (b as u32, Write::Storage(buf)))
-            .collect();
-        let set = pool.allocate(&cx.layouts.cull_set, &writes)?;
         self.buffers = Some(CullBuffers {
             mesh: mesh.uid,
             extent,

@@ -137,47 +137,54 @@ impl Recorder<'_> {
         extent: vk::Extent2D,
         row_length: u32,
     ) {
-        self.log("vkCmdCopyImageToBuffer", || {
-            format!(
-                "{}x{} texels, rows of {row_length}",
-                extent.width, extent.height
-            )
-        });
-        // SAFETY: recording (`Recorder::new`), and by the same contract `image` is a live
-        // image of this device, here in TRANSFER_SRC_OPTIMAL; `buffer` is a live buffer the
-        // caller sized for `row_length * height` texels.
-        unsafe {
-            crate::commands::copy_image_to_buffer(
-                self.device,
-                self.cmd,
-                image,
-                vk::ImageAspectFlags::COLOR,
-                buffer.raw(),
-                extent,
-                row_length,
-            )
-        };
+        self.copy_aspect_to_buffer(
+            image,
+            vk::ImageAspectFlags::COLOR,
+            buffer,
+            extent,
+            row_length,
+        );
     }
 
     /// Copies the depth aspect of a single-sample `D32_SFLOAT` image in
     /// `TRANSFER_SRC_OPTIMAL` into `buffer`, one float per texel in tight rows, top row first
     /// (GL: `glReadPixels(GL_DEPTH_COMPONENT, GL_FLOAT)` into a pixel-pack buffer).
     pub fn copy_depth_to_buffer(&self, image: vk::Image, buffer: &Buffer, extent: vk::Extent2D) {
+        self.copy_aspect_to_buffer(
+            image,
+            vk::ImageAspectFlags::DEPTH,
+            buffer,
+            extent,
+            extent.width,
+        );
+    }
+
+    fn copy_aspect_to_buffer(
+        &self,
+        image: vk::Image,
+        aspect: vk::ImageAspectFlags,
+        buffer: &Buffer,
+        extent: vk::Extent2D,
+        row_length: u32,
+    ) {
         self.log("vkCmdCopyImageToBuffer", || {
-            format!("depth, {}x{} texels", extent.width, extent.height)
+            format!(
+                "{aspect:?}, {}x{} texels, rows of {row_length}",
+                extent.width, extent.height
+            )
         });
         // SAFETY: recording (`Recorder::new`), and by the same contract `image` is a live
-        // image of this device, here in TRANSFER_SRC_OPTIMAL; `buffer` is a live buffer the
-        // caller sized for 4 bytes per texel.
+        // image of this device with `aspect`, here in TRANSFER_SRC_OPTIMAL; `buffer` is a
+        // live buffer the caller sized for `row_length * height` texels of the aspect.
         unsafe {
             crate::commands::copy_image_to_buffer(
                 self.device,
                 self.cmd,
                 image,
-                vk::ImageAspectFlags::DEPTH,
+                aspect,
                 buffer.raw(),
                 extent,
-                extent.width,
+                row_length,
             )
         };
     }
