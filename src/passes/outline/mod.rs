@@ -15,6 +15,7 @@
 //! | `glEnable(GL_POLYGON_OFFSET_LINE); glPolygonOffset(slope, units)` | `depthBiasEnable`, dynamic `DEPTH_BIAS`, `vkCmdSetDepthBias(constant, clamp, slope)` |
 //! | `glEnable(GL_DEPTH_TEST); glDepthFunc(GL_LESS)`    | `depthTestEnable`, `depthWriteEnable`, `compareOp = LESS` |
 //! | `glUseProgram(outline); glDrawElements(...)`       | `vkCmdBindPipeline`, `vkCmdDrawIndexed` per material |
+//! | (every back face drawn)                            | on one sample: only the back faces whose lines can show, `vkCmdDrawIndexedIndirect` (`cull.rs`) |
 
 pub mod cull;
 mod describe;
@@ -130,7 +131,8 @@ impl OutlineDraw {
     }
 }
 
-/// The outline pass: shaders and its three possible pipelines, built when first needed.
+/// The outline pass: shaders, its three possible pipelines and the lines' culling, built
+/// when first needed.
 pub struct OutlinePass {
     lines: Option<Pipeline>,
     cull: Option<OutlineCull>,
