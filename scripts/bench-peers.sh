@@ -55,7 +55,9 @@ echo "bench-peers: cat (14,348 triangles) at $size, $rounds rounds, $("$toonvk" 
 # The one-sided column draws front faces only (`shading.two_sided = false`), the state
 # glmark2 draws its cat in (glEnable(GL_CULL_FACE) in its canvas): the cat is open, and
 # toonvk's default also draws and lights its inside.
-printf '%-6s %12s %12s %14s %8s %20s %22s %8s %12s %8s\n' round "glmark2 cel" "(in window)" "toonvk report" ratio "(swapchain present)" "report + lines (segm.)" ratio "(one-sided)" ratio
+# The last column is the report style without its outline (`--no-outline`): one pass, the
+# work glmark2's cel scene does, so the outline's share of the frame shows in the same run.
+printf '%-6s %12s %12s %14s %8s %20s %22s %8s %12s %8s %12s %8s\n' round "glmark2 cel" "(in window)" "toonvk report" ratio "(swapchain present)" "report + lines (segm.)" ratio "(one-sided)" ratio "(no outline)" ratio
 for r in $(seq "$rounds"); do
   g=$(glmark --off-screen)
   gw=$(glmark)
@@ -63,12 +65,23 @@ for r in $(seq "$rounds"); do
   ts=$(view "$work/cat.obj" "$size" --present-path swapchain)
   l=$(view "$work/cat.obj" "$size" --lines contours,suggestive --line-method segments)
   o=$(view "$work/cat.obj" "$size" --set shading.two_sided=false)
-  printf '%-6s %12s %12s %14s %8s %20s %22s %8s %12s %8s\n' "$r" "$g" "$gw" "$t" "$(ratio "$t" "$g")" "$ts" "$l" "$(ratio "$l" "$g")" "$o" "$(ratio "$o" "$g")"
+  n=$(view "$work/cat.obj" "$size" --no-outline)
+  printf '%-6s %12s %12s %14s %8s %20s %22s %8s %12s %8s %12s %8s\n' "$r" "$g" "$gw" "$t" "$(ratio "$t" "$g")" "$ts" "$l" "$(ratio "$l" "$g")" "$o" "$(ratio "$o" "$g")" "$n" "$(ratio "$n" "$g")"
 done
 
 skull=../shared/models/skull/skull.obj
 if [ -f "$skull" ]; then
+  # glmark2 draws the skull too: its data folder, linked into a temporary one with the
+  # skull's OBJ beside its own models (glmark2 loads .obj), `--data-path`, `model=skull`.
+  mkdir -p "$work/glmark2/models"
+  for f in /usr/share/glmark2/*; do [ "$(basename "$f")" = models ] || ln -s "$f" "$work/glmark2/"; done
+  ln -s /usr/share/glmark2/models/* "$work/glmark2/models/"
+  ln -s "$(realpath "$skull")" "$work/glmark2/models/skull.obj"
   for r in $(seq "$rounds"); do
-    echo "skull (100k triangles), ink style, 1280x720, round $r: $(view "$skull" 1280x720 --style ink) fps turning, $(spin=0 view "$skull" 1280x720 --style ink) fps still; report style turning: $(view "$skull" 1280x720) fps ($(view "$skull" 1280x720 --set outline.cull=false) fps drawing every back face's lines)"
+    gs=$(glmark2 --off-screen --data-path "$work/glmark2" -s 1280x720 -b shading:shading=cel:model=skull:duration=5 2>&1 |
+      sed -n 's/.*FPS: \([0-9.]*\).*/\1/p' | head -n1)
+    ink=$(view "$skull" 1280x720 --style ink)
+    rep=$(view "$skull" 1280x720)
+    echo "skull (100k triangles), 1280x720, round $r: glmark2 cel $gs fps; toonvk ink $ink fps turning ($(ratio "$ink" "$gs")), $(spin=0 view "$skull" 1280x720 --style ink) fps still; report style turning: $rep fps ($(ratio "$rep" "$gs")), $(view "$skull" 1280x720 --set outline.cull=false) fps drawing every back face's lines, $(view "$skull" 1280x720 --no-outline) fps without the outline"
   done
 fi

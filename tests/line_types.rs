@@ -398,3 +398,146 @@ fn a_two_material_sphere_has_the_circle_between_them() {
         &[circle(Vec3::new(0.0, 0.0, 0.5), rho)],
     );
 }
+
+/// The segments one frame extracts from `mesh` (read back from the line buffer, in face
+/// order), as (kind, the two ends) with the ends in a fixed order.
+fn extracted(mesh: &Mesh, style: &Style) -> Vec<(u32, [[i32; 3]; 2])> {
+    use toonvk::gpu_mesh::GpuMesh;
+    use toonvk::headless::Headless;
+    use toonvk::Scene;
+    let camera = camera(mesh, Vec3::new(0.0, 0.0, 4.0), Vec3::Y);
+    with_gpu(|gpu| {
+        let gpu_mesh = GpuMesh::upload(&gpu.device, mesh, &style.texture).unwrap();
+        let scene = Scene {
+            mesh: &gpu_mesh,
+            camera,
+            style,
+        };
+        let mut headless = Headless::with_samples(
+            &gpu.device,
+            SIZE,
+            SIZE,
+            vk_core::vk::SampleCountFlags::TYPE_1,
+        )
+        .unwrap();
+        let (_, frame) = headless.render_capture(&scene).unwrap();
+        // Millimetre grid: exact for the corners, and for midpoints, of these meshes.
+        let key = |p: [f32; 3]| p.map(|c| (c * 1000.0).round() as i32);
+        let mut out: Vec<_> = frame
+            .segments
+            .iter()
+            .map(|s| {
+                let (a, b) = (key(s.a), key(s.b));
+                (s.kind, if a <= b { [a, b] } else { [b, a] })
+            })
+            .collect();
+        out.sort();
+        out
+    })
+}
+
+/// Every edge of triangle (a, b, c) as `kind`, ends ordered as `extracted` orders them.
+fn edges_of(kind: u32, t: [Vec3; 3]) -> Vec<(u32, [[i32; 3]; 2])> {
+    let key = |p: Vec3| p.to_array().map(|c| (c * 1000.0).round() as i32);
+    (0..3)
+        .map(|k| {
+            let (a, b) = (key(t[k]), key(t[(k + 1) % 3]));
+            (kind, if a <= b { [a, b] } else { [b, a] })
+        })
+        .collect()
+}
+
+#[test]
+fn a_face_hands_over_every_segment_it_finds() {
+    // The segment list holds at most as many segments per face as the variant's line
+    // types can give one face (ExtractVariant::face_segments): a mesh whose faces give
+    // them all must lose none. (It held 4 per face: the lone triangle below lost two of
+    // its six segments, its list full after four.)
+    const CONTOUR: u32 = 0;
+    const CREASE: u32 = 7;
+    const BOUNDARY: u32 = 8;
+    const MATERIAL_BOUNDARY: u32 = 9;
+    const OUTLINE: u32 = 10;
+    let t = [
+        Vec3::new(-1.0, -1.0, 0.0),
+        Vec3::new(1.0, -1.0, 0.0),
+        Vec3::new(0.0, 1.0, 0.0),
+    ];
+    let lone = single(
+        "triangle",
+        (
+            t.iter().map(|&p| vertex(p, Vec3::Z)).collect(),
+            vec![0, 1, 2],
+        ),
+    );
+    // One triangle facing the eye: each edge is a boundary and a silhouette edge.
+    let mut style = only(LineKind::Boundary);
+    style.outline.enabled = true;
+    style.outline.method = toonvk::style::OutlineMethod::Edges;
+    let mut only_outline = style.clone();
+    only_outline.lines.set(LineKind::Boundary, false);
+    let mut want = edges_of(OUTLINE, t);
+    want.sort();
+    assert_eq!(extracted(&lone, &only_outline), want, "outline edges");
+    let mut want = edges_of(BOUNDARY, t);
+    want.extend(edges_of(OUTLINE, t));
+    want.sort();
+    assert_eq!(
+        extracted(&lone, &style),
+        want,
+        "boundaries and outline edges"
+    );
+    // The report's contours: every edge of a face whose neighbour across is missing.
+    let mut style = only(LineKind::Contour);
+    style.lines.method = toonvk::style::LineMethod::Report;
+    let mut want = edges_of(CONTOUR, t);
+    want.sort();
+    assert_eq!(extracted(&lone, &style), want, "the report's contours");
+    // Two faces of different materials folded at a right angle along the edge they
+    // share: the first has a boundary on two edges and a crease and a material boundary
+    // on the third.
+    let d = Vec3::new(0.0, -1.0, -2.0);
+    let vertices = vec![
+        vertex(t[0], Vec3::Z),
+        vertex(t[1], Vec3::Z),
+        vertex(t[2], Vec3::Z),
+        vertex(d, Vec3::Y),
+    ];
+    let folded = Mesh {
+        name: "fold".into(),
+        bounds: Bounds::of(vertices.iter().map(|v| v.position)),
+        vertices,
+        indices: vec![0, 1, 2, 1, 0, 3],
+        materials: vec![white(), Material::colored("other", [1.0; 3])],
+        ranges: vec![
+            MaterialRange {
+                material: 0,
+                first: 0,
+                count: 3,
+            },
+            MaterialRange {
+                material: 1,
+                first: 3,
+                count: 3,
+            },
+        ],
+        feature_sample: Vec::new(),
+    };
+    let mut style = only(LineKind::Boundary);
+    style.lines.set(LineKind::Crease, true);
+    style.lines.set(LineKind::MaterialBoundary, true);
+    let shared = edges_of(CREASE, t)[0].1;
+    let mut want: Vec<_> = edges_of(BOUNDARY, t)
+        .into_iter()
+        .chain(edges_of(BOUNDARY, [t[1], t[0], d]))
+        .filter(|e| e.1 != shared)
+        .collect();
+    want.push((CREASE, shared));
+    want.push((MATERIAL_BOUNDARY, shared));
+    want.sort();
+    assert_eq!(
+        extracted(&folded, &style),
+        want,
+        "boundaries, crease, material"
+    );
+}

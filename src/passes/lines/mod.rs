@@ -300,15 +300,17 @@ impl LinePass {
         if stale_mesh || wanted.is_some_and(|n| n > capacity) {
             // Frames in flight may still read the old buffers.
             self.device.wait_idle()?;
+            let per_face = variant.face_segments();
+            let most = max_segments(cx.device, mesh.triangles, per_face);
             let capacity = match wanted {
                 Some(n) if !stale_mesh => {
                     log::info!("{n} segments did not fit in {capacity}: growing the line buffer");
-                    grown(n, max_segments(cx.device, mesh.triangles))
+                    grown(n, most)
                 }
                 _ => self
                     .first_capacity
-                    .unwrap_or_else(|| initial_capacity(mesh.triangles as u32))
-                    .min(max_segments(cx.device, mesh.triangles)),
+                    .unwrap_or_else(|| initial_capacity(mesh.triangles as u32, per_face))
+                    .min(most),
             };
             self.buffers = None;
             self.buffers = Some(LineBuffers::new(cx, mesh, self.frames, capacity)?);

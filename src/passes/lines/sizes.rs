@@ -57,20 +57,27 @@ impl SegmentData {
 /// Bytes per extracted segment (end points, type and fade: [`SegmentData`]).
 pub const SEGMENT_BYTES: u64 = std::mem::size_of::<SegmentData>() as u64;
 
-/// The most segments the list may hold: 4 per face, and no more than one storage-buffer
+/// The most segments the list may hold: `per_face` (the most one face can emit,
+/// `ExtractVariant::face_segments`) for every face, and no more than one storage-buffer
 /// descriptor can cover on `device` (`maxStorageBufferRange`).
-pub(super) fn max_segments(device: &vk_core::device::Device, triangles: usize) -> u32 {
+pub(super) fn max_segments(
+    device: &vk_core::device::Device,
+    triangles: usize,
+    per_face: u32,
+) -> u32 {
     let by_device = device.info().max_storage_buffer_range as u64 / SEGMENT_BYTES;
-    (4 * triangles.max(1) as u64)
+    (per_face.max(1) as u64 * triangles.max(1) as u64)
         .min(by_device)
         .min(u32::MAX as u64) as u32
 }
 
 /// The first capacity of a mesh's segment buffer: contours and suggestive contours are
 /// curves, so a view crosses about √faces of the faces; 64 √faces leaves room for noisy
-/// meshes, and the buffer grows when a view needs more. At most 4 per face (the report's
-/// method emits up to three contour edges and one suggestive segment per face).
-pub fn initial_capacity(faces: u32) -> u32 {
+/// meshes, and the buffer grows when a view needs more. At most `per_face` per face
+/// (`ExtractVariant::face_segments`).
+pub fn initial_capacity(faces: u32, per_face: u32) -> u32 {
     let estimate = (64.0 * (faces as f64).sqrt()) as u32;
-    estimate.max(4096).min(4 * faces.max(1))
+    estimate
+        .max(4096)
+        .min(per_face.max(1).saturating_mul(faces.max(1)))
 }

@@ -105,6 +105,22 @@ impl ExtractVariant {
         v.outline || !v.kinds.is_empty()
     }
 
+    /// The most segments one face can emit in this variant, which bounds the segment list
+    /// (`sizes::max_segments`): a type found on edges (creases, boundaries, material
+    /// boundaries, the outline's silhouette edges) up to one per edge, ridges, valleys and
+    /// apparent ridges up to three (`extremum_lines` in `glsl/feature_lines.glsl`: three
+    /// crossings, each to the centroid), the report's contours up to three edges, every
+    /// other type one crossing (`glsl/segments.comp`).
+    pub fn face_segments(&self) -> u32 {
+        let per_face = |kind: LineKind| match kind {
+            LineKind::Contour if self.report => 3,
+            LineKind::Ridge | LineKind::Valley | LineKind::ApparentRidge => 3,
+            LineKind::Crease | LineKind::Boundary | LineKind::MaterialBoundary => 3,
+            _ => 1,
+        };
+        self.kinds.iter().map(per_face).sum::<u32>() + if self.outline { 3 } else { 0 }
+    }
+
     /// The constants of `line_variant.glsl`.
     pub fn constants(&self) -> Vec<SpecConstant> {
         let mut c: Vec<SpecConstant> = KIND_CONSTANTS
