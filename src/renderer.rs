@@ -4,7 +4,10 @@
 //!
 //! A frame is two calls: [`Renderer::prepare`] writes the uniforms and makes sure every
 //! pipeline and buffer the style needs exists (building a style's pipelines the first time
-//! it is drawn), and returns a [`FramePlan`]; [`Renderer::record`] records the plan.
+//! it is drawn), and returns a [`FramePlan`]; [`Renderer::record`] (`renderer/record.rs`)
+//! records the plan.
+
+mod record;
 
 use std::sync::Arc;
 
@@ -14,9 +17,6 @@ use vk_core::descriptors::{DescriptorSet, Write};
 use vk_core::device::Device;
 use vk_core::pipeline::PipelineDesc;
 use vk_core::query::TimestampQueries;
-
-use vk_core::record::Recorder;
-use vk_core::target::TargetViews;
 use vk_core::{vk, MemoryLocation};
 
 use crate::camera::Camera;
@@ -311,89 +311,6 @@ impl Renderer {
     /// line buffer was too small for its view (the next `prepare` makes it larger).
     pub fn frame_incomplete(&mut self, slot: usize) -> bool {
         self.lines.overflowed(slot)
-    }
-
-    /// Records `plan` for `scene` into `rec`: line extraction, then rendering (clear, model pass, outline pass, lines). The final image is left in
-    /// `COLOR_ATTACHMENT_OPTIMAL`. With `timing`, timestamps are written between passes.
-    pub fn record(
-        &self,
-        rec: &Recorder<'_>,
-        plan: &FramePlan,
-        views: &TargetViews,
-        scene: &Scene<'_>,
-        timing: Option<Timing<'_>>,
-    ) {
-        let split = timing.is_some_and(|t| t.per_pass);
-        let mark = |i: u32, inside: bool| {
-            if let Some(t) = timing {
-                if inside && split {
-                    rec.end_rendering();
-                }
-                t.queries
-                    .write(rec, vk::PipelineStageFlags2::ALL_COMMANDS, i);
-                if inside && split {
-                    rec.begin_rendering(views, None, true);
-                }
-            }
-        };
-        let set = self.slots[plan.slot].set;
-        let mesh = scene.mesh;
-        mark(0, false);
-        if let Some(lines) = &plan.lines {
-            rec.section("lines extraction");
-            self.lines
-                .extract(rec, lines, plan.slot, set, &self.layouts);
-        }
-        mark(1, false);
-        // Transparent: cleared to zero, so that blending leaves colour premultiplied by
-        // coverage (un-premultiplied on read-back, `RgbaImage::unpremultiply`).
-        let bg = scene.style.background;
-        let clear = if scene.style.transparent {
-            [0.0; 4]
-        } else {
-            [bg[0], bg[1], bg[2], 1.0]
-        };
-        rec.section("frame");
-        let cull = matches!(plan.outline, Some(OutlineDraw::Lines { cull: true, .. }));
-        rec.begin_rendering(views, Some(clear), split || self.keep_depth || cull);
-        rec.set_viewport_gl(views.extent);
-        rec.bind_vertex_buffers(&[&mesh.vertices, &mesh.surface]);
-        rec.bind_index_buffer(&mesh.indices);
-        rec.bind_descriptor_set(&self.layouts.model, 0, set);
-        if plan.floor {
-            self.floor.record(rec, mesh, scene.style.shading.two_sided);
-        }
-        if let Some(variant) = &plan.model {
-            rec.section("model");
-            self.model.record(
-                rec,
-                &self.layouts,
-                variant,
-                mesh,
-                scene.style,
-                plan.lines.is_some_and(|l| !l.variant.kinds.is_empty()),
-            );
-        }
-        mark(2, true);
-        if let Some(draw) = plan.outline {
-            if cull {
-                // The culling reads the model's depth: rendering pauses for it.
-                rec.end_rendering();
-                self.outline
-                    .record_cull(rec, draw, views, set, &self.layouts);
-                rec.begin_rendering(views, None, split || self.keep_depth);
-            }
-            rec.section("outline");
-            self.outline.record(rec, draw, mesh, &scene.style.outline);
-        }
-        mark(3, true);
-        if let Some(lines) = &plan.lines {
-            rec.section("lines");
-            self.lines.draw(rec, lines, set, &self.layouts);
-        }
-        rec.section("end");
-        rec.end_rendering();
-        mark(4, false);
     }
 
     /// How many faces the outline culling kept in the last frame (read once it has

@@ -338,3 +338,62 @@ fn gl_lines_dip_where_segments_meet() {
         );
     }
 }
+
+/// The line extraction runs after the model pass, in a pause in rendering, and shares the
+/// pause with the outline's culling (`src/renderer/record.rs`): on lavapipe its dispatches
+/// then run while the rasterizer threads still draw the model.
+#[test]
+fn extraction_runs_in_the_pause_after_the_model_pass() {
+    let mesh = mesh::Mesh::load("builtin:bump:2000").unwrap();
+    with_gpu(|gpu| {
+        let samples = vk_core::vk::SampleCountFlags::TYPE_1;
+        let mut h =
+            toonvk::headless::Headless::with_samples(&gpu.device, 240, 180, samples).unwrap();
+        // ink: the model, then the lines; report with segment lines: the culled back-face
+        // lines' pause too.
+        let mut report = builtin("report").unwrap();
+        report.lines.contours = true;
+        report.lines.method = LineMethod::Segments;
+        for (name, style) in [("ink", builtin("ink").unwrap()), ("report", report)] {
+            let gpu_mesh =
+                toonvk::gpu_mesh::GpuMesh::upload(&gpu.device, &mesh, &style.texture).unwrap();
+            let scene = toonvk::Scene {
+                mesh: &gpu_mesh,
+                camera: camera("20,35"),
+                style: &style,
+            };
+            let trace = h.trace(&scene).unwrap();
+            let calls: Vec<String> = trace
+                .iter()
+                .filter(|t| {
+                    t.call == "section"
+                        || t.call == "vkCmdBeginRendering"
+                        || t.call == "vkCmdEndRendering"
+                        || t.call == "vkCmdDispatch"
+                })
+                .map(|t| match t.call {
+                    "section" => t.args.clone(),
+                    "vkCmdDispatch" => "dispatch".into(),
+                    c => c.trim_start_matches("vkCmd").into(),
+                })
+                .collect();
+            let at = |s: &str| calls.iter().position(|c| c == s);
+            let (model, extraction, lines) = (at("model"), at("lines extraction"), at("lines"));
+            assert!(
+                model.is_some() && model < extraction && extraction < lines,
+                "{name}: model pass, extraction, line drawing in that order: {calls:?}"
+            );
+            let (m, e) = (model.unwrap(), extraction.unwrap());
+            assert!(
+                calls[m..e].contains(&"EndRendering".to_string()),
+                "{name}: rendering ends before the extraction: {calls:?}"
+            );
+            let rendering = calls.iter().filter(|c| *c == "BeginRendering").count();
+            assert_eq!(rendering, 2, "{name}: one pause in rendering: {calls:?}");
+            if name == "report" {
+                let cull = at("outline culling").expect("the report's lines are culled");
+                assert!(e < cull && calls[e..cull].iter().all(|c| c != "BeginRendering"));
+            }
+        }
+    });
+}

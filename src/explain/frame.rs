@@ -20,7 +20,7 @@ fn frame(f: &Facts<'_>) -> PassExplanation {
     PassExplanation {
         name: "frame".into(),
         title: "the target, the clear, the viewport and the resolve around the passes".into(),
-        source: "src/renderer.rs (Renderer::record), crates/vk-core/src/record/rendering.rs, target.rs".into(),
+        source: "src/renderer/record.rs (Renderer::record), crates/vk-core/src/record/rendering.rs, target.rs".into(),
         pipelines: Vec::new(),
         mappings: vec![
             Mapping {
@@ -127,11 +127,26 @@ fn readback(f: &Facts<'_>) -> PassExplanation {
 
 /// Explains the frame `trace` recorded, pass by pass.
 pub fn explain(f: &Facts<'_>) -> Explanation {
+    // In the order the frame recorded them (the extraction follows the model pass, in the
+    // pause in rendering, unless the frame was timed pass by pass).
+    let at = |section: &str| {
+        f.trace
+            .iter()
+            .position(|t| t.call == "section" && t.args == section)
+            .unwrap_or(usize::MAX)
+    };
+    let mut recorded = [
+        (
+            at("lines extraction"),
+            crate::passes::lines::describe_extraction(f),
+        ),
+        (at("model"), crate::passes::model::describe(f)),
+        (at("outline"), crate::passes::outline::describe(f)),
+        (at("lines"), crate::passes::lines::describe_draw(f)),
+    ];
+    recorded.sort_by_key(|(i, _)| *i);
     let mut passes = vec![frame(f)];
-    passes.extend(crate::passes::lines::describe_extraction(f));
-    passes.extend(crate::passes::model::describe(f));
-    passes.extend(crate::passes::outline::describe(f));
-    passes.extend(crate::passes::lines::describe_draw(f));
+    passes.extend(recorded.into_iter().filter_map(|(_, p)| p));
     passes.push(readback(f));
     let info = f.device.info();
     Explanation {
