@@ -395,5 +395,27 @@ fn extraction_runs_in_the_pause_after_the_model_pass() {
                 assert!(e < cull && calls[e..cull].iter().all(|c| c != "BeginRendering"));
             }
         }
+        // Multisampled, a pause would store, resolve and load the samples: extraction first.
+        let samples = vk_core::vk::SampleCountFlags::TYPE_4;
+        let mut h =
+            toonvk::headless::Headless::with_samples(&gpu.device, 240, 180, samples).unwrap();
+        let style = builtin("ink").unwrap();
+        let gpu_mesh =
+            toonvk::gpu_mesh::GpuMesh::upload(&gpu.device, &mesh, &style.texture).unwrap();
+        let scene = toonvk::Scene {
+            mesh: &gpu_mesh,
+            camera: camera("20,35"),
+            style: &style,
+        };
+        let trace = h.trace(&scene).unwrap();
+        let at = |s: &str| {
+            trace
+                .iter()
+                .position(|t| t.call == "section" && t.args == s)
+        };
+        assert!(
+            at("lines extraction").is_some() && at("lines extraction") < at("frame"),
+            "4 samples: the extraction before rendering begins"
+        );
     });
 }

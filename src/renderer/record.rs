@@ -36,13 +36,16 @@ impl Renderer {
         };
         let set = self.slots[plan.slot].set;
         let mesh = scene.mesh;
-        // The line extraction runs after the model pass, while rendering pauses (with the
-        // outline's culling when it culls): lavapipe's compute threads then find the lines
-        // while its rasterizer threads draw the model, instead of one waiting for the
-        // other. With per-pass timing it runs first, alone, so that each pass is timed
-        // by itself.
-        let extract_late =
-            plan.model.is_some() && !split && plan.lines.as_ref().is_some_and(|l| l.extract);
+        // On one sample (CPU devices' default) the line extraction runs after the model
+        // pass, while rendering pauses (with the outline's culling when it culls):
+        // lavapipe's compute threads then find the lines while its rasterizer threads draw
+        // the model, instead of one waiting for the other. A multisampled target would
+        // store, resolve and load its samples for the pause: there it runs first, as it
+        // does with per-pass timing, where each pass is timed by itself.
+        let extract_late = plan.model.is_some()
+            && !split
+            && self.target.samples == vk::SampleCountFlags::TYPE_1
+            && plan.lines.as_ref().is_some_and(|l| l.extract);
         let extract = || {
             if let Some(lines) = &plan.lines {
                 rec.section("lines extraction");

@@ -55,7 +55,7 @@ pub fn describe_extraction(f: &Facts<'_>) -> Option<PassExplanation> {
         ],
         commands: f.commands(s),
         notes: vec![
-            "It runs after the model pass, in a pause in rendering (vkCmdEndRendering, the dispatches, \
+            "On one sample it runs after the model pass, in a pause in rendering (vkCmdEndRendering, the dispatches, \
              vkCmdBeginRendering with loadOp = LOAD): on lavapipe, whose dispatches run on compute \
              threads while the rasterizer threads still draw the model submitted before them, that gave \
              about 10 % more frames on the cat with segment lines and 6 % on the skull in `ink` than \
