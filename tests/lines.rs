@@ -346,37 +346,38 @@ fn gl_lines_dip_where_segments_meet() {
 fn extraction_runs_in_the_pause_after_the_model_pass() {
     let mesh = mesh::Mesh::load("builtin:bump:2000").unwrap();
     with_gpu(|gpu| {
-        let samples = vk_core::vk::SampleCountFlags::TYPE_1;
-        let mut h =
-            toonvk::headless::Headless::with_samples(&gpu.device, 240, 180, samples).unwrap();
+        // The frame's pass markers, rendering begins and ends and dispatches, in order.
+        let calls = |style: &Style, samples| -> Vec<String> {
+            let mut h =
+                toonvk::headless::Headless::with_samples(&gpu.device, 240, 180, samples).unwrap();
+            let gpu_mesh =
+                toonvk::gpu_mesh::GpuMesh::upload(&gpu.device, &mesh, &style.texture).unwrap();
+            let scene = toonvk::Scene {
+                mesh: &gpu_mesh,
+                camera: camera("20,35"),
+                style,
+            };
+            h.trace(&scene)
+                .unwrap()
+                .iter()
+                .filter_map(|t| match t.call {
+                    "section" => Some(t.args.clone()),
+                    "vkCmdDispatch" => Some("dispatch".into()),
+                    "vkCmdBeginRendering" | "vkCmdEndRendering" => {
+                        Some(t.call.trim_start_matches("vkCmd").into())
+                    }
+                    _ => None,
+                })
+                .collect()
+        };
+        let one = vk_core::vk::SampleCountFlags::TYPE_1;
         // ink: the model, then the lines; report with segment lines: the culled back-face
         // lines' pause too.
         let mut report = builtin("report").unwrap();
         report.lines.contours = true;
         report.lines.method = LineMethod::Segments;
         for (name, style) in [("ink", builtin("ink").unwrap()), ("report", report)] {
-            let gpu_mesh =
-                toonvk::gpu_mesh::GpuMesh::upload(&gpu.device, &mesh, &style.texture).unwrap();
-            let scene = toonvk::Scene {
-                mesh: &gpu_mesh,
-                camera: camera("20,35"),
-                style: &style,
-            };
-            let trace = h.trace(&scene).unwrap();
-            let calls: Vec<String> = trace
-                .iter()
-                .filter(|t| {
-                    t.call == "section"
-                        || t.call == "vkCmdBeginRendering"
-                        || t.call == "vkCmdEndRendering"
-                        || t.call == "vkCmdDispatch"
-                })
-                .map(|t| match t.call {
-                    "section" => t.args.clone(),
-                    "vkCmdDispatch" => "dispatch".into(),
-                    c => c.trim_start_matches("vkCmd").into(),
-                })
-                .collect();
+            let calls = calls(&style, one);
             let at = |s: &str| calls.iter().position(|c| c == s);
             let (model, extraction, lines) = (at("model"), at("lines extraction"), at("lines"));
             assert!(
@@ -396,26 +397,14 @@ fn extraction_runs_in_the_pause_after_the_model_pass() {
             }
         }
         // Multisampled, a pause would store, resolve and load the samples: extraction first.
-        let samples = vk_core::vk::SampleCountFlags::TYPE_4;
-        let mut h =
-            toonvk::headless::Headless::with_samples(&gpu.device, 240, 180, samples).unwrap();
-        let style = builtin("ink").unwrap();
-        let gpu_mesh =
-            toonvk::gpu_mesh::GpuMesh::upload(&gpu.device, &mesh, &style.texture).unwrap();
-        let scene = toonvk::Scene {
-            mesh: &gpu_mesh,
-            camera: camera("20,35"),
-            style: &style,
-        };
-        let trace = h.trace(&scene).unwrap();
-        let at = |s: &str| {
-            trace
-                .iter()
-                .position(|t| t.call == "section" && t.args == s)
-        };
+        let calls = calls(
+            &builtin("ink").unwrap(),
+            vk_core::vk::SampleCountFlags::TYPE_4,
+        );
+        let at = |s: &str| calls.iter().position(|c| c == s);
         assert!(
             at("lines extraction").is_some() && at("lines extraction") < at("frame"),
-            "4 samples: the extraction before rendering begins"
+            "4 samples: the extraction before rendering begins: {calls:?}"
         );
     });
 }
