@@ -1,6 +1,6 @@
 //! Compiles every shader in `glsl/` to SPIR-V with shaderc.
 //!
-//! `*.vert`, `*.frag` and `*.comp` are compiled (Vulkan 1.3 target); `*.glsl` files are
+//! `*.vert`, `*.frag` and `*.comp` are compiled (Vulkan 1.2 target: SPIR-V 1.5); `*.glsl` files are
 //! only included (`#include "common.glsl"`). A GLSL error fails the build with the
 //! compiler's message, which names the file and line.
 //!
@@ -104,9 +104,12 @@ fn compile(compiler: &shaderc::Compiler, glsl: &Path, out: &Path, job: &Job) -> 
     for (define, on) in &job.defines {
         options.add_macro_definition(define, Some(if *on { "1" } else { "0" }));
     }
+    // Vulkan 1.2's SPIR-V (1.5): it runs on 1.3 devices and on 1.2 ones with the
+    // extensions (RenderDoc 1.24 reports lavapipe as 1.2); 1.6 would need maintenance4 for
+    // its LocalSizeId and is not valid on 1.2.
     options.set_target_env(
         shaderc::TargetEnv::Vulkan,
-        shaderc::EnvVersion::Vulkan1_3 as u32,
+        shaderc::EnvVersion::Vulkan1_2 as u32,
     );
     options.set_optimization_level(shaderc::OptimizationLevel::Performance);
     options.set_generate_debug_info();

@@ -1,9 +1,17 @@
 #!/usr/bin/env bash
-# Installs deqp-runner (Mesa CI's test runner, from crates.io) for `toonvk conformance`
-# under its gtest-runner, and for the test that runs it. About 1.5 minutes of compiling
-# on 2 cores; skipped when gtest-runner 0.24 is already installed.
+# Installs what `toonvk conformance` uses beside the renderer, and the tests that run it:
+# - deqp-runner (Mesa CI's test runner, from crates.io) for the suite under its gtest-runner;
+#   about 1.5 minutes of compiling on 2 cores, skipped when gtest-runner 0.24 is installed;
+# - gfxreconstruct and piglit (with the Python modules its replayer imports) for
+#   `conformance --traces` and its replay (scripts/piglit-replay);
+# - RenderDoc's capture tool and Python module, for the capture test (docs/conformance.md).
 set -euo pipefail
+cd "$(dirname "$0")/.."
 export PATH="$HOME/.cargo/bin:$PATH"
+# shellcheck source=scripts/need-packages.sh
+. scripts/need-packages.sh
+need_packages setup-conformance gfxreconstruct piglit python3-packaging python3-pil python3-yaml \
+  renderdoccmd python3-renderdoc
 if gtest-runner --version 2>/dev/null | grep -q "0.24"; then
   echo "setup-conformance: gtest-runner $(gtest-runner --version | awk '{print $2}') present"
   exit 0

@@ -1,6 +1,11 @@
 //! Two pictures compared with NVIDIA's FLIP (Andersson et al. 2020): a per-pixel perceptual
 //! error from 0 (the same) to 1, its mean and percentiles, and the error as a heat map.
-//! `toonvk diff`, `render --reference` and the tests use it.
+//! `toonvk diff`, `render --reference` and the tests use it; [`levels`] judges a picture
+//! against its reference in 8-bit levels first, the verdict that holds across CPUs.
+
+pub mod levels;
+
+pub use levels::{judge, level_stats, Judgement, LevelStats, Tolerance};
 
 use crate::images::RgbaImage;
 use crate::{Error, Result};
@@ -71,10 +76,11 @@ pub fn flip(reference: &RgbaImage, test: &RgbaImage) -> Result<Comparison> {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
-    fn image(w: u32, h: u32, f: impl Fn(u32, u32) -> [u8; 4]) -> RgbaImage {
+    /// A `w`×`h` picture with pixel (x, y) = `f(x, y)`.
+    pub(crate) fn image(w: u32, h: u32, f: impl Fn(u32, u32) -> [u8; 4]) -> RgbaImage {
         let mut pixels = Vec::new();
         for y in 0..h {
             for x in 0..w {

@@ -119,7 +119,7 @@ impl Headless {
             1,
         )?;
         let pool = CommandPool::new(device)?;
-        let cmd = pool.allocate(1)?[0];
+        let cmd = pool.allocate("headless frame", 1)?[0];
         Ok(Self {
             device: device.clone(),
             renderer,

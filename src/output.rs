@@ -172,15 +172,17 @@ pub fn gif_bytes(frames: &[crate::RgbaImage], fps: u32) -> Result<Vec<u8>> {
 mod tests {
     use super::*;
 
-    fn dir() -> PathBuf {
-        let d = std::env::temp_dir().join(format!("toonvk-output-{}", std::process::id()));
+    /// A folder of the test's own (tests run in parallel: one test's probe file must not
+    /// show up in another's scan for leftovers).
+    fn dir(test: &str) -> PathBuf {
+        let d = std::env::temp_dir().join(format!("toonvk-output-{}-{test}", std::process::id()));
         std::fs::create_dir_all(&d).unwrap();
         d
     }
 
     #[test]
     fn wrong_format_and_missing_folder_are_refused_first() {
-        let d = dir();
+        let d = dir("refused");
         let jpg = d.join("out.jpg");
         std::fs::write(&jpg, b"old").unwrap();
         let e = check(&jpg, &["png"]).unwrap_err().to_string();
@@ -203,7 +205,7 @@ mod tests {
 
     #[test]
     fn a_failed_write_leaves_the_old_file() {
-        let d = dir();
+        let d = dir("failed-write");
         let out = d.join("keep.png");
         std::fs::write(&out, b"old").unwrap();
         write_atomic(&out, b"new").unwrap();

@@ -119,6 +119,7 @@ impl Renderer {
                 MemoryLocation::CpuToGpu,
             )?;
             let set = pool.allocate(
+                &format!("frame set {}", slots.len()),
                 &layouts.frame_set,
                 &[(0, Write::Uniform(&ubo, FRAME_UNIFORMS_SIZE as u64))],
             )?;

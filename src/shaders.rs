@@ -58,6 +58,8 @@ pub const SEGMENTS_HIDDEN_FRAG: &[u8] = spirv!("segments_hidden.frag");
 pub const PROBE_VERT: &[u8] = spirv!("probe.vert");
 /// `glsl/probe.frag`.
 pub const PROBE_FRAG: &[u8] = spirv!("probe.frag");
+/// `glsl/probe_ramp.frag`.
+pub const PROBE_RAMP_FRAG: &[u8] = spirv!("probe_ramp.frag");
 /// `glsl/line_view.comp`.
 pub const LINE_VIEW_COMP: &[u8] = spirv!("line_view.comp");
 /// `glsl/line_scan.comp`.

@@ -41,3 +41,33 @@ fn probes_pass_and_their_negative_controls_fail() {
         assert!(!r.supported || !r.pass, "{r:?}");
     });
 }
+
+/// Where lavapipe's pictures depend on the CPU: its sRGB store is llvmpipe's estimate
+/// built on the CPU's own `rsqrtps`, byte for byte, over 4096 values (so another CPU's
+/// estimate moves values near k + 0.5 by one level), and within Vulkan's rounding rule.
+#[cfg(target_arch = "x86_64")]
+#[test]
+fn lavapipe_stores_srgb_as_llvmpipes_estimate_on_this_cpus_rsqrt() {
+    with_gpu(|gpu| {
+        let p = Prober::new(&gpu.device).unwrap();
+        let img = p.ramp().unwrap();
+        let mut model = 0;
+        let mut nearest = 0;
+        for (i, x) in probes::ramp_values().enumerate() {
+            let got = img.pixels[4 * i];
+            model += u32::from(probes::llvmpipe_model(x) == got);
+            nearest += u32::from(f64::from(got) == probes::exact_levels(x).round());
+            assert!(
+                (f64::from(got) - probes::exact_levels(x)).abs() < 1.0,
+                "{x}: {got}"
+            );
+        }
+        assert_eq!(model, 4096, "stored bytes the estimate does not predict");
+        assert!(
+            nearest < 4096,
+            "some values are not stored as the nearest level"
+        );
+        let r = probes::srgb_store(&p, true).unwrap();
+        assert!(r.pass && r.observed.contains("4096 of 4096"), "{r:?}");
+    });
+}

@@ -1,7 +1,10 @@
-//! Reference images compared with NVIDIA FLIP: every built-in style on the default model and
-//! on `spot`, and the report style on the Cornell box. Thresholds: mean FLIP error ≤ 0.01 and
-//! 99th percentile ≤ 0.25 (a few edge pixels may move between llvmpipe versions; a changed
-//! band, outline, texture or colour moves the mean well past 0.01).
+//! Reference images: every built-in style on the default model and on `spot`, and the
+//! report style on the Cornell box, judged as the conformance suite judges
+//! (`toonvk::compare::levels`): a channel within 1 level of the reference is the same (the
+//! rounding Vulkan allows, and what another CPU changes in lavapipe's sRGB store), at most 6
+//! pixels beyond it (measured: at most 3, on lavapipe's 4-wide SSE path; 0 to 1 on the
+//! default path of an AMD EPYC against references made on another CPU), FLIP of those under
+//! 0.002. A changed band, outline, texture or colour moves hundreds of pixels.
 //!
 //! Regenerate on purpose with `TOONVK_BLESS=1 cargo test -p toonvk --test reference_images`.
 
@@ -14,8 +17,10 @@ use toonvk::style::{builtin, BUILTIN_STYLES};
 use toonvk::Camera;
 
 const TOL: Tolerance = Tolerance {
-    mean: 0.01,
-    p99: 0.25,
+    levels: 1,
+    outliers: 6,
+    flip_mean: 0.002,
+    flip_p99: 1.0,
 };
 const SIZE: (u32, u32) = (320, 240);
 

@@ -106,17 +106,22 @@ fn readback(f: &Facts<'_>) -> PassExplanation {
         mappings: vec![Mapping {
             gl: "glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, buf) (with GL_PACK_ROW_LENGTH)".into(),
             vulkan: "a layout transition to TRANSFER_SRC_OPTIMAL, vkCmdCopyImageToBuffer into a host-visible buffer, \
-                     vkQueueSubmit with a fence, vkWaitForFences, then the mapped memory"
+                     a COPY/TRANSFER_WRITE -> HOST/HOST_READ memory barrier, vkQueueSubmit with a fence, \
+                     vkWaitForFences, then the mapped memory"
                 .into(),
             value: format!("rows padded to optimalBufferCopyRowPitchAlignment = {align} bytes"),
         }],
         commands: vec![
             "vkCmdPipelineBarrier2(COLOR_ATTACHMENT_OPTIMAL -> TRANSFER_SRC_OPTIMAL)".into(),
             "vkCmdCopyImageToBuffer".into(),
+            "vkCmdPipelineBarrier2(COPY, TRANSFER_WRITE -> HOST, HOST_READ)".into(),
         ],
         notes: vec![
             "GL's glReadPixels waits for the GPU itself; Vulkan makes the wait explicit: the copy is a \
-             command like any other and the host reads only after the fence signals."
+             command like any other and the host reads only after the fence signals. The fence alone \
+             is not enough: \"Signaling a fence and waiting on the host does not guarantee that the \
+             results of memory accesses will be visible to the host\" (the specification's \
+             synchronization chapter), so a barrier from the copy's writes to HOST_READ comes first."
                 .into(),
             "Rows come top first: the negative viewport already put +Y at the top, so no flip is needed \
              (GL's glReadPixels returns the bottom row first)."

@@ -162,6 +162,7 @@ impl GpuMaterials {
         for r in &mesh.ranges {
             let image = material_image[r.material];
             let set = pool.allocate(
+                &format!("material set: {}", mesh.materials[r.material].name),
                 &set_layout,
                 &[(0, Write::ImageSampler(&textures[image], &sampler))],
             )?;

@@ -43,6 +43,7 @@ impl Layouts {
     pub fn new(device: &Arc<Device>) -> crate::Result<Self> {
         let frame_set = DescriptorSetLayout::new(
             device,
+            "set 0: frame uniforms",
             &[vk::DescriptorSetLayoutBinding::default()
                 .binding(0)
                 .descriptor_type(vk::DescriptorType::UNIFORM_BUFFER)
@@ -63,19 +64,35 @@ impl Layouts {
                     .stage_flags(vk::ShaderStageFlags::COMPUTE | vk::ShaderStageFlags::VERTEX)
             })
             .collect();
-        let line_set = DescriptorSetLayout::new(device, &bindings)?;
-        let cull_set = DescriptorSetLayout::new(device, &bindings[..8])?;
+        let line_set = DescriptorSetLayout::new(device, "set 1: line buffers", &bindings)?;
+        let cull_set =
+            DescriptorSetLayout::new(device, "set 1: outline culling buffers", &bindings[..8])?;
         let push = [vk::PushConstantRange::default()
             .stage_flags(vk::ShaderStageFlags::VERTEX | vk::ShaderStageFlags::FRAGMENT)
             .offset(0)
             .size(PUSH_CONSTANT_BYTES)];
-        let model = PipelineLayout::new(device, &[&frame_set, &material_set], &push)?;
-        let lines = PipelineLayout::new(device, &[&frame_set, &line_set], &push)?;
+        let model = PipelineLayout::new(
+            device,
+            "layout: model, outline (frame, material)",
+            &[&frame_set, &material_set],
+            &push,
+        )?;
+        let lines = PipelineLayout::new(
+            device,
+            "layout: lines (frame, line buffers)",
+            &[&frame_set, &line_set],
+            &push,
+        )?;
         let reach = [vk::PushConstantRange::default()
             .stage_flags(vk::ShaderStageFlags::COMPUTE)
             .offset(0)
             .size(16)];
-        let cull = PipelineLayout::new(device, &[&frame_set, &cull_set], &reach)?;
+        let cull = PipelineLayout::new(
+            device,
+            "layout: outline culling (frame, culling buffers)",
+            &[&frame_set, &cull_set],
+            &reach,
+        )?;
         Ok(Self {
             model,
             lines,
@@ -92,6 +109,7 @@ impl Layouts {
 pub fn material_set_layout(device: &Arc<Device>) -> crate::Result<DescriptorSetLayout> {
     Ok(DescriptorSetLayout::new(
         device,
+        "set 1: material texture",
         &[vk::DescriptorSetLayoutBinding::default()
             .binding(0)
             .descriptor_type(vk::DescriptorType::COMBINED_IMAGE_SAMPLER)

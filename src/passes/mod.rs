@@ -36,6 +36,7 @@ pub fn mesh_set(
 ) -> crate::Result<(vk_core::descriptors::DescriptorPool, DescriptorSet)> {
     storage_set(
         cx,
+        "line extraction set",
         &cx.layouts.line_set,
         &[
             &mesh.vertices,
@@ -55,6 +56,7 @@ pub fn mesh_set(
 /// the pool that holds it (drop the set's users before the pool).
 pub fn storage_set(
     cx: &PassContext<'_>,
+    name: &str,
     layout: &vk_core::descriptors::DescriptorSetLayout,
     buffers: &[&vk_core::buffer::Buffer],
 ) -> crate::Result<(vk_core::descriptors::DescriptorPool, DescriptorSet)> {
@@ -71,7 +73,7 @@ pub fn storage_set(
         .enumerate()
         .map(|(b, buf)| (b as u32, Write::Storage(buf)))
         .collect();
-    let set = pool.allocate(layout, &writes)?;
+    let set = pool.allocate(name, layout, &writes)?;
     Ok((pool, set))
 }
 

@@ -26,8 +26,12 @@ use crate::images::RgbaImage;
 use crate::Result;
 
 mod checks;
+mod srgb_store;
 
 pub use checks::{depth_bias, msaa_resolve, polygon_line, srgb, timestamps, wide_lines};
+#[cfg(target_arch = "x86_64")]
+pub use srgb_store::llvmpipe_model;
+pub use srgb_store::{cpu_model, exact_levels, ramp_values, srgb_store};
 
 /// Side of the probes' square target in pixels.
 pub const SIZE: u32 = 64;
@@ -87,6 +91,7 @@ pub struct Prober {
     layout: PipelineLayout,
     vertex: ShaderModule,
     fragment: ShaderModule,
+    ramp: ShaderModule,
     pool: CommandPool,
 }
 
@@ -95,6 +100,7 @@ impl Prober {
     pub fn new(device: &Arc<Device>) -> Result<Self> {
         let layout = PipelineLayout::new(
             device,
+            "layout: probes (3 points as push constants)",
             &[],
             &[vk::PushConstantRange {
                 stage_flags: vk::ShaderStageFlags::VERTEX,
@@ -107,6 +113,7 @@ impl Prober {
             layout,
             vertex: ShaderModule::new(device, crate::shaders::PROBE_VERT)?,
             fragment: ShaderModule::new(device, crate::shaders::PROBE_FRAG)?,
+            ramp: ShaderModule::new(device, crate::shaders::PROBE_RAMP_FRAG)?,
             pool: CommandPool::new(device)?,
         })
     }
@@ -166,7 +173,7 @@ impl Prober {
         };
         let target = OffscreenTarget::new(&self.device, extent, samples)?;
         let views = target.views();
-        let cmd = self.pool.allocate(1)?[0];
+        let cmd = self.pool.allocate("probe", 1)?[0];
         // SAFETY: `cmd` was just allocated from this prober's pool of `self.device` and is
         // used only here; the target, the caller's pipelines and the queries live until
         // `submit_and_wait` returns below.
@@ -215,6 +222,31 @@ impl Prober {
                 );
                 rec.draw(d.count);
             }
+        })
+    }
+}
+
+impl Prober {
+    /// Draws `glsl/probe_ramp.frag` over the whole one-sample target: each pixel stores
+    /// its own linear value ([`ramp_values`]) through the sRGB attachment.
+    pub fn ramp(&self) -> Result<RgbaImage> {
+        let one = vk::SampleCountFlags::TYPE_1;
+        let pipeline = Pipeline::new(
+            &self.device,
+            &self.layout,
+            &self.desc("probe sRGB ramp", one)?,
+            &self.vertex,
+            Some(&self.ramp),
+        )?;
+        self.record(one, [0.0, 0.0, 0.0, 1.0], None, |rec| {
+            rec.bind_pipeline(&pipeline);
+            let points = [[-1.0, -1.0, 0.5], [3.0, -1.0, 0.5], [-1.0, 3.0, 0.5]];
+            rec.push_constants(
+                &self.layout,
+                vk::ShaderStageFlags::VERTEX,
+                &point_bytes(&points),
+            );
+            rec.draw(3);
         })
     }
 }
@@ -292,11 +324,12 @@ pub(crate) fn lit(img: &RgbaImage, x: u32, y: u32) -> bool {
 }
 
 /// The probes' names, in the order [`all`] runs them.
-pub const NAMES: [&str; 7] = [
+pub const NAMES: [&str; 8] = [
     "wide_lines",
     "polygon_mode_line",
     "depth_bias",
     "srgb_encoding",
+    "srgb_store",
     "msaa_resolve_1",
     "msaa_resolve_4",
     "timestamps",
@@ -319,6 +352,10 @@ pub fn all(p: &Prober) -> Vec<(String, Result<ProbeResult>)> {
         (
             "srgb_encoding".into(),
             srgb(p, &crate::style::linear_to_srgb),
+        ),
+        (
+            "srgb_store".into(),
+            srgb_store(p, p.device.info().driver_id == vk::DriverId::MESA_LLVMPIPE),
         ),
         (
             "msaa_resolve_1".into(),

@@ -36,6 +36,11 @@ impl Renderer {
         };
         let set = self.slots[plan.slot].set;
         let mesh = scene.mesh;
+        // The whole frame under one debug label, the passes under theirs (sections).
+        let frame_label = rec.begin_label(&format!(
+            "toonvk frame: style {}, {}x{}",
+            scene.style.name, views.extent.width, views.extent.height
+        ));
         // On one sample (CPU devices' default) the line extraction runs after the model
         // pass, while rendering pauses (with the outline's culling when it culls):
         // lavapipe's compute threads then find the lines while its rasterizer threads draw
@@ -114,5 +119,9 @@ impl Renderer {
         rec.section("end");
         rec.end_rendering();
         mark(4, false);
+        rec.end_sections();
+        if frame_label {
+            rec.end_label();
+        }
     }
 }

@@ -117,14 +117,7 @@ pub fn shared_model(rel: &str) -> Option<mesh::Mesh> {
     Some(mesh::Mesh::load(path.to_str().unwrap()).unwrap_or_else(|e| panic!("{e}")))
 }
 
-/// Pass/fail limits on the FLIP error map (each value in [0, 1]).
-#[derive(Clone, Copy, Debug)]
-pub struct Tolerance {
-    /// Mean FLIP error.
-    pub mean: f32,
-    /// 99th-percentile FLIP error.
-    pub p99: f32,
-}
+pub use toonvk::compare::Tolerance;
 
 /// Where reference images live.
 pub fn reference_dir() -> PathBuf {
@@ -149,7 +142,9 @@ pub fn flip(reference: &RgbaImage, test: &RgbaImage) -> (f32, f32, Vec<u8>) {
     (mean, p99, diff)
 }
 
-/// Compares `image` with `tests/reference/{name}.png` within `tol`.
+/// Compares `image` with `tests/reference/{name}.png` within `tol` (levels first, then
+/// FLIP on what is beyond them: `toonvk::compare::levels`); on failure writes the actual
+/// picture and the heat map of what the verdict counts beside the reference.
 pub fn compare_with_reference(name: &str, image: &RgbaImage, tol: Tolerance) {
     let dir = reference_dir();
     let reference_path = dir.join(format!("{name}.png"));
@@ -175,25 +170,13 @@ pub fn compare_with_reference(name: &str, image: &RgbaImage, tol: Tolerance) {
         (image.width, image.height),
         "{name}: size differs from the reference"
     );
-    let (mean, p99, diff) = flip(&reference, image);
-    println!(
-        "{name}: FLIP mean {mean:.5} (limit {}), p99 {p99:.5} (limit {})",
-        tol.mean, tol.p99
-    );
-    if mean > tol.mean || p99 > tol.p99 {
+    let j = toonvk::compare::judge(&reference, image, tol).unwrap();
+    println!("{name}: {j}");
+    if !j.pass() {
         image.save_png(&actual_path).unwrap();
-        image::save_buffer(
-            &diff_path,
-            &diff,
-            image.width,
-            image.height,
-            image::ColorType::Rgb8,
-        )
-        .unwrap();
+        j.flip.heat_map.save_png(&diff_path).unwrap();
         panic!(
-            "{name}: FLIP mean {mean:.5} (limit {}), p99 {p99:.5} (limit {}); wrote {} and {}",
-            tol.mean,
-            tol.p99,
+            "{name}: {j}; wrote {} and {}",
             actual_path.display(),
             diff_path.display()
         );

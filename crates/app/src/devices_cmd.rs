@@ -19,15 +19,12 @@ pub fn run(args: &DeviceArgs, validate: bool) -> Result<Vec<ValidationMessage>> 
         println!("[{i}] {}", d.name);
         println!("    type              {:?}", d.device_type);
         println!("    driver            {:?} ({})", d.driver_id, d.driver);
-        println!(
-            "    Vulkan            {}{}",
-            d.api_version_string(),
-            if d.usable() {
-                ""
-            } else {
-                "  (not usable: toonvk needs 1.3 with dynamic rendering and synchronization2)"
-            }
-        );
+        let how = match (d.level, d.usable()) {
+            (_, false) => format!("  (not usable: {})", d.unusable_reason()),
+            (Some(vk_core::device::ApiLevel::Core13), _) => "  (1.3 core commands)".to_owned(),
+            _ => "  (as 1.2, with the 1.3 commands from VK_KHR_dynamic_rendering, VK_KHR_synchronization2, VK_EXT_extended_dynamic_state, VK_KHR_maintenance4)".to_owned(),
+        };
+        println!("    Vulkan            {}{how}", d.api_version_string());
         println!("    wideLines         {}", yes(d.features.wide_lines));
         println!(
             "    fillModeNonSolid  {}",

@@ -8,6 +8,7 @@ mod conformance;
 mod devices_cmd;
 mod diff_cmd;
 mod explain_cmd;
+mod frame_capture;
 mod heap;
 mod malloc_trim;
 mod outputs;

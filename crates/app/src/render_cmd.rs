@@ -54,6 +54,7 @@ pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> 
             )?),
             false => None,
         };
+        let mut rd = crate::frame_capture::FrameCapture::detect();
         let mut next = Some(first);
         for source in &args.models {
             let mesh = match next.take() {
@@ -75,8 +76,8 @@ pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> 
                 let mut image = None;
                 if out.wants_svg() {
                     let target = capture.as_mut().unwrap_or(&mut headless);
-                    let (picture, frame) = target
-                        .render_capture(&scene)
+                    let (picture, frame) = rd
+                        .frame(|| target.render_capture(&scene))
                         .with_context(|| format!("rendering {source}"))?;
                     let title = format!("{} (toonvk, style {})", mesh.name, style.name);
                     let svg = toonvk::svg::LineDrawing::build(&frame, &style, &title).to_svg();
@@ -94,8 +95,8 @@ pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> 
                 }
                 let image = match image {
                     Some(i) => i,
-                    None => headless
-                        .render(&scene)
+                    None => rd
+                        .frame(|| headless.render(&scene))
                         .with_context(|| format!("rendering {source}"))?,
                 };
                 if out.format == ImageFormat::Gif {

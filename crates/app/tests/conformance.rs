@@ -415,3 +415,237 @@ fn compare_two_runs_and_check_suite_files() {
         stderr(&o)
     );
 }
+
+/// A copy of the references in `from` with every colour channel shifted by `delta` levels
+/// (saturating), in every picture or only in `only`'s.
+fn shifted_references(from: &Path, to: &Path, delta: i16, only: Option<&str>) {
+    copy_dir(from, to);
+    let dir = to.join("lavapipe/default");
+    for e in std::fs::read_dir(&dir).unwrap().flatten() {
+        let p = e.path();
+        if p.extension().is_none_or(|x| x != "png")
+            || only.is_some_and(|o| p.file_stem().unwrap() != o)
+        {
+            continue;
+        }
+        let mut img = image::open(&p).unwrap().to_rgba8();
+        for px in img.pixels_mut() {
+            for c in &mut px.0[..3] {
+                *c = (*c as i16 + delta).clamp(0, 255) as u8;
+            }
+        }
+        img.save(&p).unwrap();
+    }
+}
+
+/// References made on a CPU whose pictures are one level lighter, or darker, everywhere
+/// than this one's (another CPU's rsqrt estimate moves lavapipe's sRGB store by one level)
+/// pass; two levels, in one scene only, fail exactly that scene.
+#[test]
+fn references_one_level_lighter_or_darker_pass_and_two_levels_fail() {
+    let dir = temp_dir("conformance-levels");
+    // This machine's own pictures as references, then shifted.
+    let here = dir.join("here");
+    let o = toonvk(
+        &dir,
+        &[
+            "conformance",
+            "--bless",
+            "--references",
+            here.to_str().unwrap(),
+        ],
+    );
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let run = |refs: &Path, out: &Path| {
+        toonvk(
+            &dir,
+            &[
+                "conformance",
+                "--jobs",
+                "2",
+                "--references",
+                refs.to_str().unwrap(),
+                "--out",
+                out.to_str().unwrap(),
+            ],
+        )
+    };
+    for (name, delta) in [("lighter", 1), ("darker", -1)] {
+        let refs = dir.join(name);
+        shifted_references(&here, &refs, delta, None);
+        let out = dir.join(format!("out-{name}"));
+        let o = run(&refs, &out);
+        assert_eq!(o.status.code(), Some(0), "{name}: {}", stderr(&o));
+        // Every shaded pixel differs from these references, by one level.
+        let r = results(&out);
+        let l = &r["results"][0]["levels"];
+        assert!(l["differ"].as_u64().unwrap() > 5_000, "{l}");
+        assert_eq!(l["max"].as_u64().unwrap(), 1, "{l}");
+    }
+    let refs = dir.join("two");
+    shifted_references(&here, &refs, 2, Some("gooch_blob"));
+    let out = dir.join("out-two");
+    let o = run(&refs, &out);
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert_eq!(junit_failures(&out).1, ["default.gooch_blob"]);
+    assert!(
+        stderr(&o).contains("beyond the level tolerance"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+/// Real regressions, made with `--set` on every scene (the pixels a code regression would
+/// change: the depth bias's sign, half the line width, one band more, a band edge a few
+/// pixels away, the texture not applied): each fails the scenes that draw that feature and
+/// leaves those that do not alone.
+#[test]
+fn real_regressions_fail_the_scenes_that_draw_them() {
+    let dir = temp_dir("conformance-regressions");
+    let light = "lighting.lights=[{kind = \"dir\", vector = [0.45, -0.55, -1.0], color = [1.0, 1.0, 1.0], intensity = 0.87}]";
+    // (what, the overrides, scenes that must fail, scenes that must pass)
+    type Case<'a> = (&'a str, &'a [&'a str], &'a [&'a str], &'a [&'a str]);
+    let cases: [Case; 5] = [
+        (
+            "depth bias sign flipped",
+            &[
+                "outline.depth_bias_constant=-8",
+                "outline.depth_bias_slope=-4",
+            ],
+            &[
+                "report_blob",
+                "outline_lines_wide",
+                "outline_lines_world",
+                "bands_hard_edges",
+                "msaa4",
+            ],
+            // The hull and the silhouette-edge outline use no depth bias.
+            &["outline_hull_px", "outline_hull_world", "ink_blob"],
+        ),
+        (
+            "line width halved",
+            &["outline.width=2.5", "lines.width=1.25"],
+            &[
+                "report_blob",
+                "outline_lines_wide",
+                "outline_hull_px",
+                "outline_only",
+                "ink_blob",
+                "lines_segments",
+                "lines_band",
+                "lines_creases_boundaries",
+            ],
+            &[],
+        ),
+        (
+            "band count off by one",
+            &["bands.count=5"],
+            &[
+                "report_blob",
+                "gooch_blob",
+                "tf2_blob",
+                "flat_sphere",
+                "msaa4",
+            ],
+            // Already 5 bands, and the unlit ones.
+            &["bands_hard_edges", "unlit_torus", "normals_torus"],
+        ),
+        (
+            "band edge moved",
+            &[light],
+            &["report_blob", "bands_hard_edges", "flat_sphere", "tf2_blob"],
+            &["unlit_torus", "normals_torus", "ink_blob", "outline_only"],
+        ),
+        (
+            "texture not applied",
+            &["texture.enabled=false"],
+            &[
+                "texture_plain",
+                "texture_levels",
+                "palette_kmeans",
+                "palette_median_cut",
+                "palette_list",
+            ],
+            &["report_blob", "gooch_blob", "msaa4"],
+        ),
+    ];
+    for (k, (what, sets, fail, pass)) in cases.iter().enumerate() {
+        let out = dir.join(format!("out{k}"));
+        let mut args = vec!["conformance", "--jobs", "2", "--out", out.to_str().unwrap()];
+        for s in *sets {
+            args.extend(["--set", s]);
+        }
+        let o = toonvk(&dir, &args);
+        assert_eq!(o.status.code(), Some(1), "{what}: {}", stderr(&o));
+        let failed = junit_failures(&out).1;
+        for f in *fail {
+            assert!(
+                failed.contains(&format!("default.{f}")),
+                "{what}: default.{f} passed; failed: {failed:?}"
+            );
+        }
+        for p in *pass {
+            assert!(
+                !failed.contains(&format!("default.{p}")),
+                "{what}: default.{p} failed"
+            );
+        }
+    }
+}
+
+/// The suite's tolerances cover every measured run (conformance/spread/), and a
+/// measurement beyond them is named.
+#[test]
+fn the_tolerances_cover_the_measured_spread() {
+    let dir = temp_dir("conformance-spread");
+    let o = toonvk(&dir, &["conformance", "spread", "--check"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(
+        String::from_utf8_lossy(&o.stdout).contains("0 not covered"),
+        "{}",
+        String::from_utf8_lossy(&o.stdout)
+    );
+    // One measured run with more outliers than a scene allows.
+    let spread = dir.join("spread");
+    std::fs::create_dir_all(&spread).unwrap();
+    let theirs = std::fs::read_dir(repo().join("conformance/spread"))
+        .unwrap()
+        .flatten()
+        .find(|e| e.path().extension().is_some_and(|x| x == "toml"))
+        .unwrap()
+        .path();
+    let text = std::fs::read_to_string(theirs).unwrap();
+    let worse = text.replacen("msaa4 = [", "msaa4 = [999, 99, 9] # was [", 1);
+    assert_ne!(worse, text);
+    std::fs::write(spread.join("worse.toml"), worse).unwrap();
+    let o = toonvk(
+        &dir,
+        &["conformance", "spread", "--check", "--spread", "spread"],
+    );
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("default.msaa4: allows 2 px beyond ±1 levels, a measured run had 99"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+/// The suite on the path RenderDoc 1.24 takes (lavapipe used as Vulkan 1.2, the 1.3
+/// commands from their extensions), validation on: every scene passes.
+#[test]
+fn the_suite_passes_on_the_vulkan_1_2_path() {
+    let dir = temp_dir("conformance-vk12");
+    let o = Command::new(env!("CARGO_BIN_EXE_toonvk"))
+        .args(["-v", "conformance", "--jobs", "2", "--out", "out"])
+        .current_dir(&dir)
+        .env("TOONVK_VULKAN_API", "1.2")
+        .env("TOONVK_VALIDATE", "1")
+        .env("TOONVK_DEVICE", "driver:lavapipe")
+        .env("MESA_VK_IGNORE_CONFORMANCE_WARNING", "1")
+        .env_remove("RUST_LOG")
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stderr(&o).contains("used as Vulkan 1.2"), "{}", stderr(&o));
+    assert!(junit_failures(&dir.join("out")).1.is_empty());
+}

@@ -103,6 +103,24 @@ pub(crate) fn build(
         && data.normals.is_empty()
         && matches!(smoothing, Smoothing::Crease(_));
     let mut position_vertex = vec![NONE; if by_position { data.positions.len() } else { 0 }];
+    // A triangle with two corners that become one vertex (a polygon listing a corner twice,
+    // or two corners at one position in a bare-position file) is a line, not a face: it
+    // covers no pixel, has no normal, and its plane, which GL's and Vulkan's depth bias
+    // take their slope from, is 0/0 (lavapipe draws such a face's outline edge in front of
+    // the model). Dropped here, for every pass.
+    let same = |a: &Corner, b: &Corner| if by_position { a.v == b.v } else { a == b };
+    order.retain(|&t| {
+        let c = &data.corners[3 * t as usize..3 * t as usize + 3];
+        !(same(&c[0], &c[1]) || same(&c[1], &c[2]) || same(&c[0], &c[2]))
+    });
+    let kept = order.len();
+    if kept < triangles {
+        log::info!(
+            "{}: {} triangles with two corners the same (lines, not faces) left out",
+            path.display(),
+            triangles - kept
+        );
+    }
     if !by_position {
         seen.reserve(data.positions.len());
     }
@@ -178,7 +196,7 @@ pub(crate) fn build(
             .collect::<Vec<_>>();
         (p[1] - p[0]).cross(p[2] - p[0]).length_squared()
     };
-    if !indices.chunks_exact(3).any(|t| area(t) > 0.0) {
+    if kept == 0 || !indices.chunks_exact(3).any(|t| area(t) > 0.0) {
         return Err(MeshError::Degenerate {
             path: path.to_owned(),
             faces: triangles,
@@ -193,8 +211,8 @@ pub(crate) fn build(
 
     let mut ranges = Vec::new();
     let mut first = 0;
-    for k in 0..=triangles {
-        let boundary = k == triangles
+    for k in 0..=kept {
+        let boundary = k == kept
             || (k > 0 && tri_material[order[k] as usize] != tri_material[order[k - 1] as usize]);
         if boundary && k > first {
             ranges.push(MaterialRange {

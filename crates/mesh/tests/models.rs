@@ -123,8 +123,9 @@ fn holodeck_has_seven_materials_and_its_texture() {
         .find(|x| x.name == "holodeckwirefrane")
         .unwrap();
     assert!(wire.diffuse_texture.as_ref().unwrap().ends_with("wall.png"));
-    // Quads and triangles: 4015 triangles by fan triangulation (SOURCE.txt).
-    assert_eq!(m.triangle_count(), 4015);
+    // Quads and triangles: 4015 triangles by fan triangulation (SOURCE.txt), less the 3
+    // whose polygon lists a corner twice.
+    assert_eq!(m.triangle_count(), 4012);
 }
 
 #[test]
@@ -423,4 +424,35 @@ fn feature_sizes_are_rtscs() {
             "{rel}: {fs} against rtsc's {rtsc}"
         );
     }
+}
+
+/// A polygon that lists a corner twice gives a triangle with two corners the same: a line
+/// with no plane (its depth-bias slope is 0/0), left out; the rest of the polygon is kept.
+#[test]
+fn triangles_with_a_repeated_corner_are_left_out() {
+    // A quad listing its second corner twice (a fan: 1 2 2, 1 2 3, 1 3 4), then a lone
+    // triangle with a repeated corner, in a file with texture coordinates and one without.
+    let with_uv = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n\
+                   f 1/1 2/2 2/2 3/3 4/4\nf 1/1 3/3 3/3\n";
+    let bare = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 2 3 4\nf 1 3 3\n";
+    for (name, text) in [("repeat-uv.obj", with_uv), ("repeat.obj", bare)] {
+        let m = Mesh::load(write_temp(name, text).to_str().unwrap()).unwrap();
+        assert_eq!(m.indices.len(), 6, "{name}: two triangles kept");
+        for t in m.indices.chunks_exact(3) {
+            assert!(
+                t[0] != t[1] && t[1] != t[2] && t[0] != t[2],
+                "{name}: {t:?}"
+            );
+        }
+        assert_eq!(m.ranges.iter().map(|r| r.count).sum::<u32>(), 6);
+    }
+    // Only such triangles: nothing to draw, the zero-area error.
+    let e = Mesh::load(
+        write_temp("only-repeat.obj", "v 0 0 0\nv 1 0 0\nf 1 2 2\n")
+            .to_str()
+            .unwrap(),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("zero area"), "{e}");
 }

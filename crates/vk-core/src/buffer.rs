@@ -56,6 +56,8 @@ impl Buffer {
                 return Err(e.into());
             }
         };
+        // SAFETY: `buffer` was just created on this device and is ours alone.
+        unsafe { device.set_name(buffer, name) };
         let this = Self {
             device: device.clone(),
             buffer,
@@ -113,6 +115,8 @@ impl Buffer {
                 .raw()
                 .cmd_copy_buffer(once.cmd(), staging.raw(), buffer.raw(), &[region])
         };
+        // The host's writes to `staging` are visible to the copy: vkQueueSubmit makes
+        // earlier host writes to host-coherent memory available to the device.
         once.submit_and_wait()?;
         Ok(buffer)
     }
@@ -142,7 +146,7 @@ impl Buffer {
                 .raw()
                 .cmd_copy_buffer(once.cmd(), self.buffer, host.raw(), &[region])
         };
-        once.submit_and_wait()?;
+        once.submit_and_wait_for_host()?;
         Ok(host.mapped()?[..bytes as usize].to_vec())
     }
 

@@ -34,16 +34,26 @@ impl CommandPool {
         })
     }
 
-    /// Allocates `count` primary command buffers (freed with the pool).
-    pub fn allocate(&self, count: u32) -> Result<Vec<vk::CommandBuffer>> {
+    /// Allocates `count` primary command buffers called `name` (freed with the pool).
+    pub fn allocate(&self, name: &str, count: u32) -> Result<Vec<vk::CommandBuffer>> {
         let info = vk::CommandBufferAllocateInfo::default()
             .command_pool(self.pool)
             .level(vk::CommandBufferLevel::PRIMARY)
             .command_buffer_count(count);
         // SAFETY: valid pool; external sync: the pool is used from one thread at a time (&self
         // is not Sync-shared across threads by the renderer).
-        unsafe { self.device.raw().allocate_command_buffers(&info) }
-            .check("vkAllocateCommandBuffers")
+        let cmds = unsafe { self.device.raw().allocate_command_buffers(&info) }
+            .check("vkAllocateCommandBuffers")?;
+        for (i, &c) in cmds.iter().enumerate() {
+            let name = if count > 1 {
+                format!("{name} {i}")
+            } else {
+                name.to_owned()
+            };
+            // SAFETY: just allocated from this pool, ours alone.
+            unsafe { self.device.set_name(c, &name) };
+        }
+        Ok(cmds)
     }
 }
 
@@ -157,7 +167,7 @@ impl OneShot {
     /// Begins recording.
     pub fn begin(device: &Arc<Device>) -> Result<Self> {
         let pool = CommandPool::new(device)?;
-        let cmd = pool.allocate(1)?[0];
+        let cmd = pool.allocate("one-shot (upload or read-back)", 1)?[0];
         let begin = vk::CommandBufferBeginInfo::default()
             .flags(vk::CommandBufferUsageFlags::ONE_TIME_SUBMIT);
         // SAFETY: freshly allocated command buffer.
@@ -172,6 +182,26 @@ impl OneShot {
     /// The command buffer being recorded.
     pub(crate) fn cmd(&self) -> vk::CommandBuffer {
         self.cmd
+    }
+
+    /// Makes the transfer writes recorded so far visible to the host, then ends, submits
+    /// and waits: for read-backs. A fence wait alone makes nothing visible ("Signaling a
+    /// fence and waiting on the host does not guarantee that the results of memory
+    /// accesses will be visible to the host", the specification's synchronization
+    /// chapter): the copy's writes need a COPY → HOST dependency (GL: `glReadPixels`
+    /// returns once the pixels are in client memory; `glFinish` and mapping a pixel-pack
+    /// buffer with `GL_MAP_READ_BIT` do this implicitly).
+    pub fn submit_and_wait_for_host(self) -> Result<()> {
+        let b = [vk::MemoryBarrier2::default()
+            .src_stage_mask(vk::PipelineStageFlags2::COPY)
+            .src_access_mask(vk::AccessFlags2::TRANSFER_WRITE)
+            .dst_stage_mask(vk::PipelineStageFlags2::HOST)
+            .dst_access_mask(vk::AccessFlags2::HOST_READ)];
+        let dep = vk::DependencyInfo::default().memory_barriers(&b);
+        // SAFETY: `self.cmd` is recording and ours alone (OneShot::begin); a global memory
+        // barrier names no object.
+        unsafe { self.device.raw().cmd_pipeline_barrier2(self.cmd, &dep) };
+        self.submit_and_wait()
     }
 
     /// Ends, submits and waits for completion.

@@ -54,6 +54,8 @@ impl ComputePipeline {
             call: "vkCreateComputePipelines",
             result,
         })?;
+        // SAFETY: just created on this device, ours alone.
+        unsafe { device.set_name(pipelines[0], &format!("compute: {name}")) };
         Ok(Self {
             device: device.clone(),
             pipeline: pipelines[0],

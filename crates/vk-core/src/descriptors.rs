@@ -20,9 +20,10 @@ pub struct DescriptorSetLayout {
 }
 
 impl DescriptorSetLayout {
-    /// Creates a layout from its bindings.
+    /// Creates a layout called `name` from its bindings.
     pub fn new(
         device: &Arc<Device>,
+        name: &str,
         bindings: &[vk::DescriptorSetLayoutBinding<'_>],
     ) -> Result<Self> {
         let info = vk::DescriptorSetLayoutCreateInfo::default().bindings(bindings);
@@ -30,6 +31,8 @@ impl DescriptorSetLayout {
         // outlive the call.
         let layout = unsafe { device.raw().create_descriptor_set_layout(&info, None) }
             .check("vkCreateDescriptorSetLayout")?;
+        // SAFETY: just created on this device, ours alone.
+        unsafe { device.set_name(layout, name) };
         Ok(Self {
             device: device.clone(),
             layout,
@@ -84,6 +87,7 @@ impl DescriptorPool {
     /// `glBindBufferBase` / `glBindTexture` state a draw reads, fixed here once).
     pub fn allocate(
         &self,
+        name: &str,
         layout: &DescriptorSetLayout,
         writes: &[(u32, Write<'_>)],
     ) -> Result<DescriptorSet> {
@@ -96,6 +100,8 @@ impl DescriptorPool {
         let sets = unsafe { self.device.raw().allocate_descriptor_sets(&info) }
             .check("vkAllocateDescriptorSets")?;
         let set = sets[0];
+        // SAFETY: just allocated from this pool, ours alone.
+        unsafe { self.device.set_name(set, name) };
         for (binding, w) in writes {
             let buffer_info;
             let image_info;

@@ -96,6 +96,11 @@ impl Image {
         // SAFETY: `image` is bound to memory and the view matches its format and mips.
         this.view =
             unsafe { raw.create_image_view(&view_info, None) }.check("vkCreateImageView")?;
+        // SAFETY: the image and its view were just created on this device and are ours.
+        unsafe {
+            device.set_name(image, name);
+            device.set_name(this.view, &format!("{name} (view)"));
+        }
         Ok(this)
     }
 

@@ -28,11 +28,14 @@ pub struct Instance {
     entry: ash::Entry,
     instance: ash::Instance,
     debug: Option<(ash::ext::debug_utils::Instance, vk::DebugUtilsMessengerEXT)>,
+    debug_utils: bool,
+    api_version: u32,
     sink: Arc<ValidationSink>,
 }
 
 impl Instance {
-    /// Loads the Vulkan library and creates a Vulkan 1.3 instance.
+    /// Loads the Vulkan library and creates a Vulkan 1.3 instance (1.2 where the loader
+    /// offers no more: devices then need the extensions 1.3 took its commands from).
     pub fn new(desc: &InstanceDesc) -> Result<Arc<Self>> {
         // SAFETY: loading the system loader library runs its initialisers; the Entry keeps
         // the library loaded for as long as this Instance lives.
@@ -42,17 +45,39 @@ impl Instance {
         let version = unsafe { entry.try_enumerate_instance_version() }
             .check("vkEnumerateInstanceVersion")?
             .unwrap_or(vk::API_VERSION_1_0);
-        if version < vk::API_VERSION_1_3 {
+        if version < vk::API_VERSION_1_2 {
             return Err(VkError::Unsupported(format!(
-                "the Vulkan loader offers version {}.{}, toonvk needs 1.3",
+                "the Vulkan loader offers version {}.{}, toonvk needs 1.3 (or 1.2 with VK_KHR_dynamic_rendering and VK_KHR_synchronization2)",
                 vk::api_version_major(version),
                 vk::api_version_minor(version)
             )));
         }
+        // TOONVK_VULKAN_API=1.2 asks for 1.2 where 1.3 is offered: the path RenderDoc 1.24
+        // takes (it reports lavapipe as 1.2), so that tests run it without RenderDoc.
+        let forced_12 = std::env::var("TOONVK_VULKAN_API").is_ok_and(|v| v.trim() == "1.2");
+        let api_version = if version >= vk::API_VERSION_1_3 && !forced_12 {
+            vk::API_VERSION_1_3
+        } else {
+            vk::API_VERSION_1_2
+        };
 
         let mut layers: Vec<*const c_char> = Vec::new();
         let mut extensions: Vec<*const c_char> =
             desc.extensions.iter().map(|e| e.as_ptr()).collect();
+        // VK_EXT_debug_utils whenever the loader (or a layer: RenderDoc, gfxreconstruct)
+        // offers it: objects get names and passes labels that validation messages and
+        // frame debuggers show (GL: KHR_debug's glObjectLabel and glPushDebugGroup). Without
+        // it nothing is named and nothing else changes.
+        // SAFETY: plain query on a loaded entry.
+        let offered = unsafe { entry.enumerate_instance_extension_properties(None) }
+            .check("vkEnumerateInstanceExtensionProperties")?;
+        let debug_utils = desc.validation
+            || offered
+                .iter()
+                .any(|e| e.extension_name_as_c_str().ok() == Some(ash::ext::debug_utils::NAME));
+        if debug_utils && !desc.validation {
+            extensions.push(ash::ext::debug_utils::NAME.as_ptr());
+        }
         if desc.validation {
             // SAFETY: plain query on a loaded entry.
             let available = unsafe { entry.enumerate_instance_layer_properties() }
@@ -65,7 +90,12 @@ impl Instance {
             }
             layers.push(VALIDATION_LAYER.as_ptr());
             extensions.push(ash::ext::debug_utils::NAME.as_ptr());
-            log::info!("validation layer {} on", VALIDATION_LAYER.to_string_lossy());
+            // The layer's own extension: it turns on synchronization validation below.
+            extensions.push(ash::ext::validation_features::NAME.as_ptr());
+            log::info!(
+                "validation layer {} on, synchronization validation included",
+                VALIDATION_LAYER.to_string_lossy()
+            );
         }
 
         let sink = Arc::new(ValidationSink::default());
@@ -86,14 +116,20 @@ impl Instance {
             .application_name(c"toonvk")
             .application_version(1)
             .engine_name(c"toonvk")
-            .api_version(vk::API_VERSION_1_3);
+            .api_version(api_version);
         let mut info = vk::InstanceCreateInfo::default()
             .application_info(&app)
             .enabled_layer_names(&layers)
             .enabled_extension_names(&extensions);
+        // Synchronization validation: hazards between commands that a missing or too weak
+        // barrier leaves (read-after-write, write-after-read, layout transitions), which
+        // the core checks do not see. GL has no counterpart: its driver orders everything.
+        let enables = [vk::ValidationFeatureEnableEXT::SYNCHRONIZATION_VALIDATION];
+        let mut features =
+            vk::ValidationFeaturesEXT::default().enabled_validation_features(&enables);
         if desc.validation {
             // Chained so that messages from vkCreateInstance/vkDestroyInstance are caught too.
-            info = info.push_next(&mut messenger_info);
+            info = info.push_next(&mut messenger_info).push_next(&mut features);
         }
         // SAFETY: every pointer in `info` refers to locals that outlive this call.
         let instance = unsafe { entry.create_instance(&info, None) }.map_err(|result| match result {
@@ -120,6 +156,8 @@ impl Instance {
             entry,
             instance,
             debug,
+            debug_utils,
+            api_version,
             sink,
         }))
     }
@@ -137,6 +175,16 @@ impl Instance {
     /// Whether the validation layer is on.
     pub fn validation_enabled(&self) -> bool {
         self.debug.is_some()
+    }
+
+    /// The Vulkan version the instance was created for (1.3, or 1.2 on an older loader).
+    pub fn api_version(&self) -> u32 {
+        self.api_version
+    }
+
+    /// Whether VK_EXT_debug_utils is enabled (object names and command labels).
+    pub fn debug_utils_enabled(&self) -> bool {
+        self.debug_utils
     }
 
     /// The messages the validation layer has reported so far.

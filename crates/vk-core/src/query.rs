@@ -31,6 +31,8 @@ impl TimestampQueries {
         // SAFETY: `device` is alive (we hold its Arc); the create info is a local.
         let pool =
             unsafe { device.raw().create_query_pool(&info, None) }.check("vkCreateQueryPool")?;
+        // SAFETY: just created on this device, ours alone.
+        unsafe { device.set_name(pool, "pass timestamps") };
         Ok(Self {
             device: device.clone(),
             pool,

@@ -140,6 +140,12 @@ impl Swapchain {
             // SAFETY: the image belongs to this swapchain; on failure `this` cleans up.
             let view = unsafe { device.raw().create_image_view(&view_info, None) }
                 .check("vkCreateImageView")?;
+            // SAFETY: the image is this swapchain's and the view was just created; both ours.
+            unsafe {
+                let i = this.views.len();
+                device.set_name(image, &format!("swapchain image {i}"));
+                device.set_name(view, &format!("swapchain image {i} (view)"));
+            }
             this.views.push(view);
         }
         log::info!(

@@ -218,7 +218,7 @@ impl OffscreenTarget {
                 extent.width,
             )
         };
-        once.submit_and_wait()?;
+        once.submit_and_wait_for_host()?;
         let bytes = buffer.mapped()?;
         Ok(match desc.format {
             vk::Format::D16_UNORM => bytes
@@ -286,7 +286,7 @@ pub fn read_back_image(
             (pitch / 4) as u32,
         )
     };
-    once.submit_and_wait()?;
+    once.submit_and_wait_for_host()?;
     let mapped = buffer.mapped()?;
     let mut out = Vec::with_capacity((tight * extent.height as u64) as usize);
     for row in 0..extent.height as u64 {

@@ -43,6 +43,8 @@ impl Sampler {
         // SAFETY: valid device; anisotropy is only enabled when the feature was enabled.
         let sampler =
             unsafe { device.raw().create_sampler(&info, None) }.check("vkCreateSampler")?;
+        // SAFETY: just created on this device, ours alone.
+        unsafe { device.set_name(sampler, "material texture sampler (trilinear, repeat)") };
         Ok(Self {
             device: device.clone(),
             sampler,

@@ -183,6 +183,7 @@ impl OutlineCull {
         )?;
         let (pool, set) = super::super::storage_set(
             cx,
+            "outline culling set",
             &cx.layouts.cull_set,
             &[
                 &mesh.vertices,

@@ -47,6 +47,17 @@ pub struct ConformanceArgs {
     #[arg(long, value_name = "FILE")]
     pub skips: Option<std::path::PathBuf>,
 
+    /// Instead of comparing: capture the scenes every measured CPU drew alike as
+    /// gfxreconstruct traces in DIR, with a piglit `traces.yml` of their checksums (needs a
+    /// display and gfxreconstruct; see docs/conformance.md).
+    #[arg(long, value_name = "DIR", conflicts_with_all = ["bless", "gtest_filter", "gtest_list_tests"])]
+    pub traces: Option<std::path::PathBuf>,
+
+    /// A style override for every scene, after the scene's own (`KEY=VALUE`, as `render
+    /// --set`): what a change would break.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+
     /// Scenes drawn at once.
     #[arg(long, default_value_t = 1, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=64))]
     pub jobs: u64,
@@ -76,5 +87,26 @@ pub enum ConformanceCommand {
         /// Largest FLIP mean counted as the same picture.
         #[arg(long, default_value_t = 0.0, value_name = "T")]
         threshold: f32,
+    },
+    /// How far each scene strays from its reference over several runs (CPUs, lavapipe
+    /// code paths): a table, and with --out the data file a suite's tolerances are
+    /// checked against (conformance/spread/).
+    Spread {
+        /// The runs: --out folders or results.json files.
+        #[arg(required_unless_present = "check")]
+        runs: Vec<std::path::PathBuf>,
+        /// Write the measurements here (TOML).
+        #[arg(long, value_name = "FILE", conflicts_with = "check")]
+        out: Option<std::path::PathBuf>,
+        /// Instead: check that the suite's tolerances cover every run measured in
+        /// conformance/spread/ (exit 1 naming each scene that falls short).
+        #[arg(long)]
+        check: bool,
+        /// The suite --check reads [default: the default suite].
+        #[arg(long, value_name = "FILE", requires = "check")]
+        suite: Option<std::path::PathBuf>,
+        /// The measurements --check reads [default: conformance/spread].
+        #[arg(long, value_name = "DIR", requires = "check")]
+        spread: Option<std::path::PathBuf>,
     },
 }

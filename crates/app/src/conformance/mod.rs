@@ -6,9 +6,12 @@
 pub mod args;
 mod baseline;
 mod compare;
+pub mod host;
 mod modes;
 mod report;
-mod suite;
+pub mod spread;
+pub mod suite;
+mod traces;
 
 use std::io::{IsTerminal, Write as _};
 use std::path::PathBuf;
@@ -17,7 +20,7 @@ use std::sync::Mutex;
 use std::time::Instant;
 
 use anyhow::{Context, Result};
-use toonvk::compare::flip;
+use toonvk::compare::{judge, LevelStats, Tolerance};
 use toonvk::gpu_mesh::GpuMesh;
 use toonvk::headless::{samples_flag, Headless};
 use toonvk::{RgbaImage, Scene as DrawScene};
@@ -60,9 +63,13 @@ pub struct SceneResult {
     pub status: Status,
     /// Against the expected results.
     pub verdict: Verdict,
-    /// FLIP mean against the reference.
+    /// Pixels that differ from the reference, in 8-bit levels.
+    pub levels: Option<LevelStats>,
+    /// The tolerance the scene was judged with.
+    pub tolerance: Option<Tolerance>,
+    /// FLIP mean of the pixels beyond the level tolerance.
     pub flip_mean: Option<f32>,
-    /// FLIP 99th percentile.
+    /// FLIP 99th percentile, likewise.
     pub flip_p99: Option<f32>,
     /// The figures or the error, in a line.
     pub message: String,
@@ -111,6 +118,8 @@ pub(super) fn run_scene(
         name: scene.full_name.clone(),
         status: Status::Pass,
         verdict: Verdict::Pass,
+        levels: None,
+        tolerance: Some(scene.tolerance),
         flip_mean: None,
         flip_p99: None,
         message: String::new(),
@@ -148,24 +157,21 @@ pub(super) fn run_scene(
                     r.status = Status::Fail;
                     r.message = format!("{e}");
                 }
-                Ok(refimg) => match flip(&refimg, &image) {
+                Ok(refimg) => match judge(&refimg, &image, scene.tolerance) {
                     Err(e) => {
                         r.status = Status::Fail;
                         r.message = e.to_string();
                     }
-                    Ok(c) => {
-                        r.flip_mean = Some(c.mean);
-                        r.flip_p99 = Some(c.p99);
-                        let ok = c.mean <= scene.flip_mean && c.p99 <= scene.flip_p99;
-                        r.message = format!(
-                            "{c} (allowed: mean {}, p99 {})",
-                            scene.flip_mean, scene.flip_p99
-                        );
-                        if !ok {
+                    Ok(j) => {
+                        r.levels = Some(j.levels);
+                        r.flip_mean = Some(j.flip.mean);
+                        r.flip_p99 = Some(j.flip.p99);
+                        r.message = j.to_string();
+                        if !j.pass() {
                             r.status = Status::Fail;
                             if let Some(out) = &places.out {
                                 let file = format!("{}.diff.png", r.name);
-                                if c.heat_map.save_png(&out.join(&file)).is_ok() {
+                                if j.flip.heat_map.save_png(&out.join(&file)).is_ok() {
                                     r.heat_map = Some(file);
                                 }
                             }
@@ -224,8 +230,24 @@ pub fn run(args: &ConformanceArgs, validate: bool) -> Result<Vec<ValidationMessa
             _ => Err(crate::usage::Exit(1).into()),
         };
     }
-    let suite =
+    if let Some(args::ConformanceCommand::Spread {
+        runs,
+        out,
+        check,
+        suite,
+        spread,
+    }) = &args.command
+    {
+        return match check {
+            true => spread::check(suite.as_deref(), spread.as_deref()).map(|_| Vec::new()),
+            false => spread::run(runs, out.as_deref()).map(|_| Vec::new()),
+        };
+    }
+    let mut suite =
         Suite::load(args.suite.as_deref()).map_err(|e| crate::usage::Usage(format!("{e:#}")))?;
+    suite
+        .set_all(&args.set)
+        .map_err(|e| crate::usage::Usage(format!("{e:#}")))?;
     if args.gtest_list_tests {
         // googletest's layout: `Group.` then `  test`, nothing else on standard output.
         println!("{}.", suite.name);
@@ -285,7 +307,9 @@ pub fn run(args: &ConformanceArgs, validate: bool) -> Result<Vec<ValidationMessa
         .clone()
         .unwrap_or_else(|| root.join("references"))
         .join(&reference_driver);
-    let code = if args.gtest_filter.is_some() {
+    let code = if let Some(dir) = &args.traces {
+        traces::write(&suite, dir, &references, args.device.as_deref(), &driver)?
+    } else if args.gtest_filter.is_some() {
         modes::gtest(&gpu, &suite, &selected, &references) | modes::gtest_probes(&gpu, &probes)?
     } else if args.bless {
         modes::bless(&gpu, &suite, &selected, &references, &info)?
@@ -347,6 +371,8 @@ pub fn run(args: &ConformanceArgs, validate: bool) -> Result<Vec<ValidationMessa
                 name: s.full_name.clone(),
                 status: Status::Skip,
                 verdict: Verdict::Skip,
+                levels: None,
+                tolerance: None,
                 flip_mean: None,
                 flip_p99: None,
                 message: "skipped by the skips file".into(),
@@ -365,6 +391,8 @@ pub fn run(args: &ConformanceArgs, validate: bool) -> Result<Vec<ValidationMessa
             driver: info.driver.clone(),
             driver_key: driver.clone(),
             reference_driver: reference_driver.clone(),
+            cpu: host::cpu_model(),
+            code_path: host::code_path(),
         };
         report::write_all(&args.out, &header, &results)?;
         let bad: Vec<&SceneResult> = results.iter().filter(|r| r.verdict.unexpected()).collect();

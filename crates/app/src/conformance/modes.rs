@@ -5,7 +5,7 @@ use std::io::Write as _;
 use std::path::Path;
 
 use anyhow::{Context, Result};
-use toonvk::compare::flip;
+use toonvk::compare::level_stats;
 use toonvk::RgbaImage;
 
 use super::{draw, run_scene, Places, Scene, SceneResult, Status, Suite, Verdict};
@@ -57,6 +57,8 @@ pub(super) fn probe_results(gpu: &toonvk::Gpu, wanted: &[String]) -> Result<Vec<
                 name: format!("probes.{n}"),
                 status,
                 verdict: Verdict::Pass,
+                levels: None,
+                tolerance: None,
                 flip_mean: None,
                 flip_p99: None,
                 message,
@@ -103,19 +105,19 @@ pub(super) fn bless(
         let path = dir.join(format!("{}.png", s.name));
         let what = match RgbaImage::load_png(&path)
             .ok()
-            .map(|old| flip(&old, &image))
+            .map(|old| level_stats(&old, &image, s.tolerance.levels))
         {
             None => {
                 new += 1;
                 "new".to_owned()
             }
-            Some(Ok(c)) if c.mean == 0.0 => {
+            Some(Ok(l)) if l.differ == 0 => {
                 same += 1;
                 "unchanged".to_owned()
             }
-            Some(Ok(c)) => {
+            Some(Ok(l)) => {
                 changed += 1;
-                format!("changed: {c}")
+                format!("changed: {l}")
             }
             Some(Err(e)) => {
                 changed += 1;
@@ -128,10 +130,12 @@ pub(super) fn bless(
     toonvk::output::write_atomic(
         &references.join("DRIVER.txt"),
         format!(
-            "device: {}\ndriver: {}\nvulkan: {}\n",
+            "device: {}\ndriver: {}\nvulkan: {}\ncpu: {}\ncode path: {}\n",
             info.name,
             info.driver,
-            info.api_version_string()
+            info.api_version_string(),
+            super::host::cpu_model(),
+            super::host::code_path()
         )
         .as_bytes(),
     )?;

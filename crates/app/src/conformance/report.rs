@@ -1,6 +1,6 @@
 //! The run's reports: `junit.xml` (one test case per scene, the figures in the message),
 //! `results.json` (everything), and `report.html` (self-contained: reference, actual and
-//! FLIP heat map side by side, unexpected results first, then worst FLIP first).
+//! FLIP heat map side by side, unexpected results first, then the worst first).
 
 use std::path::Path;
 
@@ -22,6 +22,10 @@ pub struct Header {
     pub driver_key: String,
     /// Whose references were compared with.
     pub reference_driver: String,
+    /// The CPU drawn on (lavapipe's pictures depend on it).
+    pub cpu: String,
+    /// The lavapipe variables set (`LP_NUM_THREADS=1`…), or "default".
+    pub code_path: String,
 }
 
 fn xml(s: &str) -> String {
@@ -41,13 +45,15 @@ pub fn junit(h: &Header, results: &[SceneResult]) -> String {
         .count();
     let time: f64 = results.iter().map(|r| r.millis as f64 / 1000.0).sum();
     let mut s = format!(
-        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"toonvk conformance\" tests=\"{}\" failures=\"{failures}\" skipped=\"{skipped}\" time=\"{time:.3}\">\n  <testsuite name=\"{}\" tests=\"{}\" failures=\"{failures}\" skipped=\"{skipped}\" time=\"{time:.3}\">\n    <properties>\n      <property name=\"device\" value=\"{}\"/>\n      <property name=\"driver\" value=\"{}\"/>\n      <property name=\"reference_driver\" value=\"{}\"/>\n    </properties>\n",
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"toonvk conformance\" tests=\"{}\" failures=\"{failures}\" skipped=\"{skipped}\" time=\"{time:.3}\">\n  <testsuite name=\"{}\" tests=\"{}\" failures=\"{failures}\" skipped=\"{skipped}\" time=\"{time:.3}\">\n    <properties>\n      <property name=\"device\" value=\"{}\"/>\n      <property name=\"driver\" value=\"{}\"/>\n      <property name=\"reference_driver\" value=\"{}\"/>\n      <property name=\"cpu\" value=\"{}\"/>\n      <property name=\"code_path\" value=\"{}\"/>\n    </properties>\n",
         results.len(),
         xml(&h.suite),
         results.len(),
         xml(&h.device),
         xml(&h.driver),
-        xml(&h.reference_driver)
+        xml(&h.reference_driver),
+        xml(&h.cpu),
+        xml(&h.code_path)
     );
     for r in results {
         let (class, name) = r.name.split_once('.').unwrap_or((&h.suite, &r.name));
@@ -90,19 +96,23 @@ pub fn junit(h: &Header, results: &[SceneResult]) -> String {
     s
 }
 
-/// The order the HTML page shows: unexpected first, then by FLIP mean, worst first.
+/// The order the HTML page shows: unexpected first, then by the pixels beyond the level
+/// tolerance and the FLIP mean of those, worst first.
 pub fn worst_first(results: &[SceneResult]) -> Vec<&SceneResult> {
+    let badness = |r: &SceneResult| -> (bool, u32, f32) {
+        match r.levels {
+            Some(l) => (r.verdict.unexpected(), l.beyond, r.flip_mean.unwrap_or(0.0)),
+            // No picture compared: a crash or missing reference is worse than any picture.
+            None if r.verdict.unexpected() => (true, u32::MAX, f32::INFINITY),
+            None => (false, 0, 0.0),
+        }
+    };
     let mut v: Vec<&SceneResult> = results.iter().collect();
     v.sort_by(|a, b| {
-        b.verdict
-            .unexpected()
-            .cmp(&a.verdict.unexpected())
-            .then(
-                b.flip_mean
-                    .unwrap_or(f32::INFINITY * if b.verdict.unexpected() { 1.0 } else { 0.0 })
-                    .partial_cmp(&a.flip_mean.unwrap_or(0.0))
-                    .unwrap_or(std::cmp::Ordering::Equal),
-            )
+        let (x, y) = (badness(a), badness(b));
+        y.0.cmp(&x.0)
+            .then(y.1.cmp(&x.1))
+            .then(y.2.partial_cmp(&x.2).unwrap_or(std::cmp::Ordering::Equal))
             .then(a.name.cmp(&b.name))
     });
     v
@@ -120,12 +130,14 @@ fn data_uri(path: &Path) -> Option<String> {
 pub fn html(out: &Path, h: &Header, results: &[SceneResult]) -> String {
     let bad = results.iter().filter(|r| r.verdict.unexpected()).count();
     let mut s = format!(
-        "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>toonvk conformance: {suite}</title>\n<style>body{{font-family:sans-serif}} td{{vertical-align:top;padding:4px}} .bad{{background:#fdd}} img{{max-width:256px;image-rendering:pixelated}}</style></head><body>\n<h1>toonvk conformance: {suite}</h1>\n<p>{n} scenes on {device} ({driver}), references of {refd}: <b>{bad} unexpected</b>.</p>\n<table>\n<tr><th>scene</th><th>verdict</th><th>figures</th><th>reference</th><th>actual</th><th>FLIP heat map</th></tr>\n",
+        "<!doctype html>\n<html><head><meta charset=\"utf-8\"><title>toonvk conformance: {suite}</title>\n<style>body{{font-family:sans-serif}} td{{vertical-align:top;padding:4px}} .bad{{background:#fdd}} img{{max-width:256px;image-rendering:pixelated}}</style></head><body>\n<h1>toonvk conformance: {suite}</h1>\n<p>{n} scenes on {device} ({driver}; CPU {cpu}, {path}), references of {refd}: <b>{bad} unexpected</b>.</p>\n<table>\n<tr><th>scene</th><th>verdict</th><th>figures</th><th>reference</th><th>actual</th><th>FLIP heat map</th></tr>\n",
         suite = xml(&h.suite),
         n = results.len(),
         device = xml(&h.device),
         driver = xml(&h.driver),
         refd = xml(&h.reference_driver),
+        cpu = xml(&h.cpu),
+        path = xml(&h.code_path),
     );
     for r in worst_first(results) {
         let img = |p: Option<&Path>| {

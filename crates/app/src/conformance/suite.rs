@@ -6,6 +6,7 @@ use std::path::Path;
 
 use anyhow::{bail, Context, Result};
 use serde::Deserialize;
+use toonvk::compare::Tolerance;
 use toonvk::style::apply_set;
 use toonvk::{load_style, Camera, Light, Style};
 
@@ -31,9 +32,14 @@ pub struct Defaults {
     pub size: [u32; 2],
     /// MSAA samples.
     pub samples: u32,
-    /// Largest FLIP mean that passes.
+    /// A channel this many 8-bit levels from the reference counts as equal (1: Vulkan lets
+    /// a float become either of the two nearest values; see `toonvk::compare::levels`).
+    pub levels: u8,
+    /// Pixels allowed beyond `levels`.
+    pub outliers: u32,
+    /// Largest FLIP mean of the pixels beyond `levels` that passes.
     pub flip_mean: f32,
-    /// Largest 99th-percentile FLIP error that passes (1: no check).
+    /// Largest 99th-percentile FLIP error, likewise (1: no check).
     pub flip_p99: f32,
 }
 
@@ -42,6 +48,8 @@ impl Default for Defaults {
         Self {
             size: [192, 144],
             samples: 1,
+            levels: 1,
+            outliers: 0,
             flip_mean: 0.002,
             flip_p99: 1.0,
         }
@@ -73,6 +81,10 @@ pub struct SceneSpec {
     pub size: Option<[u32; 2]>,
     /// MSAA samples.
     pub samples: Option<u32>,
+    /// Levels a channel may be off.
+    pub levels: Option<u8>,
+    /// Pixels allowed beyond `levels`.
+    pub outliers: Option<u32>,
     /// Largest FLIP mean.
     pub flip_mean: Option<f32>,
     /// Largest 99th percentile.
@@ -81,6 +93,22 @@ pub struct SceneSpec {
 
 fn report() -> String {
     "report".into()
+}
+
+/// A scene's tolerance: its own values, else the suite's defaults; each checked.
+fn tolerance(here: &str, spec: &SceneSpec, d: &Defaults) -> Result<Tolerance> {
+    let t = Tolerance {
+        levels: spec.levels.unwrap_or(d.levels),
+        outliers: spec.outliers.unwrap_or(d.outliers),
+        flip_mean: spec.flip_mean.unwrap_or(d.flip_mean),
+        flip_p99: spec.flip_p99.unwrap_or(d.flip_p99),
+    };
+    for (key, v) in [("flip_mean", t.flip_mean), ("flip_p99", t.flip_p99)] {
+        if !(0.0..=1.0).contains(&v) {
+            bail!("{here}: {key} = {v}: a FLIP error is a number from 0 to 1");
+        }
+    }
+    Ok(t)
 }
 
 /// The file.
@@ -106,14 +134,16 @@ pub struct Scene {
     pub style: Style,
     /// The camera.
     pub camera: Camera,
+    /// The camera as the file gave it (`YAW,PITCH[,DIST]`), for the viewer's `--camera`.
+    pub camera_spec: Option<String>,
+    /// The standard view the file named, for the viewer's `--view`.
+    pub view_spec: Option<String>,
     /// Size in pixels.
     pub size: [u32; 2],
     /// MSAA samples.
     pub samples: u32,
-    /// Largest FLIP mean.
-    pub flip_mean: f32,
-    /// Largest 99th percentile.
-    pub flip_p99: f32,
+    /// What counts as the reference's picture.
+    pub tolerance: Tolerance,
 }
 
 /// A suite ready to run.
@@ -246,10 +276,11 @@ impl Suite {
                 model: rel(&spec.model),
                 style,
                 camera,
+                camera_spec: spec.camera.clone(),
+                view_spec: spec.view.clone(),
                 size: spec.size.unwrap_or(file.defaults.size),
                 samples,
-                flip_mean: spec.flip_mean.unwrap_or(file.defaults.flip_mean),
-                flip_p99: spec.flip_p99.unwrap_or(file.defaults.flip_p99),
+                tolerance: tolerance(&here, spec, &file.defaults)?,
             });
         }
         if scenes.is_empty() {
@@ -259,5 +290,25 @@ impl Suite {
             name: file.name,
             scenes,
         })
+    }
+}
+
+impl Suite {
+    /// Applies `sets` (`KEY=VALUE`, as `render --set`) to every scene's style, after the
+    /// scene's own overrides.
+    pub fn set_all(&mut self, sets: &[String]) -> Result<()> {
+        for scene in &mut self.scenes {
+            for s in sets {
+                scene.style =
+                    apply_set(&scene.style, s).map_err(|e| anyhow::anyhow!("--set {s}: {e}"))?;
+            }
+            if !sets.is_empty() {
+                scene
+                    .style
+                    .resolve_files()
+                    .map_err(|e| anyhow::anyhow!("--set: {e}"))?;
+            }
+        }
+        Ok(())
     }
 }

@@ -72,6 +72,10 @@ struct App {
     error: Option<anyhow::Error>,
     sink: Option<Arc<vk_core::validation::ValidationSink>>,
     minimized: bool,
+    /// RenderDoc's API under `renderdoccmd capture`: one frame is captured (the last of
+    /// `--frames`, else the first), on either present path.
+    renderdoc: crate::frame_capture::FrameCapture,
+    captured: bool,
 }
 
 /// winit's OS errors read "os error at /path/to/winit/src/….rs:765: what": the user needs
@@ -136,6 +140,8 @@ pub fn run(args: ViewArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
         error: None,
         sink: None,
         minimized: false,
+        renderdoc: crate::frame_capture::FrameCapture::detect(),
+        captured: false,
     };
     event_loop.run_app(&mut app).context("event loop")?;
     if app.frames > 0 {
@@ -431,9 +437,17 @@ impl App {
             camera: self.orbit.camera,
             style,
         };
-        let drawn = live
-            .renderer
-            .draw(&scene, (size.width, size.height), shot.as_deref())?;
+        let capture =
+            !self.captured && self.renderdoc.active() && (self.args.frames.is_none() || last);
+        let drawn = if capture {
+            self.captured = true;
+            let renderer = &mut live.renderer;
+            self.renderdoc
+                .frame(|| renderer.draw(&scene, (size.width, size.height), shot.as_deref()))?
+        } else {
+            live.renderer
+                .draw(&scene, (size.width, size.height), shot.as_deref())?
+        };
         if drawn == Drawn::Presented {
             if self.frames == 0 {
                 if let Some(path) = self.args.drop.take() {

@@ -92,7 +92,7 @@ impl WindowRenderer {
         samples: vk::SampleCountFlags,
     ) -> Result<Self> {
         let pool = CommandPool::new(device)?;
-        let cmds = pool.allocate(FRAMES_IN_FLIGHT as u32)?;
+        let cmds = pool.allocate("window frame", FRAMES_IN_FLIGHT as u32)?;
         let slots = cmds
             .into_iter()
             .map(|cmd| {
@@ -337,6 +337,13 @@ impl WindowRenderer {
                 MemoryLocation::GpuToCpu,
             )?;
             rec.copy_image_to_buffer(image, &buffer, extent, extent.width);
+            // The copy's writes made visible to the host's read after the fence.
+            rec.memory_barrier(
+                vk::PipelineStageFlags2::COPY,
+                vk::AccessFlags2::TRANSFER_WRITE,
+                vk::PipelineStageFlags2::HOST,
+                vk::AccessFlags2::HOST_READ,
+            );
             readback = Some(buffer);
         }
         // To the presentation engine, from wherever the image is now.

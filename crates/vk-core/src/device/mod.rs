@@ -17,7 +17,9 @@ use crate::instance::Instance;
 
 mod physical;
 
-pub use physical::{choose, enumerate, DeviceChoice, PhysicalDeviceInfo, RendererFeatures};
+pub use physical::{
+    choose, enumerate, ApiLevel, DeviceChoice, PhysicalDeviceInfo, RendererFeatures, EXTENSIONS_12,
+};
 
 /// Creates the pipeline cache, seeded with `data` when the driver accepts it.
 fn create_pipeline_cache(device: &ash::Device, data: &[u8]) -> Result<vk::PipelineCache> {
@@ -34,6 +36,41 @@ fn create_pipeline_cache(device: &ash::Device, data: &[u8]) -> Result<vk::Pipeli
         }
         Err(e) => Err(e).check("vkCreatePipelineCache"),
     }
+}
+
+/// `device` with its Vulkan 1.3 entry points taken from the extensions they were promoted
+/// from: `vkCmdBeginRendering` is `vkCmdBeginRenderingKHR`, `vkCmdSetCullMode` is
+/// `vkCmdSetCullModeEXT`, and so on (same signatures). A layer that reports Vulkan 1.2, such
+/// as RenderDoc 1.24, may offer the extension names only.
+///
+/// # Safety
+///
+/// `device` was created from `instance` with VK_KHR_dynamic_rendering,
+/// VK_KHR_synchronization2 and VK_EXT_extended_dynamic_state enabled.
+unsafe fn with_extension_names(instance: &Instance, device: ash::Device) -> ash::Device {
+    let gdpa = instance.raw().fp_v1_0().get_device_proc_addr;
+    let handle = device.handle();
+    let mut aliased = |name: &CStr| -> *const std::ffi::c_void {
+        for suffix in ["KHR", "EXT"] {
+            let Ok(n) = std::ffi::CString::new([name.to_bytes(), suffix.as_bytes()].concat())
+            else {
+                continue;
+            };
+            // SAFETY: a valid device of this instance and a NUL-terminated name.
+            if let Some(f) = unsafe { gdpa(handle, n.as_ptr()) } {
+                return f as *const _;
+            }
+        }
+        // SAFETY: as above; the core name, for a command no extension renamed.
+        unsafe { gdpa(handle, name.as_ptr()) }.map_or(std::ptr::null(), |f| f as *const _)
+    };
+    ash::Device::from_parts_1_3(
+        handle,
+        device.fp_v1_0().clone(),
+        device.fp_v1_1().clone(),
+        device.fp_v1_2().clone(),
+        ash::DeviceFnV1_3::load(&mut aliased),
+    )
 }
 
 /// A fixed-size string field of a Vulkan struct, as text.
@@ -62,6 +99,7 @@ pub struct Device {
     enabled: RendererFeatures,
     pipeline_cache: vk::PipelineCache,
     allocator: ManuallyDrop<Mutex<Allocator>>,
+    debug_utils: Option<ash::ext::debug_utils::Device>,
 }
 
 impl Device {
@@ -101,25 +139,56 @@ impl Device {
             .fill_mode_non_solid(enabled.fill_mode_non_solid)
             .depth_bias_clamp(enabled.depth_bias_clamp)
             .sampler_anisotropy(enabled.sampler_anisotropy);
-        // maintenance4 is required by Vulkan 1.3; SPIR-V 1.6 compute shaders (LocalSizeId)
-        // need it enabled.
+        // Dynamic rendering, synchronization2, the dynamic cull mode and maintenance4's
+        // relaxed interface matching: core in Vulkan 1.3, or on 1.2 the extensions they came
+        // from (shaders are SPIR-V 1.5, which both take).
+        let level = info.level.expect("usable devices have an API level");
         let mut f13 = vk::PhysicalDeviceVulkan13Features::default()
             .dynamic_rendering(true)
             .synchronization2(true)
             .maintenance4(true);
+        let mut m4 = vk::PhysicalDeviceMaintenance4FeaturesKHR::default().maintenance4(true);
+        let mut dr =
+            vk::PhysicalDeviceDynamicRenderingFeaturesKHR::default().dynamic_rendering(true);
+        let mut s2 =
+            vk::PhysicalDeviceSynchronization2FeaturesKHR::default().synchronization2(true);
+        let mut eds = vk::PhysicalDeviceExtendedDynamicStateFeaturesEXT::default()
+            .extended_dynamic_state(true);
         let priorities = [1.0f32];
         let queues = [vk::DeviceQueueCreateInfo::default()
             .queue_family_index(queue_family)
             .queue_priorities(&priorities)];
-        let extensions: Vec<_> = desc.extensions.iter().map(|e| e.as_ptr()).collect();
-        let create = vk::DeviceCreateInfo::default()
+        let mut extensions: Vec<_> = desc.extensions.iter().map(|e| e.as_ptr()).collect();
+        if level == ApiLevel::Extensions12 {
+            extensions.extend(EXTENSIONS_12.iter().map(|e| e.as_ptr()));
+            log::info!(
+                "'{}' used as Vulkan 1.2 (it reports {}, the instance asked for {}.{}): the 1.3 commands through VK_KHR_dynamic_rendering, VK_KHR_synchronization2, VK_EXT_extended_dynamic_state and VK_KHR_maintenance4",
+                info.name,
+                info.api_version_string(),
+                vk::api_version_major(instance.api_version()),
+                vk::api_version_minor(instance.api_version())
+            );
+        }
+        let mut create = vk::DeviceCreateInfo::default()
             .queue_create_infos(&queues)
             .enabled_extension_names(&extensions)
-            .enabled_features(&features)
-            .push_next(&mut f13);
+            .enabled_features(&features);
+        create = match level {
+            ApiLevel::Core13 => create.push_next(&mut f13),
+            ApiLevel::Extensions12 => create
+                .push_next(&mut dr)
+                .push_next(&mut s2)
+                .push_next(&mut eds)
+                .push_next(&mut m4),
+        };
         // SAFETY: valid physical device; all pointers refer to locals that outlive the call.
         let device = unsafe { instance.raw().create_device(info.handle, &create, None) }
             .check("vkCreateDevice")?;
+        let device = match level {
+            ApiLevel::Core13 => device,
+            // SAFETY: `device` was just created with the three extensions enabled.
+            ApiLevel::Extensions12 => unsafe { with_extension_names(&instance, device) },
+        };
         // SAFETY: the family and index were requested in `create`.
         let queue = unsafe { device.get_device_queue(queue_family, 0) };
         let allocator = Allocator::new(&AllocatorCreateDesc {
@@ -132,6 +201,9 @@ impl Device {
         })?;
         let pipeline_cache = create_pipeline_cache(&device, &desc.pipeline_cache)?;
         log::info!("device: {} ({})", info.name, info.driver);
+        let debug_utils = instance
+            .debug_utils_enabled()
+            .then(|| ash::ext::debug_utils::Device::new(instance.raw(), &device));
         Ok(Arc::new(Self {
             instance,
             info,
@@ -141,7 +213,35 @@ impl Device {
             enabled,
             pipeline_cache,
             allocator: ManuallyDrop::new(Mutex::new(allocator)),
+            debug_utils,
         }))
+    }
+
+    /// Gives `handle` a name that validation messages, RenderDoc and gfxreconstruct show
+    /// (`vkSetDebugUtilsObjectNameEXT`; GL: `glObjectLabel`). Does nothing without
+    /// VK_EXT_debug_utils.
+    ///
+    /// # Safety
+    ///
+    /// `handle` is a live object of this device (or the device itself), not being named or
+    /// destroyed by another thread at the same time.
+    pub unsafe fn set_name<H: vk::Handle>(&self, handle: H, name: &str) {
+        let Some(d) = &self.debug_utils else { return };
+        // A NUL inside the name would end it early: drop such bytes.
+        let Ok(name) = std::ffi::CString::new(name.replace('\0', "")) else {
+            return;
+        };
+        let info = vk::DebugUtilsObjectNameInfoEXT::default()
+            .object_handle(handle)
+            .object_name(&name);
+        // SAFETY: the caller's contract: a live object of this device; `name` outlives the
+        // call. A failure (out of host memory) leaves the object unnamed, which is harmless.
+        let _ = unsafe { d.set_debug_utils_object_name(&info) };
+    }
+
+    /// The debug-utils entry points, when the extension is on (command labels).
+    pub(crate) fn debug_utils(&self) -> Option<&ash::ext::debug_utils::Device> {
+        self.debug_utils.as_ref()
     }
 
     /// The ash device (function table and handle).

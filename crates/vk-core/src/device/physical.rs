@@ -72,8 +72,8 @@ pub struct PhysicalDeviceInfo {
     pub api_version: u32,
     /// The optional features present.
     pub features: RendererFeatures,
-    /// Whether dynamic rendering and synchronization2 are present (required).
-    pub has_core_13_features: bool,
+    /// How the device gives what the renderer needs of Vulkan 1.3 (none: not usable).
+    pub level: Option<ApiLevel>,
     /// `lineWidthRange`.
     pub line_width_range: [f32; 2],
     /// `lineWidthGranularity`.
@@ -107,9 +107,16 @@ pub struct PhysicalDeviceInfo {
 impl PhysicalDeviceInfo {
     /// Whether the renderer can run on this device at all.
     pub fn usable(&self) -> bool {
-        self.api_version >= vk::API_VERSION_1_3
-            && self.has_core_13_features
-            && self.graphics_family.is_some()
+        self.level.is_some() && self.graphics_family.is_some()
+    }
+
+    /// Why the device is not usable (empty when it is).
+    pub fn unusable_reason(&self) -> &'static str {
+        match (self.level, self.graphics_family) {
+            (None, _) => "needs Vulkan 1.3, or 1.2 with VK_KHR_dynamic_rendering, VK_KHR_synchronization2, VK_EXT_extended_dynamic_state and VK_KHR_maintenance4",
+            (_, None) => "no queue with graphics and compute",
+            _ => "",
+        }
     }
 
     /// The order of automatic choice: lower is preferred.
@@ -134,6 +141,73 @@ impl PhysicalDeviceInfo {
     }
 }
 
+/// How a device provides dynamic rendering, synchronization2 and the dynamic cull mode,
+/// the Vulkan 1.3 commands the renderer records.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ApiLevel {
+    /// Vulkan 1.3: core commands and features.
+    Core13,
+    /// Vulkan 1.2 with the extensions 1.3 took them from (VK_KHR_dynamic_rendering,
+    /// VK_KHR_synchronization2, VK_EXT_extended_dynamic_state, VK_KHR_maintenance4): the
+    /// same commands under their KHR/EXT names. RenderDoc 1.24 reports lavapipe so.
+    Extensions12,
+}
+
+/// The device extensions [`ApiLevel::Extensions12`] enables. maintenance4 lets a vertex
+/// stage write outputs the fragment stage does not read (the model pass's interface
+/// variants share vertex code), as Vulkan 1.3 does.
+pub const EXTENSIONS_12: [&CStr; 4] = [
+    ash::khr::dynamic_rendering::NAME,
+    ash::khr::synchronization2::NAME,
+    ash::ext::extended_dynamic_state::NAME,
+    ash::khr::maintenance4::NAME,
+];
+
+/// The level `handle` supports, if any.
+fn api_level(raw: &ash::Instance, handle: vk::PhysicalDevice, api: u32) -> Option<ApiLevel> {
+    if api >= vk::API_VERSION_1_3 {
+        let mut f13 = vk::PhysicalDeviceVulkan13Features::default();
+        let mut features2 = vk::PhysicalDeviceFeatures2::default().push_next(&mut f13);
+        // SAFETY: valid handle; the chain points to locals.
+        unsafe { raw.get_physical_device_features2(handle, &mut features2) };
+        if f13.dynamic_rendering == vk::TRUE
+            && f13.synchronization2 == vk::TRUE
+            && f13.maintenance4 == vk::TRUE
+        {
+            return Some(ApiLevel::Core13);
+        }
+    }
+    if api < vk::API_VERSION_1_2 {
+        return None;
+    }
+    // SAFETY: valid handle; a query only.
+    let offered = unsafe { raw.enumerate_device_extension_properties(handle) }.ok()?;
+    let has = |n: &CStr| {
+        offered
+            .iter()
+            .any(|e| e.extension_name_as_c_str().ok() == Some(n))
+    };
+    if !EXTENSIONS_12.iter().all(|n| has(n)) {
+        return None;
+    }
+    let mut dr = vk::PhysicalDeviceDynamicRenderingFeaturesKHR::default();
+    let mut s2 = vk::PhysicalDeviceSynchronization2FeaturesKHR::default();
+    let mut eds = vk::PhysicalDeviceExtendedDynamicStateFeaturesEXT::default();
+    let mut m4 = vk::PhysicalDeviceMaintenance4FeaturesKHR::default();
+    let mut features2 = vk::PhysicalDeviceFeatures2::default()
+        .push_next(&mut dr)
+        .push_next(&mut s2)
+        .push_next(&mut eds)
+        .push_next(&mut m4);
+    // SAFETY: valid handle; the chain points to locals of extensions the device offers.
+    unsafe { raw.get_physical_device_features2(handle, &mut features2) };
+    (dr.dynamic_rendering == vk::TRUE
+        && s2.synchronization2 == vk::TRUE
+        && eds.extended_dynamic_state == vk::TRUE
+        && m4.maintenance4 == vk::TRUE)
+        .then_some(ApiLevel::Extensions12)
+}
+
 /// Lists every physical device with the facts the renderer cares about.
 pub fn enumerate(instance: &Instance) -> Result<Vec<PhysicalDeviceInfo>> {
     let raw = instance.raw();
@@ -147,13 +221,11 @@ pub fn enumerate(instance: &Instance) -> Result<Vec<PhysicalDeviceInfo>> {
         // SAFETY: valid handle; the chain points to locals.
         unsafe { raw.get_physical_device_properties2(handle, &mut props2) };
         let props = props2.properties;
-        let mut f13 = vk::PhysicalDeviceVulkan13Features::default();
-        let mut features2 = vk::PhysicalDeviceFeatures2::default().push_next(&mut f13);
-        // SAFETY: valid handle; the chain points to locals.
-        unsafe { raw.get_physical_device_features2(handle, &mut features2) };
-        let f = features2.features;
-        let has_core_13_features =
-            f13.dynamic_rendering == vk::TRUE && f13.synchronization2 == vk::TRUE;
+        // SAFETY: valid handle; a query only.
+        let f = unsafe { raw.get_physical_device_features(handle) };
+        // The instance asks for at most its own version: a 1.3 device on a 1.2 loader is 1.2.
+        let api = props.api_version.min(instance.api_version());
+        let level = api_level(raw, handle, api);
         // SAFETY: `handle` came from this instance's enumeration just above; a query only.
         let families = unsafe { raw.get_physical_device_queue_family_properties(handle) };
         let wanted = vk::QueueFlags::GRAPHICS | vk::QueueFlags::COMPUTE;
@@ -192,7 +264,7 @@ pub fn enumerate(instance: &Instance) -> Result<Vec<PhysicalDeviceInfo>> {
                 depth_bias_clamp: f.depth_bias_clamp == vk::TRUE,
                 sampler_anisotropy: f.sampler_anisotropy == vk::TRUE,
             },
-            has_core_13_features,
+            level,
             line_width_range: props.limits.line_width_range,
             line_width_granularity: props.limits.line_width_granularity,
             strict_lines: props.limits.strict_lines == vk::TRUE,
@@ -229,9 +301,9 @@ pub fn choose(list: &[PhysicalDeviceInfo], choice: &DeviceChoice) -> Result<usiz
         list.iter()
             .map(|d| {
                 let note = if d.usable() {
-                    ""
+                    String::new()
                 } else {
-                    " (not usable: needs Vulkan 1.3)"
+                    format!(" (not usable: {})", d.unusable_reason())
                 };
                 format!("'{}'{}", d.name, note)
             })

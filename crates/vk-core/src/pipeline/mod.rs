@@ -165,9 +165,11 @@ pub struct PipelineLayout {
 }
 
 impl PipelineLayout {
-    /// Creates a layout.
+    /// Creates a layout called `name` (the name validation messages and frame debuggers
+    /// show).
     pub fn new(
         device: &Arc<Device>,
+        name: &str,
         sets: &[&DescriptorSetLayout],
         push_constants: &[vk::PushConstantRange],
     ) -> Result<Self> {
@@ -178,6 +180,8 @@ impl PipelineLayout {
         // SAFETY: valid device; the set layouts are alive.
         let layout = unsafe { device.raw().create_pipeline_layout(&info, None) }
             .check("vkCreatePipelineLayout")?;
+        // SAFETY: just created on this device, ours alone.
+        unsafe { device.set_name(layout, name) };
         Ok(Self {
             device: device.clone(),
             layout,
@@ -348,6 +352,8 @@ impl Pipeline {
             call: "vkCreateGraphicsPipelines",
             result,
         })?;
+        // SAFETY: just created on this device, ours alone.
+        unsafe { device.set_name(pipelines[0], &format!("pipeline: {}", desc.name)) };
         Ok(Self {
             device: device.clone(),
             pipeline: pipelines[0],

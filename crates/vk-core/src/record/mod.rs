@@ -13,7 +13,7 @@
 //! arguments as recorded ([`Traced`]), with the passes marked ([`Recorder::section`]):
 //! `toonvk explain` prints the dynamic state a frame really sets from it.
 
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 
 mod outside;
 mod rendering;
@@ -39,6 +39,12 @@ pub struct Recorder<'a> {
     device: &'a Device,
     cmd: vk::CommandBuffer,
     trace: Option<RefCell<Vec<Traced>>>,
+    /// The depth of [`Recorder::begin_label`] labels under which a [`Recorder::section`]'s
+    /// debug label is open, if one is (sections sit beside each other, not inside labels
+    /// opened after them).
+    section_open: Cell<Option<u32>>,
+    /// Labels opened by [`Recorder::begin_label`] and not closed yet.
+    depth: Cell<u32>,
 }
 
 impl<'a> Recorder<'a> {
@@ -57,6 +63,8 @@ impl<'a> Recorder<'a> {
             device,
             cmd,
             trace: None,
+            section_open: Cell::new(None),
+            depth: Cell::new(0),
         }
     }
 
@@ -74,9 +82,87 @@ impl<'a> Recorder<'a> {
             .unwrap_or_default()
     }
 
-    /// Marks the start of a pass in the trace (records nothing into the command buffer).
+    /// Marks the start of a pass: in the trace, and, with VK_EXT_debug_utils, as a debug
+    /// label that ends where the next section starts or at [`Recorder::end_sections`]
+    /// (RenderDoc and gfxreconstruct show the frame as these passes; GL: KHR_debug's
+    /// `glPushDebugGroup`/`glPopDebugGroup`).
     pub fn section(&self, name: &str) {
         self.log("section", || name.to_owned());
+        self.end_sections();
+        if let Some(d) = self.device.debug_utils() {
+            self.raw_begin_label(d, name);
+            self.section_open.set(Some(self.depth.get()));
+        }
+    }
+
+    /// Ends the last section's label (call before the command buffer ends).
+    pub fn end_sections(&self) {
+        if let Some(depth) = self.section_open.take() {
+            assert_eq!(
+                depth,
+                self.depth.get(),
+                "a label opened inside a section is still open where the section ends"
+            );
+            if let Some(d) = self.device.debug_utils() {
+                // SAFETY: recording; closes the section label `section` opened.
+                unsafe { d.cmd_end_debug_utils_label(self.cmd) };
+            }
+        }
+    }
+
+    fn raw_begin_label(&self, d: &ash::ext::debug_utils::Device, name: &str) {
+        let name = std::ffi::CString::new(name.replace('\0', "")).unwrap_or_default();
+        let label = vk::DebugUtilsLabelEXT::default().label_name(&name);
+        // SAFETY: recording (`Recorder::new`); the label struct and its name outlive the call.
+        unsafe { d.cmd_begin_debug_utils_label(self.cmd, &label) };
+    }
+
+    /// Opens a debug label called `name` (`vkCmdBeginDebugUtilsLabelEXT`); returns whether
+    /// one was opened (the extension is on). Each must be closed by [`Recorder::end_label`]
+    /// in the same command buffer.
+    pub fn begin_label(&self, name: &str) -> bool {
+        let Some(d) = self.device.debug_utils() else {
+            return false;
+        };
+        self.raw_begin_label(d, name);
+        self.depth.set(self.depth.get() + 1);
+        true
+    }
+
+    /// Closes the innermost label [`Recorder::begin_label`] opened (no-op without the
+    /// extension, or with none open).
+    pub fn end_label(&self) {
+        let Some(d) = self.device.debug_utils() else {
+            return;
+        };
+        if self.depth.get() == 0 {
+            return;
+        }
+        self.depth.set(self.depth.get() - 1);
+        // SAFETY: recording; a `begin_label` of this command buffer is open (depth > 0).
+        unsafe { d.cmd_end_debug_utils_label(self.cmd) };
+    }
+
+    /// Records `f` inside a debug label called `name`.
+    pub fn labelled<T>(&self, name: &str, f: impl FnOnce() -> T) -> T {
+        let open = self.begin_label(name);
+        let r = f();
+        if open {
+            self.end_label();
+        }
+        r
+    }
+
+    /// Logs `call` like [`Recorder::log`] and opens a debug label `barrier: ARGS` around
+    /// it when labels are on; returns whether a label was opened (close it after the call).
+    fn log_barrier(&self, args: impl FnOnce() -> String) -> bool {
+        if self.trace.is_none() && self.device.debug_utils().is_none() {
+            return false;
+        }
+        let text = args();
+        let open = self.begin_label(&format!("barrier: {text}"));
+        self.log("vkCmdPipelineBarrier2", || text);
+        open
     }
 
     fn log(&self, call: &'static str, args: impl FnOnce() -> String) {

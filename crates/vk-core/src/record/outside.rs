@@ -105,7 +105,7 @@ impl Recorder<'_> {
         dst_stage: vk::PipelineStageFlags2,
         dst_access: vk::AccessFlags2,
     ) {
-        self.log("vkCmdPipelineBarrier2", || {
+        let label = self.log_barrier(|| {
             let access = |a: vk::AccessFlags2| {
                 if a.is_empty() {
                     "NONE".to_owned()
@@ -127,6 +127,9 @@ impl Recorder<'_> {
         let dep = vk::DependencyInfo::default().memory_barriers(&b);
         // SAFETY: recording (`Recorder::new`) (the contract of `Recorder::new`); a global barrier names no object.
         unsafe { self.device.raw().cmd_pipeline_barrier2(self.cmd, &dep) };
+        if label {
+            self.end_label();
+        }
     }
     /// Copies a colour image in `TRANSFER_SRC_OPTIMAL` into `buffer` with rows of
     /// `row_length` texels (GL: `glReadPixels` with `GL_PACK_ROW_LENGTH`).
@@ -197,12 +200,14 @@ impl Recorder<'_> {
         aspect: vk::ImageAspectFlags,
         barrier: ImageBarrier,
     ) {
-        self.log("vkCmdPipelineBarrier2", || {
-            format!("{:?} -> {:?}", barrier.old_layout, barrier.new_layout)
-        });
+        let label =
+            self.log_barrier(|| format!("{:?} -> {:?}", barrier.old_layout, barrier.new_layout));
         // SAFETY: `self.cmd` is recording and ours ([`Recorder::new`]); `image` is a live
         // image of this device in `barrier.old_layout` by the same contract.
         unsafe { crate::commands::image_barrier(self.device, self.cmd, image, aspect, barrier) };
+        if label {
+            self.end_label();
+        }
     }
 
     /// Ends the command buffer, submits it alone and waits for it (GL: `glFinish`).

@@ -39,7 +39,7 @@ impl Recorder<'_> {
     }
 
     fn transition_for_rendering(&self, views: &TargetViews) {
-        self.log("vkCmdPipelineBarrier2", || "colour and depth images UNDEFINED -> ATTACHMENT_OPTIMAL (GL does layout changes itself)".into());
+        let label = self.log_barrier(|| "colour and depth images UNDEFINED -> ATTACHMENT_OPTIMAL (GL does layout changes itself)".into());
         let color_barrier = ImageBarrier {
             old_layout: vk::ImageLayout::UNDEFINED,
             new_layout: vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
@@ -75,6 +75,9 @@ impl Recorder<'_> {
                     | vk::AccessFlags2::DEPTH_STENCIL_ATTACHMENT_READ,
             },
         );
+        if label {
+            self.end_label();
+        }
     }
 
     fn begin_rendering_scope(&self, views: &TargetViews, clear: Option<[f32; 4]>, keep: bool) {
