@@ -107,12 +107,47 @@ impl CameraFile {
             .map_err(|e| e.to_string())?;
         let text = std::str::from_utf8(&bytes)
             .map_err(|_| format!("{}: a camera file is TOML text (UTF-8)", path.display()))?;
-        let file: Self =
-            toml::from_str(text).map_err(|e| format!("{}: {}", path.display(), e.message()))?;
-        let finite = |a: [f32; 3]| a.iter().all(|x| x.is_finite());
-        if !(finite(file.position) && finite(file.target) && finite(file.up)) {
+        let file: Self = toml::from_str(text).map_err(|e| {
+            // Where the error is and the key on that line: "cam.toml:2: key `up`: …".
+            let at = e.span().map(|s| text[..s.start].lines().count().max(1));
+            let key = at
+                .and_then(|l| text.lines().nth(l - 1))
+                .and_then(|l| l.split_once('='))
+                .map(|(k, _)| format!("key `{}`: ", k.trim()))
+                .unwrap_or_default();
+            format!(
+                "{}{}: {key}{}",
+                path.display(),
+                at.map(|l| format!(":{l}")).unwrap_or_default(),
+                e.message()
+            )
+        })?;
+        for (key, v) in [
+            ("position", file.position),
+            ("target", file.target),
+            ("up", file.up),
+        ] {
+            if !v.iter().all(|x| x.is_finite()) {
+                return Err(format!("{}: {key} {v:?} must be finite", path.display()));
+            }
+        }
+        let (eye, target, up) = (
+            Vec3::from(file.position),
+            Vec3::from(file.target),
+            Vec3::from(file.up),
+        );
+        if (eye - target).length_squared() == 0.0 {
             return Err(format!(
-                "{}: position, target and up must be finite",
+                "{}: position {eye} is the target: nothing to look along",
+                path.display()
+            ));
+        }
+        if up.length_squared() == 0.0 {
+            return Err(format!("{}: up must not be zero", path.display()));
+        }
+        if up.normalize().cross((target - eye).normalize()).length() < 1e-6 {
+            return Err(format!(
+                "{}: up {up} is along the line of sight from position {eye} to target {target}",
                 path.display()
             ));
         }

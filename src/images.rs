@@ -94,6 +94,28 @@ pub fn decode_image(path: &Path, bytes: Vec<u8>) -> Result<RgbaImage> {
         path: path.display().to_string(),
         message,
     };
+    // The size the header declares, checked before the decoder allocates for it.
+    let (w, h) = mesh::files::quietly(|| {
+        image::ImageReader::new(std::io::Cursor::new(&bytes))
+            .with_guessed_format()
+            .map_err(|e| e.to_string())?
+            .into_dimensions()
+            .map_err(|e| e.to_string())
+    })
+    .map_err(|why| {
+        err(format!(
+            "cannot read image: the decoder failed on this file ({why})"
+        ))
+    })?
+    .map_err(|e| err(format!("cannot read image: {e}")))?;
+    let limit = mesh::files::image_pixel_limit();
+    if u64::from(w) * u64::from(h) > limit {
+        return Err(err(format!(
+            "{w}x{h} pixels ({} million): more than toonvk's limit of {} million (raise it with --max-image-pixels)",
+            u64::from(w) * u64::from(h) / 1_000_000,
+            limit / 1_000_000
+        )));
+    }
     let mut reader = image::ImageReader::new(std::io::Cursor::new(bytes))
         .with_guessed_format()
         .map_err(|e| err(format!("cannot read image: {e}")))?;

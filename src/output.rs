@@ -73,23 +73,101 @@ fn temporary(path: &Path) -> PathBuf {
     folder(path).join(format!(".{name}.toonvk-{}.tmp", std::process::id()))
 }
 
-/// Writes `bytes` to `path` atomically: a temporary file in the same folder, flushed to
-/// disk, then renamed over `path`. On any error the temporary file is removed and `path`
-/// is untouched.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let tmp = temporary(path);
-    let result = (|| -> std::io::Result<()> {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(bytes)?;
-        f.sync_all()?;
-        drop(f);
-        std::fs::rename(&tmp, path)
-    })();
-    if let Err(e) = result {
-        let _ = std::fs::remove_file(&tmp);
-        return Err(err(path, format!("cannot write: {e}")));
+/// Where a write to `path` lands: `path` itself, or, when it is a symbolic link, the file
+/// the link (and the links it leads to) names, so that the link stays a link.
+pub fn destination(path: &Path) -> PathBuf {
+    let mut p = path.to_owned();
+    for _ in 0..40 {
+        match std::fs::symlink_metadata(&p) {
+            Ok(m) if m.file_type().is_symlink() => match std::fs::read_link(&p) {
+                Ok(target) => p = folder(&p).join(target),
+                Err(_) => break,
+            },
+            _ => break,
+        }
     }
-    Ok(())
+    p
+}
+
+/// Refuses to write `path` if it is (through any link) a file this run read: an output
+/// never replaces its own input. The message names both.
+pub fn refuse_input(path: &Path) -> Result<()> {
+    match mesh::files::input_at(path) {
+        Some((input, what)) => Err(err(
+            path,
+            format!(
+                "refusing to write: this is the {what} {} this run reads",
+                input.display()
+            ),
+        )),
+        None => Ok(()),
+    }
+}
+
+/// A file written but not in place yet: its bytes are in a temporary file beside the
+/// destination, and [`Staged::commit`] renames it there. Dropped uncommitted (an error
+/// later in the run), the temporary file is removed: a run that fails leaves no output and
+/// changes no existing file.
+pub struct Staged {
+    tmp: PathBuf,
+    dest: PathBuf,
+    done: bool,
+}
+
+/// Writes `bytes` for `path` into a temporary file in the same folder (the folder a
+/// symbolic link's target is in, for a link), flushed to disk. A `path` that is one of
+/// this run's inputs is refused ([`refuse_input`]).
+pub fn stage(path: &Path, bytes: &[u8]) -> Result<Staged> {
+    let (staged, mut f) = Staged::create(path)?;
+    let result = f.write_all(bytes).and_then(|_| f.sync_all());
+    result.map_err(|e| err(path, format!("cannot write: {e}")))?;
+    Ok(staged)
+}
+
+impl Staged {
+    /// The temporary file for `path`, open for writing (for output written as it is made,
+    /// such as a GIF's frames); `path` is refused if it is an input.
+    pub fn create(path: &Path) -> Result<(Staged, std::fs::File)> {
+        refuse_input(path)?;
+        let dest = destination(path);
+        let tmp = temporary(&dest);
+        let file =
+            std::fs::File::create(&tmp).map_err(|e| err(path, format!("cannot write: {e}")))?;
+        Ok((
+            Staged {
+                tmp,
+                dest,
+                done: false,
+            },
+            file,
+        ))
+    }
+
+    /// Where it will be.
+    pub fn path(&self) -> &Path {
+        &self.dest
+    }
+
+    /// Renames the file into place (over an existing file, which is replaced whole).
+    pub fn commit(mut self) -> Result<()> {
+        let r = std::fs::rename(&self.tmp, &self.dest);
+        self.done = r.is_ok();
+        r.map_err(|e| err(&self.dest, format!("cannot write: {e}")))
+    }
+}
+
+impl Drop for Staged {
+    fn drop(&mut self) {
+        if !self.done {
+            let _ = std::fs::remove_file(&self.tmp);
+        }
+    }
+}
+
+/// Writes `bytes` to `path` atomically: [`stage`], then [`Staged::commit`]. On any error
+/// the temporary file is removed and `path` is untouched.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    stage(path, bytes)?.commit()
 }
 
 /// An image file format toonvk writes.
@@ -150,22 +228,54 @@ impl crate::RgbaImage {
 /// Frames as one animated GIF that loops forever, `fps` (1 to 100) frames per second (GIF
 /// counts delays in hundredths of a second). Alpha below 128 is transparent.
 pub fn gif_bytes(frames: &[crate::RgbaImage], fps: u32) -> Result<Vec<u8>> {
-    use image::codecs::gif::{GifEncoder, Repeat};
     let mut out = Vec::new();
     {
-        // Speed 10: NeuQuant samples every 10th pixel, good colours at a tenth of the time.
-        let mut enc = GifEncoder::new_with_speed(&mut out, 10);
-        let gif_err = |e: image::ImageError| Error::Invalid(format!("cannot encode GIF: {e}"));
-        enc.set_repeat(Repeat::Infinite).map_err(gif_err)?;
-        let delay = image::Delay::from_numer_denom_ms(1000, fps.clamp(1, 100));
+        let mut gif = GifStream::new(&mut out, fps)?;
         for f in frames {
-            let buf = image::RgbaImage::from_raw(f.width, f.height, f.pixels.clone())
-                .expect("width * height * 4 bytes");
-            enc.encode_frame(image::Frame::from_parts(buf, 0, 0, delay))
-                .map_err(gif_err)?;
+            gif.push(f)?;
         }
     }
     Ok(out)
+}
+
+/// An animated GIF written frame by frame as the frames are made: a turntable of any
+/// length holds one frame in memory, not all of them.
+pub struct GifStream<W: Write> {
+    enc: image::codecs::gif::GifEncoder<W>,
+    delay: image::Delay,
+}
+
+fn gif_err(e: image::ImageError) -> Error {
+    Error::Invalid(format!("cannot encode GIF: {e}"))
+}
+
+impl<W: Write> GifStream<W> {
+    /// A looping GIF at `fps` frames a second into `out`.
+    pub fn new(out: W, fps: u32) -> Result<Self> {
+        // Speed 10: NeuQuant samples every 10th pixel, good colours at a tenth of the time.
+        let mut enc = image::codecs::gif::GifEncoder::new_with_speed(out, 10);
+        enc.set_repeat(image::codecs::gif::Repeat::Infinite)
+            .map_err(gif_err)?;
+        Ok(Self {
+            enc,
+            delay: image::Delay::from_numer_denom_ms(1000, fps.clamp(1, 100)),
+        })
+    }
+
+    /// Ends the GIF: its trailer is written as the encoder goes (to an unbuffered writer,
+    /// so nothing is left to flush).
+    pub fn finish(self) {
+        drop(self.enc);
+    }
+
+    /// Encodes and writes one frame.
+    pub fn push(&mut self, f: &crate::RgbaImage) -> Result<()> {
+        let buf = image::RgbaImage::from_raw(f.width, f.height, f.pixels.clone())
+            .expect("width * height * 4 bytes");
+        self.enc
+            .encode_frame(image::Frame::from_parts(buf, 0, 0, self.delay))
+            .map_err(gif_err)
+    }
 }
 
 #[cfg(test)]

@@ -283,7 +283,8 @@ pub fn run(args: &BenchArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
     let base_style = toonvk::load_style(&args.style).map_err(anyhow::Error::msg)?;
     if let Some(path) = &args.json {
         // Fail before measuring, not after.
-        toonvk::output::check(path, &["json"]).with_context(|| "--json".to_string())?;
+        toonvk::output::check(path, &["json"])
+            .map_err(|e| crate::usage::Usage(format!("--json: {e}")))?;
     }
     let gpu = crate::render_cmd::gpu(args.device.as_deref(), validate)?;
     let sink = gpu.device.instance().sink().clone();

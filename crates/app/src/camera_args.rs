@@ -50,7 +50,7 @@ pub struct CameraArgs {
     pub up: Option<Up>,
 
     /// Vertical field of view in degrees, 1 to 179 [default: 40, or the camera file's].
-    #[arg(long, value_name = "DEG", value_parser = parse_fov)]
+    #[arg(long, allow_negative_numbers = true, value_name = "DEG", value_parser = parse_fov)]
     pub fov: Option<f32>,
 }
 

@@ -1,4 +1,6 @@
 //! The command line.
+//!
+//! Length: every subcommand's options, one struct each with its help text, side by side.
 
 use clap::{Args, Parser, Subcommand};
 
@@ -112,7 +114,7 @@ pub struct BenchArgs {
     pub style: String,
 
     /// MSAA samples [default: the style's, else the device's: 4 on GPUs, 1 on CPU devices].
-    #[arg(long, value_name = "N", value_parser = parse::parse_samples)]
+    #[arg(long, allow_negative_numbers = true, value_name = "N", value_parser = parse::parse_samples)]
     pub msaa: Option<u32>,
 
     /// Also time the floor: one depth-only draw of the same mesh, and print every
@@ -188,12 +190,16 @@ pub struct DiffArgs {
     pub test: std::path::PathBuf,
 
     /// Largest FLIP mean that passes, 0 to 1.
-    #[arg(long, default_value_t = 0.02, value_name = "T", value_parser = |s: &str| parse::number_in(s, 0.0, 1.0))]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 0.02, value_name = "T", value_parser = |s: &str| parse::number_in(s, 0.0, 1.0))]
     pub threshold: f32,
 
     /// Write FLIP's heat map (PNG) here.
     #[arg(short, long, value_name = "FILE")]
     pub output: Option<std::path::PathBuf>,
+
+    /// Most pixels in either picture [default: 100000000].
+    #[arg(long, value_name = "N")]
+    pub max_image_pixels: Option<u64>,
 }
 
 /// Options of `devices` and `passes`.
@@ -213,6 +219,11 @@ pub struct RenderArgs {
     /// render one after another, one output each: name them with {name} in --output.
     #[arg(default_value = mesh::DEFAULT_MODEL, num_args = 1.., value_name = "MODEL")]
     pub models: Vec<String>,
+
+    /// All the models as one scene: one picture, one bounding box, each file's materials
+    /// (a model shipped in parts; f3d's --multi-file-mode=all). {name} is the first's.
+    #[arg(long = "scene")]
+    pub one_scene: bool,
 
     /// Output file: .png (RGBA), .jpg, .gif (with --turntable, one animation) or .svg (the
     /// visible lines as vector paths, no shading); `-` writes PNG to standard output.
@@ -238,15 +249,15 @@ pub struct RenderArgs {
 
     /// Render N frames, the camera turned 360/N degrees about the model's up axis each time,
     /// the first the plain view: N files with {frame} in --output, or one animated .gif.
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=3600))]
+    #[arg(long, allow_negative_numbers = true, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=3600))]
     pub turntable: Option<u32>,
 
     /// Frames per second of an animated GIF, 1 to 100.
-    #[arg(long, default_value_t = 25, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=100))]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 25, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=100))]
     pub fps: u32,
 
     /// JPEG quality, 1 to 100.
-    #[arg(long, default_value_t = 90, value_name = "Q", value_parser = clap::value_parser!(u8).range(1..=100))]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 90, value_name = "Q", value_parser = clap::value_parser!(u8).range(1..=100))]
     pub quality: u8,
 
     /// Compare the picture with this image (FLIP; f3d's --reference): print the figures,
@@ -256,7 +267,7 @@ pub struct RenderArgs {
     pub reference: Option<std::path::PathBuf>,
 
     /// Largest FLIP mean --reference passes, 0 to 1.
-    #[arg(long, default_value_t = 0.02, value_name = "T", requires = "reference", value_parser = |s: &str| parse::number_in(s, 0.0, 1.0))]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 0.02, value_name = "T", requires = "reference", value_parser = |s: &str| parse::number_in(s, 0.0, 1.0))]
     pub reference_threshold: f32,
 
     /// Model, style, camera and light.

@@ -8,18 +8,20 @@ use vk_core::validation::ValidationMessage;
 
 use crate::cli::DiffArgs;
 
-/// Compares `test` with the reference image file, writes the heat map to `heat_map` if
-/// given, prints the figures, and fails above `threshold`.
+/// Compares `test` with the reference image (read from `reference`), hands the heat map to
+/// `keep_heat_map` with its path when `heat_map` is given, prints the figures, and fails
+/// above `threshold`.
 pub fn check(
     reference: &std::path::Path,
+    r: &RgbaImage,
     test: &RgbaImage,
     threshold: f32,
     heat_map: Option<&std::path::Path>,
+    keep_heat_map: &mut dyn FnMut(&std::path::Path, &RgbaImage) -> Result<()>,
 ) -> Result<()> {
-    let r = RgbaImage::load_png(reference)?;
-    let c = flip(&r, test).map_err(|e| anyhow::anyhow!("{}: {e}", reference.display()))?;
+    let c = flip(r, test).map_err(|e| anyhow::anyhow!("{}: {e}", reference.display()))?;
     if let Some(p) = heat_map {
-        c.heat_map.save_png(p)?;
+        keep_heat_map(p, &c.heat_map)?;
     }
     println!("{c} against {}", reference.display());
     if c.mean > threshold {
@@ -38,14 +40,24 @@ pub fn check(
 /// `toonvk diff`.
 pub fn run(args: &DiffArgs) -> Result<Vec<ValidationMessage>> {
     if let Some(out) = &args.output {
-        toonvk::output::check(out, &["png"])?;
+        toonvk::output::check(out, &["png"]).map_err(|e| crate::usage::Usage(e.to_string()))?;
     }
+    if let Some(n) = args.max_image_pixels {
+        mesh::files::set_image_pixel_limit(n);
+    }
+    let reference = RgbaImage::load_png(&args.reference)?;
     let test = RgbaImage::load_png(&args.test)?;
+    if let Some(out) = &args.output {
+        // Not over either picture compared (a heat map written over its reference).
+        toonvk::output::refuse_input(out).map_err(|e| crate::usage::Usage(e.to_string()))?;
+    }
     check(
         &args.reference,
+        &reference,
         &test,
         args.threshold,
         args.output.as_deref(),
+        &mut |p, heat| Ok(heat.save_png(p)?),
     )?;
     Ok(Vec::new())
 }

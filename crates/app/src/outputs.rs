@@ -21,6 +21,32 @@ pub struct OutputPlan {
     pub format: ImageFormat,
     /// Frames per model (1 without --turntable).
     pub frames: u32,
+    /// Files written but not in place: [`OutputPlan::commit`] puts them there once the
+    /// whole run succeeded; dropped, they vanish (a failed run leaves nothing).
+    staged: std::cell::RefCell<Vec<toonvk::output::Staged>>,
+}
+
+/// An animated GIF being written as its frames come ([`OutputPlan::gif`]).
+pub enum GifOut {
+    /// Into a staged file (a second handle on it syncs it at the end).
+    File(
+        toonvk::output::Staged,
+        toonvk::output::GifStream<std::fs::File>,
+        std::fs::File,
+    ),
+    /// Onto standard output.
+    Stdout(toonvk::output::GifStream<std::io::Stdout>),
+}
+
+impl GifOut {
+    /// Encodes one frame.
+    pub fn push(&mut self, frame: &RgbaImage) -> Result<()> {
+        match self {
+            GifOut::File(_, g, _) => g.push(frame)?,
+            GifOut::Stdout(g) => g.push(frame)?,
+        }
+        Ok(())
+    }
 }
 
 /// The `{name}` of a model: its file name without the extension (`builtin:torus:800` →
@@ -41,14 +67,14 @@ pub fn plan(args: &RenderArgs) -> Result<OutputPlan> {
     let stdout = args.output == Path::new("-");
     let frames = args.turntable.unwrap_or(1);
     let Some(format) = ImageFormat::of(&args.output) else {
-        // Names the extension and the supported ones.
-        check(&args.output, IMAGE_EXTENSIONS)?;
-        anyhow::bail!(
+        // Names the extension and the supported ones (a usage error: the option is wrong).
+        check(&args.output, IMAGE_EXTENSIONS).map_err(|e| crate::usage::Usage(e.to_string()))?;
+        return usage(format!(
             "{}: not an image format toonvk writes",
             args.output.display()
-        );
+        ));
     };
-    let several = args.models.len() > 1;
+    let several = args.models.len() > 1 && !args.one_scene;
     if several && !template.contains("{name}") {
         return usage(format!(
             "--output {template}: {} models need {{name}} in the output name (e.g. -o out/{{name}}.png), one file each",
@@ -93,7 +119,12 @@ pub fn plan(args: &RenderArgs) -> Result<OutputPlan> {
     if args.transparent && format == ImageFormat::Jpeg {
         return usage("--transparent: JPEG has no alpha; write .png (or .gif)");
     }
-    let mut names: Vec<String> = args.models.iter().map(|m| model_name(m)).collect();
+    let models = if args.one_scene {
+        &args.models[..1]
+    } else {
+        &args.models[..]
+    };
+    let mut names: Vec<String> = models.iter().map(|m| model_name(m)).collect();
     names.sort();
     if let Some(w) = names.windows(2).find(|w| w[0] == w[1]) {
         return usage(format!(
@@ -106,13 +137,15 @@ pub fn plan(args: &RenderArgs) -> Result<OutputPlan> {
         svg,
         format,
         frames,
+        staged: Default::default(),
     };
-    for m in &args.models {
+    let wrong = |e: toonvk::Error| crate::usage::Usage(e.to_string());
+    for m in models {
         if !stdout {
-            check(&plan.path(&model_name(m), 0), IMAGE_EXTENSIONS)?;
+            check(&plan.path(&model_name(m), 0), IMAGE_EXTENSIONS).map_err(wrong)?;
         }
         if let Some(p) = plan.svg_path(&model_name(m), 0) {
-            check(&p, &["svg"])?;
+            check(&p, &["svg"]).map_err(wrong)?;
         }
     }
     Ok(plan)
@@ -161,14 +194,127 @@ impl OutputPlan {
         self.put(path, &bytes)
     }
 
-    /// Writes encoded bytes to `path`, or to standard output.
+    /// Writes encoded bytes for `path` (staged: in place at [`OutputPlan::commit`]), or to
+    /// standard output.
     pub fn put(&self, path: &Path, bytes: &[u8]) -> Result<()> {
         if self.stdout() {
             let mut out = std::io::stdout().lock();
             out.write_all(bytes)?;
             out.flush()?;
         } else {
-            toonvk::output::write_atomic(path, bytes)?;
+            let s = toonvk::output::stage(path, bytes)?;
+            self.staged.borrow_mut().push(s);
+        }
+        Ok(())
+    }
+
+    /// Starts the animated GIF for `path` at `fps`, written frame by frame.
+    pub fn gif(&self, path: &Path, fps: u32) -> Result<GifOut> {
+        if self.stdout() {
+            return Ok(GifOut::Stdout(toonvk::output::GifStream::new(
+                std::io::stdout(),
+                fps,
+            )?));
+        }
+        let (staged, file) = toonvk::output::Staged::create(path)?;
+        let sync = file.try_clone()?;
+        let stream = toonvk::output::GifStream::new(file, fps)?;
+        Ok(GifOut::File(staged, stream, sync))
+    }
+
+    /// Finishes a GIF (its trailer written, the file staged with the others).
+    pub fn finish_gif(&self, gif: GifOut) -> Result<()> {
+        match gif {
+            GifOut::File(staged, stream, sync) => {
+                stream.finish();
+                sync.sync_all().map_err(|e| {
+                    anyhow::anyhow!("{}: cannot write: {e}", staged.path().display())
+                })?;
+                self.staged.borrow_mut().push(staged);
+            }
+            GifOut::Stdout(stream) => {
+                stream.finish();
+                std::io::stdout().flush()?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Puts every staged file in place, in the order written.
+    pub fn commit(&self) -> Result<()> {
+        for s in self.staged.borrow_mut().drain(..) {
+            s.commit()?;
+        }
+        Ok(())
+    }
+}
+
+/// Counts the files `args` names as inputs of this run (models, texture, style, camera
+/// file, reference), so that no output may be written over them.
+pub fn note_inputs(args: &RenderArgs) {
+    use mesh::files::note_input;
+    for m in &args.models {
+        if !m.starts_with("builtin:") {
+            note_input(Path::new(m), "model");
+        }
+    }
+    if let Some(t) = &args.scene.texture {
+        note_input(t, "texture");
+    }
+    let style = Path::new(&args.scene.style);
+    if style.is_file() {
+        note_input(style, "style file");
+    }
+    if let Some(c) = &args.scene.view.camera_file {
+        note_input(c, "camera file");
+    }
+    if let Some(r) = &args.reference {
+        note_input(r, "reference");
+    }
+}
+
+/// Counts the textures `mesh`'s materials name as inputs (its material libraries were
+/// counted when they were read).
+pub fn note_mesh_inputs(mesh: &mesh::Mesh) {
+    for m in &mesh.materials {
+        if let Some(t) = &m.diffuse_texture {
+            mesh::files::note_input(t, "texture");
+        }
+    }
+}
+
+impl OutputPlan {
+    /// Every file the plan would write for the model named `name` (pictures, SVGs, the
+    /// heat map of `--reference`).
+    pub fn files(&self, name: &str, reference: bool) -> Vec<PathBuf> {
+        let mut v = Vec::new();
+        if self.stdout() {
+            return v;
+        }
+        for f in 0..self.frames {
+            let p = self.path(name, f);
+            if reference {
+                v.push(p.with_extension("diff.png"));
+            }
+            if self.format != ImageFormat::Gif || f == 0 {
+                v.push(p);
+            }
+            v.extend(self.svg_path(name, f));
+        }
+        v
+    }
+
+    /// A usage error if an output of the model named `name` is (through any link) one of
+    /// the run's inputs, naming both.
+    pub fn refuse_inputs(&self, name: &str, reference: bool) -> Result<()> {
+        for p in self.files(name, reference) {
+            if let Some((input, what)) = mesh::files::input_at(&p) {
+                return usage(format!(
+                    "the output {} is the {what} {}: toonvk never writes over its input; choose another -o",
+                    p.display(),
+                    input.display()
+                ));
+            }
         }
         Ok(())
     }
@@ -187,6 +333,7 @@ mod tests {
             svg: None,
             format: ImageFormat::Png,
             frames: 12,
+            staged: Default::default(),
         };
         assert_eq!(p.path("bunny", 3), PathBuf::from("out/bunny-03.png"));
         let p = OutputPlan { frames: 1, ..p };

@@ -27,6 +27,17 @@ pub fn load() -> Vec<u8> {
     let Some(path) = path() else {
         return Vec::new();
     };
+    // A regular file only (a FIFO there would block the start), and not absurdly large.
+    match std::fs::metadata(&path) {
+        Ok(m) if !m.is_file() || m.len() > 1 << 30 => {
+            log::warn!(
+                "pipeline cache {}: not a regular file of at most 1 GiB; starting cold",
+                path.display()
+            );
+            return Vec::new();
+        }
+        _ => {}
+    }
     match std::fs::read(&path) {
         Ok(data) => {
             log::info!(

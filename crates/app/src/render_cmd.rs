@@ -6,7 +6,7 @@ use toonvk::headless::{sample_count, Headless};
 use toonvk::output::ImageFormat;
 use toonvk::sheet;
 use toonvk::style::apply_set;
-use toonvk::{load_style, Gpu, GpuOptions, Scene};
+use toonvk::{load_style, Gpu, GpuOptions, RgbaImage, Scene};
 use vk_core::validation::ValidationMessage;
 
 use crate::cli::{RenderArgs, SheetArgs, SheetKind, StyleArgs};
@@ -27,17 +27,41 @@ pub fn gpu(device: Option<&str>, validate: bool) -> Result<Gpu> {
 pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
     // Before any work: a wrong name or combination fails now, not after rendering.
     let out = crate::outputs::plan(args)?;
-    if args.reference.is_some() && (args.models.len() > 1 || out.frames > 1) {
+    // Every file named as an input, and no output over one of them (a model saved as
+    // x.png rendered to -o x.png; --reference r.png -o r.png).
+    crate::outputs::note_inputs(args);
+    for m in &args.models {
+        out.refuse_inputs(&crate::outputs::model_name(m), args.reference.is_some())?;
+    }
+    if args.reference.is_some() && ((args.models.len() > 1 && !args.one_scene) || out.frames > 1) {
         return crate::usage::usage("--reference compares one picture: one model, no --turntable");
     }
+    // The reference is read now: a missing or broken one fails before any picture is made.
+    let reference = match &args.reference {
+        Some(r) => Some((r.as_path(), RgbaImage::load_png(r)?)),
+        None => None,
+    };
     let mut style = build_style(&args.scene)?;
     style.transparent |= args.transparent;
     let plan = args.scene.view.plan()?;
     let options = args.scene.load_options(&style, plan.up);
     // The first model is read before touching Vulkan: bad input fails fast and clearly.
-    let first = mesh::Mesh::load_with(&args.models[0], &options)?;
+    let mut first = mesh::Mesh::load_with(&args.models[0], &options)?;
+    // --scene: every part read now, and put together as one model.
+    let sources = if args.one_scene {
+        let mut parts = vec![first];
+        for m in &args.models[1..] {
+            parts.push(mesh::Mesh::load_with(m, &options)?);
+        }
+        first = mesh::Mesh::merge(parts, options.limits.triangles)?;
+        &args.models[..1]
+    } else {
+        &args.models[..]
+    };
     let gpu = gpu(args.scene.device.as_deref(), validate)?;
     let sink = gpu.device.instance().sink().clone();
+    let mut wrote_lines = Vec::new();
+    let mut mismatch = None;
     {
         let (w, h) = args.size;
         let samples = sample_count(&gpu.device, style.passes.msaa)?;
@@ -56,15 +80,23 @@ pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> 
         };
         let mut rd = crate::frame_capture::FrameCapture::detect();
         let mut next = Some(first);
-        for source in &args.models {
+        for source in sources {
             let mesh = match next.take() {
                 Some(m) => m,
                 None => mesh::Mesh::load_with(source, &options)?,
             };
+            crate::outputs::note_mesh_inputs(&mesh);
+            out.refuse_inputs(
+                &crate::outputs::model_name(source),
+                args.reference.is_some(),
+            )?;
             let camera = plan.camera(&mesh.bounds)?;
             let gpu_mesh = GpuMesh::upload(&gpu.device, &mesh, &style.texture)?;
             let name = crate::outputs::model_name(source);
-            let mut frames = Vec::new();
+            let mut gif = match out.format {
+                ImageFormat::Gif => Some(out.gif(&out.path(&name, 0), args.fps)?),
+                _ => None,
+            };
             for f in 0..out.frames {
                 let mut camera = camera;
                 camera.yaw_deg += 360.0 * f as f32 / out.frames as f32;
@@ -80,7 +112,14 @@ pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> 
                         .frame(|| target.render_capture(&scene))
                         .with_context(|| format!("rendering {source}"))?;
                     let title = format!("{} (toonvk, style {})", mesh.name, style.name);
-                    let svg = toonvk::svg::LineDrawing::build(&frame, &style, &title).to_svg();
+                    let drawing = toonvk::svg::LineDrawing::build(&frame, &style, &title);
+                    if drawing.groups.iter().all(|g| g.lines.is_empty()) && f == 0 {
+                        log::warn!(
+                            "{source}: the SVG has no lines: style {} draws no outline or line type that shows here (--lines, --outline-method)",
+                            style.name
+                        );
+                    }
+                    let svg = drawing.to_svg();
                     let path = match out.svg_path(&name, f) {
                         Some(p) => p,
                         None => out.path(&name, f),
@@ -99,25 +138,32 @@ pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> 
                         .frame(|| headless.render(&scene))
                         .with_context(|| format!("rendering {source}"))?,
                 };
-                if out.format == ImageFormat::Gif {
-                    frames.push(image);
+                if let Some(g) = &mut gif {
+                    g.push(&image)?;
                 } else {
                     out.write(&out.path(&name, f), &image, args.quality)?;
-                    if let Some(reference) = &args.reference {
+                    if let Some((path, reference)) = &reference {
                         let heat =
                             (!out.stdout()).then(|| out.path(&name, f).with_extension("diff.png"));
-                        crate::diff_cmd::check(
+                        // Over the threshold: the picture and its heat map are still
+                        // written (to look at), and the run fails after.
+                        let verdict = crate::diff_cmd::check(
+                            path,
                             reference,
                             &image,
                             args.reference_threshold,
                             heat.as_deref(),
-                        )?;
+                            &mut |p, heat| out.put(p, &heat.png_bytes()?),
+                        );
+                        if let Err(e) = verdict {
+                            mismatch = Some(e);
+                        }
                     }
                 }
             }
             let path = out.path(&name, 0);
-            if out.format == ImageFormat::Gif {
-                out.put(&path, &toonvk::output::gif_bytes(&frames, args.fps)?)?;
+            if let Some(g) = gif {
+                out.finish_gif(g)?;
             }
             let mut wrote = match (out.frames, out.format) {
                 _ if out.stdout() => "standard output".to_owned(),
@@ -139,12 +185,20 @@ pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> 
                 style.name,
                 gpu.device.info().name
             );
-            if out.stdout() {
-                eprintln!("{line}");
-            } else {
-                println!("{line}");
-            }
+            wrote_lines.push(line);
         }
+    }
+    // Every picture made: only now do the files go in place (a failure above leaves none).
+    out.commit()?;
+    for line in wrote_lines {
+        if out.stdout() {
+            eprintln!("{line}");
+        } else {
+            println!("{line}");
+        }
+    }
+    if let Some(e) = mismatch {
+        return Err(e);
     }
     crate::pipeline_cache::save(&gpu.device);
     // Every Vulkan object is gone after this: destruction-time messages are caught too.
@@ -154,7 +208,8 @@ pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> 
 
 /// Writes a comparison sheet.
 pub fn sheet(args: &SheetArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
-    toonvk::output::check(&args.output, &["png"])?;
+    toonvk::output::check(&args.output, &["png"])
+        .map_err(|e| crate::usage::Usage(e.to_string()))?;
     let base = build_style(&args.scene)?;
     let plan = args.scene.view.plan()?;
     let mesh = mesh::Mesh::load_with(&args.model, &args.scene.load_options(&base, plan.up))?;

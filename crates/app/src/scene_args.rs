@@ -22,11 +22,11 @@ pub struct SceneArgs {
     pub set: Vec<String>,
 
     /// Number of cel bands, 0 = smooth, up to 64 [default: the style's, 4 for report].
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(0..=64))]
+    #[arg(long, value_name = "N", allow_negative_numbers = true, value_parser = clap::value_parser!(u32).range(0..=64))]
     pub bands: Option<u32>,
 
     /// Outline line width in pixels, 0 to 255 [default: the style's, 5 for report].
-    #[arg(long, value_name = "PX", value_parser = |s: &str| parse::number_in(s, 0.0, 255.0))]
+    #[arg(long, value_name = "PX", allow_negative_numbers = true, value_parser = |s: &str| parse::number_in(s, 0.0, 255.0))]
     pub outline_width: Option<f32>,
 
     /// Do not draw the outline pass.
@@ -58,7 +58,7 @@ pub struct SceneArgs {
     pub line_method: Option<String>,
 
     /// Line width in pixels, 0.5 to 64 [default: the style's, 2.5].
-    #[arg(long, value_name = "PX", value_parser = |s: &str| parse::number_in(s, 0.5, 64.0))]
+    #[arg(long, value_name = "PX", allow_negative_numbers = true, value_parser = |s: &str| parse::number_in(s, 0.5, 64.0))]
     pub line_width: Option<f32>,
 
     /// Where the camera is.
@@ -110,6 +110,15 @@ pub struct SceneArgs {
     /// Most triangles in one model [default: 100000000].
     #[arg(long, value_name = "N")]
     pub max_triangles: Option<usize>,
+
+    /// Most node instances in a glTF scene (a node shared by two parents counts twice)
+    /// [default: 1000000].
+    #[arg(long, value_name = "N")]
+    pub max_instances: Option<usize>,
+
+    /// Most pixels in an image toonvk decodes (textures, glTF images) [default: 100000000].
+    #[arg(long, value_name = "N")]
+    pub max_image_pixels: Option<u64>,
 }
 
 impl SceneArgs {
@@ -122,6 +131,7 @@ impl SceneArgs {
                 file_bytes: self.max_file_size.unwrap_or(mesh::files::file_limit()),
                 polygon_vertices: self.max_polygon.unwrap_or(d.polygon_vertices),
                 triangles: self.max_triangles.unwrap_or(d.triangles),
+                node_instances: self.max_instances.unwrap_or(d.node_instances),
             },
             crease_degrees: style.shading.crease_angle,
             up,
@@ -133,6 +143,9 @@ impl SceneArgs {
 pub fn build_style(args: &SceneArgs) -> Result<Style> {
     if let Some(n) = args.max_file_size {
         mesh::files::set_file_limit(n);
+    }
+    if let Some(n) = args.max_image_pixels {
+        mesh::files::set_image_pixel_limit(n);
     }
     let mut style = load_style(&args.style).map_err(anyhow::Error::msg)?;
     // A wrong `--set` is a usage error (exit 2), as the parser's own are.

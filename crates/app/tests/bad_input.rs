@@ -489,7 +489,8 @@ fn cases() -> Vec<Case> {
             "output .bmp",
             obj(TRIANGLE_FACE),
             render(&["-o", "out.bmp"]),
-            1,
+            // An option's value is wrong: a usage error (2), as the parser's own are.
+            2,
             &["out.bmp", "'.bmp' is not a supported output format", ".png, .jpg"],
         ),
         // Every format's malformed files: one line naming the file and the problem.
@@ -689,7 +690,8 @@ fn cases() -> Vec<Case> {
             "output folder missing",
             obj(TRIANGLE_FACE),
             render(&["-o", "nowhere/out.png"]),
-            1,
+            // An option's value is wrong: a usage error (2), as the parser's own are.
+            2,
             &["nowhere/out.png", "does not exist"],
         ),
         case(
@@ -699,7 +701,8 @@ fn cases() -> Vec<Case> {
                 ("d.png", Content::Dir),
             ],
             render(&["-o", "d.png"]),
-            1,
+            // An option's value is wrong: a usage error (2), as the parser's own are.
+            2,
             &["d.png", "is a directory"],
         ),
         case(
@@ -711,7 +714,8 @@ fn cases() -> Vec<Case> {
                 "--json".into(),
                 "/nonexistent/x.json".into(),
             ],
-            1,
+            // An option's value is wrong: a usage error (2), as the parser's own are.
+            2,
             &["--json", "/nonexistent", "does not exist"],
         ),
         case(

@@ -3,5 +3,6 @@
 //! tests replay the corpus.
 
 pub mod gen;
+pub mod graphs;
 pub mod rng;
 pub mod targets;

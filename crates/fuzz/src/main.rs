@@ -1,8 +1,10 @@
 //! `toonvk-fuzz TARGET [--seconds N] [--seed S]`: structure-aware fuzzing on stable Rust.
 //!
 //! Targets: `obj` (an OBJ and its MTL, with `mtllib`/`map_Kd` naming devices, FIFOs,
-//! missing and outside files), `style` (a style TOML and `--set` overrides), `image`
-//! (texture files). Each round makes an input either from random bytes through
+//! missing and outside files), `model` (PLY, STL, glTF, GLB), `style` (a style TOML and
+//! `--set` overrides), `image` (texture files), `gltf-graph` (glTF node graphs and
+//! accessors), `png-header` (PNG headers a decoder allocates from), `suite` (conformance
+//! suites and their baselines). Each round makes an input either from random bytes through
 //! `arbitrary` (a grammar of the format's statements, with hostile values) or by mutating
 //! a file of `crates/fuzz/corpus/TARGET` (bit flips, splices, repeated lines), runs the
 //! parser on a worker thread and checks: no panic, no more than a few seconds per input.
@@ -20,7 +22,7 @@ const PER_INPUT: Duration = Duration::from_secs(10);
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let usage = "usage: toonvk-fuzz obj|model|style|image [--seconds N] [--seed S]";
+    let usage = "usage: toonvk-fuzz obj|model|style|image|gltf-graph|png-header|suite [--seconds N] [--seed S]";
     let Some(target) = args.first().cloned() else {
         eprintln!("{usage}");
         std::process::exit(2);
@@ -49,6 +51,9 @@ fn main() {
         "model" => targets::model,
         "style" => targets::style,
         "image" => targets::image,
+        "gltf-graph" => toonvk_fuzz::graphs::gltf_graph,
+        "png-header" => toonvk_fuzz::graphs::png_header,
+        "suite" => toonvk_fuzz::graphs::suite,
         _ => {
             eprintln!("{usage}");
             std::process::exit(2);

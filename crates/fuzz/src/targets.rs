@@ -1,4 +1,5 @@
-//! The four targets: how an input is made and what is run on it.
+//! The targets: how an input is made and what is run on it (the second round's are in
+//! [`crate::graphs`]).
 
 use std::path::Path;
 use std::sync::OnceLock;
@@ -223,6 +224,18 @@ pub fn make(target: &str, rng: &mut Rng, corpus: &[(String, Vec<u8>)]) -> Input 
             };
             vec![(ext, bytes)]
         }
+        "gltf-graph" => {
+            let bytes = if generated {
+                crate::graphs::gltf_document(rng)
+            } else {
+                let other = pick(rng, corpus, ".gltf").to_vec();
+                let seed = pick(rng, corpus, ".gltf").to_vec();
+                mutate(rng, seed, &other)
+            };
+            vec![("gltf".into(), bytes)]
+        }
+        "png-header" => vec![("png".into(), crate::graphs::png_file(rng, corpus))],
+        "suite" => crate::graphs::suite_files(rng, corpus),
         _ => {
             let bytes = if generated {
                 // A PNG signature and chunks with random lengths, types and data.
@@ -326,6 +339,7 @@ fn fuzz_options() -> mesh::LoadOptions {
             file_bytes: 4 << 20,
             polygon_vertices: 4096,
             triangles: 1_000_000,
+            node_instances: 100_000,
         },
         ..Default::default()
     }

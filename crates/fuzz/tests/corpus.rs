@@ -48,3 +48,18 @@ fn style_corpus() {
 fn image_corpus() {
     replay("image", targets::image);
 }
+
+#[test]
+fn gltf_graph_corpus() {
+    replay("gltf-graph", toonvk_fuzz::graphs::gltf_graph);
+}
+
+#[test]
+fn png_header_corpus() {
+    replay("png-header", toonvk_fuzz::graphs::png_header);
+}
+
+#[test]
+fn suite_corpus() {
+    replay("suite", toonvk_fuzz::graphs::suite);
+}

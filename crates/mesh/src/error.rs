@@ -11,6 +11,14 @@ pub fn count(n: usize, one: &str, many: &str) -> String {
     }
 }
 
+/// "a" or "an" before `word`.
+fn article(word: &str) -> &'static str {
+    match word.chars().next() {
+        Some('a' | 'e' | 'i' | 'o' | 'u') => "an",
+        _ => "a",
+    }
+}
+
 /// Why a mesh could not be loaded.
 #[derive(Debug, thiserror::Error)]
 pub enum MeshError {
@@ -24,7 +32,7 @@ pub enum MeshError {
         error: std::io::Error,
     },
     /// The path names a directory, device, FIFO or socket.
-    #[error("{}: is {kind}, not a {what} file", path.display())]
+    #[error("{}: is {kind}, not {} {what} file", path.display(), article(what))]
     NotAFile {
         /// The path.
         path: PathBuf,

@@ -21,6 +21,9 @@ pub struct Limits {
     pub polygon_vertices: usize,
     /// Most triangles in one model (after triangulation).
     pub triangles: usize,
+    /// Most node instances in a glTF scene: a node under two parents is placed twice, so
+    /// shared children multiply (a graph 40 levels deep of shared pairs is 2^41 nodes).
+    pub node_instances: usize,
 }
 
 /// Default [`Limits::file_bytes`]: 2 GiB.
@@ -29,6 +32,25 @@ pub const DEFAULT_FILE_BYTES: u64 = 2 << 30;
 pub const DEFAULT_POLYGON_VERTICES: usize = 65_536;
 /// Default [`Limits::triangles`]: 100 million.
 pub const DEFAULT_TRIANGLES: usize = 100_000_000;
+/// Default [`Limits::node_instances`]: a million placed nodes.
+pub const DEFAULT_NODE_INSTANCES: usize = 1_000_000;
+/// Default [`image_pixel_limit`]: 100 million pixels (400 MB decoded; a 10000×10000
+/// texture).
+pub const DEFAULT_IMAGE_PIXELS: u64 = 100_000_000;
+
+static IMAGE_PIXELS: std::sync::atomic::AtomicU64 =
+    std::sync::atomic::AtomicU64::new(DEFAULT_IMAGE_PIXELS);
+
+/// Sets the process-wide cap on the pixels of an image toonvk decodes (`--max-image-pixels`):
+/// a 400 KB PNG can declare 20000×20000 pixels, 1.6 GB decoded.
+pub fn set_image_pixel_limit(pixels: u64) {
+    IMAGE_PIXELS.store(pixels, std::sync::atomic::Ordering::Relaxed);
+}
+
+/// The process-wide image pixel cap ([`DEFAULT_IMAGE_PIXELS`] unless changed).
+pub fn image_pixel_limit() -> u64 {
+    IMAGE_PIXELS.load(std::sync::atomic::Ordering::Relaxed)
+}
 
 static FILE_LIMIT: std::sync::atomic::AtomicU64 =
     std::sync::atomic::AtomicU64::new(DEFAULT_FILE_BYTES);
@@ -51,6 +73,7 @@ impl Default for Limits {
             file_bytes: file_limit(),
             polygon_vertices: DEFAULT_POLYGON_VERTICES,
             triangles: DEFAULT_TRIANGLES,
+            node_instances: DEFAULT_NODE_INSTANCES,
         }
     }
 }
@@ -98,6 +121,7 @@ pub fn read_file(path: &Path, what: &str, limit: u64) -> Result<Vec<u8>, MeshErr
     if meta.len() > limit {
         return Err(too_large());
     }
+    record_input(path, what, &meta);
     let mut bytes = Vec::with_capacity(meta.len() as usize);
     // A file can grow while it is read (or lie about its size, as /proc files do).
     std::fs::File::open(path)
@@ -109,6 +133,68 @@ pub fn read_file(path: &Path, what: &str, limit: u64) -> Result<Vec<u8>, MeshErr
         return Err(too_large());
     }
     Ok(bytes)
+}
+
+/// One file this process read: which file it is on disk (device and inode, so that another
+/// name for it, a symbolic or hard link, is the same file), the name it was read by and
+/// its role.
+struct Input {
+    dev: u64,
+    ino: u64,
+    path: PathBuf,
+    what: String,
+}
+
+static INPUTS: std::sync::Mutex<Vec<Input>> = std::sync::Mutex::new(Vec::new());
+
+fn record_input(path: &Path, what: &str, meta: &std::fs::Metadata) {
+    use std::os::unix::fs::MetadataExt;
+    if let Ok(mut inputs) = INPUTS.lock() {
+        if !inputs
+            .iter()
+            .any(|i| i.dev == meta.dev() && i.ino == meta.ino())
+        {
+            inputs.push(Input {
+                dev: meta.dev(),
+                ino: meta.ino(),
+                path: path.to_owned(),
+                what: what.to_owned(),
+            });
+        }
+    }
+}
+
+/// Counts `path` as an input of this run without reading it here (a file another reader
+/// opens, or one named on the command line before it is read).
+pub fn note_input(path: &Path, what: &str) {
+    if let Ok(meta) = std::fs::metadata(path) {
+        record_input(path, what, &meta);
+    }
+}
+
+/// If the file `path` names (following symbolic links) is one this run read, the name it
+/// was read by and its role ("texture", "model"): an output must never be written over an
+/// input. `None` when `path` does not exist yet or is another file.
+pub fn input_at(path: &Path) -> Option<(PathBuf, String)> {
+    use std::os::unix::fs::MetadataExt;
+    let meta = std::fs::metadata(path).ok()?;
+    let inputs = INPUTS.lock().ok()?;
+    inputs
+        .iter()
+        .find(|i| i.dev == meta.dev() && i.ino == meta.ino())
+        .map(|i| (i.path.clone(), i.what.clone()))
+}
+
+/// Stops counting `path` as an input: for a file the run reads on purpose to replace it
+/// (a reference being blessed, compared with its new picture first).
+pub fn release_input(path: &Path) {
+    use std::os::unix::fs::MetadataExt;
+    let Ok(meta) = std::fs::metadata(path) else {
+        return;
+    };
+    if let Ok(mut inputs) = INPUTS.lock() {
+        inputs.retain(|i| !(i.dev == meta.dev() && i.ino == meta.ino()));
+    }
 }
 
 /// Whether `path` (absolute, or relative to `base`) lies outside `base` once `..` and

@@ -21,13 +21,11 @@ use glam::{Mat3, Mat4, Vec3};
 use crate::assemble::{build, too_many};
 use crate::error::MeshError;
 use crate::files::{outside, quietly, read_file};
+use crate::gltf_bounds::{check_primitive, scene_size, MAX_DEPTH};
 use crate::material::Material;
 use crate::obj::parse::{Corner, ObjData, MAX_COORDINATE, NONE};
 use crate::obj::Loaded;
 use crate::LoadOptions;
-
-/// Deepest node hierarchy followed (a cycle, which the format forbids, stops here).
-const MAX_DEPTH: usize = 256;
 
 /// `%20` and friends in a URI path.
 fn percent_decode(uri: &str) -> String {
@@ -70,6 +68,41 @@ fn data_uri(uri: &str) -> Option<Result<Vec<u8>, String>> {
 
 /// Loads a glTF or GLB file already read from `path`.
 pub fn load(path: &Path, bytes: &[u8], options: &LoadOptions) -> Result<Loaded, MeshError> {
+    let mut warnings = Vec::new();
+    match read(path, bytes, options, &mut warnings) {
+        Ok(mesh) => Ok(Loaded { mesh, warnings }),
+        // What was noticed on the way (a buffer from outside the folder, primitives that
+        // are not triangles) often says why: it goes with the error, not away.
+        Err(e) if !warnings.is_empty() => {
+            let strip = |m: String| {
+                m.strip_prefix(&format!("{}: ", path.display()))
+                    .map(str::to_owned)
+                    .unwrap_or(m)
+            };
+            Err(MeshError::Parse {
+                path: path.to_owned(),
+                line: None,
+                what: format!(
+                    "{}; noticed before: {}",
+                    strip(e.to_string()),
+                    warnings
+                        .into_iter()
+                        .map(strip)
+                        .collect::<Vec<_>>()
+                        .join("; ")
+                ),
+            })
+        }
+        Err(e) => Err(e),
+    }
+}
+
+fn read(
+    path: &Path,
+    bytes: &[u8],
+    options: &LoadOptions,
+    warnings: &mut Vec<String>,
+) -> Result<crate::Mesh, MeshError> {
     let err = |what: String| MeshError::Parse {
         path: path.to_owned(),
         line: None,
@@ -81,7 +114,6 @@ pub fn load(path: &Path, bytes: &[u8], options: &LoadOptions) -> Result<Loaded, 
         .map_err(|why| err(format!("bad glTF: the reader failed on this file ({why})")))?
         .map_err(|e| err(format!("bad glTF: {e}")))?;
     let dir = path.parent().map(Path::to_owned).unwrap_or_default();
-    let mut warnings = Vec::new();
 
     // Every buffer's bytes.
     let mut buffers: Vec<Vec<u8>> = Vec::new();
@@ -109,8 +141,14 @@ pub fn load(path: &Path, bytes: &[u8], options: &LoadOptions) -> Result<Loaded, 
             },
         };
         if data.len() < b.length() {
+            let from = match b.source() {
+                BufferSource::Uri(uri) if data_uri(uri).is_none() => {
+                    format!(" ({})", dir.join(percent_decode(uri)).display())
+                }
+                _ => String::new(),
+            };
             return Err(err(format!(
-                "buffer {} has {} bytes; the file says {}",
+                "buffer {}{from} has {} bytes; the file says {}",
                 b.index(),
                 data.len(),
                 b.length()
@@ -123,7 +161,7 @@ pub fn load(path: &Path, bytes: &[u8], options: &LoadOptions) -> Result<Loaded, 
     let mut materials: Vec<Material> = file
         .document
         .materials()
-        .map(|m| material(&m, path, &dir, &buffers, &mut warnings))
+        .map(|m| material(&m, path, &dir, &buffers, warnings))
         .collect();
     let fallback = materials.len();
     materials.push(Material::none());
@@ -136,7 +174,24 @@ pub fn load(path: &Path, bytes: &[u8], options: &LoadOptions) -> Result<Loaded, 
         .or_else(|| file.document.scenes().next());
     let mut meshes: Vec<(::gltf::Mesh, Mat4)> = Vec::new();
     match scene {
-        Some(s) => todo.extend(s.nodes().map(|n| (n, Mat4::IDENTITY, 0))),
+        Some(s) => {
+            // What the graph makes, counted before it is walked: shared children multiply.
+            let (instances, triangles) = scene_size(&file.document, s.nodes()).map_err(err)?;
+            if instances > options.limits.node_instances as u64 {
+                return Err(err(format!(
+                    "the scene places {instances} node instances (a node under two parents counts twice): more than toonvk's limit of {} (raise it with --max-instances)",
+                    options.limits.node_instances
+                )));
+            }
+            if triangles > options.limits.triangles as u64 {
+                return Err(too_many(
+                    path,
+                    triangles.min(usize::MAX as u64) as usize,
+                    options.limits.triangles,
+                ));
+            }
+            todo.extend(s.nodes().map(|n| (n, Mat4::IDENTITY, 0)))
+        }
         None => meshes.extend(file.document.meshes().map(|m| (m, Mat4::IDENTITY))),
     }
     while let Some((node, parent, depth)) = todo.pop() {
@@ -171,6 +226,13 @@ pub fn load(path: &Path, bytes: &[u8], options: &LoadOptions) -> Result<Loaded, 
                     *skipped += 1;
                     continue;
                 }
+                check_primitive(&p, &buffers).map_err(|why| {
+                    err(format!(
+                        "mesh {} primitive {}: {why}",
+                        mesh.index(),
+                        p.index()
+                    ))
+                })?;
                 let reader = p.reader(|b| buffers.get(b.index()).map(|v| v.as_slice()));
                 let Some(positions) = reader.read_positions() else {
                     *skipped += 1;
@@ -263,8 +325,7 @@ pub fn load(path: &Path, bytes: &[u8], options: &LoadOptions) -> Result<Loaded, 
             crate::files::count(skipped, "primitive", "primitives")
         ));
     }
-    let mesh = build(path, &data, &tri_material, materials, options)?;
-    Ok(Loaded { mesh, warnings })
+    build(path, &data, &tri_material, materials, options)
 }
 
 /// A glTF material as toonvk's: base colour and its texture.

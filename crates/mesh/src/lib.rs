@@ -24,6 +24,7 @@ pub mod files;
 pub mod format;
 mod frames;
 pub mod gltf;
+mod gltf_bounds;
 pub mod hash;
 pub mod material;
 pub mod normals;
@@ -105,6 +106,57 @@ impl Mesh {
     /// Number of triangles.
     pub fn triangle_count(&self) -> usize {
         self.indices.len() / 3
+    }
+
+    /// `parts` as one mesh: their vertices, faces and materials side by side (each part's
+    /// material ranges kept), one bounding box; at most `max_triangles` in all.
+    pub fn merge(parts: Vec<Mesh>, max_triangles: usize) -> Result<Mesh, MeshError> {
+        let total: usize = parts.iter().map(Mesh::triangle_count).sum();
+        if total > max_triangles {
+            return Err(MeshError::Builtin(format!(
+                "the scene's {} parts have {total} triangles: more than toonvk's limit of {max_triangles} (raise it with --max-triangles)",
+                parts.len()
+            )));
+        }
+        let mut out = Mesh {
+            name: parts
+                .iter()
+                .map(|p| p.name.as_str())
+                .collect::<Vec<_>>()
+                .join(" + "),
+            vertices: Vec::new(),
+            indices: Vec::with_capacity(3 * total),
+            materials: Vec::new(),
+            ranges: Vec::new(),
+            bounds: Bounds::of(std::iter::empty()),
+            feature_sample: Vec::new(),
+        };
+        for p in parts {
+            let vbase = out.vertices.len() as u32;
+            let ibase = out.indices.len() as u32;
+            let mbase = out.materials.len();
+            out.indices.extend(p.indices.iter().map(|i| i + vbase));
+            out.ranges.extend(p.ranges.iter().map(|r| MaterialRange {
+                material: r.material + mbase,
+                first: r.first + ibase,
+                count: r.count,
+            }));
+            out.feature_sample.extend(p.feature_sample.iter().map(|&s| {
+                if s == feature_size::UNUSED {
+                    s
+                } else {
+                    s + vbase
+                }
+            }));
+            out.vertices.extend(p.vertices);
+            out.materials.extend(p.materials);
+        }
+        out.bounds = Bounds::of(
+            out.indices
+                .iter()
+                .map(|&i| out.vertices[i as usize].position),
+        );
+        Ok(out)
     }
 
     /// Loads `source` with the default [`LoadOptions`]; warnings go to the log.

@@ -47,6 +47,55 @@ fn index_list(p: &Property) -> Option<Vec<i64>> {
     })
 }
 
+/// In an ASCII PLY every element is one line: the data must have as many lines as the
+/// header's elements count. One vertex line too many is otherwise read as the first face
+/// and every face after it is off by one line (the reader does not notice).
+fn ascii_lines_match_header(bytes: &[u8]) -> Result<(), (Option<usize>, String)> {
+    let text = String::from_utf8_lossy(bytes);
+    let mut lines = text.lines().enumerate();
+    let mut declared: u64 = 0;
+    let mut ascii = false;
+    let mut end = None;
+    for (i, l) in lines.by_ref() {
+        let mut w = l.split_whitespace();
+        match (w.next(), w.next(), w.next()) {
+            (Some("format"), Some("ascii"), _) => ascii = true,
+            (Some("element"), Some(_), Some(n)) => {
+                declared = declared.saturating_add(n.parse::<u64>().unwrap_or(0))
+            }
+            (Some("end_header"), _, _) => {
+                end = Some(i);
+                break;
+            }
+            _ => {}
+        }
+    }
+    if !ascii || end.is_none() {
+        return Ok(());
+    }
+    let data: Vec<usize> = lines
+        .filter(|(_, l)| !l.trim().is_empty())
+        .map(|(i, _)| i + 1)
+        .collect();
+    match (data.len() as u64).cmp(&declared) {
+        std::cmp::Ordering::Greater => Err((
+            Some(data[declared as usize]),
+            format!(
+                "bad PLY: {} lines of data, the header declares {declared} elements (one line each): this line is one too many",
+                data.len()
+            ),
+        )),
+        std::cmp::Ordering::Less => Err((
+            None,
+            format!(
+                "bad PLY: {} lines of data, the header declares {declared} elements (one line each)",
+                data.len()
+            ),
+        )),
+        std::cmp::Ordering::Equal => Ok(()),
+    }
+}
+
 /// Loads a PLY file already read from `path`.
 pub fn load(path: &Path, bytes: &[u8], options: &LoadOptions) -> Result<Loaded, MeshError> {
     let err = |line: Option<usize>, what: String| MeshError::Parse {
@@ -54,6 +103,9 @@ pub fn load(path: &Path, bytes: &[u8], options: &LoadOptions) -> Result<Loaded, 
         line,
         what,
     };
+    if let Err((line, what)) = ascii_lines_match_header(bytes) {
+        return Err(err(line, what));
+    }
     let parser = Parser::<DefaultElement>::new();
     let ply = quietly(|| parser.read_ply(&mut &bytes[..]))
         .map_err(|why| err(None, format!("the PLY reader failed on this file ({why})")))?

@@ -19,12 +19,34 @@ use crate::LoadOptions;
 /// Positions and the triangles' indices into them.
 type Triangles = (Vec<[f32; 3]>, Vec<[u32; 3]>);
 
+/// Whether `bytes` has the size of a binary STL: 84 bytes, then 50 per triangle of the
+/// count at byte 80 (an ASCII file starting "solid" has a size no such count gives).
+fn looks_binary(bytes: &[u8]) -> bool {
+    bytes.len() >= 84
+        && 84
+            + 50 * u64::from(u32::from_le_bytes([
+                bytes[80], bytes[81], bytes[82], bytes[83],
+            ]))
+            == bytes.len() as u64
+}
+
 /// Loads an STL file already read from `path`.
 pub fn load(path: &Path, bytes: &[u8], options: &LoadOptions) -> Result<Loaded, MeshError> {
     let err = |what: String| MeshError::Parse {
         path: path.to_owned(),
         line: None,
         what,
+    };
+    // A binary STL may begin its 80-byte header with "solid" (SolidWorks and others
+    // write their name there), which readers take for ASCII. Its size says what it is:
+    // 84 bytes + 50 per triangle, the count at byte 80. Such a file is read with its first
+    // byte blanked (the header is free text nobody reads).
+    let renamed;
+    let bytes = if looks_binary(bytes) && bytes.starts_with(b"solid") {
+        renamed = [b" ", &bytes[1..]].concat();
+        &renamed[..]
+    } else {
+        bytes
     };
     let read = || -> Result<Triangles, MeshError> {
         let mut cursor = std::io::Cursor::new(bytes);

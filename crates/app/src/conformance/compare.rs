@@ -16,8 +16,8 @@ fn load(path: &Path) -> Result<(Value, PathBuf)> {
     } else {
         path.to_owned()
     };
-    let text = std::fs::read_to_string(&file).with_context(|| file.display().to_string())?;
-    let v: Value = serde_json::from_str(&text).with_context(|| file.display().to_string())?;
+    let bytes = mesh::files::read_file(&file, "results", mesh::files::file_limit())?;
+    let v: Value = serde_json::from_slice(&bytes).with_context(|| file.display().to_string())?;
     Ok((v, file.parent().map(Path::to_owned).unwrap_or_default()))
 }
 

@@ -124,6 +124,8 @@ pub(super) fn bless(
                 format!("changed: {e}")
             }
         };
+        // The old reference was read to say what changed: blessing replaces it on purpose.
+        mesh::files::release_input(&path);
         image.save_png(&path)?;
         println!("{}: {what}", s.full_name);
     }

@@ -93,7 +93,8 @@ fn without_source_path(message: &str) -> &str {
 /// Runs the viewer; returns the validation messages.
 pub fn run(args: ViewArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
     if let Some(shot) = &args.screenshot {
-        toonvk::output::check(shot, &["png"]).context("--screenshot")?;
+        toonvk::output::check(shot, &["png"])
+            .map_err(|e| crate::usage::Usage(format!("--screenshot: {e}")))?;
     }
     let style = crate::scene_args::build_style(&args.scene)?;
     let plan = args.scene.view.plan()?;

@@ -60,11 +60,29 @@ fn lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
         .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'))
 }
 
-fn regexes(path: &Path) -> Result<Option<RegexSet>> {
-    if !path.exists() {
+/// The text of a baseline file through the one checked reader (regular files only, under
+/// the size cap: a FIFO named as a baseline is refused, not waited on), or None when the
+/// file is absent and `required` is false (a driver without expectations).
+fn text_of(path: &Path, what: &str, required: bool) -> Result<Option<String>> {
+    if !required && std::fs::symlink_metadata(path).is_err() {
         return Ok(None);
     }
-    let text = std::fs::read_to_string(path)?;
+    let bytes = mesh::files::read_file(path, what, mesh::files::file_limit())?;
+    String::from_utf8(bytes)
+        .map(Some)
+        .map_err(|_| anyhow::anyhow!("{}: a {what} is text (UTF-8)", path.display()))
+}
+
+fn regexes(path: &Path, what: &str, required: bool) -> Result<Option<RegexSet>> {
+    let Some(text) = text_of(path, what, required)? else {
+        return Ok(None);
+    };
+    for (n, l) in lines(&text) {
+        if let Err(e) = regex::Regex::new(l) {
+            let first = e.to_string().lines().last().unwrap_or_default().to_owned();
+            bail!("{}:{n}: not a regular expression: {first}", path.display());
+        }
+    }
     let patterns: Vec<&str> = lines(&text).map(|(_, l)| l).collect();
     RegexSet::new(&patterns)
         .map(Some)
@@ -72,11 +90,11 @@ fn regexes(path: &Path) -> Result<Option<RegexSet>> {
 }
 
 impl Baseline {
-    /// Reads the files that exist (a missing file expects nothing).
-    pub fn load(fails: &Path, flakes: &Path, skips: &Path) -> Result<Self> {
+    /// Reads the three files; a driver's default file that is absent expects nothing, a
+    /// file named on the command line (`required`: fails, flakes, skips) must exist.
+    pub fn load(fails: &Path, flakes: &Path, skips: &Path, required: [bool; 3]) -> Result<Self> {
         let mut b = Baseline::default();
-        if fails.exists() {
-            let text = std::fs::read_to_string(fails)?;
+        if let Some(text) = text_of(fails, "baseline", required[0])? {
             for (n, l) in lines(&text) {
                 let Some((name, status)) = l.split_once(',') else {
                     bail!("{}:{n}: expected NAME,Fail or NAME,Crash", fails.display());
@@ -92,8 +110,8 @@ impl Baseline {
                 b.fails.insert(name.trim().to_owned(), status);
             }
         }
-        b.flakes = regexes(flakes)?;
-        b.skips = regexes(skips)?;
+        b.flakes = regexes(flakes, "flakes file", required[1])?;
+        b.skips = regexes(skips, "skips file", required[2])?;
         Ok(b)
     }
 
@@ -127,7 +145,13 @@ mod tests {
         std::fs::write(d.join("f.txt"), "# expected\ns.a,Fail\ns.c,Crash\n").unwrap();
         std::fs::write(d.join("fl.txt"), "s\\.fl.*\n").unwrap();
         std::fs::write(d.join("sk.txt"), "s\\.skip_.*\n").unwrap();
-        let b = Baseline::load(&d.join("f.txt"), &d.join("fl.txt"), &d.join("sk.txt")).unwrap();
+        let b = Baseline::load(
+            &d.join("f.txt"),
+            &d.join("fl.txt"),
+            &d.join("sk.txt"),
+            [true; 3],
+        )
+        .unwrap();
         assert_eq!(b.judge("s.a", Status::Fail), Verdict::ExpectedFail);
         assert_eq!(b.judge("s.a", Status::Pass), Verdict::UnexpectedPass);
         assert_eq!(b.judge("s.c", Status::Fail), Verdict::UnexpectedFail);
@@ -136,9 +160,26 @@ mod tests {
         assert_eq!(b.judge("s.b", Status::Pass), Verdict::Pass);
         assert!(b.skipped("s.skip_me") && !b.skipped("s.a"));
         std::fs::write(d.join("bad.txt"), "s.a,Maybe\n").unwrap();
-        let e = Baseline::load(&d.join("bad.txt"), &d.join("x"), &d.join("y"))
-            .err()
-            .unwrap();
+        let e = Baseline::load(
+            &d.join("bad.txt"),
+            &d.join("x"),
+            &d.join("y"),
+            [true, false, false],
+        )
+        .err()
+        .unwrap();
         assert!(e.to_string().contains("bad.txt:1"), "{e}");
+        // A default file that is absent expects nothing; one named on the command line must
+        // exist; a FIFO is refused, not waited on.
+        assert!(Baseline::load(&d.join("none"), &d.join("x"), &d.join("y"), [false; 3]).is_ok());
+        let e = Baseline::load(
+            &d.join("none"),
+            &d.join("x"),
+            &d.join("y"),
+            [true, false, false],
+        )
+        .err()
+        .unwrap();
+        assert!(e.to_string().contains("none"), "{e}");
     }
 }

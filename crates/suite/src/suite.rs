@@ -12,7 +12,7 @@ use toonvk::{load_style, Camera, Light, Style};
 
 /// The suite that ships with toonvk: every style, shading model, outline method and width
 /// mode, line method, band mode, texture mode and interpolation on generated models.
-pub const DEFAULT: &str = include_str!("../../../../conformance/default.toml");
+pub const DEFAULT: &str = include_str!("../../../conformance/default.toml");
 
 /// The repository's `conformance/` folder (suites, references, baselines), as built.
 pub const DIR: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../conformance");
@@ -268,17 +268,33 @@ impl Suite {
                 ),
                 (None, None) => Camera::default(),
             };
+            let size = spec.size.unwrap_or(file.defaults.size);
+            if size[0] == 0 || size[1] == 0 || size[0] > 16384 || size[1] > 16384 {
+                bail!(
+                    "{here}: size {}x{}: each side from 1 to 16384 pixels",
+                    size[0],
+                    size[1]
+                );
+            }
+            let model = rel(&spec.model);
+            if !model.starts_with("builtin:") {
+                let meta = std::fs::metadata(&model)
+                    .map_err(|e| anyhow::anyhow!("{here}: model {model}: {e}"))?;
+                if !meta.is_file() {
+                    bail!("{here}: model {model}: not a regular file");
+                }
+            }
             let samples = spec.samples.unwrap_or(file.defaults.samples);
             toonvk::headless::samples_flag(samples).with_context(|| here.clone())?;
             scenes.push(Scene {
                 name: spec.name.clone(),
                 full_name: format!("{}.{}", file.name, spec.name),
-                model: rel(&spec.model),
+                model,
                 style,
                 camera,
                 camera_spec: spec.camera.clone(),
                 view_spec: spec.view.clone(),
-                size: spec.size.unwrap_or(file.defaults.size),
+                size,
                 samples,
                 tolerance: tolerance(&here, spec, &file.defaults)?,
             });
