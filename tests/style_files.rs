@@ -116,12 +116,12 @@ fn a_ramp_image_becomes_eight_linear_stops() {
     assert_eq!(s.tf2.ramp[7].at, 1.0);
 }
 
-/// The README's style table lists every key of every section, and where it states a
+/// The style table (docs/styles.md) lists every key of every section, and where it states a
 /// number or a boolean right after a key, `key` (VALUE…), that is the key's default.
 #[test]
 fn the_readme_style_table_matches_the_schema() {
     let readme =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/styles.md")).unwrap();
     let table: toml::Table = toml::Value::try_from(toonvk::Style::report())
         .unwrap()
         .try_into()
@@ -135,7 +135,7 @@ fn the_readme_style_table_matches_the_schema() {
         readme
             .lines()
             .find(|l| l.starts_with(&head))
-            .unwrap_or_else(|| panic!("README's style table has no row {head}"))
+            .unwrap_or_else(|| panic!("docs/styles.md's style table has no row {head}"))
             .to_owned()
     };
     let mut checked = 0;
@@ -144,7 +144,7 @@ fn the_readme_style_table_matches_the_schema() {
         let named = format!("`{key}`");
         assert!(
             r.contains(&named),
-            "README's [{section}] row does not list `{key}`: {r}"
+            "docs/styles.md's [{section}] row does not list `{key}`: {r}"
         );
         // A stated default must be the schema's.
         if let Some(rest) = r.split(&format!("{named} (")).nth(1) {
@@ -164,7 +164,7 @@ fn the_readme_style_table_matches_the_schema() {
             };
             assert!(
                 same,
-                "README says [{section}] `{key}` ({stated}); the default is {value}"
+                "docs/styles.md says [{section}] `{key}` ({stated}); the default is {value}"
             );
         }
         checked += 1;

@@ -4,9 +4,13 @@
 //! run fails (and replaced by a whole PNG when it succeeds). Validation is on
 //! (`TOONVK_VALIDATE=1`), so a validation message would fail a case (exit 3).
 
+mod common;
+
 use std::path::Path;
-use std::process::{Command, Stdio};
-use std::time::{Duration, Instant};
+use std::process::Command;
+use std::time::Duration;
+
+use common::run_case;
 
 /// What a case's folder holds besides the model.
 enum Content {
@@ -770,32 +774,9 @@ fn run(root: &Path, k: usize, c: &Case) -> Result<(), String> {
         std::fs::write(&out_path, PRECIOUS).unwrap();
     }
     let log = dir.join("stderr.txt");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_toonvk"))
-        .args(&args)
-        .current_dir(&dir)
-        .env("TOONVK_VALIDATE", "1")
-        .env("TOONVK_DEVICE", "driver:lavapipe")
-        .env("TOONVK_PIPELINE_CACHE", "off")
-        .env("MESA_VK_IGNORE_CONFORMANCE_WARNING", "1")
-        .env_remove("RUST_LOG")
-        .stdin(Stdio::null())
-        .stdout(Stdio::null())
-        .stderr(std::fs::File::create(&log).unwrap())
-        .spawn()
-        .unwrap();
-    // Wait for the exit with a deadline: a hang is a failure, not a stuck test.
-    let start = Instant::now();
-    let status = loop {
-        if let Some(s) = child.try_wait().unwrap() {
-            break s;
-        }
-        if start.elapsed() > DEADLINE {
-            let _ = child.kill();
-            let _ = child.wait();
-            return Err(format!("still running after {DEADLINE:?}"));
-        }
-        std::thread::sleep(Duration::from_millis(10));
-    };
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_toonvk"));
+    cmd.args(&args).current_dir(&dir);
+    let status = run_case(cmd, &log, DEADLINE)?;
     let err = std::fs::read_to_string(&log).unwrap_or_default();
     let fail = |why: String| Err(format!("{why}\n  args: {args:?}\n  stderr: {err}"));
     if err.contains("panicked") || status.code() == Some(101) {

@@ -10,10 +10,14 @@
 //! link) except the outputs a successful run writes; no partial output; no temporary file
 //! left. `bad_input.rs` holds the older matrix of broken model files.
 
+mod common;
+
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
-use std::time::{Duration, Instant};
+use std::process::Command;
+use std::time::Duration;
+
+use common::{box_obj, run_case};
 
 /// A file in a case's folder.
 #[derive(Clone)]
@@ -172,29 +176,6 @@ fn gltf_dag(levels: usize) -> String {
 /// A suite of one scene.
 fn suite(scene: &str) -> String {
     format!("name = \"h\"\n\n[[scene]]\nname = \"a\"\n{scene}\n")
-}
-
-/// One part of a closed box, outward faces, with its own material.
-fn box_obj(name: &str, c: [f32; 3], half: [f32; 3]) -> (String, String) {
-    let mut t = format!("mtllib {name}.mtl\nusemtl {name}\n");
-    for dx in [-1.0, 1.0] {
-        for dy in [-1.0, 1.0] {
-            for dz in [-1.0, 1.0] {
-                t += &format!(
-                    "v {} {} {}\n",
-                    c[0] + dx * half[0],
-                    c[1] + dy * half[1],
-                    c[2] + dz * half[2]
-                );
-            }
-        }
-    }
-    for f in [
-        "1 2 4 3", "5 7 8 6", "1 5 6 2", "3 4 8 7", "1 3 7 5", "2 6 8 4",
-    ] {
-        t += &format!("f {f}\n");
-    }
-    (t, format!("newmtl {name}\nKd 0.8 0.2 0.1\n"))
 }
 
 // ---- the matrix -------------------------------------------------------------------------
@@ -1074,7 +1055,8 @@ fn scenes() -> Vec<Case> {
     ];
     let mut names = Vec::new();
     for (n, c, h) in parts {
-        let (obj, mtl) = box_obj(n, c, h);
+        let obj = format!("mtllib {n}.mtl\n{}", box_obj(n, c, h, 0));
+        let mtl = format!("newmtl {n}\nKd 0.8 0.2 0.1\n");
         files.push((format!("{n}.obj"), F::Text(obj)));
         files.push((format!("{n}.mtl"), F::Text(mtl)));
         names.push(format!("{n}.obj"));
@@ -1185,8 +1167,8 @@ fn run(root: &Path, k: usize, c: &Case) -> Result<(), String> {
     }
     let before = snapshot(&dir);
     let log = dir.join("..").join(format!("{k:03}.stderr"));
-    let mut child = Command::new("prlimit")
-        .arg(format!("--as={ADDRESS_LIMIT}"))
+    let mut cmd = Command::new("prlimit");
+    cmd.arg(format!("--as={ADDRESS_LIMIT}"))
         .arg(env!("CARGO_BIN_EXE_toonvk"))
         .args(&c.args)
         .args(
@@ -1196,29 +1178,8 @@ fn run(root: &Path, k: usize, c: &Case) -> Result<(), String> {
                 vec![]
             },
         )
-        .current_dir(&dir)
-        .env("TOONVK_VALIDATE", "1")
-        .env("TOONVK_DEVICE", "driver:lavapipe")
-        .env("TOONVK_PIPELINE_CACHE", "off")
-        .env("MESA_VK_IGNORE_CONFORMANCE_WARNING", "1")
-        .env_remove("RUST_LOG")
-        .stdin(Stdio::null())
-        .stdout(Stdio::null())
-        .stderr(std::fs::File::create(&log).unwrap())
-        .spawn()
-        .unwrap();
-    let start = Instant::now();
-    let status = loop {
-        if let Some(s) = child.try_wait().unwrap() {
-            break s;
-        }
-        if start.elapsed() > DEADLINE {
-            let _ = child.kill();
-            let _ = child.wait();
-            return Err(format!("still running after {DEADLINE:?}"));
-        }
-        std::thread::sleep(Duration::from_millis(10));
-    };
+        .current_dir(&dir);
+    let status = run_case(cmd, &log, DEADLINE)?;
     let err = std::fs::read_to_string(&log).unwrap_or_default();
     let fail = |why: String| {
         Err(format!(

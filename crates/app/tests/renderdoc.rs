@@ -24,14 +24,7 @@ fn tools() -> bool {
         .args(["-c", "import renderdoc"])
         .output();
     let have = cmd.is_ok_and(|o| o.status.success()) && py.is_ok_and(|o| o.status.success());
-    if !have {
-        assert!(
-            std::env::var("TOONVK_REQUIRE_TRACE_TOOLS").is_err(),
-            "TOONVK_REQUIRE_TRACE_TOOLS is set but renderdoccmd or python3-renderdoc is missing (scripts/setup-conformance.sh)"
-        );
-        println!("skipped: no renderdoccmd or python3-renderdoc (scripts/setup-conformance.sh installs them)");
-    }
-    have
+    common::tools_present(have, "renderdoccmd or python3-renderdoc")
 }
 
 /// Captures `toonvk ARGS` under renderdoccmd into `dir/NAME_capture.rdc`.

@@ -2,41 +2,7 @@
 
 mod common;
 
-use common::{ok, rgba, temp_dir};
-
-/// A box as OBJ lines (outward faces), its vertices numbered from `first`, material `name`.
-fn box_lines(name: &str, c: [f32; 3], h: [f32; 3], first: usize) -> String {
-    let mut t = format!("usemtl {name}\n");
-    for dx in [-1.0, 1.0] {
-        for dy in [-1.0, 1.0] {
-            for dz in [-1.0, 1.0] {
-                t += &format!(
-                    "v {} {} {}\n",
-                    c[0] + dx * h[0],
-                    c[1] + dy * h[1],
-                    c[2] + dz * h[2]
-                );
-            }
-        }
-    }
-    for f in [
-        [1, 2, 4, 3],
-        [5, 7, 8, 6],
-        [1, 5, 6, 2],
-        [3, 4, 8, 7],
-        [1, 3, 7, 5],
-        [2, 6, 8, 4],
-    ] {
-        t += &format!(
-            "f {} {} {} {}\n",
-            f[0] + first,
-            f[1] + first,
-            f[2] + first,
-            f[3] + first
-        );
-    }
-    t
-}
+use common::{box_obj, ok, rgba, temp_dir};
 
 /// A model in five files (a body and four wheels, each with its own material library)
 /// renders with `--scene` as one picture: the same picture as the five put in one file,
@@ -78,10 +44,10 @@ fn five_files_render_as_one_scene() {
         std::fs::write(dir.join(format!("{n}.mtl")), &mtl).unwrap();
         std::fs::write(
             dir.join(format!("{n}.obj")),
-            format!("mtllib {n}.mtl\n{}", box_lines(n, *c, *h, 0)),
+            format!("mtllib {n}.mtl\n{}", box_obj(n, *c, *h, 0)),
         )
         .unwrap();
-        all_obj += &box_lines(n, *c, *h, 8 * k);
+        all_obj += &box_obj(n, *c, *h, 8 * k);
         all_mtl += &mtl;
         args.push(format!("{n}.obj"));
     }

@@ -24,14 +24,7 @@ fn tools() -> bool {
         .arg("--help")
         .output();
     let have = replay.is_ok_and(|o| o.status.success()) && piglit.is_ok_and(|o| o.status.success());
-    if !have {
-        assert!(
-            std::env::var("TOONVK_REQUIRE_TRACE_TOOLS").is_err(),
-            "TOONVK_REQUIRE_TRACE_TOOLS is set but gfxreconstruct or piglit is missing (scripts/setup-conformance.sh)"
-        );
-        println!("skipped: no gfxrecon-replay or piglit replayer (scripts/setup-conformance.sh installs them)");
-    }
-    have
+    common::tools_present(have, "gfxrecon-replay or piglit replayer")
 }
 
 fn run(display: &str, dir: &Path, program: &Path, args: &[&str]) -> Output {

@@ -59,7 +59,7 @@ pub fn describe_extraction(f: &Facts<'_>) -> Option<PassExplanation> {
              vkCmdBeginRendering with loadOp = LOAD): on lavapipe, whose dispatches run on compute \
              threads while the rasterizer threads still draw the model submitted before them, that gave \
              about 10 % more frames on the cat with segment lines and 6 % on the skull in `ink` than \
-             extracting first (README, Performance)."
+             extracting first (docs/performance.md)."
                 .into(),
             "Extraction runs only when the eye in object space, the mesh or the line switches change; \
              a frame that only moves the light draws the segments already found."

@@ -80,3 +80,86 @@ pub fn assert_similar(reference: &Path, test: &Path, limit: f32) {
         );
     }
 }
+
+/// Runs `cmd` as a hostile-input case: validation on, lavapipe, no pipeline cache, no
+/// standard input or output, standard error into `log`; killed after `deadline` (a hang is
+/// a failure, not a stuck test). Returns its exit status, or why there is none.
+pub fn run_case(
+    mut cmd: Command,
+    log: &Path,
+    deadline: std::time::Duration,
+) -> Result<std::process::ExitStatus, String> {
+    use std::process::Stdio;
+    let mut child = cmd
+        .env("TOONVK_VALIDATE", "1")
+        .env("TOONVK_DEVICE", "driver:lavapipe")
+        .env("TOONVK_PIPELINE_CACHE", "off")
+        .env("MESA_VK_IGNORE_CONFORMANCE_WARNING", "1")
+        .env_remove("RUST_LOG")
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .stderr(std::fs::File::create(log).map_err(|e| e.to_string())?)
+        .spawn()
+        .map_err(|e| e.to_string())?;
+    let start = std::time::Instant::now();
+    loop {
+        if let Some(s) = child.try_wait().map_err(|e| e.to_string())? {
+            return Ok(s);
+        }
+        if start.elapsed() > deadline {
+            let _ = child.kill();
+            let _ = child.wait();
+            return Err(format!("still running after {deadline:?}"));
+        }
+        // Polling the exit (try_wait), not a fixed wait: the deadline bounds it.
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+}
+
+/// Whether the outside tools a test needs are here (`have`); without them the test says
+/// so and passes, unless TOONVK_REQUIRE_TRACE_TOOLS=1 (CI sets it), where it fails.
+pub fn tools_present(have: bool, what: &str) -> bool {
+    if !have {
+        assert!(
+            std::env::var("TOONVK_REQUIRE_TRACE_TOOLS").is_err(),
+            "TOONVK_REQUIRE_TRACE_TOOLS is set but {what} is missing (scripts/setup-conformance.sh)"
+        );
+        println!("skipped: no {what} (scripts/setup-conformance.sh installs it)");
+    }
+    have
+}
+
+/// A closed box as OBJ lines, outward faces, material `name`, its vertices numbered from
+/// `first` + 1 (for several boxes in one file).
+pub fn box_obj(name: &str, c: [f32; 3], h: [f32; 3], first: usize) -> String {
+    let mut t = format!("usemtl {name}\n");
+    for dx in [-1.0, 1.0] {
+        for dy in [-1.0, 1.0] {
+            for dz in [-1.0, 1.0] {
+                t += &format!(
+                    "v {} {} {}\n",
+                    c[0] + dx * h[0],
+                    c[1] + dy * h[1],
+                    c[2] + dz * h[2]
+                );
+            }
+        }
+    }
+    for f in [
+        [1, 2, 4, 3],
+        [5, 7, 8, 6],
+        [1, 5, 6, 2],
+        [3, 4, 8, 7],
+        [1, 3, 7, 5],
+        [2, 6, 8, 4],
+    ] {
+        t += &format!(
+            "f {} {} {} {}\n",
+            f[0] + first,
+            f[1] + first,
+            f[2] + first,
+            f[3] + first
+        );
+    }
+    t
+}
