@@ -41,6 +41,17 @@ fn main() {
         .filter_map(|e| e.ok().map(|e| e.path()))
         .collect();
     entries.sort();
+    // Every source as text too (the GL twin compiles them as GLSL 330).
+    let mut sources = String::from("/// Every file of `glsl/` by name, as text.\npub const GLSL_SOURCES: &[(&str, &str)] = &[\n");
+    for path in &entries {
+        let name = path.file_name().unwrap().to_string_lossy();
+        sources.push_str(&format!(
+            "    ({name:?}, include_str!({:?})),\n",
+            path.display().to_string()
+        ));
+    }
+    sources.push_str("];\n");
+    std::fs::write(out.join("glsl_sources.rs"), sources).expect("write glsl_sources.rs");
     let mut jobs = Vec::new();
     for path in entries {
         println!("cargo:rerun-if-changed={}", path.display());

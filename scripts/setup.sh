@@ -14,6 +14,8 @@ packages=(
   # The window viewer: X client libraries winit loads at run time; Xvfb and xdotool for
   # its tests (a virtual display, scripted resizes, keys and drags)
   libx11-6 libx11-xcb1 libxcursor1 libxrandr2 libxi6 libxkbcommon-x11-0 xvfb xdotool
+  # The GL twin (`toonvk twin`): EGL and Mesa's GL driver (llvmpipe), no display needed
+  libegl1 libegl-mesa0 libgl1-mesa-dri
   # The format tests load PLY, STL and glTF files written by another program (assimp)
   assimp-utils
 )

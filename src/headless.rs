@@ -7,7 +7,7 @@ use std::sync::Arc;
 use vk_core::commands::CommandPool;
 use vk_core::device::Device;
 use vk_core::record::Recorder;
-use vk_core::target::{OffscreenTarget, COLOR_FORMAT};
+use vk_core::target::{OffscreenTarget, COLOR_FORMAT, DEPTH_FORMATS, DEPTH_STENCIL_FORMATS};
 use vk_core::vk;
 
 use crate::passes::TargetFormat;
@@ -105,9 +105,48 @@ impl Headless {
         height: u32,
         samples: vk::SampleCountFlags,
     ) -> Result<Self> {
+        Self::with_depth_formats(device, width, height, samples, &DEPTH_FORMATS)
+    }
+
+    /// Like [`Headless::with_samples`] with a stencil buffer (the depth format a
+    /// depth/stencil one): what `outline.method = "stencil"` draws into. Fails with a clear
+    /// message where the device has no depth/stencil format.
+    pub fn with_stencil(
+        device: &Arc<Device>,
+        width: u32,
+        height: u32,
+        samples: vk::SampleCountFlags,
+    ) -> Result<Self> {
+        Self::with_depth_formats(device, width, height, samples, &DEPTH_STENCIL_FORMATS)
+    }
+
+    /// Makes the target again with a stencil buffer when `scene`'s style needs one and it
+    /// has none (the renderer too: its pipelines name the depth format). Once per
+    /// `Headless`: a stencil target serves every style.
+    fn fit_stencil(&mut self, scene: &Scene<'_>) -> Result<()> {
+        if !scene.style.needs_stencil() || self.has_stencil() {
+            return Ok(());
+        }
+        let samples = self.samples();
+        *self = Self::with_stencil(&self.device, self.extent.width, self.extent.height, samples)?;
+        Ok(())
+    }
+
+    /// Whether the target has a stencil buffer.
+    pub fn has_stencil(&self) -> bool {
+        vk_core::target::has_stencil(self.target.views().depth_format)
+    }
+
+    fn with_depth_formats(
+        device: &Arc<Device>,
+        width: u32,
+        height: u32,
+        samples: vk::SampleCountFlags,
+        depth_formats: &[vk::Format],
+    ) -> Result<Self> {
         let extent = check_size(device, width, height)?;
         check_samples(device, samples)?;
-        let target = OffscreenTarget::new(device, extent, samples)?;
+        let target = OffscreenTarget::with_depth_formats(device, extent, samples, depth_formats)?;
         let views = target.views();
         let renderer = Renderer::new(
             device,
@@ -175,6 +214,7 @@ impl Headless {
         floor: bool,
         mut trace: Option<&mut Vec<vk_core::record::Traced>>,
     ) -> Result<std::time::Duration> {
+        self.fit_stencil(scene)?;
         let mut cpu = std::time::Duration::ZERO;
         // The buffer grows to the most any view can need, so a second draw always fits.
         for _ in 0..3 {

@@ -226,6 +226,12 @@ impl Renderer {
             layouts: &self.layouts,
             target: self.target,
         };
+        if style.needs_stencil() && !vk_core::target::has_stencil(self.target.depth) {
+            return Err(crate::Error::Invalid(format!(
+                "outline.method = \"stencil\" needs a stencil buffer, and this target's depth format {:?} has none (headless renders and the viewer make one by themselves)",
+                self.target.depth
+            )));
+        }
         let model = if style.passes.model {
             let v = ModelVariant::of(style, mesh);
             self.model.prepare(&cx, &v)?;

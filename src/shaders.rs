@@ -74,3 +74,13 @@ pub const FULLSCREEN_VERT: &[u8] = spirv!("fullscreen.vert");
 pub const OUTLINE_TILES_COMP: &[u8] = spirv!("outline_tiles.comp");
 /// Outline culling: the back faces whose lines can show.
 pub const OUTLINE_CULL_COMP: &[u8] = spirv!("outline_cull.comp");
+
+include!(concat!(env!("OUT_DIR"), "/glsl_sources.rs"));
+
+/// The text of `glsl/NAME` (what `build.rs` compiled), for the GL twin.
+pub fn glsl_source(name: &str) -> Option<&'static str> {
+    GLSL_SOURCES
+        .iter()
+        .find(|(n, _)| *n == name)
+        .map(|(_, s)| *s)
+}

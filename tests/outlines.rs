@@ -51,6 +51,7 @@ fn pixel_width_is_constant_and_world_width_scales_with_distance() {
             OutlineMethod::Lines,
             OutlineMethod::Hull,
             OutlineMethod::Edges,
+            OutlineMethod::Stencil,
         ] {
             // 1.5, 2.25 and 3 times the fitting distance: far enough that a hull of constant
             // world thickness is not magnified much by perspective at the limb.
@@ -70,7 +71,9 @@ fn pixel_width_is_constant_and_world_width_scales_with_distance() {
             for (k, &d) in distances.iter().enumerate() {
                 let expected = match method {
                     // Lines and edges: the line width itself scales as 1/distance.
-                    OutlineMethod::Lines | OutlineMethod::Edges => world[0] * distances[0] / d,
+                    OutlineMethod::Lines | OutlineMethod::Edges | OutlineMethod::Stencil => {
+                        world[0] * distances[0] / d
+                    }
                     // The hull is a fixed offset δ in model units: its image is the sphere of
                     // radius 1 + δ minus the sphere of radius 1, which perspective magnifies
                     // slightly near the limb. Compare with that exact answer.

@@ -91,6 +91,7 @@ fn no_import_cycles_and_no_overlong_files() {
         root.join("crates/mesh/src"),
         root.join("crates/vk-core/src"),
         root.join("crates/fuzz/src"),
+        root.join("crates/gl-twin/src"),
     ];
     let mut problems = Vec::new();
     for src in &crates {

@@ -81,6 +81,7 @@ impl Explanation {
                 s += &format!("\n```\n{pl}\n```\n");
             }
         }
+        s += super::differences::MARKDOWN;
         s
     }
 }

@@ -18,6 +18,7 @@ use vk_core::vk;
 use crate::passes::TargetFormat;
 use crate::style::Style;
 
+mod differences;
 mod format;
 mod frame;
 

@@ -46,11 +46,22 @@ pub struct GpuMaterials {
     _sampler: Sampler,
 }
 
-impl GpuMaterials {
-    /// Loads `mesh`'s textures (or `style.file` for every material) and extracts the
-    /// palette `style` asks for. A material texture that cannot be read is a warning and
-    /// the diffuse colour; a replacement texture that cannot be read is an error.
-    pub fn upload(device: &Arc<Device>, mesh: &mesh::Mesh, style: &TextureStyle) -> Result<Self> {
+/// The images a mesh's materials sample for one texture style, before any upload.
+pub struct MaterialImages {
+    /// The images; index 0 is a white texel (untextured materials).
+    pub images: Vec<RgbaImage>,
+    /// Per material, its image in `images`.
+    pub material_image: Vec<usize>,
+    /// The texture palette (sRGB), empty when off.
+    pub palette: Vec<[f32; 3]>,
+}
+
+impl MaterialImages {
+    /// Loads `mesh`'s textures (or `style.file` for every material), scales each to at
+    /// most `max_side` pixels a side, and extracts the palette `style` asks for. A
+    /// material texture that cannot be read is a warning and the diffuse colour; a
+    /// replacement texture that cannot be read is an error. (The GL twin samples the same.)
+    pub fn load(mesh: &mesh::Mesh, style: &TextureStyle, max_side: u32) -> Result<Self> {
         // Images, deduplicated by path; a white texel for untextured materials.
         let replacement = match &style.file {
             Some(p) => Some((p.clone(), load_image(p)?)),
@@ -126,7 +137,6 @@ impl GpuMaterials {
             }
         };
 
-        let max_side = device.info().max_image_dimension_2d;
         for (k, img) in images.iter_mut().enumerate() {
             if img.width > max_side || img.height > max_side {
                 let name = by_path
@@ -143,6 +153,24 @@ impl GpuMaterials {
                 );
             }
         }
+        Ok(Self {
+            images,
+            material_image,
+            palette,
+        })
+    }
+}
+
+impl GpuMaterials {
+    /// Loads `mesh`'s textures (or `style.file` for every material) and extracts the
+    /// palette `style` asks for. A material texture that cannot be read is a warning and
+    /// the diffuse colour; a replacement texture that cannot be read is an error.
+    pub fn upload(device: &Arc<Device>, mesh: &mesh::Mesh, style: &TextureStyle) -> Result<Self> {
+        let MaterialImages {
+            images,
+            material_image,
+            palette,
+        } = MaterialImages::load(mesh, style, device.info().max_image_dimension_2d)?;
         let textures = images
             .iter()
             .map(|i| Texture::from_rgba8(device, i.width, i.height, &i.pixels, true))

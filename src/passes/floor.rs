@@ -31,6 +31,7 @@ pub fn pipeline_desc(target: TargetFormat) -> PipelineDesc {
         // Cull mode set per mesh (dynamic): the sides the model pass draws.
         raster: RasterState::FILL,
         depth: DepthState::LESS,
+        stencil: None,
         blend: BlendState::NO_COLOR,
         dynamic: vec![vk::DynamicState::CULL_MODE],
         samples: target.samples,

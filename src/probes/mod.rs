@@ -136,6 +136,7 @@ impl Prober {
                 write: false,
                 compare: vk::CompareOp::ALWAYS,
             },
+            stencil: None,
             blend: BlendState::OPAQUE,
             dynamic: vec![],
             samples,

@@ -28,9 +28,9 @@ pub use lighting::{Lighting, Terminator, MAX_LIGHTS};
 pub use line_kind::{LineKind, LINE_KINDS};
 pub use lines::{LineMethod, Lines};
 pub use models::{Gooch, Mtoon, RampStop, Rim, Tf2, MAX_RAMP_STOPS};
-pub use outline::{Outline, OutlineMethod, WidthMode};
+pub use outline::{LineRasterization, Outline, OutlineMethod, WidthMode};
 pub use overrides::{apply_set, load_style};
-pub use shading::{Interpolation, Shading, ShadingModel};
+pub use shading::{Interpolation, ProvokingVertex, Shading, ShadingModel};
 pub use texture::{PaletteMode, TextureStyle, MAX_PALETTE};
 
 /// Which passes run (for the report's figure 13: outline only, model only, both).
@@ -117,6 +117,11 @@ impl Style {
     /// The report's look: Phong + terminator rim + 4 bands + 5-px outlines.
     pub fn report() -> Self {
         Self::default()
+    }
+
+    /// Whether its frame needs a stencil buffer (the stencil outline).
+    pub fn needs_stencil(&self) -> bool {
+        self.outline.enabled && self.outline.method == OutlineMethod::Stencil
     }
 
     /// Reads the files the style names that are turned into parameters (the TF2 ramp

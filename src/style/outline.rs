@@ -18,6 +18,10 @@ pub enum OutlineMethod {
     /// fiftieth of the model's radius: the look of `lines` for the cost of the few
     /// edges on the silhouette.
     Edges,
+    /// The report's stencil method: the model pass writes 1 into the stencil buffer, then
+    /// the back faces' wide lines are drawn only where it is not 1, outside the model's
+    /// pixels: the silhouette alone, no interior lines, no depth bias to tune.
+    Stencil,
 }
 
 /// Whether the outline width is in pixels or in model units.
@@ -30,13 +34,26 @@ pub enum WidthMode {
     World,
 }
 
+/// How the outline's wide lines are rasterized.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum LineRasterization {
+    /// The device's lines: rectangles where `strictLines` (lavapipe), else parallelograms.
+    Default,
+    /// Bresenham (VK_EXT_line_rasterization): runs of `width` pixels along the minor axis,
+    /// as GL draws non-antialiased wide lines.
+    Bresenham,
+}
+
 /// The outline pass.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Outline {
     /// On (default true).
     pub enabled: bool,
-    /// `lines` (the report's back-face wide lines) | `hull` (inverted hull) (default `lines`).
+    /// `lines` (the report's back-face wide lines) | `hull` (inverted hull) | `edges`
+    /// (silhouette edges) | `stencil` (the back-face lines outside the model's pixels,
+    /// through the stencil buffer) (default `lines`).
     pub method: OutlineMethod,
     /// `px` | `world` (default `px`). In `world` mode the width is `width` pixels at the
     /// distance that fits the model, and scales as 1/distance from there.
@@ -54,6 +71,9 @@ pub struct Outline {
     /// `lines` only: draw only the back faces whose lines can show, found from the model
     /// pass's depth (default true; the picture is the same, `outline/cull.rs`).
     pub cull: bool,
+    /// `default` | `bresenham`: how the back-face lines are rasterized (default `default`;
+    /// `bresenham` draws them as GL does, on devices with VK_EXT_line_rasterization).
+    pub line_rasterization: LineRasterization,
 }
 
 impl Default for Outline {
@@ -67,6 +87,7 @@ impl Default for Outline {
             depth_bias_constant: 8.0,
             depth_bias_slope: 4.0,
             cull: true,
+            line_rasterization: LineRasterization::Default,
         }
     }
 }

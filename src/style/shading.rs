@@ -35,6 +35,16 @@ pub enum Interpolation {
     Flat,
 }
 
+/// Which vertex of a triangle gives its `flat` inputs (the flat normal).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ProvokingVertex {
+    /// The first: Vulkan's rule.
+    First,
+    /// The last: GL's default (`GL_LAST_VERTEX_CONVENTION`), through VK_EXT_provoking_vertex.
+    Last,
+}
+
 /// Model and interpolation.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -55,6 +65,9 @@ pub struct Shading {
     /// (`glEnable(GL_CULL_FACE); glCullFace(GL_BACK)`, as glmark2 and most viewers do):
     /// cheaper where a model is open, but what shows through its holes is gone.
     pub two_sided: bool,
+    /// `first` | `last`: the vertex whose normal a `flat` face takes (default `first`,
+    /// Vulkan's; `last` is GL's, on devices with VK_EXT_provoking_vertex).
+    pub provoking_vertex: ProvokingVertex,
 }
 
 impl Default for Shading {
@@ -65,6 +78,7 @@ impl Default for Shading {
             base_color: None,
             crease_angle: mesh::DEFAULT_CREASE_DEGREES,
             two_sided: true,
+            provoking_vertex: ProvokingVertex::First,
         }
     }
 }

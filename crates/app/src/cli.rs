@@ -82,6 +82,11 @@ pub enum Command {
     /// JUnit XML, JSON and HTML reports in --out. Exit 0 all as expected, 1 unexpected
     /// results, 2 usage or setup errors. Runs under deqp-runner's gtest-runner too.
     Conformance(crate::conformance::args::ConformanceArgs),
+    /// Draw one scene through Vulkan and through the GL twin (the report's OpenGL 3.3 calls
+    /// on EGL, from the same shaders and uniforms): DIR/gl.png, vulkan.png, the FLIP heat
+    /// map, and per pass the FLIP mean, p99 and share of differing pixels; both drivers
+    /// named. `--differences`: each known difference between the APIs, both ways.
+    Twin(TwinArgs),
     /// Compare two images with FLIP: mean, median, 95th and 99th percentiles, maximum; the
     /// heat map with -o; exit 1 when the mean is above --threshold.
     Diff(DiffArgs),
@@ -178,6 +183,62 @@ pub struct ExplainArgs {
     /// Use the first device whose name contains NAME, or `driver:lavapipe`.
     #[arg(long, value_name = "NAME")]
     pub device: Option<String>,
+}
+
+/// A difference between GL's defaults and Vulkan's that the twin can leave in or remove.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Difference {
+    /// `flat` inputs from the last vertex (GL) or the first (Vulkan).
+    ProvokingVertex,
+    /// Clip-space depth from −w to w (GL) or 0 to w (Vulkan).
+    ClipDepth,
+    /// GL's 24-bit fixed-point depth against D32_SFLOAT (the polygon offset's unit).
+    DepthFormat,
+    /// Linear values in an 8-bit buffer (the report) against an sRGB attachment.
+    Srgb,
+    /// GL's wide lines (runs of pixels) against Vulkan's (rectangles where strictLines).
+    WideLines,
+}
+
+impl Difference {
+    /// The name on the command line and of its folder.
+    pub fn name(self) -> &'static str {
+        match self {
+            Difference::ProvokingVertex => "provoking-vertex",
+            Difference::ClipDepth => "clip-depth",
+            Difference::DepthFormat => "depth-format",
+            Difference::Srgb => "srgb",
+            Difference::WideLines => "wide-lines",
+        }
+    }
+}
+
+/// Options of `twin`.
+#[derive(Args, Debug)]
+pub struct TwinArgs {
+    /// Model file or builtin:NAME[:TRIANGLES].
+    #[arg(default_value = mesh::DEFAULT_MODEL, value_name = "MODEL")]
+    pub model: String,
+
+    /// Folder for gl.png, vulkan.png, flip.png (and the demonstrations).
+    #[arg(long, value_name = "DIR")]
+    pub out: std::path::PathBuf,
+
+    /// Image size in pixels (one sample per pixel on both sides).
+    #[arg(long, default_value = "640x480", value_name = "WxH", value_parser = parse::parse_size)]
+    pub size: (u32, u32),
+
+    /// Leave these differences at GL's default instead of matching Vulkan (comma-separated).
+    #[arg(long, value_delimiter = ',', value_name = "DIFFERENCE,...")]
+    pub native: Vec<Difference>,
+
+    /// Draw each known difference both ways into DIR/<difference>/ and print the figures.
+    #[arg(long)]
+    pub differences: bool,
+
+    /// Model, style, camera and light.
+    #[command(flatten)]
+    pub scene: SceneArgs,
 }
 
 /// Options of `diff`.

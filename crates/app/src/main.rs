@@ -16,6 +16,7 @@ mod parse;
 mod pipeline_cache;
 mod render_cmd;
 mod scene_args;
+mod twin;
 mod usage;
 mod viewer;
 
@@ -43,6 +44,7 @@ fn main() -> ExitCode {
         Some(cli::Command::View(args)) => viewer::run(args.clone(), validate),
         Some(cli::Command::Bench(args)) => bench_cmd::run(args, validate),
         Some(cli::Command::Diff(args)) => diff_cmd::run(args),
+        Some(cli::Command::Twin(args)) => twin::run(args, validate),
         Some(cli::Command::Conformance(args)) => conformance::run(args, validate),
         Some(cli::Command::Completions { shell }) => {
             use clap::CommandFactory;

@@ -17,6 +17,7 @@
 //! - [`compute`]: compute pipelines
 //! - [`pipeline`]: graphics pipelines described as plain, printable data
 //! - [`texture`]: sampled textures with mipmaps, and samplers
+//! - [`depth`]: depth and depth/stencil formats, their aspects and layouts
 //! - [`target`]: the offscreen colour + depth target with MSAA resolve, and read-back
 //! - [`record`]: the safe wrapper for recording draw commands (`vkCmd*`)
 //! - [`query`]: GPU timestamp queries
@@ -25,6 +26,7 @@
 pub mod buffer;
 pub mod commands;
 pub mod compute;
+pub mod depth;
 pub mod descriptors;
 pub mod device;
 pub mod error;

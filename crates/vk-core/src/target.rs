@@ -19,12 +19,9 @@ use crate::MemoryLocation;
 /// the stored bytes are display-ready (as on an sRGB swapchain).
 pub const COLOR_FORMAT: vk::Format = vk::Format::R8G8B8A8_SRGB;
 
-/// Depth formats in order of preference.
-pub const DEPTH_FORMATS: [vk::Format; 3] = [
-    vk::Format::D32_SFLOAT,
-    vk::Format::D24_UNORM_S8_UINT,
-    vk::Format::D16_UNORM,
-];
+pub use crate::depth::{
+    depth_aspects, depth_layout, has_stencil, DEPTH_FORMATS, DEPTH_STENCIL_FORMATS,
+};
 
 /// A depth attachment (GL: `glRenderbufferStorageMultisample(GL_DEPTH_COMPONENT32F)`).
 fn depth_image(
@@ -48,7 +45,7 @@ fn depth_image(
                     vk::ImageUsageFlags::empty()
                 },
             samples,
-            aspect: vk::ImageAspectFlags::DEPTH,
+            aspect: depth_aspects(format),
             mip_levels: 1,
         },
     )
@@ -95,7 +92,18 @@ impl OffscreenTarget {
         extent: vk::Extent2D,
         samples: vk::SampleCountFlags,
     ) -> Result<Self> {
-        let depth_format = device.find_depth_format(&DEPTH_FORMATS)?;
+        Self::with_depth_formats(device, extent, samples, &DEPTH_FORMATS)
+    }
+
+    /// Like [`OffscreenTarget::new`] with the first of `depth_formats` the device has
+    /// ([`DEPTH_STENCIL_FORMATS`] for a stencil buffer).
+    pub fn with_depth_formats(
+        device: &Arc<Device>,
+        extent: vk::Extent2D,
+        samples: vk::SampleCountFlags,
+        depth_formats: &[vk::Format],
+    ) -> Result<Self> {
+        let depth_format = device.find_depth_format(depth_formats)?;
         let msaa = samples != vk::SampleCountFlags::TYPE_1;
         let final_usage = vk::ImageUsageFlags::COLOR_ATTACHMENT
             | vk::ImageUsageFlags::TRANSFER_SRC
@@ -195,14 +203,17 @@ impl OffscreenTarget {
         let once = OneShot::begin(&self.device)?;
         let cmd = once.cmd();
         // SAFETY: `cmd` is the one-shot buffer, recording and ours; the depth image is this
-        // target's, alive, left in DEPTH_ATTACHMENT_OPTIMAL by the frame it finished.
+        // target's, alive, left in its depth layout by the frame it finished.
         unsafe {
             image_barrier(
                 &self.device,
                 cmd,
                 self.depth.raw(),
-                vk::ImageAspectFlags::DEPTH,
-                ImageBarrier::DEPTH_TO_TRANSFER_SRC,
+                depth_aspects(desc.format),
+                ImageBarrier {
+                    old_layout: depth_layout(desc.format),
+                    ..ImageBarrier::DEPTH_TO_TRANSFER_SRC
+                },
             )
         };
         // SAFETY: as above; the image is now in TRANSFER_SRC_OPTIMAL, the buffer holds one
@@ -306,14 +317,20 @@ pub struct Attachments {
 }
 
 impl Attachments {
-    /// Creates attachments of `extent` for a final image of `format`.
+    /// Creates attachments of `extent` for a final image of `format`; with `stencil`, the
+    /// depth image has a stencil aspect ([`DEPTH_STENCIL_FORMATS`]).
     pub fn new(
         device: &Arc<Device>,
         extent: vk::Extent2D,
         format: vk::Format,
         samples: vk::SampleCountFlags,
+        stencil: bool,
     ) -> Result<Self> {
-        let depth_format = device.find_depth_format(&DEPTH_FORMATS)?;
+        let depth_format = device.find_depth_format(if stencil {
+            &DEPTH_STENCIL_FORMATS
+        } else {
+            &DEPTH_FORMATS
+        })?;
         let color = if samples != vk::SampleCountFlags::TYPE_1 {
             Some(Image::new(
                 device,

@@ -101,6 +101,7 @@ pub fn pipeline_desc(target: TargetFormat, paint: SegmentPaint) -> PipelineDesc 
             write: false,
             compare: vk::CompareOp::LESS_OR_EQUAL,
         },
+        stencil: None,
         blend,
         dynamic: vec![],
         samples: target.samples,

@@ -30,7 +30,9 @@ use std::collections::HashMap;
 use std::sync::Arc;
 
 use vk_core::device::Device;
-use vk_core::pipeline::{BlendState, DepthBias, DepthState, Pipeline, PipelineDesc, RasterState};
+use vk_core::pipeline::{
+    BlendState, DepthBias, DepthState, LineMode, Pipeline, PipelineDesc, RasterState, StencilTest,
+};
 use vk_core::record::Recorder;
 use vk_core::shader::ShaderModule;
 use vk_core::vk;
@@ -76,8 +78,14 @@ pub fn pipeline_desc(target: TargetFormat, variant: &ModelVariant) -> PipelineDe
             // Off (0, 0) unless extracted lines are drawn: then pushed back as rtsc pushes
             // its mesh (glPolygonOffset(5, 30)) so the lines on the surface win.
             depth_bias: Some(NO_BIAS),
+            line_mode: LineMode::Default,
+            // GL's rule where the style asks for it (VK_EXT_provoking_vertex).
+            provoking_last: variant.provoking_last,
         },
         depth: DepthState::LESS,
+        // The stencil outline: 1 wherever the model is drawn (GL: glStencilFunc(GL_ALWAYS, 1,
+        // 0xFF), glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE)).
+        stencil: variant.stencil.then_some(StencilTest::WRITE_ONE),
         blend: BlendState::OPAQUE,
         dynamic: vec![vk::DynamicState::DEPTH_BIAS, vk::DynamicState::CULL_MODE],
         samples: target.samples,

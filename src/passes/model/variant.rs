@@ -64,6 +64,12 @@ pub struct ModelVariant {
     /// `GREY_LIGHT`: ambient, specular and every light are grey, so the banded light has
     /// equal channels and is banded once (Phong and TF2 band a colour).
     pub grey_light: bool,
+    /// Not a specialization constant: the pipeline writes 1 into the stencil buffer
+    /// wherever the model is drawn (`StencilTest::WRITE_ONE`), for the stencil outline.
+    pub stencil: bool,
+    /// Not a specialization constant: `flat` inputs from the last vertex (GL's rule,
+    /// VK_EXT_provoking_vertex); only where the variant is flat.
+    pub provoking_last: bool,
 }
 
 impl ModelVariant {
@@ -134,6 +140,10 @@ impl ModelVariant {
                 0
             },
             grey_light,
+            stencil: style.needs_stencil(),
+            provoking_last: lit
+                && style.shading.interpolation == Interpolation::Flat
+                && style.shading.provoking_vertex == crate::style::ProvokingVertex::Last,
         }
     }
 
@@ -194,6 +204,8 @@ impl ModelVariant {
             (self.rim_light_mask, "rim light mask"),
             (self.rim_up_bias, "rim up bias"),
             (self.band_contours, "band contours"),
+            (self.stencil, "stencil write"),
+            (self.provoking_last, "last provoking vertex"),
             (self.band_suggestive, "band suggestive"),
             (self.ramp_stops > 0, "ramp"),
             (self.grey_light, "grey light"),

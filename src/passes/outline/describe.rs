@@ -75,6 +75,26 @@ pub fn describe(f: &Facts<'_>) -> Option<PassExplanation> {
             f.recorded(s, "vkCmdDrawIndexedIndirect").join("; "),
         ));
     }
+    if let Some(st) = &d.stencil {
+        mappings.push(m(
+            "model: glEnable(GL_STENCIL_TEST); glStencilFunc(GL_ALWAYS, 1, 0xFF); glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE); \
+             outline: glStencilMask(0x00); glStencilFunc(GL_NOTEQUAL, 1, 0xFF) (the report's stencil method)",
+            "a depth/stencil format (also the rendering's pStencilAttachment); the model pipeline's \
+             VkStencilOpState writes 1 (compareOp ALWAYS, passOp REPLACE); this pipeline's tests it",
+            format!(
+                "compareOp {:?}, reference {}, compareMask 0x{:02X}, writeMask 0x{:02X}; depth format {:?}",
+                st.compare, st.reference, st.compare_mask, st.write_mask, d.depth_format
+            ),
+        ));
+    }
+    if d.raster.line_mode == vk_core::pipeline::LineMode::Bresenham {
+        mappings.push(m(
+            "(GL's non-antialiased wide lines: runs of round(width) pixels along the minor axis)",
+            "VkPipelineRasterizationLineStateCreateInfoEXT.lineRasterizationMode = BRESENHAM \
+             (VK_EXT_line_rasterization, feature bresenhamLines)",
+            "BRESENHAM (style outline.line_rasterization)".into(),
+        ));
+    }
     if !lines {
         mappings.push(m(
             "(no GL 3 call: the inverted hull of rtsc and Sascha Willems' toon example)",

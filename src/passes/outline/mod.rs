@@ -27,7 +27,8 @@ use std::sync::Arc;
 
 use vk_core::device::Device;
 use vk_core::pipeline::{
-    BlendState, DepthBias, DepthState, Pipeline, PipelineDesc, RasterState, SpecConstant,
+    BlendState, DepthBias, DepthState, LineMode, Pipeline, PipelineDesc, RasterState, SpecConstant,
+    StencilTest,
 };
 use vk_core::record::Recorder;
 use vk_core::shader::ShaderModule;
@@ -36,7 +37,7 @@ use vk_core::vk;
 use super::{PassContext, TargetFormat};
 use crate::gpu_mesh::GpuMesh;
 use crate::shaders;
-use crate::style::{Outline, OutlineMethod, WidthMode};
+use crate::style::{LineRasterization, Outline, OutlineMethod, WidthMode};
 
 /// The outline pipeline's state.
 pub fn pipeline_desc(target: TargetFormat) -> PipelineDesc {
@@ -55,8 +56,11 @@ pub fn pipeline_desc(target: TargetFormat) -> PipelineDesc {
                 slope: 0.0,
                 clamp: 0.0,
             }),
+            line_mode: LineMode::Default,
+            provoking_last: false,
         },
         depth: DepthState::LESS,
+        stencil: None,
         blend: BlendState::OPAQUE,
         dynamic: vec![vk::DynamicState::LINE_WIDTH, vk::DynamicState::DEPTH_BIAS],
         samples: target.samples,
@@ -87,6 +91,34 @@ pub fn hull_pipeline_desc(target: TargetFormat, world: bool) -> PipelineDesc {
     d
 }
 
+/// The stencil outline's pipeline: the back-face lines' state, drawn only where the model
+/// pass left no 1 in the stencil buffer (GL: `glStencilMask(0x00)`,
+/// `glStencilFunc(GL_NOTEQUAL, 1, 0xFF)`), so only the half of each silhouette line outside
+/// the model shows and nothing inside it can z-fight.
+pub fn stencil_pipeline_desc(target: TargetFormat) -> PipelineDesc {
+    let mut d = pipeline_desc(target);
+    d.name = "outline (back-face lines outside the model's stencil)".into();
+    d.stencil = Some(StencilTest::OUTSIDE_ONE);
+    d
+}
+
+/// `desc` with Bresenham lines (GL's non-antialiased wide lines: runs of `width` pixels
+/// along the minor axis; VK_EXT_line_rasterization's `lineRasterizationMode`).
+pub fn bresenham(mut desc: PipelineDesc) -> PipelineDesc {
+    desc.name = format!("{}, Bresenham", desc.name.trim_end_matches(')'));
+    desc.name.push(')');
+    desc.raster.line_mode = LineMode::Bresenham;
+    desc
+}
+
+fn lines_mode(desc: PipelineDesc, bresenham_lines: bool) -> PipelineDesc {
+    if bresenham_lines {
+        bresenham(desc)
+    } else {
+        desc
+    }
+}
+
 /// Which outline a frame draws.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum OutlineDraw {
@@ -96,6 +128,16 @@ pub enum OutlineDraw {
         width: f32,
         /// Only the faces whose lines can show, found after the model pass (`cull.rs`).
         cull: bool,
+        /// Bresenham lines (GL's rule) instead of the device's.
+        bresenham: bool,
+    },
+    /// The report's stencil method: the lines of every back face, outside the model's
+    /// pixels only.
+    Stencil {
+        /// Line width in pixels.
+        width: f32,
+        /// Bresenham lines (GL's rule) instead of the device's.
+        bresenham: bool,
     },
     /// The inverted hull (also where the device cannot draw lines).
     Hull {
@@ -117,12 +159,15 @@ impl OutlineDraw {
             // Edges are drawn with the extracted lines (passes/lines/).
             return None;
         }
+        let bresenham = outline.line_rasterization == LineRasterization::Bresenham;
         Some(
             match (outline.method, device.features().fill_mode_non_solid) {
                 (OutlineMethod::Lines, true) => OutlineDraw::Lines {
                     width,
                     cull: cull::applies(outline, target),
+                    bresenham,
                 },
+                (OutlineMethod::Stencil, true) => OutlineDraw::Stencil { width, bresenham },
                 _ => OutlineDraw::Hull {
                     world: outline.width_mode == WidthMode::World,
                 },
@@ -134,7 +179,8 @@ impl OutlineDraw {
 /// The outline pass: shaders, its three possible pipelines and the lines' culling, built
 /// when first needed.
 pub struct OutlinePass {
-    lines: Option<Pipeline>,
+    lines: [Option<Pipeline>; 2],
+    stencil: [Option<Pipeline>; 2],
     cull: Option<OutlineCull>,
     hull: [Option<Pipeline>; 2],
     vertex: ShaderModule,
@@ -146,7 +192,8 @@ impl OutlinePass {
     /// Loads the shaders.
     pub fn new(device: &Arc<Device>) -> crate::Result<Self> {
         Ok(Self {
-            lines: None,
+            lines: [None, None],
+            stencil: [None, None],
             cull: None,
             hull: [None, None],
             vertex: ShaderModule::new(device, shaders::OUTLINE_VERT)?,
@@ -172,7 +219,16 @@ impl OutlinePass {
             cull.prepare(cx, mesh, extent)?;
         }
         let (built, desc, vertex) = match draw {
-            OutlineDraw::Lines { .. } => (&mut self.lines, pipeline_desc(cx.target), &self.vertex),
+            OutlineDraw::Lines { bresenham: b, .. } => (
+                &mut self.lines[b as usize],
+                lines_mode(pipeline_desc(cx.target), b),
+                &self.vertex,
+            ),
+            OutlineDraw::Stencil { bresenham: b, .. } => (
+                &mut self.stencil[b as usize],
+                lines_mode(stencil_pipeline_desc(cx.target), b),
+                &self.vertex,
+            ),
             OutlineDraw::Hull { world } => (
                 &mut self.hull[world as usize],
                 hull_pipeline_desc(cx.target, world),
@@ -193,7 +249,11 @@ impl OutlinePass {
 
     /// The pipelines built so far.
     pub fn pipelines(&self) -> impl Iterator<Item = &Pipeline> {
-        self.lines.iter().chain(self.hull.iter().flatten())
+        self.lines
+            .iter()
+            .chain(self.stencil.iter())
+            .chain(self.hull.iter())
+            .flatten()
     }
 
     /// The culling (None until a frame culled).
@@ -211,7 +271,10 @@ impl OutlinePass {
         frame_set: vk_core::descriptors::DescriptorSet,
         layouts: &super::Layouts,
     ) {
-        if let OutlineDraw::Lines { width, cull: true } = draw {
+        if let OutlineDraw::Lines {
+            width, cull: true, ..
+        } = draw
+        {
             // Half the width, the half pixel lavapipe's lines reach past their ends, and
             // a pixel for rounding (more is only slower, never wrong).
             let reach = 0.5 * width + 2.0;
@@ -223,8 +286,12 @@ impl OutlinePass {
     /// Records the outline draws (set 0 and the vertex buffers are bound by the caller).
     pub fn record(&self, rec: &Recorder<'_>, draw: OutlineDraw, mesh: &GpuMesh, outline: &Outline) {
         match draw {
-            OutlineDraw::Lines { width, cull } => {
-                rec.bind_pipeline(self.lines.as_ref().expect("prepared"));
+            OutlineDraw::Lines {
+                width,
+                cull,
+                bresenham,
+            } => {
+                rec.bind_pipeline(self.lines[bresenham as usize].as_ref().expect("prepared"));
                 rec.set_line_width(width);
                 rec.set_depth_bias(DepthBias {
                     constant: outline.depth_bias_constant,
@@ -235,6 +302,15 @@ impl OutlinePass {
                     self.cull.as_ref().expect("prepared").record_draw(rec, mesh);
                     return;
                 }
+            }
+            OutlineDraw::Stencil { width, bresenham } => {
+                rec.bind_pipeline(self.stencil[bresenham as usize].as_ref().expect("prepared"));
+                rec.set_line_width(width);
+                rec.set_depth_bias(DepthBias {
+                    constant: outline.depth_bias_constant,
+                    slope: outline.depth_bias_slope,
+                    clamp: 0.0,
+                });
             }
             OutlineDraw::Hull { world } => {
                 rec.bind_pipeline(self.hull[world as usize].as_ref().expect("prepared"));

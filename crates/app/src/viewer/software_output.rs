@@ -76,6 +76,7 @@ impl SoftwareOutput {
         extent: vk::Extent2D,
         samples: vk::SampleCountFlags,
         count: usize,
+        stencil: bool,
     ) -> Result<vk::Format> {
         self.slots.clear();
         let (Some(w), Some(h)) = (
@@ -88,7 +89,7 @@ impl SoftwareOutput {
             .resize(w, h)
             .map_err(|e| sb_error("resizing", e))?;
         for _ in 0..count {
-            let attachments = Attachments::new(device, extent, FORMAT, samples)?;
+            let attachments = Attachments::new(device, extent, FORMAT, samples, stencil)?;
             let image = Image::new(
                 device,
                 "window colour (software present)",

@@ -80,6 +80,8 @@ pub struct WindowRenderer {
     frame: usize,
     samples: vk::SampleCountFlags,
     stale: bool,
+    /// The attachments have a stencil buffer (made so the first time a style needs one).
+    stencil: bool,
     device: Arc<Device>,
 }
 
@@ -123,6 +125,7 @@ impl WindowRenderer {
             frame: 0,
             samples,
             stale: true,
+            stencil: false,
             device: device.clone(),
         })
     }
@@ -171,7 +174,13 @@ impl WindowRenderer {
                     width: size.0,
                     height: size.1,
                 };
-                let depth = out.resize(&self.device, extent, samples, FRAMES_IN_FLIGHT)?;
+                let depth = out.resize(
+                    &self.device,
+                    extent,
+                    samples,
+                    FRAMES_IN_FLIGHT,
+                    self.stencil,
+                )?;
                 TargetFormat {
                     color: software_output::FORMAT,
                     depth,
@@ -196,6 +205,7 @@ impl WindowRenderer {
                     swapchain.extent(),
                     swapchain.format(),
                     samples,
+                    self.stencil,
                 )?;
                 while sc.render_finished.len() < swapchain.images().len() {
                     sc.render_finished.push(Semaphore::new(&self.device)?);
@@ -232,6 +242,11 @@ impl WindowRenderer {
                 !out.ready() || out.extent() != vk::Extent2D::default().width(size.0).height(size.1)
             }
         };
+        if scene.style.needs_stencil() && !self.stencil {
+            // The stencil outline: attachments with a stencil buffer from now on.
+            self.stencil = true;
+            self.stale = true;
+        }
         if (self.stale || missing) && !self.recreate(size)? {
             return Ok(Drawn::Skipped);
         }

@@ -159,6 +159,18 @@ impl Device {
             .queue_family_index(queue_family)
             .queue_priorities(&priorities)];
         let mut extensions: Vec<_> = desc.extensions.iter().map(|e| e.as_ptr()).collect();
+        // Optional: GL's line and provoking-vertex rules, where the device has them (the GL
+        // twin's matched pictures; `outline.line_rasterization`, `shading.provoking_vertex`).
+        let mut line_features =
+            vk::PhysicalDeviceLineRasterizationFeaturesEXT::default().bresenham_lines(true);
+        let mut provoking_features =
+            vk::PhysicalDeviceProvokingVertexFeaturesEXT::default().provoking_vertex_last(true);
+        if enabled.bresenham_lines {
+            extensions.push(ash::ext::line_rasterization::NAME.as_ptr());
+        }
+        if enabled.provoking_vertex_last {
+            extensions.push(ash::ext::provoking_vertex::NAME.as_ptr());
+        }
         if level == ApiLevel::Extensions12 {
             extensions.extend(EXTENSIONS_12.iter().map(|e| e.as_ptr()));
             log::info!(
@@ -173,6 +185,12 @@ impl Device {
             .queue_create_infos(&queues)
             .enabled_extension_names(&extensions)
             .enabled_features(&features);
+        if enabled.bresenham_lines {
+            create = create.push_next(&mut line_features);
+        }
+        if enabled.provoking_vertex_last {
+            create = create.push_next(&mut provoking_features);
+        }
         create = match level {
             ApiLevel::Core13 => create.push_next(&mut f13),
             ApiLevel::Extensions12 => create

@@ -53,6 +53,43 @@ pub struct RendererFeatures {
     pub depth_bias_clamp: bool,
     /// Anisotropic texture filtering.
     pub sampler_anisotropy: bool,
+    /// VK_EXT_line_rasterization's `bresenhamLines`: wide lines as GL draws its
+    /// non-antialiased ones (runs of pixels along the minor axis).
+    pub bresenham_lines: bool,
+    /// VK_EXT_provoking_vertex's `provokingVertexLast`: `flat` inputs from a primitive's last
+    /// vertex, as GL's default (`GL_LAST_VERTEX_CONVENTION`).
+    pub provoking_vertex_last: bool,
+}
+
+/// The optional extension features the renderer uses: (bresenhamLines, provokingVertexLast).
+fn extension_features(raw: &ash::Instance, handle: vk::PhysicalDevice) -> (bool, bool) {
+    // SAFETY: valid handle; a query only.
+    let Ok(offered) = (unsafe { raw.enumerate_device_extension_properties(handle) }) else {
+        return (false, false);
+    };
+    let has = |n: &CStr| {
+        offered
+            .iter()
+            .any(|e| e.extension_name_as_c_str().ok() == Some(n))
+    };
+    let mut lines = vk::PhysicalDeviceLineRasterizationFeaturesEXT::default();
+    let mut provoking = vk::PhysicalDeviceProvokingVertexFeaturesEXT::default();
+    let mut features2 = vk::PhysicalDeviceFeatures2::default();
+    let has_lines = has(ash::ext::line_rasterization::NAME);
+    let has_provoking = has(ash::ext::provoking_vertex::NAME);
+    if has_lines {
+        features2 = features2.push_next(&mut lines);
+    }
+    if has_provoking {
+        features2 = features2.push_next(&mut provoking);
+    }
+    // SAFETY: valid handle; the chain holds only structures of extensions the device offers
+    // and points to locals.
+    unsafe { raw.get_physical_device_features2(handle, &mut features2) };
+    (
+        has_lines && lines.bresenham_lines == vk::TRUE,
+        has_provoking && provoking.provoking_vertex_last == vk::TRUE,
+    )
 }
 
 /// What the renderer needs to know about one physical device.
@@ -226,6 +263,7 @@ pub fn enumerate(instance: &Instance) -> Result<Vec<PhysicalDeviceInfo>> {
         // The instance asks for at most its own version: a 1.3 device on a 1.2 loader is 1.2.
         let api = props.api_version.min(instance.api_version());
         let level = api_level(raw, handle, api);
+        let ext_features = extension_features(raw, handle);
         // SAFETY: `handle` came from this instance's enumeration just above; a query only.
         let families = unsafe { raw.get_physical_device_queue_family_properties(handle) };
         let wanted = vk::QueueFlags::GRAPHICS | vk::QueueFlags::COMPUTE;
@@ -263,6 +301,8 @@ pub fn enumerate(instance: &Instance) -> Result<Vec<PhysicalDeviceInfo>> {
                 fill_mode_non_solid: f.fill_mode_non_solid == vk::TRUE,
                 depth_bias_clamp: f.depth_bias_clamp == vk::TRUE,
                 sampler_anisotropy: f.sampler_anisotropy == vk::TRUE,
+                bresenham_lines: ext_features.0,
+                provoking_vertex_last: ext_features.1,
             },
             level,
             line_width_range: props.limits.line_width_range,

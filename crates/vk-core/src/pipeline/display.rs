@@ -60,6 +60,13 @@ impl fmt::Display for PipelineDesc {
             "  depthStencil               = test {} write {} compare {:?}",
             self.depth.test, self.depth.write, self.depth.compare
         )?;
+        if let Some(st) = &self.stencil {
+            writeln!(
+                f,
+                "  depthStencil.stencil       = test on, front = back: compareOp {:?} reference {} compareMask 0x{:02X} passOp {:?} failOp KEEP depthFailOp KEEP writeMask 0x{:02X}",
+                st.compare, st.reference, st.compare_mask, st.pass, st.write_mask
+            )?;
+        }
         match self.blend.equation {
             Some(e) => {
                 writeln!(

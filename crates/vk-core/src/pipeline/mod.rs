@@ -14,121 +14,18 @@ use ash::vk;
 
 mod blend;
 mod display;
+mod state;
 
 pub use blend::{BlendEquation, BlendFactors, BlendState};
+pub use state::{
+    DepthBias, DepthState, LineMode, RasterState, SpecConstant, StencilTest, VertexAttribute,
+    VertexInput,
+};
 
 use crate::descriptors::DescriptorSetLayout;
 use crate::device::Device;
 use crate::error::{Check, Result, VkError};
 use crate::shader::ShaderModule;
-
-/// Depth bias (GL: `glEnable(GL_POLYGON_OFFSET_*)` + `glPolygonOffset(slope, constant)`).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct DepthBias {
-    /// `depthBiasConstantFactor`: multiples of the depth format's minimum resolvable step.
-    pub constant: f32,
-    /// `depthBiasSlopeFactor`: multiples of the polygon's maximum depth slope.
-    pub slope: f32,
-    /// `depthBiasClamp` (0 = no clamp; non-zero needs the `depthBiasClamp` feature).
-    pub clamp: f32,
-}
-
-/// Rasterization state (GL: `glPolygonMode`, `glCullFace`, `glFrontFace`, `glLineWidth`).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct RasterState {
-    /// FILL, LINE (needs `fillModeNonSolid`) or POINT.
-    pub polygon_mode: vk::PolygonMode,
-    /// Which faces are discarded.
-    pub cull_mode: vk::CullModeFlags,
-    /// Which winding is front-facing.
-    pub front_face: vk::FrontFace,
-    /// Line width when LINE_WIDTH is not dynamic (> 1 needs `wideLines`).
-    pub line_width: f32,
-    /// Depth bias, if enabled.
-    pub depth_bias: Option<DepthBias>,
-}
-
-/// Depth test state (GL: `glEnable(GL_DEPTH_TEST)`, `glDepthFunc`, `glDepthMask`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct DepthState {
-    /// Depth test on.
-    pub test: bool,
-    /// Depth writes on.
-    pub write: bool,
-    /// The comparison.
-    pub compare: vk::CompareOp,
-}
-
-impl DepthState {
-    /// GL's `glEnable(GL_DEPTH_TEST); glDepthFunc(GL_LESS); glDepthMask(GL_TRUE)`.
-    pub const LESS: Self = Self {
-        test: true,
-        write: true,
-        compare: vk::CompareOp::LESS,
-    };
-}
-
-impl RasterState {
-    /// Filled triangles, no culling, counter-clockwise front faces, 1-px lines, no depth
-    /// bias: GL's defaults after `glFrontFace(GL_CCW)`.
-    pub const FILL: Self = Self {
-        polygon_mode: vk::PolygonMode::FILL,
-        cull_mode: vk::CullModeFlags::NONE,
-        front_face: vk::FrontFace::COUNTER_CLOCKWISE,
-        line_width: 1.0,
-        depth_bias: None,
-    };
-}
-
-/// One vertex attribute (GL: `glVertexAttribPointer(location, …, offset)`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct VertexAttribute {
-    /// Which vertex buffer binding it reads.
-    pub binding: u32,
-    /// Shader input location.
-    pub location: u32,
-    /// Data format.
-    pub format: vk::Format,
-    /// Byte offset in the vertex.
-    pub offset: u32,
-}
-
-/// Vertex input: interleaved bindings (GL: the VAO's layout).
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct VertexInput {
-    /// Bytes per vertex of each binding, in binding order (0, 1, ...).
-    pub strides: Vec<u32>,
-    /// The attributes the vertex shader consumes.
-    pub attributes: Vec<VertexAttribute>,
-}
-
-impl VertexInput {
-    /// No vertex buffers: the vertex shader builds its vertices from `gl_VertexIndex` and
-    /// storage buffers (GL: a draw with an empty VAO bound).
-    pub fn none() -> Self {
-        Self {
-            strides: vec![],
-            attributes: vec![],
-        }
-    }
-}
-
-/// One specialization constant: a value fixed when the pipeline is built
-/// (`layout(constant_id = ID) const ...` in GLSL).
-///
-/// GL 3 has no equivalent: a GL program keeps every branch and a uniform picks one per draw
-/// (`glUniform1i(u_model, ...)`). A Vulkan pipeline can fix such values at creation, and the
-/// driver's compiler then drops the code the value turns off: a style's pipeline runs only
-/// the code that style uses.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub struct SpecConstant {
-    /// `constant_id` in the shader.
-    pub id: u32,
-    /// The GLSL name, for printing.
-    pub name: &'static str,
-    /// The value: a 32-bit int, uint or bool (`VkBool32`: 0 or 1).
-    pub value: u32,
-}
 
 /// Everything needed to build one graphics pipeline.
 #[derive(Clone, Debug, PartialEq)]
@@ -143,6 +40,8 @@ pub struct PipelineDesc {
     pub raster: RasterState,
     /// Depth test.
     pub depth: DepthState,
+    /// Stencil test (None: off); needs a depth format with a stencil aspect.
+    pub stencil: Option<StencilTest>,
     /// Blending.
     pub blend: BlendState,
     /// States set at record time with `vkCmdSet*`.
@@ -294,7 +193,24 @@ impl Pipeline {
         } else {
             device.clamp_line_width(r.line_width)
         };
-        let raster = vk::PipelineRasterizationStateCreateInfo::default()
+        if r.line_mode == LineMode::Bresenham && !features.bresenham_lines {
+            return Err(VkError::Unsupported(format!(
+                "pipeline '{}' asks for Bresenham lines; the device has no VK_EXT_line_rasterization bresenhamLines",
+                desc.name
+            )));
+        }
+        if r.provoking_last && !features.provoking_vertex_last {
+            return Err(VkError::Unsupported(format!(
+                "pipeline '{}' asks for the last provoking vertex; the device has no VK_EXT_provoking_vertex provokingVertexLast",
+                desc.name
+            )));
+        }
+        let mut line_state = vk::PipelineRasterizationLineStateCreateInfoEXT::default()
+            .line_rasterization_mode(vk::LineRasterizationModeEXT::BRESENHAM);
+        let mut provoking_state =
+            vk::PipelineRasterizationProvokingVertexStateCreateInfoEXT::default()
+                .provoking_vertex_mode(vk::ProvokingVertexModeEXT::LAST_VERTEX);
+        let mut raster = vk::PipelineRasterizationStateCreateInfo::default()
             .polygon_mode(r.polygon_mode)
             .cull_mode(r.cull_mode)
             .front_face(r.front_face)
@@ -303,12 +219,42 @@ impl Pipeline {
             .depth_bias_constant_factor(bias.constant)
             .depth_bias_slope_factor(bias.slope)
             .depth_bias_clamp(clamp);
+        if r.line_mode == LineMode::Bresenham {
+            raster = raster.push_next(&mut line_state);
+        }
+        if r.provoking_last {
+            raster = raster.push_next(&mut provoking_state);
+        }
         let multisample =
             vk::PipelineMultisampleStateCreateInfo::default().rasterization_samples(desc.samples);
+        if desc.stencil.is_some() && !crate::target::has_stencil(desc.depth_format) {
+            return Err(VkError::Unsupported(format!(
+                "pipeline '{}' tests the stencil but its depth format {:?} has no stencil aspect",
+                desc.name, desc.depth_format
+            )));
+        }
+        let st = desc.stencil.unwrap_or(StencilTest {
+            compare: vk::CompareOp::ALWAYS,
+            pass: vk::StencilOp::KEEP,
+            reference: 0,
+            compare_mask: 0,
+            write_mask: 0,
+        });
+        let face = vk::StencilOpState::default()
+            .fail_op(vk::StencilOp::KEEP)
+            .depth_fail_op(vk::StencilOp::KEEP)
+            .pass_op(st.pass)
+            .compare_op(st.compare)
+            .compare_mask(st.compare_mask)
+            .write_mask(st.write_mask)
+            .reference(st.reference);
         let depth = vk::PipelineDepthStencilStateCreateInfo::default()
             .depth_test_enable(desc.depth.test)
             .depth_write_enable(desc.depth.write)
-            .depth_compare_op(desc.depth.compare);
+            .depth_compare_op(desc.depth.compare)
+            .stencil_test_enable(desc.stencil.is_some())
+            .front(face)
+            .back(face);
         let eq = desc.blend.equation.unwrap_or(BlendEquation::OVER);
         let blend_attachment = [vk::PipelineColorBlendAttachmentState::default()
             .blend_enable(desc.blend.equation.is_some())
@@ -324,9 +270,17 @@ impl Pipeline {
         dynamic_states.extend(desc.dynamic.iter().copied());
         let dynamic = vk::PipelineDynamicStateCreateInfo::default().dynamic_states(&dynamic_states);
         let color_formats = [desc.color_format];
+        // A depth/stencil format is both attachments of the rendering (rendering.rs), so
+        // every pipeline drawing into it names it as both.
+        let stencil_format = if crate::target::has_stencil(desc.depth_format) {
+            desc.depth_format
+        } else {
+            vk::Format::UNDEFINED
+        };
         let mut rendering = vk::PipelineRenderingCreateInfo::default()
             .color_attachment_formats(&color_formats)
-            .depth_attachment_format(desc.depth_format);
+            .depth_attachment_format(desc.depth_format)
+            .stencil_attachment_format(stencil_format);
         let info = vk::GraphicsPipelineCreateInfo::default()
             .stages(&stages)
             .vertex_input_state(&vertex_input)

@@ -64,10 +64,10 @@ impl Recorder<'_> {
             | vk::PipelineStageFlags2::LATE_FRAGMENT_TESTS;
         self.attachment_barrier(
             views.depth_image,
-            vk::ImageAspectFlags::DEPTH,
+            crate::target::depth_aspects(views.depth_format),
             ImageBarrier {
                 old_layout: vk::ImageLayout::UNDEFINED,
-                new_layout: vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL,
+                new_layout: crate::target::depth_layout(views.depth_format),
                 src_stage: depth_stages,
                 src_access: vk::AccessFlags2::DEPTH_STENCIL_ATTACHMENT_WRITE,
                 dst_stage: depth_stages,
@@ -83,7 +83,7 @@ impl Recorder<'_> {
     fn begin_rendering_scope(&self, views: &TargetViews, clear: Option<[f32; 4]>, keep: bool) {
         self.log("vkCmdBeginRendering", || {
             format!(
-                "{}x{}, colour {}{}, depth {}",
+                "{}x{}, colour {}{}, depth {}{}",
                 views.extent.width,
                 views.extent.height,
                 match clear {
@@ -99,6 +99,14 @@ impl Recorder<'_> {
                     "loadOp CLEAR to 1.0"
                 } else {
                     "loadOp LOAD"
+                },
+                match (
+                    crate::target::has_stencil(views.depth_format),
+                    clear.is_some()
+                ) {
+                    (false, _) => "",
+                    (true, true) => ", stencil (the same image) loadOp CLEAR to 0",
+                    (true, false) => ", stencil (the same image) loadOp LOAD",
                 }
             )
         });
@@ -134,7 +142,7 @@ impl Recorder<'_> {
         let colors = [color];
         let depth = vk::RenderingAttachmentInfo::default()
             .image_view(views.depth)
-            .image_layout(vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL)
+            .image_layout(crate::target::depth_layout(views.depth_format))
             .load_op(load)
             .store_op(kept)
             .clear_value(vk::ClearValue {
@@ -143,7 +151,7 @@ impl Recorder<'_> {
                     stencil: 0,
                 },
             });
-        let info = vk::RenderingInfo::default()
+        let mut info = vk::RenderingInfo::default()
             .render_area(vk::Rect2D {
                 offset: vk::Offset2D::default(),
                 extent: views.extent,
@@ -151,6 +159,11 @@ impl Recorder<'_> {
             .layer_count(1)
             .color_attachments(&colors)
             .depth_attachment(&depth);
+        // A depth/stencil image is both attachments, the same view (GL: one
+        // GL_DEPTH_STENCIL_ATTACHMENT); the stencil is cleared to 0 with the depth.
+        if crate::target::has_stencil(views.depth_format) {
+            info = info.stencil_attachment(&depth);
+        }
         // SAFETY: recording (`Recorder::new`); the views are alive and in the layouts just transitioned to.
         unsafe { self.device.raw().cmd_begin_rendering(self.cmd, &info) };
     }
