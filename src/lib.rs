@@ -6,7 +6,8 @@
 //! - [`frame`]: the per-frame uniform block shared by all passes
 //! - [`gpu_mesh`]: a mesh's vertex and index buffers on the GPU
 //! - [`palette`]: texture palettes (median cut, k-means)
-//! - [`passes`]: one file per pass, each naming the GL 3 calls it replaces
+//! - [`passes`]: one folder per pass (`mod.rs`, `describe.rs`), each naming the GL 3 calls it
+//!   replaces
 //! - [`renderer`]: the one `record` that serves the headless path and the window
 //! - [`headless`]: render to an offscreen image and read it back, write PNGs
 //! - [`sheet`]: labelled comparison sheets

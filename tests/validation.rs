@@ -38,6 +38,7 @@ fn write_then_copy(gpu: &Gpu, barrier: bool) -> Vec<String> {
             vk::AccessFlags2::TRANSFER_WRITE,
             vk::PipelineStageFlags2::COPY,
             vk::AccessFlags2::TRANSFER_READ,
+            "the update's write before the copy reads the source",
         );
     }
     rec.copy_buffer(&src, 0, &dst, 0, 64);

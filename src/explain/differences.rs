@@ -2,7 +2,10 @@
 //! each demonstrated by `toonvk twin --differences` (the GL twin, `crates/gl-twin`): a
 //! paragraph per difference, at the end of `docs/gl-to-vulkan.md`.
 
-/// The section, as Markdown.
+/// The section's heading.
+pub const HEADING: &str = "Where GL and Vulkan draw different pixels, and what removes it";
+
+/// The section, as Markdown (its heading is [`HEADING`]).
 pub const MARKDOWN: &str = "
 ## Where GL and Vulkan draw different pixels, and what removes it
 

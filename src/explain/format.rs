@@ -21,8 +21,11 @@ impl Explanation {
             s += &format!("\n== {} — {} ({})\n", p.name, p.title, p.source);
             for m in &p.mappings {
                 s += &format!(
-                    "  GL:     {}\n  Vulkan: {}\n  value:  {}\n\n",
-                    m.gl, m.vulkan, m.value
+                    "  GL:     {} ({})\n  Vulkan: {}\n  value:  {}\n\n",
+                    m.gl,
+                    m.origin.label(),
+                    m.vulkan,
+                    m.value
                 );
             }
             if !p.commands.is_empty() {
@@ -43,7 +46,8 @@ impl Explanation {
         s
     }
 
-    /// As Markdown (what `docs/gl-to-vulkan.md` holds).
+    /// As Markdown (what `docs/gl-to-vulkan.md` holds): contents, the frame in recording
+    /// order, a section per pass, then the differences the GL twin measures.
     pub fn markdown(&self) -> String {
         let cell = |t: &str| t.replace('|', "\\|");
         let mut s = format!(
@@ -53,13 +57,57 @@ impl Explanation {
              from the pipelines the frame was built with, the commands it recorded and the device.\n",
             self.style, self.driver
         );
+        s += "\n## Contents\n\n";
+        s += &format!("- [{}](#{})\n", WALKTHROUGH, anchor(WALKTHROUGH));
+        for p in &self.passes {
+            let h = format!("{}: {}", p.name, p.title);
+            s += &format!("- [{h}](#{})\n", anchor(&h));
+        }
+        s += &format!(
+            "- [{}](#{})\n",
+            super::differences::HEADING,
+            anchor(super::differences::HEADING)
+        );
+        s += "\n\
+             Each GL call is marked as **the report's** (its LWJGL program made it), **toonvk's** (what \
+             toonvk adds, as a GL program would do it), **rtsc's** (the line drawing the extracted lines \
+             reproduce), or **no GL 3 call**. The GL programs this frame is measured against: \
+             [rtsc](https://gfx.cs.princeton.edu/proj/sugcon/) (lines, [lines.md](lines.md)) and \
+             [glmark2](https://github.com/glmark2/glmark2) (its cel scene, [performance.md](performance.md)); \
+             the same frame in GL 3.3, pixel by pixel: [gl-twin.md](gl-twin.md). The report's figure 13 \
+             (outline pass, model pass, both) is `toonvk sheet stages`; the frame's passes, attachments \
+             and barriers as a diagram: [frame.svg](frame.svg).\n";
+        s += &format!("\n## {WALKTHROUGH}\n\n");
+        s += "Every command this frame recorded, in order, pass by pass; each barrier with the hazard it \
+              prevents (which write must land before which read or write), as the code that records it \
+              says.\n";
+        let mut pass = "";
+        let mut k = 0;
+        for st in &self.steps {
+            if st.pass != pass {
+                pass = &st.pass;
+                k += 1;
+                s += &format!("\n{k}. **{pass}**\n");
+            }
+            let args = if st.args.is_empty() {
+                String::new()
+            } else {
+                format!("({})", st.args)
+            };
+            s += &format!("   - `{}{}`", st.call, args);
+            if !st.why.is_empty() {
+                s += &format!(": {}", st.why);
+            }
+            s += "\n";
+        }
         for p in &self.passes {
             s += &format!("\n## {}: {}\n\nSource: `{}`\n\n", p.name, p.title, p.source);
-            s += "| GL 3 | Vulkan | in this frame |\n|---|---|---|\n";
+            s += "| GL 3 | whose | Vulkan | in this frame |\n|---|---|---|---|\n";
             for m in &p.mappings {
                 s += &format!(
-                    "| `{}` | {} | {} |\n",
+                    "| `{}` | {} | {} | {} |\n",
                     cell(&m.gl),
+                    m.origin.label(),
                     cell(&m.vulkan),
                     cell(&m.value)
                 );
@@ -84,4 +132,20 @@ impl Explanation {
         s += super::differences::MARKDOWN;
         s
     }
+}
+
+/// The walkthrough's heading.
+pub const WALKTHROUGH: &str = "The frame in recording order";
+
+/// GitHub's anchor for a heading: lower case, spaces as dashes, other punctuation dropped.
+pub fn anchor(heading: &str) -> String {
+    heading
+        .to_lowercase()
+        .chars()
+        .filter_map(|c| match c {
+            ' ' => Some('-'),
+            c if c.is_alphanumeric() || c == '-' || c == '_' => Some(c),
+            _ => None,
+        })
+        .collect()
 }

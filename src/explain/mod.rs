@@ -18,15 +18,47 @@ use vk_core::vk;
 use crate::passes::TargetFormat;
 use crate::style::Style;
 
+mod diagram;
 mod differences;
 mod format;
 mod frame;
+mod page;
+
+pub use page::{depth_as_grey, PassPictures};
 
 pub use frame::explain;
+
+/// Whose GL call a mapping names.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Origin {
+    /// The report's LWJGL program made this call.
+    Report,
+    /// What toonvk adds (sRGB, MSAA, an offscreen target, ...), as a GL program would do it.
+    Toonvk,
+    /// rtsc's (the line drawing toonvk's extracted lines reproduce).
+    Rtsc,
+    /// No GL 3 call does this (compute, culling): what came nearest, in words.
+    NoGl,
+}
+
+impl Origin {
+    /// How the text marks it.
+    pub fn label(self) -> &'static str {
+        match self {
+            Origin::Report => "the report's",
+            Origin::Toonvk => "toonvk's",
+            Origin::Rtsc => "rtsc's",
+            Origin::NoGl => "no GL 3 call",
+        }
+    }
+}
 
 /// One GL call and what replaces it.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Mapping {
+    /// Whose call it is: the report's, toonvk's own, rtsc's, or none.
+    pub origin: Origin,
     /// The GL 3 call(s), as the report's LWJGL pipeline makes them.
     pub gl: String,
     /// The Vulkan state or command that does the job (and the feature it needs).
@@ -54,6 +86,19 @@ pub struct PassExplanation {
     pub notes: Vec<String>,
 }
 
+/// One recorded command, in recording order.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Step {
+    /// The pass (section) it was recorded in.
+    pub pass: String,
+    /// `vkCmdDraw…`, `vkCmdPipelineBarrier2`, …
+    pub call: String,
+    /// Its arguments as recorded.
+    pub args: String,
+    /// For a barrier: the hazard it prevents (which write, which read), as the code says.
+    pub why: String,
+}
+
 /// A whole frame explained.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Explanation {
@@ -66,6 +111,8 @@ pub struct Explanation {
     pub style: String,
     /// The passes, in recording order.
     pub passes: Vec<PassExplanation>,
+    /// Every command of the frame in recording order, then the read-back.
+    pub steps: Vec<Step>,
 }
 
 /// What a pass's `describe` reads: the recorded frame, the pipelines, the device.
@@ -74,6 +121,8 @@ pub struct Facts<'a> {
     pub device: &'a Device,
     /// The target's formats and samples.
     pub target: TargetFormat,
+    /// The target's size.
+    pub extent: vk::Extent2D,
     /// The frame's commands, with `section` markers between passes.
     pub trace: &'a [Traced],
     /// The graphics pipelines built for the frame.
@@ -210,13 +259,15 @@ fn depth_bias_unit(format: vk::Format) -> String {
         vk::Format::D32_SFLOAT | vk::Format::D32_SFLOAT_S8_UINT => {
             "the depth format is D32_SFLOAT: one unit of depthBiasConstantFactor is 2^(e - 23), e the \
              exponent of the primitive's largest depth (2^-24 = 6.0e-8 at depths 0.5 to 1, 2^-30 = 9.3e-10 \
-             at 0.01); GL's `units` on a 24-bit buffer is 2^-24 everywhere: the same at the far half of the \
-             range, finer near the camera"
+             at 0.01); GL's `units` on a 24-bit fixed-point buffer is one value everywhere (at most \
+             2 x 2^-24, implementation-dependent): about the same at the far half of the range, coarser \
+             near the camera (`toonvk twin --differences`, depth-format)"
                 .to_owned()
         }
         f => format!(
-            "the depth format is {f:?}: one unit of depthBiasConstantFactor is 2^-n for an n-bit \
-             fixed-point format, as GL's `units`"
+            "the depth format is {f:?}: for an n-bit fixed-point format one unit of \
+             depthBiasConstantFactor is an implementation-dependent value of at most 2 x 2^-n \
+             (exactly 2^-n only with VK_EXT_depth_bias_control's depthBiasExact), as GL's `units`"
         ),
     }
 }
@@ -227,21 +278,25 @@ pub fn line_notes(f: &Facts<'_>) -> Vec<String> {
     let info = f.device.info();
     vec![
         format!(
-            "Line width: this device draws {} to {} pixels in steps of {} ({}); GL 3.2+ core profiles \
-             may refuse widths above 1 (only antialiased wide lines are required), Vulkan needs the \
-             wideLines feature and clamps to lineWidthRange.",
+            "Line width: this device draws {} to {} pixels in steps of {} ({}); GL guarantees width 1 \
+             only, antialiased or not (ALIASED_LINE_WIDTH_RANGE and SMOOTH_LINE_WIDTH_RANGE may be \
+             [1, 1]), and a forward-compatible core context refuses widths above 1 \
+             (GL_INVALID_VALUE); Vulkan needs the wideLines feature and clamps to lineWidthRange.",
             info.line_width_range[0],
             info.line_width_range[1],
             info.line_width_granularity,
             f.feature("wideLines")
         ),
         format!(
-            "strictLines = {}: wide lines are {} (GL leaves it to the implementation).",
+            "strictLines = {}: wide lines are {}. GL specifies both of its kinds: a non-antialiased \
+             wide line is runs of round(width) pixels along the minor axis (an x-major line is that \
+             many pixels tall in every column), an antialiased one a rectangle; VK_EXT_line_rasterization's \
+             BRESENHAM mode draws GL's runs (style outline.line_rasterization; `toonvk twin` measures it).",
             info.strict_lines,
             if info.strict_lines {
-                "rectangles around the segment"
+                "rectangles around the segment (as GL's antialiased lines, without the coverage)"
             } else {
-                "parallelograms (the ends cut along the major axis), as GL's non-antialiased lines"
+                "parallelograms whose ends are aligned with the minor axis (close to GL's non-antialiased runs)"
             }
         ),
         format!("Depth bias: {}.", depth_bias_unit(f.target.depth)),
@@ -249,4 +304,22 @@ pub fn line_notes(f: &Facts<'_>) -> Vec<String> {
          the constant first."
             .into(),
     ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The fixed-point unit is not taught as exactly 2^-n (the specification bounds it by
+    /// 2 x 2^-n; depthBiasExact makes it exact); the float unit follows the exponent.
+    #[test]
+    fn the_depth_bias_unit_is_taught_as_the_specification_says() {
+        let fixed = depth_bias_unit(vk::Format::D24_UNORM_S8_UINT);
+        assert!(
+            fixed.contains("at most 2 x 2^-n") && fixed.contains("depthBiasExact"),
+            "{fixed}"
+        );
+        let float = depth_bias_unit(vk::Format::D32_SFLOAT);
+        assert!(float.contains("2^(e - 23)"), "{float}");
+    }
 }

@@ -109,6 +109,7 @@ impl AppendBuffer {
             vk::AccessFlags2::NONE,
             vk::PipelineStageFlags2::COPY | vk::PipelineStageFlags2::COMPUTE_SHADER,
             vk::AccessFlags2::NONE,
+            "write-after-read: the previous frame's draw finishes reading the list before the reset and this frame's appends overwrite it",
         );
         rec.update_buffer(&self.header, 0, bytes);
         rec.memory_barrier(
@@ -116,6 +117,7 @@ impl AppendBuffer {
             vk::AccessFlags2::TRANSFER_WRITE,
             vk::PipelineStageFlags2::COMPUTE_SHADER,
             vk::AccessFlags2::SHADER_STORAGE_READ | vk::AccessFlags2::SHADER_STORAGE_WRITE,
+            "the header reset (vkCmdUpdateBuffer) lands before the compute shader's atomics read and add to it",
         );
     }
 
@@ -138,6 +140,7 @@ impl AppendBuffer {
             vk::AccessFlags2::SHADER_STORAGE_WRITE,
             consumers | vk::PipelineStageFlags2::DRAW_INDIRECT | vk::PipelineStageFlags2::COPY,
             access | vk::AccessFlags2::INDIRECT_COMMAND_READ | vk::AccessFlags2::TRANSFER_READ,
+            "the appended segments and their count (compute writes) before the vertex shader, the indirect draw and the count copy read them",
         );
         rec.copy_buffer(&self.header, self.count_offset, &self.counts[slot], 0, 4);
         rec.memory_barrier(
@@ -145,6 +148,7 @@ impl AppendBuffer {
             vk::AccessFlags2::TRANSFER_WRITE,
             vk::PipelineStageFlags2::HOST,
             vk::AccessFlags2::HOST_READ,
+            "the count copy's write made visible to the host, which reads it after the fence",
         );
     }
 

@@ -3,7 +3,8 @@
 //! commands the pass records, with the GL 3 calls it replaces. The renderer
 //! (`renderer.rs`) only orders them.
 //!
-//! 1. [`lines`] (extraction): a compute pass before rendering finds contour segments
+//! 1. [`lines`] (extraction): a compute pass finds the line segments; on one sample it runs
+//!    after the model pass, in a pause in rendering (before rendering with more samples)
 //! 2. [`model`]: the lit, cel-banded model (the report's model render loop), with the
 //!    band-method lines
 //! 3. [`outline`]: back faces as wide black lines (the report's outline render loop), drawn

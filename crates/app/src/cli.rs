@@ -155,6 +155,11 @@ pub enum ExplainFormat {
     Markdown,
     /// JSON, for tools.
     Json,
+    /// The passes, rendering scopes and barriers as a diagram (docs/frame.svg).
+    Svg,
+    /// One self-contained page: each pass with its state, commands, barriers and pictures of
+    /// its attachments after it (write it with -o).
+    Html,
 }
 
 /// Options of `explain`.
@@ -174,6 +179,10 @@ pub struct ExplainArgs {
     /// Output format.
     #[arg(long, value_enum, default_value = "text")]
     pub format: ExplainFormat,
+
+    /// Write to FILE instead of standard output.
+    #[arg(short, long, value_name = "FILE")]
+    pub output: Option<std::path::PathBuf>,
 
     /// The model drawn (its own state hardly matters: a closed or open mesh changes the
     /// model pass's cull modes).

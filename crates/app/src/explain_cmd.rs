@@ -2,11 +2,11 @@
 //! traced, then explained pass by pass (`toonvk::explain`) or printed pipeline by pipeline.
 
 use anyhow::Result;
-use toonvk::explain::{explain, Explanation, Facts};
+use toonvk::explain::{depth_as_grey, explain, Explanation, Facts, PassPictures};
 use toonvk::gpu_mesh::GpuMesh;
 use toonvk::headless::{sample_count, Headless};
 use toonvk::style::apply_set;
-use toonvk::{load_style, Camera, Scene, Style};
+use toonvk::{load_style, Camera, RgbaImage, Scene, Style};
 use vk_core::record::Traced;
 use vk_core::validation::ValidationMessage;
 
@@ -43,12 +43,66 @@ pub fn explanation(gpu: &toonvk::Gpu, style: &Style, model: &str) -> Result<Expl
     let facts = Facts {
         device: &gpu.device,
         target: r.target(),
+        extent: headless.extent(),
         trace: &traces[0],
         graphics: r.pipeline_descs(),
         compute: r.compute_descs(),
         style,
     };
     Ok(explain(&facts))
+}
+
+/// The attachments after each pass that draws, for the frame page: the frame drawn again
+/// with the passes after it turned off (the passes run in order, so that is the state the
+/// pass left), colour and depth read back from a one-sample target.
+fn pictures(
+    gpu: &toonvk::Gpu,
+    style: &Style,
+    model: &str,
+    shown: &Explanation,
+) -> Result<Vec<PassPictures>> {
+    use toonvk::style::{LineKind, LineMethod};
+    let mesh = mesh::Mesh::load(model)?;
+    let mut headless =
+        Headless::with_samples(&gpu.device, 640, 480, vk_core::vk::SampleCountFlags::TYPE_1)?;
+    let extracted = style.lines.method != LineMethod::Band;
+    let mut model_only = style.clone();
+    model_only.outline.enabled = false;
+    if extracted {
+        for k in LineKind::ALL {
+            model_only.lines.set(k, false);
+        }
+    }
+    let mut with_outline = model_only.clone();
+    with_outline.outline = style.outline.clone();
+    let mut out = Vec::new();
+    for (pass, s) in [
+        ("model", &model_only),
+        ("outline", &with_outline),
+        ("lines", style),
+    ] {
+        if !shown.names().contains(&pass) {
+            continue;
+        }
+        let gpu_mesh = GpuMesh::upload(&gpu.device, &mesh, &s.texture)?;
+        let scene = Scene {
+            mesh: &gpu_mesh,
+            camera: Camera::default(),
+            style: s,
+        };
+        let (color, frame) = headless.render_capture(&scene)?;
+        let depth = RgbaImage {
+            width: color.width,
+            height: color.height,
+            pixels: depth_as_grey(&frame.depth),
+        };
+        out.push(PassPictures {
+            pass: pass.into(),
+            color_png: color.png_bytes()?,
+            depth_png: depth.png_bytes()?,
+        });
+    }
+    Ok(out)
 }
 
 /// `toonvk explain`.
@@ -74,10 +128,17 @@ pub fn run(args: &ExplainArgs, validate: bool) -> Result<Vec<ValidationMessage>>
             },
             None => all,
         };
-        match args.format {
-            ExplainFormat::Text => print!("{}", shown.text()),
-            ExplainFormat::Markdown => print!("{}", shown.markdown()),
-            ExplainFormat::Json => println!("{}", serde_json::to_string_pretty(&shown)?),
+        let text = match args.format {
+            ExplainFormat::Text => shown.text(),
+            ExplainFormat::Markdown => shown.markdown(),
+            ExplainFormat::Json => serde_json::to_string_pretty(&shown)? + "\n",
+            ExplainFormat::Svg => shown.svg(),
+            ExplainFormat::Html => shown.html(&pictures(&gpu, &style, &args.model, &shown)?),
+        };
+        match &args.output {
+            Some(path) => toonvk::output::write_atomic(path, text.as_bytes())
+                .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?,
+            None => print!("{text}"),
         }
     }
     drop(gpu);

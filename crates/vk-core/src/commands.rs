@@ -192,11 +192,12 @@ impl OneShot {
     /// returns once the pixels are in client memory; `glFinish` and mapping a pixel-pack
     /// buffer with `GL_MAP_READ_BIT` do this implicitly).
     pub fn submit_and_wait_for_host(self) -> Result<()> {
+        let (src_stage, src_access, dst_stage, dst_access) = COPY_TO_HOST;
         let b = [vk::MemoryBarrier2::default()
-            .src_stage_mask(vk::PipelineStageFlags2::COPY)
-            .src_access_mask(vk::AccessFlags2::TRANSFER_WRITE)
-            .dst_stage_mask(vk::PipelineStageFlags2::HOST)
-            .dst_access_mask(vk::AccessFlags2::HOST_READ)];
+            .src_stage_mask(src_stage)
+            .src_access_mask(src_access)
+            .dst_stage_mask(dst_stage)
+            .dst_access_mask(dst_access)];
         let dep = vk::DependencyInfo::default().memory_barriers(&b);
         // SAFETY: `self.cmd` is recording and ours alone (OneShot::begin); a global memory
         // barrier names no object.
@@ -273,6 +274,21 @@ pub struct ImageBarrier {
     /// Accesses that must see the writes.
     pub dst_access: vk::AccessFlags2,
 }
+
+/// The memory barrier before the host reads what a copy wrote (source stage and access,
+/// destination stage and access): a fence wait alone does not make device writes visible
+/// to the host.
+pub const COPY_TO_HOST: (
+    vk::PipelineStageFlags2,
+    vk::AccessFlags2,
+    vk::PipelineStageFlags2,
+    vk::AccessFlags2,
+) = (
+    vk::PipelineStageFlags2::COPY,
+    vk::AccessFlags2::TRANSFER_WRITE,
+    vk::PipelineStageFlags2::HOST,
+    vk::AccessFlags2::HOST_READ,
+);
 
 impl ImageBarrier {
     /// A depth attachment rendered to becomes a copy source (its read-back).

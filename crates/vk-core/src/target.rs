@@ -255,6 +255,30 @@ impl OffscreenTarget {
 ///
 /// The copy uses the device's optimal row pitch (`optimalBufferCopyRowPitchAlignment`), and
 /// the rows are repacked tightly on the host, so the result does not depend on it.
+/// The commands [`read_back_image`] records for a picture of `extent` on `device`, as
+/// `toonvk explain` prints them (`call(args) — why` for the barriers): formatted from the same
+/// constants the read-back uses.
+pub fn read_back_steps(device: &Device, extent: vk::Extent2D) -> Vec<String> {
+    let b = ImageBarrier::RENDERED_TO_TRANSFER_SRC;
+    let (ss, sa, ds, da) = crate::commands::COPY_TO_HOST;
+    let align = device.info().row_pitch_alignment.max(4);
+    let pitch = (extent.width as u64 * 4).div_ceil(align) * align;
+    vec![
+        format!(
+            "vkCmdPipelineBarrier2({:?} -> {:?}, {:?} {:?} -> {:?} {:?}) — the frame's colour writes finish, and the image becomes a copy source, before the copy reads it",
+            b.old_layout, b.new_layout, b.src_stage, b.src_access, b.dst_stage, b.dst_access
+        ),
+        format!(
+            "vkCmdCopyImageToBuffer(COLOR, {}x{} texels, rows of {} texels: {pitch} bytes, optimalBufferCopyRowPitchAlignment {align})",
+            extent.width,
+            extent.height,
+            pitch / 4
+        ),
+        format!("vkCmdPipelineBarrier2({ss:?} {sa:?} -> {ds:?} {da:?}) — the copy's writes made visible to the host, which reads the mapped memory after the fence (a fence wait alone does not)"),
+        "vkEndCommandBuffer; vkQueueSubmit2 with a fence; vkWaitForFences; the mapped memory".into(),
+    ]
+}
+
 pub fn read_back_image(
     device: &Arc<Device>,
     image: vk::Image,

@@ -1,10 +1,11 @@
-//! What the extracted lines replace, for `toonvk explain`: rtsc's and the report's CPU loops
-//! over faces, and GL's line drawing.
+//! What the extracted lines replace, for `toonvk explain`: rtsc's CPU loop over faces and its
+//! GL line drawing, and the report's shader-side contour test.
 
-use crate::explain::{depth_test, Facts, Mapping, PassExplanation};
+use crate::explain::{depth_test, Facts, Mapping, Origin, PassExplanation};
 
-fn m(gl: &str, vulkan: &str, value: String) -> Mapping {
+fn m(origin: Origin, gl: &str, vulkan: &str, value: String) -> Mapping {
     Mapping {
+        origin,
         gl: gl.into(),
         vulkan: vulkan.into(),
         value,
@@ -38,16 +39,19 @@ pub fn describe_extraction(f: &Facts<'_>) -> Option<PassExplanation> {
         pipelines,
         mappings: vec![
             m(
-                "(no GL 3 call: compute is GL 4.3) the report's and rtsc's CPU loop over faces, then glBegin(GL_LINES)",
+                Origin::NoGl,
+                "(no GL 3 call: compute is GL 4.3) rtsc's CPU loop over faces, then glBegin(GL_LINES) (legacy GL, not in GL 3 core); the report's third method ran in its shaders: n.v per face against the neighbours, contour fragments set black, one pass (lines.method = \"report\" is that test here)",
                 "a compute pipeline, vkCmdDispatch over the faces; atomicAdd appends to a storage buffer",
                 format!("{bound}; {}", f.recorded(s, "vkCmdDispatch").join(", ")),
             ),
             m(
+                Origin::Toonvk,
                 "glBufferSubData (reset the count)",
                 "vkCmdUpdateBuffer outside rendering",
                 f.recorded(s, "vkCmdUpdateBuffer").join("; "),
             ),
             m(
+                Origin::Toonvk,
                 "glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT) (GL 4.3)",
                 "vkCmdPipelineBarrier2: compute writes before the vertex shader's and the indirect draw's reads",
                 f.recorded(s, "vkCmdPipelineBarrier2").join("; "),
@@ -89,21 +93,25 @@ pub fn describe_draw(f: &Facts<'_>) -> Option<PassExplanation> {
     };
     let mut mappings = vec![
         m(
+            Origin::Rtsc,
             "glLineWidth(2.5); glEnable(GL_LINE_SMOOTH) (rtsc)",
             "segments.vert expands each segment into a screen-aligned quad of any width (no wideLines needed); the fragment shader cuts a round-capped capsule with an antialiased edge",
             format!("width {} px (style lines.width, per line type in the uniform block)", f.style.lines.width),
         ),
         m(
+            Origin::Rtsc,
             "glDepthFunc(GL_LEQUAL); glDepthMask(GL_FALSE)",
             "depthCompareOp, depthWriteEnable",
             depth_test(d),
         ),
         m(
+            Origin::Rtsc,
             "glEnable(GL_BLEND); glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) (rtsc's faded, smoothed lines)",
             "ink: alphaBlendOp = MIN into alpha only (overlapping segments do not darken twice), then a full-screen composite ONE_MINUS_DST_ALPHA / DST_ALPHA; \"over\" for transparent pictures and hidden lines",
             descs.iter().map(|d| blend(d)).collect::<Vec<_>>().join("; "),
         ),
         m(
+            Origin::Rtsc,
             "glDrawArrays(GL_LINES, 0, n) with n counted on the CPU",
             "vkCmdDrawIndirect: the count the compute pass wrote",
             f.recorded(s, "vkCmdDrawIndirect").join("; "),
@@ -111,6 +119,7 @@ pub fn describe_draw(f: &Facts<'_>) -> Option<PassExplanation> {
     ];
     if let Some(h) = descs.iter().find(|d| d.name.contains("hidden")) {
         mappings.push(m(
+            Origin::Rtsc,
             "glDisable(GL_DEPTH_TEST) (the hidden lines, drawn first in grey)",
             "a second pipeline with depthTestEnable = false",
             depth_test(h),

@@ -41,6 +41,7 @@ impl LinePass {
                 vk::AccessFlags2::SHADER_STORAGE_WRITE,
                 vk::PipelineStageFlags2::COMPUTE_SHADER,
                 vk::AccessFlags2::SHADER_STORAGE_READ,
+                "the view pass's per-face and per-vertex values (written) before the extraction reads them",
             );
         }
         if plan.variant.phase != Phase::Append {
@@ -68,6 +69,7 @@ impl LinePass {
                 vk::AccessFlags2::SHADER_STORAGE_WRITE,
                 vk::PipelineStageFlags2::COMPUTE_SHADER,
                 vk::AccessFlags2::SHADER_STORAGE_READ | vk::AccessFlags2::SHADER_STORAGE_WRITE,
+                "each phase's counts or offsets (written) before the next phase reads and writes them",
             )
         };
         let count = ExtractVariant {

@@ -235,17 +235,20 @@ impl OutlineCull {
             vk::AccessFlags2::NONE,
             vk::PipelineStageFlags2::COPY | vk::PipelineStageFlags2::CLEAR,
             vk::AccessFlags2::NONE,
+            "write-after-read: the previous frame's culling and indirect draw finish with these buffers before this frame's copy and clear write them",
         );
         rec.image_barrier(
             views.depth_image,
             vk::ImageAspectFlags::DEPTH,
             ImageBarrier::DEPTH_TO_TRANSFER_SRC,
+            "the model pass's depth writes finish, and the image becomes a copy source, before the depth is copied out",
         );
         rec.copy_depth_to_buffer(views.depth_image, &b.depth, views.extent);
         rec.image_barrier(
             views.depth_image,
             vk::ImageAspectFlags::DEPTH,
             ImageBarrier::TRANSFER_SRC_TO_DEPTH,
+            "the copy finishes reading before the outline's depth tests read and write the image again",
         );
         let header: [u32; 6] = [0, 1, 0, 0, 0, b.faces];
         rec.update_buffer(&b.draw, 0, bytemuck::cast_slice(&header));
@@ -254,6 +257,7 @@ impl OutlineCull {
             vk::AccessFlags2::TRANSFER_WRITE,
             vk::PipelineStageFlags2::COMPUTE_SHADER,
             vk::AccessFlags2::SHADER_STORAGE_READ | vk::AccessFlags2::SHADER_STORAGE_WRITE,
+            "the draw header (vkCmdUpdateBuffer) and the depth copy land before the culling shaders read them",
         );
         rec.bind_compute_descriptor_set(&layouts.cull, 0, frame_set);
         rec.bind_compute_descriptor_set(&layouts.cull, 1, b.set);
@@ -268,6 +272,7 @@ impl OutlineCull {
                 vk::AccessFlags2::SHADER_STORAGE_WRITE,
                 vk::PipelineStageFlags2::COMPUTE_SHADER,
                 vk::AccessFlags2::SHADER_STORAGE_READ,
+                "one culling stage's output (columns, tiles, blocks) before the next stage reads it",
             )
         };
         let tiles_x = views.extent.width.div_ceil(TILE);
@@ -288,6 +293,7 @@ impl OutlineCull {
             vk::AccessFlags2::SHADER_STORAGE_WRITE,
             vk::PipelineStageFlags2::DRAW_INDIRECT | vk::PipelineStageFlags2::INDEX_INPUT,
             vk::AccessFlags2::INDIRECT_COMMAND_READ | vk::AccessFlags2::INDEX_READ,
+            "the kept faces' indices and the draw count (compute writes) before the indirect draw and the index fetch read them",
         );
     }
 

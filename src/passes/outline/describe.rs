@@ -1,7 +1,8 @@
 //! What the outline pass replaces, for `toonvk explain`: the report's outline render loop.
 
 use crate::explain::{
-    cull_mode, depth_bias, depth_test, line_notes, line_width, Facts, Mapping, PassExplanation,
+    cull_mode, depth_bias, depth_test, line_notes, line_width, Facts, Mapping, Origin,
+    PassExplanation,
 };
 
 /// The outline pass of the frame `f` recorded; `None` when the style drew no outline.
@@ -9,18 +10,21 @@ pub fn describe(f: &Facts<'_>) -> Option<PassExplanation> {
     let s = "outline";
     let d = *f.bound(s).first()?;
     let lines = d.raster.polygon_mode == vk_core::vk::PolygonMode::LINE;
-    let m = |gl: &str, vulkan: &str, value: String| Mapping {
+    let m = |origin: Origin, gl: &str, vulkan: &str, value: String| Mapping {
+        origin,
         gl: gl.into(),
         vulkan: vulkan.into(),
         value,
     };
     let mut mappings = vec![
         m(
+            Origin::Report,
             "glEnable(GL_CULL_FACE); glCullFace(GL_FRONT)",
             "cullMode",
             cull_mode(d, &f.recorded(s, "vkCmdSetCullMode")),
         ),
         m(
+            Origin::Report,
             "glPolygonMode(GL_FRONT_AND_BACK, GL_LINE)",
             "polygonMode = LINE, device feature fillModeNonSolid",
             format!(
@@ -30,6 +34,7 @@ pub fn describe(f: &Facts<'_>) -> Option<PassExplanation> {
             ),
         ),
         m(
+            Origin::Report,
             "glLineWidth(5)",
             "dynamic LINE_WIDTH, vkCmdSetLineWidth, device feature wideLines",
             format!(
@@ -39,16 +44,19 @@ pub fn describe(f: &Facts<'_>) -> Option<PassExplanation> {
             ),
         ),
         m(
+            Origin::Report,
             "glEnable(GL_POLYGON_OFFSET_LINE); glPolygonOffset(4, 8)",
             "depthBiasEnable, dynamic DEPTH_BIAS, vkCmdSetDepthBias(constant, clamp, slope)",
             depth_bias(d, &f.recorded(s, "vkCmdSetDepthBias")),
         ),
         m(
+            Origin::Report,
             "glEnable(GL_DEPTH_TEST); glDepthFunc(GL_LESS)",
             "depthTestEnable, depthWriteEnable, depthCompareOp",
             depth_test(d),
         ),
         m(
+            Origin::Report,
             "glUniform4fv(u_color, black)",
             "outline_color in the Frame uniform block",
             format!("{:?} (style outline.color)", f.style.outline.color),
@@ -57,19 +65,32 @@ pub fn describe(f: &Facts<'_>) -> Option<PassExplanation> {
     let culling = f.commands("outline culling");
     if culling.is_empty() {
         mappings.push(m(
+            Origin::Report,
             "glDrawElements(GL_TRIANGLES, …) per material",
             "vkCmdDrawIndexed per material",
             f.recorded(s, "vkCmdDrawIndexed").join("; "),
         ));
     } else {
         mappings.push(m(
+            Origin::NoGl,
             "(no GL 3 call: GL 3 drew every back face; an occlusion query per object was the nearest thing)",
             "occlusion culling (src/passes/outline/cull.rs): rendering ends, the depth is copied to a buffer, \
              compute passes take its farthest depth per 8x8 tile and 64x64 block and keep the back \
              faces whose lines can be nearer than that; the picture is the same (style outline.cull)",
-            culling.join("; "),
+            {
+                let n = |c: &str| culling.iter().filter(|t| t.starts_with(c)).count();
+                format!(
+                    "{} commands: {} copy, {} update, {} dispatches, {} barriers (each with its hazard in the recording-order walkthrough)",
+                    culling.len(),
+                    n("vkCmdCopyImageToBuffer"),
+                    n("vkCmdUpdateBuffer"),
+                    n("vkCmdDispatch"),
+                    n("vkCmdPipelineBarrier2")
+                )
+            },
         ));
         mappings.push(m(
+            Origin::Report,
             "glDrawElements(GL_TRIANGLES, …) per material",
             "vkCmdDrawIndexedIndirect of the faces kept (index count written by the culling)",
             f.recorded(s, "vkCmdDrawIndexedIndirect").join("; "),
@@ -77,6 +98,7 @@ pub fn describe(f: &Facts<'_>) -> Option<PassExplanation> {
     }
     if let Some(st) = &d.stencil {
         mappings.push(m(
+            Origin::Report,
             "model: glEnable(GL_STENCIL_TEST); glStencilFunc(GL_ALWAYS, 1, 0xFF); glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE); \
              outline: glStencilMask(0x00); glStencilFunc(GL_NOTEQUAL, 1, 0xFF) (the report's stencil method)",
             "a depth/stencil format (also the rendering's pStencilAttachment); the model pipeline's \
@@ -89,6 +111,7 @@ pub fn describe(f: &Facts<'_>) -> Option<PassExplanation> {
     }
     if d.raster.line_mode == vk_core::pipeline::LineMode::Bresenham {
         mappings.push(m(
+            Origin::NoGl,
             "(GL's non-antialiased wide lines: runs of round(width) pixels along the minor axis)",
             "VkPipelineRasterizationLineStateCreateInfoEXT.lineRasterizationMode = BRESENHAM \
              (VK_EXT_line_rasterization, feature bresenhamLines)",
@@ -97,6 +120,7 @@ pub fn describe(f: &Facts<'_>) -> Option<PassExplanation> {
     }
     if !lines {
         mappings.push(m(
+            Origin::NoGl,
             "(no GL 3 call: the inverted hull of rtsc and Sascha Willems' toon example)",
             "polygonMode FILL, cullMode FRONT, hull.vert pushes each vertex out along its smoothed normal",
             d.name.clone(),

@@ -262,7 +262,8 @@ impl OutlinePass {
     }
 
     /// Records the culling of `draw` if it culls (outside rendering, after the model pass
-    /// stored its depth). `reach`: pixels a face's lines reach past its corners.
+    /// stored its depth); how far a face's lines reach past its corners follows from the
+    /// line width.
     pub fn record_cull(
         &self,
         rec: &Recorder<'_>,

@@ -144,6 +144,7 @@ impl SoftwareOutput {
             s.image.raw(),
             vk::ImageAspectFlags::COLOR,
             ImageBarrier::RENDERED_TO_TRANSFER_SRC,
+            "the frame's colour writes finish, and the image becomes a copy source, before it is copied for the window",
         );
         rec.copy_image_to_buffer(s.image.raw(), &s.pixels, self.extent, self.extent.width);
         // The copy's writes made visible to the host's reads after the fence.
@@ -152,6 +153,7 @@ impl SoftwareOutput {
             vk::AccessFlags2::TRANSFER_WRITE,
             vk::PipelineStageFlags2::HOST,
             vk::AccessFlags2::HOST_READ,
+            "the copy's writes made visible to the host, which puts the pixels in the window after the fence",
         );
     }
 

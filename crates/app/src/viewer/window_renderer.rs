@@ -343,6 +343,7 @@ impl WindowRenderer {
                 image,
                 vk::ImageAspectFlags::COLOR,
                 ImageBarrier::RENDERED_TO_TRANSFER_SRC,
+                "the frame's colour writes finish before the screenshot copy reads the image",
             );
             let buffer = Buffer::new(
                 &self.device,
@@ -358,6 +359,7 @@ impl WindowRenderer {
                 vk::AccessFlags2::TRANSFER_WRITE,
                 vk::PipelineStageFlags2::HOST,
                 vk::AccessFlags2::HOST_READ,
+                "the screenshot copy's writes made visible to the host, which writes the PNG after the fence",
             );
             readback = Some(buffer);
         }
@@ -375,7 +377,7 @@ impl WindowRenderer {
                 vk::AccessFlags2::COLOR_ATTACHMENT_WRITE,
             )
         };
-        rec.image_barrier(image, vk::ImageAspectFlags::COLOR, present);
+        rec.image_barrier(image, vk::ImageAspectFlags::COLOR, present, "the last writes (drawing or the screenshot copy) finish, and the image goes to PRESENT_SRC, before the presentation engine reads it");
         let finished = &sc.render_finished[index as usize];
         rec.submit_frame(
             &slot.acquired,

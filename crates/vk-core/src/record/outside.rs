@@ -97,26 +97,21 @@ impl Recorder<'_> {
                 .cmd_update_buffer(self.cmd, buffer.raw(), offset, data)
         };
     }
-    /// A global memory barrier (GL: `glMemoryBarrier`).
+    /// A global memory barrier (GL: `glMemoryBarrier`). `why` names the hazard in words
+    /// (which write, which read), for the frame's walkthrough and the debug label.
     pub fn memory_barrier(
         &self,
         src_stage: vk::PipelineStageFlags2,
         src_access: vk::AccessFlags2,
         dst_stage: vk::PipelineStageFlags2,
         dst_access: vk::AccessFlags2,
+        why: &str,
     ) {
         let label = self.log_barrier(|| {
-            let access = |a: vk::AccessFlags2| {
-                if a.is_empty() {
-                    "NONE".to_owned()
-                } else {
-                    format!("{a:?}")
-                }
-            };
             format!(
-                "{src_stage:?} {} -> {dst_stage:?} {}",
-                access(src_access),
-                access(dst_access)
+                "{src_stage:?} {} -> {dst_stage:?} {} — {why}",
+                access_text(src_access),
+                access_text(dst_access)
             )
         });
         let b = [vk::MemoryBarrier2::default()
@@ -194,14 +189,25 @@ impl Recorder<'_> {
 
     /// Records `barrier` for all mips and layers of `image` (a raw handle: a swapchain
     /// image, under [`Recorder::new`]'s contract; GL did layout changes itself).
+    /// `why` names the hazard in words, as for [`Recorder::memory_barrier`].
     pub fn image_barrier(
         &self,
         image: vk::Image,
         aspect: vk::ImageAspectFlags,
         barrier: ImageBarrier,
+        why: &str,
     ) {
-        let label =
-            self.log_barrier(|| format!("{:?} -> {:?}", barrier.old_layout, barrier.new_layout));
+        let label = self.log_barrier(|| {
+            format!(
+                "{:?} -> {:?}, {:?} {} -> {:?} {} — {why}",
+                barrier.old_layout,
+                barrier.new_layout,
+                barrier.src_stage,
+                access_text(barrier.src_access),
+                barrier.dst_stage,
+                access_text(barrier.dst_access)
+            )
+        });
         // SAFETY: `self.cmd` is recording and ours ([`Recorder::new`]); `image` is a live
         // image of this device in `barrier.old_layout` by the same contract.
         unsafe { crate::commands::image_barrier(self.device, self.cmd, image, aspect, barrier) };
@@ -251,5 +257,14 @@ impl Recorder<'_> {
                 "submit_and_wait: the command buffer belongs to another device".into(),
             ))
         }
+    }
+}
+
+/// An access mask as the trace prints it (`NONE` for no access).
+fn access_text(a: vk::AccessFlags2) -> String {
+    if a.is_empty() {
+        "NONE".to_owned()
+    } else {
+        format!("{a:?}")
     }
 }

@@ -30,6 +30,7 @@ impl Recorder<'_> {
                 access
                     | vk::AccessFlags2::COLOR_ATTACHMENT_READ
                     | vk::AccessFlags2::DEPTH_STENCIL_ATTACHMENT_READ,
+                "the previous rendering scope's colour and depth writes before this scope loads them and draws on",
             );
             self.begin_rendering_scope(views, None, keep);
             return;
@@ -39,7 +40,12 @@ impl Recorder<'_> {
     }
 
     fn transition_for_rendering(&self, views: &TargetViews) {
-        let label = self.log_barrier(|| "colour and depth images UNDEFINED -> ATTACHMENT_OPTIMAL (GL does layout changes itself)".into());
+        let label = self.log_barrier(|| {
+            "colour and depth images UNDEFINED -> ATTACHMENT_OPTIMAL — their old contents are \
+             discarded (loadOp CLEAR follows), and the frame's attachment writes wait for the layout \
+             change (GL does layout changes itself)"
+                .into()
+        });
         let color_barrier = ImageBarrier {
             old_layout: vk::ImageLayout::UNDEFINED,
             new_layout: vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
@@ -82,28 +88,30 @@ impl Recorder<'_> {
 
     fn begin_rendering_scope(&self, views: &TargetViews, clear: Option<[f32; 4]>, keep: bool) {
         self.log("vkCmdBeginRendering", || {
+            let store = if keep {
+                "STORE (a later scope or the read-back loads it)"
+            } else {
+                "DONT_CARE (nothing reads it after the frame)"
+            };
+            let load = match clear {
+                Some(c) => format!("loadOp CLEAR to ({}, {}, {}, {})", c[0], c[1], c[2], c[3]),
+                None => "loadOp LOAD".into(),
+            };
+            let color = if views.resolve.is_some() {
+                format!("{load}, storeOp {store}, resolveMode AVERAGE into the single-sample image (storeOp STORE)")
+            } else {
+                format!("{load}, storeOp STORE")
+            };
             format!(
-                "{}x{}, colour {}{}, depth {}{}",
+                "{}x{}, colour {color}, depth {}, storeOp {store}{}",
                 views.extent.width,
                 views.extent.height,
-                match clear {
-                    Some(c) => format!("loadOp CLEAR to ({}, {}, {}, {})", c[0], c[1], c[2], c[3]),
-                    None => "loadOp LOAD".into(),
-                },
-                if views.resolve.is_some() {
-                    ", resolveMode AVERAGE into the single-sample image"
-                } else {
-                    ""
-                },
                 if clear.is_some() {
                     "loadOp CLEAR to 1.0"
                 } else {
                     "loadOp LOAD"
                 },
-                match (
-                    crate::target::has_stencil(views.depth_format),
-                    clear.is_some()
-                ) {
+                match (crate::target::has_stencil(views.depth_format), clear.is_some()) {
                     (false, _) => "",
                     (true, true) => ", stencil (the same image) loadOp CLEAR to 0",
                     (true, false) => ", stencil (the same image) loadOp LOAD",
@@ -199,6 +207,12 @@ impl Recorder<'_> {
             offset: vk::Offset2D::default(),
             extent,
         };
+        self.log("vkCmdSetScissor", || {
+            format!(
+                "x 0, y 0, width {}, height {} (the whole target)",
+                extent.width, extent.height
+            )
+        });
         // SAFETY: recording (`Recorder::new`); viewport and scissor are dynamic in every pipeline.
         unsafe {
             self.device.raw().cmd_set_viewport(self.cmd, 0, &[viewport]);
