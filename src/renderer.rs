@@ -145,6 +145,35 @@ impl Renderer {
         self.target
     }
 
+    /// The descriptor set layouts, as `toonvk explain` prints them.
+    pub fn set_layouts(&self) -> Vec<&str> {
+        let l = &self.layouts;
+        [&l.frame_set, &l.material_set, &l.line_set, &l.cull_set]
+            .iter()
+            .map(|s| s.description())
+            .collect()
+    }
+
+    /// Each graphics pipeline built so far with the time its creation took.
+    pub fn pipeline_times(&self) -> Vec<(&str, std::time::Duration)> {
+        let mut out: Vec<(&str, std::time::Duration)> = self
+            .model
+            .pipelines()
+            .map(|(_, p)| (p.desc().name.as_str(), p.created_in()))
+            .collect();
+        out.extend(
+            self.outline
+                .pipelines()
+                .map(|p| (p.desc().name.as_str(), p.created_in())),
+        );
+        out.extend(
+            self.lines
+                .pipelines()
+                .map(|p| (p.desc().name.as_str(), p.created_in())),
+        );
+        out
+    }
+
     /// The state of every pipeline built so far, in drawing order (model variants in no
     /// particular order).
     pub fn pipeline_descs(&self) -> Vec<&PipelineDesc> {

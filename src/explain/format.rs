@@ -42,6 +42,11 @@ impl Explanation {
                     s += &format!("  | {line}\n");
                 }
             }
+            if p.name == "shaders" {
+                for t in &self.pipeline_times {
+                    s += &format!("  created: {t}\n");
+                }
+            }
         }
         s
     }

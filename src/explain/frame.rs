@@ -195,6 +195,7 @@ pub fn explain(f: &Facts<'_>) -> Explanation {
     let mut passes = vec![frame(f)];
     passes.extend(recorded.into_iter().filter_map(|(_, p)| p));
     passes.push(readback(f));
+    passes.push(super::shaders::describe(f));
     let info = f.device.info();
     Explanation {
         device: format!("{} ({})", info.name, info.driver),
@@ -202,5 +203,10 @@ pub fn explain(f: &Facts<'_>) -> Explanation {
         style: f.style.name.clone(),
         passes,
         steps: steps(f),
+        pipeline_times: f
+            .pipeline_times
+            .iter()
+            .map(|(name, t)| format!("'{name}': {:.1} ms", t.as_secs_f64() * 1e3))
+            .collect(),
     }
 }

@@ -23,6 +23,7 @@ mod differences;
 mod format;
 mod frame;
 mod page;
+mod shaders;
 
 pub use page::{depth_as_grey, PassPictures};
 
@@ -113,6 +114,9 @@ pub struct Explanation {
     pub passes: Vec<PassExplanation>,
     /// Every command of the frame in recording order, then the read-back.
     pub steps: Vec<Step>,
+    /// Each pipeline's creation time this run, for the text and the page (it varies from
+    /// run to run and with the pipeline cache, so the Markdown leaves it out).
+    pub pipeline_times: Vec<String>,
 }
 
 /// What a pass's `describe` reads: the recorded frame, the pipelines, the device.
@@ -131,6 +135,10 @@ pub struct Facts<'a> {
     pub compute: Vec<&'a ComputePipeline>,
     /// The style drawn.
     pub style: &'a Style,
+    /// The descriptor set layouts (name and bindings).
+    pub set_layouts: Vec<&'a str>,
+    /// Each graphics pipeline with its creation time (not in the generated docs: it varies).
+    pub pipeline_times: Vec<(&'a str, std::time::Duration)>,
 }
 
 impl<'a> Facts<'a> {

@@ -146,6 +146,12 @@ impl Explanation {
                     esc(pl)
                 );
             }
+            if p.name == "shaders" && !self.pipeline_times.is_empty() {
+                s += &format!(
+                    "<h3>Pipelines created for this frame</h3><pre>{}</pre>\n",
+                    esc(&self.pipeline_times.join("\n"))
+                );
+            }
         }
         s += &format!(
             "<h2 id=\"diagram\">The frame as a diagram</h2>\n{}\n</body></html>\n",

@@ -412,6 +412,13 @@ pub struct ViewArgs {
     #[arg(long, value_name = "N")]
     pub frames: Option<u64>,
 
+    /// With --frames: write the window's Vulkan calls as this run makes them (swapchain,
+    /// frames in flight, acquire, submit, present, a recreation after one resize), beside
+    /// LWJGL's GLFW calls, as Markdown to FILE (docs/window.md). Presents through the
+    /// swapchain.
+    #[arg(long, value_name = "FILE.md", requires = "frames")]
+    pub explain_window: Option<std::path::PathBuf>,
+
     /// With --frames: save the last frame (the exact swapchain image) as a PNG.
     #[arg(long, value_name = "FILE", requires = "frames")]
     pub screenshot: Option<std::path::PathBuf>,

@@ -48,6 +48,8 @@ pub fn explanation(gpu: &toonvk::Gpu, style: &Style, model: &str) -> Result<Expl
         graphics: r.pipeline_descs(),
         compute: r.compute_descs(),
         style,
+        set_layouts: r.set_layouts(),
+        pipeline_times: r.pipeline_times(),
     };
     Ok(explain(&facts))
 }

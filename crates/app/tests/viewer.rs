@@ -674,3 +674,41 @@ fn the_window_shows_the_frame_on_both_present_paths() {
         );
     }
 }
+
+/// `docs/window.md` is what `toonvk view --explain-window` writes now: the swapchain's
+/// creation, two frames through the frame slots, the recreation after a resize.
+#[test]
+fn the_window_explanation_is_current() {
+    let Some(display) = display(false) else {
+        return;
+    };
+    let dir = temp_dir("explain-window");
+    let o = toonvk(&display, &dir)
+        .args(["view", "--frames", "6", "--explain-window", "window.md"])
+        .output()
+        .unwrap();
+    check(&o);
+    let now = std::fs::read_to_string(dir.join("window.md")).unwrap();
+    for step in [
+        "vkCreateSwapchainKHR",
+        "vkAcquireNextImageKHR",
+        "vkQueueSubmit2",
+        "vkQueuePresentKHR",
+        "vkWaitForFences",
+        "**resize to",
+        "oldSwapchain = the previous one",
+        "glfwSwapBuffers",
+    ] {
+        assert!(now.contains(step), "no {step} in:\n{now}");
+    }
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let committed = std::fs::read_to_string(root.join("docs/window.md")).unwrap();
+    if now != committed {
+        let out = std::env::temp_dir().join("window.md.actual");
+        std::fs::write(&out, &now).unwrap();
+        panic!(
+            "docs/window.md is stale: run scripts/gen-window-doc.sh (the output now is in {})",
+            out.display()
+        );
+    }
+}

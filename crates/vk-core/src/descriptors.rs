@@ -17,6 +17,7 @@ use crate::texture::{Sampler, Texture};
 pub struct DescriptorSetLayout {
     device: Arc<Device>,
     layout: vk::DescriptorSetLayout,
+    description: String,
 }
 
 impl DescriptorSetLayout {
@@ -33,15 +34,50 @@ impl DescriptorSetLayout {
             .check("vkCreateDescriptorSetLayout")?;
         // SAFETY: just created on this device, ours alone.
         unsafe { device.set_name(layout, name) };
+        // Runs of bindings of one kind read as one: "bindings 0-8 STORAGE_BUFFER (…)".
+        let mut runs: Vec<(u32, u32, String)> = Vec::new();
+        for b in bindings {
+            let kind = format!(
+                "{:?}{} ({:?})",
+                b.descriptor_type,
+                if b.descriptor_count > 1 {
+                    format!(" x{}", b.descriptor_count)
+                } else {
+                    String::new()
+                },
+                b.stage_flags
+            );
+            match runs.last_mut() {
+                Some((_, last, k)) if *k == kind && *last + 1 == b.binding => *last = b.binding,
+                _ => runs.push((b.binding, b.binding, kind)),
+            }
+        }
+        let description = format!(
+            "{name}: {}",
+            runs.iter()
+                .map(|(a, b, k)| if a == b {
+                    format!("binding {a} {k}")
+                } else {
+                    format!("bindings {a}-{b} {k}")
+                })
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
         Ok(Self {
             device: device.clone(),
             layout,
+            description,
         })
     }
 
     /// The raw handle.
     pub fn raw(&self) -> vk::DescriptorSetLayout {
         self.layout
+    }
+
+    /// Its name and bindings, as `toonvk explain` prints them.
+    pub fn description(&self) -> &str {
+        &self.description
     }
 }
 

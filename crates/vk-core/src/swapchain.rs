@@ -39,6 +39,7 @@ pub struct Swapchain {
     format: vk::Format,
     extent: vk::Extent2D,
     present_mode: vk::PresentModeKHR,
+    description: String,
 }
 
 /// The device extension a swapchain needs.
@@ -125,6 +126,7 @@ impl Swapchain {
             format: format.format,
             extent,
             present_mode,
+            description: String::new(),
         };
         for &image in &this.images {
             let view_info = vk::ImageViewCreateInfo::default()
@@ -148,6 +150,21 @@ impl Swapchain {
             }
             this.views.push(view);
         }
+        this.description = format!(
+            "{}x{}, {:?} {:?}, minImageCount {} (the surface's minimum {} + 1) gave {} images, presentMode {present_mode:?}, usage COLOR_ATTACHMENT | TRANSFER_SRC, compositeAlpha OPAQUE, {}",
+            extent.width,
+            extent.height,
+            format.format,
+            format.color_space,
+            count,
+            caps.min_image_count,
+            this.images.len(),
+            if old.is_some() {
+                "oldSwapchain = the previous one (retired: its images may finish presenting)"
+            } else {
+                "no old swapchain"
+            }
+        );
         log::info!(
             "swapchain {}x{} {:?} {:?}, {} images",
             extent.width,
@@ -220,6 +237,12 @@ impl Swapchain {
     /// Size in pixels.
     pub fn extent(&self) -> vk::Extent2D {
         self.extent
+    }
+
+    /// How it was made (extent, format, image count, present mode, old swapchain), as the
+    /// window's explanation prints it.
+    pub fn description(&self) -> &str {
+        &self.description
     }
 
     /// The present mode in use.

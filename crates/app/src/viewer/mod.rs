@@ -10,7 +10,9 @@
 
 pub mod controls;
 mod frame_stats;
+mod screenshot;
 mod software_output;
+mod window_log;
 mod window_renderer;
 
 use std::path::PathBuf;
@@ -190,7 +192,13 @@ impl App {
         let mesh = GpuMesh::upload(&device, &self.mesh_source, &self.style.texture)?;
         let samples = toonvk::headless::sample_count(&device, self.style.passes.msaa)?;
         let swapchain = || WindowTarget::Swapchain(surface.clone(), self.args.present_mode.into());
-        let target = match self.args.present_path {
+        // The window's explanation is of the swapchain (the software present has none).
+        let path = if self.args.explain_window.is_some() {
+            PresentPath::Swapchain
+        } else {
+            self.args.present_path
+        };
+        let target = match path {
             PresentPath::Software => WindowTarget::Software(SoftwareOutput::new(&window)?),
             PresentPath::Swapchain => swapchain(),
             PresentPath::Auto
@@ -206,7 +214,10 @@ impl App {
             }
             PresentPath::Auto => swapchain(),
         };
-        let renderer = WindowRenderer::new(&device, target, samples)?;
+        let mut renderer = WindowRenderer::new(&device, target, samples)?;
+        if self.args.explain_window.is_some() {
+            renderer.explain();
+        }
         println!(
             "toonvk view: {} on {}, {} (H for keys)",
             self.mesh_source.name,
@@ -459,6 +470,16 @@ impl App {
                 println!("screenshot: {}", p.display());
             }
             self.frames += 1;
+            // --explain-window: one resize after the second frame, so that the log shows a
+            // swapchain recreation.
+            if self.frames == 2 && self.args.explain_window.is_some() {
+                if let Some(live) = &self.live {
+                    let s = live.window.inner_size();
+                    let _ = live
+                        .window
+                        .request_inner_size(PhysicalSize::new(s.width * 3 / 4, s.height * 3 / 4));
+                }
+            }
             self.orbit.camera.yaw_deg += self.args.spin;
             self.stats.presented();
             self.fps.1 += 1;
@@ -561,6 +582,18 @@ impl ApplicationHandler for App {
     fn exiting(&mut self, _event_loop: &ActiveEventLoop) {
         // Wait for the GPU, then destroy in order (see `Live`).
         if let Some(live) = &mut self.live {
+            if let (Some(path), Some(log)) = (&self.args.explain_window, live.renderer.window_log())
+            {
+                let page = log.markdown(
+                    &live.device.info().driver,
+                    window_renderer::FRAMES_IN_FLIGHT,
+                );
+                if let Err(e) = toonvk::output::write_atomic(path, page.as_bytes()) {
+                    self.error = Some(anyhow::anyhow!("{}: {e}", path.display()));
+                } else {
+                    println!("window explanation: {}", path.display());
+                }
+            }
             if let Err(e) = live.renderer.finish() {
                 log::warn!("the last frame: {e:#}");
             }

@@ -10,19 +10,20 @@
 use std::path::Path;
 use std::sync::Arc;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use toonvk::passes::TargetFormat;
-use toonvk::{Renderer, RgbaImage, Scene};
-use vk_core::buffer::Buffer;
+use toonvk::{Renderer, Scene};
 use vk_core::commands::{CommandPool, Fence, ImageBarrier, Semaphore};
 use vk_core::device::Device;
 use vk_core::record::Recorder;
 use vk_core::surface::Surface;
 use vk_core::swapchain::{Acquired, Swapchain};
 use vk_core::target::Attachments;
-use vk_core::{vk, MemoryLocation};
+use vk_core::vk;
 
+use super::screenshot;
 use super::software_output::{self, SoftwareOutput};
+use super::window_log::WindowLog;
 
 /// Frames the CPU may record ahead of the GPU.
 pub const FRAMES_IN_FLIGHT: usize = 2;
@@ -82,6 +83,8 @@ pub struct WindowRenderer {
     stale: bool,
     /// The attachments have a stencil buffer (made so the first time a style needs one).
     stencil: bool,
+    /// The window's calls, when `--explain-window` asked for them.
+    log: Option<WindowLog>,
     device: Arc<Device>,
 }
 
@@ -126,8 +129,19 @@ impl WindowRenderer {
             samples,
             stale: true,
             stencil: false,
+            log: None,
             device: device.clone(),
         })
+    }
+
+    /// Logs the window's calls from now on (`--explain-window`).
+    pub fn explain(&mut self) {
+        self.log = Some(WindowLog::default());
+    }
+
+    /// The window's calls logged so far.
+    pub fn window_log(&self) -> Option<&WindowLog> {
+        self.log.as_ref()
     }
 
     /// Which output frames go to, in words (for the viewer's start line).
@@ -215,6 +229,14 @@ impl WindowRenderer {
                     depth: attachments.depth_format(),
                     samples,
                 };
+                if let Some(log) = &mut self.log {
+                    log.swapchain_made(
+                        &swapchain,
+                        attachments.depth_format(),
+                        samples,
+                        sc.render_finished.len(),
+                    );
+                }
                 sc.attachments = Some(attachments);
                 sc.swapchain = Some(swapchain);
                 format
@@ -287,7 +309,7 @@ impl WindowRenderer {
         }
         if let Some(path) = screenshot {
             slot.fence.wait()?;
-            save_screenshot(out.picture(slot_index)?, path)?;
+            screenshot::save_picture(out.picture(slot_index)?, path)?;
         }
         Ok(Drawn::Presented)
     }
@@ -312,6 +334,14 @@ impl WindowRenderer {
         let slot = &self.slots[slot_index];
         slot.fence.wait()?;
         let swapchain = sc.swapchain.as_ref().expect("made above");
+        let logged = self.log.as_ref().is_some_and(|l| l.logs_frame());
+        let when = self
+            .log
+            .as_ref()
+            .map_or(String::new(), |l| l.frame_label(slot_index));
+        if logged {
+            self.log.as_mut().expect("logged").frame_start(&when);
+        }
         let (index, suboptimal) = match swapchain.acquire(&slot.acquired)? {
             Acquired::Image { index, suboptimal } => (index, suboptimal),
             Acquired::OutOfDate => {
@@ -339,29 +369,7 @@ impl WindowRenderer {
         let to_present = ImageBarrier::to_present;
         let mut readback = None;
         if screenshot.is_some() {
-            rec.image_barrier(
-                image,
-                vk::ImageAspectFlags::COLOR,
-                ImageBarrier::RENDERED_TO_TRANSFER_SRC,
-                "the frame's colour writes finish before the screenshot copy reads the image",
-            );
-            let buffer = Buffer::new(
-                &self.device,
-                "screenshot",
-                extent.width as u64 * extent.height as u64 * 4,
-                vk::BufferUsageFlags::TRANSFER_DST,
-                MemoryLocation::GpuToCpu,
-            )?;
-            rec.copy_image_to_buffer(image, &buffer, extent, extent.width);
-            // The copy's writes made visible to the host's read after the fence.
-            rec.memory_barrier(
-                vk::PipelineStageFlags2::COPY,
-                vk::AccessFlags2::TRANSFER_WRITE,
-                vk::PipelineStageFlags2::HOST,
-                vk::AccessFlags2::HOST_READ,
-                "the screenshot copy's writes made visible to the host, which writes the PNG after the fence",
-            );
-            readback = Some(buffer);
+            readback = Some(screenshot::record_copy(&self.device, &rec, image, extent)?);
         }
         // To the presentation engine, from wherever the image is now.
         let present = if readback.is_some() {
@@ -386,40 +394,17 @@ impl WindowRenderer {
             &slot.fence,
         )?;
         let recreate = swapchain.present(index, finished)?;
+        if logged {
+            self.log.as_mut().expect("logged").frame_end(&when);
+        }
         self.stale |= recreate || suboptimal;
         self.frame += 1;
         if let (Some(buffer), Some(path)) = (readback, screenshot) {
             slot.fence.wait()?;
-            let bgra = matches!(
-                swapchain.format(),
-                vk::Format::B8G8R8A8_SRGB | vk::Format::B8G8R8A8_UNORM
-            );
-            let mut pixels = buffer.mapped()?.to_vec();
-            if bgra {
-                for p in pixels.chunks_exact_mut(4) {
-                    p.swap(0, 2);
-                }
-            }
-            for p in pixels.chunks_exact_mut(4) {
-                p[3] = 255; // the swapchain's alpha is not meaningful (opaque composite)
-            }
-            save_screenshot(
-                RgbaImage {
-                    width: extent.width,
-                    height: extent.height,
-                    pixels,
-                },
-                path,
-            )?;
+            screenshot::save(&buffer, swapchain.format(), extent, path)?;
         }
         Ok(Drawn::Presented)
     }
-}
-
-fn save_screenshot(picture: RgbaImage, path: &Path) -> Result<()> {
-    picture
-        .save_png(path)
-        .with_context(|| "saving the screenshot".to_string())
 }
 
 impl Drop for WindowRenderer {

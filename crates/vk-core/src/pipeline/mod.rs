@@ -105,6 +105,7 @@ pub struct Pipeline {
     device: Arc<Device>,
     pipeline: vk::Pipeline,
     desc: PipelineDesc,
+    created_in: std::time::Duration,
 }
 
 const ENTRY: &CStr = c"main";
@@ -119,6 +120,7 @@ impl Pipeline {
         vertex: &ShaderModule,
         fragment: Option<&ShaderModule>,
     ) -> Result<Self> {
+        let started = std::time::Instant::now();
         let features = device.features();
         let r = &desc.raster;
         if r.polygon_mode != vk::PolygonMode::FILL && !features.fill_mode_non_solid {
@@ -312,6 +314,7 @@ impl Pipeline {
             device: device.clone(),
             pipeline: pipelines[0],
             desc: desc.clone(),
+            created_in: started.elapsed(),
         })
     }
 
@@ -323,6 +326,12 @@ impl Pipeline {
     /// The description it was built from.
     pub fn desc(&self) -> &PipelineDesc {
         &self.desc
+    }
+
+    /// How long `vkCreateGraphicsPipelines` (and the checks before it) took: the driver
+    /// compiles the SPIR-V here (a pipeline-cache hit skips most of it).
+    pub fn created_in(&self) -> std::time::Duration {
+        self.created_in
     }
 }
 
