@@ -584,10 +584,7 @@ impl ApplicationHandler for App {
         if let Some(live) = &mut self.live {
             if let (Some(path), Some(log)) = (&self.args.explain_window, live.renderer.window_log())
             {
-                let page = log.markdown(
-                    &live.device.info().driver,
-                    window_renderer::FRAMES_IN_FLIGHT,
-                );
+                let page = log.markdown(&live.device.info().driver);
                 if let Err(e) = toonvk::output::write_atomic(path, page.as_bytes()) {
                     self.error = Some(anyhow::anyhow!("{}: {e}", path.display()));
                 } else {

@@ -19,8 +19,9 @@ pub struct WindowStep {
 }
 
 /// The steps of one run, and how many frames since the last (re)creation were logged.
-#[derive(Default)]
 pub struct WindowLog {
+    /// Frame slots (the renderer's FRAMES_IN_FLIGHT).
+    pub frames_in_flight: usize,
     /// In order.
     pub steps: Vec<WindowStep>,
     /// Frames logged since the swapchain was last made (two are enough to show the slots).
@@ -31,6 +32,16 @@ pub struct WindowLog {
 }
 
 impl WindowLog {
+    /// An empty log for a renderer with `frames_in_flight` frame slots.
+    pub fn new(frames_in_flight: usize) -> Self {
+        Self {
+            frames_in_flight,
+            steps: Vec::new(),
+            frames_since_creation: 0,
+            extent: None,
+        }
+    }
+
     /// Logs `call` with `args` at `when`.
     pub fn push(&mut self, when: &str, call: &str, args: impl Into<String>) {
         self.steps.push(WindowStep {
@@ -60,10 +71,14 @@ impl WindowLog {
         }
         let when = match self.extent {
             None => {
+                let slots = format!(
+                    "{} frame slots: a command buffer, a fence (made signalled, so the first wait returns) and an 'image acquired' semaphore each",
+                    self.frames_in_flight
+                );
                 self.push(
                     "setup",
                     "vkAllocateCommandBuffers; vkCreateFence; vkCreateSemaphore",
-                    "the frame slots: a command buffer, a fence (made signalled, so the first wait returns) and an 'image acquired' semaphore each",
+                    slots,
                 );
                 "setup".to_owned()
             }
@@ -123,8 +138,9 @@ impl WindowLog {
         self.frames_since_creation += 1;
     }
 
-    /// The page, for a run on `driver` with `frames_in_flight` frame slots.
-    pub fn markdown(&self, driver: &str, frames_in_flight: usize) -> String {
+    /// The page, for a run on `driver`.
+    pub fn markdown(&self, driver: &str) -> String {
+        let frames_in_flight = self.frames_in_flight;
         let created = |n: usize| {
             self.steps
                 .iter()

@@ -136,7 +136,7 @@ impl WindowRenderer {
 
     /// Logs the window's calls from now on (`--explain-window`).
     pub fn explain(&mut self) {
-        self.log = Some(WindowLog::default());
+        self.log = Some(WindowLog::new(FRAMES_IN_FLIGHT));
     }
 
     /// The window's calls logged so far.
