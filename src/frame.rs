@@ -117,6 +117,78 @@ fn v3(v: [f32; 3], w: f32) -> [f32; 4] {
     [v[0], v[1], v[2], w]
 }
 
+/// What one frame computes from its camera, style and size, once: the uniform block is
+/// built from it, and the passes take their inputs from it (the outline's width, the
+/// lines' eye and thresholds) instead of reading them back out of the block.
+#[derive(Clone, Copy, Debug)]
+pub struct FrameParams {
+    /// World to view.
+    pub view: Mat4,
+    /// View to clip (depth 0..1, +Y up).
+    pub proj: Mat4,
+    /// Object to world.
+    pub model: Mat4,
+    /// The camera position in object space.
+    pub eye: Vec3,
+    /// The back-face lines' width in pixels.
+    pub line_px: f32,
+    /// The inverted hull's offset in pixels.
+    pub hull_px: f32,
+    /// The inverted hull's offset in model units.
+    pub hull_world: f32,
+    /// Suggestive-contour threshold / fs², fade / fs², the report method's ratio,
+    /// suggestive-highlight threshold / fs².
+    pub line_tests: [f32; 4],
+    /// Ridge threshold / fs, principal-highlight threshold / fs², apparent-ridge threshold
+    /// / fs², cosine of the crease angle.
+    pub feature_tests: [f32; 4],
+}
+
+impl FrameParams {
+    /// The frame of `style` seen by `camera` at `size` pixels, for a mesh with `bounds`
+    /// and rtsc's `feature_size`.
+    pub fn new(
+        camera: &Camera,
+        style: &Style,
+        bounds: &mesh::Bounds,
+        size: [u32; 2],
+        feature_size: f32,
+    ) -> Self {
+        let aspect = size[0] as f32 / size[1].max(1) as f32;
+        let (view, proj) = camera.matrices(bounds, aspect);
+        let li = &style.lines;
+        let fs2 = (feature_size * feature_size).max(f32::MIN_POSITIVE);
+        let fs = feature_size.max(f32::MIN_POSITIVE);
+        let (line_px, hull_px, hull_world) = outline_widths(camera, style, bounds, size);
+        Self {
+            view,
+            proj,
+            model: Mat4::IDENTITY,
+            eye: camera.eye(bounds, aspect),
+            line_px,
+            hull_px,
+            hull_world,
+            line_tests: [
+                li.threshold / fs2,
+                li.fade / fs2,
+                li.report_ratio,
+                li.highlight_threshold / fs2,
+            ],
+            feature_tests: [
+                li.ridge_threshold / fs,
+                li.principal_threshold / fs2,
+                li.apparent_threshold / fs2,
+                li.crease_angle.to_radians().cos(),
+            ],
+        }
+    }
+
+    /// Object to clip: the product every vertex stage computes.
+    pub fn mvp(&self) -> Mat4 {
+        self.proj * self.view * self.model
+    }
+}
+
 impl FrameUniforms {
     /// The block for one picture of `size` pixels. `palette` holds the texture palette
     /// (sRGB, at most 16 colours; empty = off). Allocates nothing.
@@ -128,9 +200,20 @@ impl FrameUniforms {
         palette: &[[f32; 3]],
         feature_size: f32,
     ) -> Self {
-        let aspect = size[0] as f32 / size[1].max(1) as f32;
-        let (view, proj) = camera.matrices(bounds, aspect);
-        let model = Mat4::IDENTITY;
+        let params = FrameParams::new(camera, style, bounds, size, feature_size);
+        Self::from_params(&params, style, bounds, size, palette)
+    }
+
+    /// The block of the frame `p` (computed once for the frame), of `style`, for a mesh with
+    /// `bounds` at `size` pixels.
+    pub fn from_params(
+        p: &FrameParams,
+        style: &Style,
+        bounds: &mesh::Bounds,
+        size: [u32; 2],
+        palette: &[[f32; 3]],
+    ) -> Self {
+        let (view, proj, model) = (p.view, p.proj, p.model);
         let normal_matrix = (view * model).inverse().transpose();
         let l = &style.lighting;
         let t = &style.terminator;
@@ -190,8 +273,7 @@ impl FrameUniforms {
             let c = light.color * light.intensity;
             *slot = [light.as_vec4(), [c.x, c.y, c.z, 1.0]];
         }
-        let eye = camera.eye(bounds, aspect);
-        u.eye = [eye.x, eye.y, eye.z, 1.0];
+        u.eye = [p.eye.x, p.eye.y, p.eye.z, 1.0];
         let gl_lines = !li.ink && !style.transparent;
         u.lines = [
             li.width,
@@ -199,25 +281,12 @@ impl FrameUniforms {
             li.ink_of(LineKind::SuggestiveHighlight),
             0.0,
         ];
-        let fs2 = (feature_size * feature_size).max(f32::MIN_POSITIVE);
-        let fs = feature_size.max(f32::MIN_POSITIVE);
-        u.line_tests = [
-            li.threshold / fs2,
-            li.fade / fs2,
-            li.report_ratio,
-            li.highlight_threshold / fs2,
-        ];
-        u.feature_tests = [
-            li.ridge_threshold / fs,
-            li.principal_threshold / fs2,
-            li.apparent_threshold / fs2,
-            li.crease_angle.to_radians().cos(),
-        ];
+        u.line_tests = p.line_tests;
+        u.feature_tests = p.feature_tests;
         for kind in LineKind::ALL {
             u.line_kinds[kind.index()] = v3(li.color_of(kind), li.width_of(kind));
         }
-        let (line_px, hull_px, hull_world) = outline_widths(camera, style, bounds, size);
-        u.outline = [hull_px, hull_world, line_px, 0.02 * bounds.radius()];
+        u.outline = [p.hull_px, p.hull_world, p.line_px, 0.02 * bounds.radius()];
         u
     }
 

@@ -1,13 +1,14 @@
 //! toonvk: a Vulkan-native non-photorealistic renderer.
 //!
 //! The renderer proper: what is drawn, in which passes, with which state.
+//! - [`error`]: the renderer's errors
 //! - [`gpu`]: creating the instance and device the renderer runs on
 //! - [`camera`], [`light`], [`style`]: what a picture is made of
 //! - [`frame`]: the per-frame uniform block shared by all passes
 //! - [`gpu_mesh`]: a mesh's vertex and index buffers on the GPU
 //! - [`palette`]: texture palettes (median cut, k-means)
-//! - [`passes`]: one folder per pass (`mod.rs`, `describe.rs`), each naming the GL 3 calls it
-//!   replaces
+//! - [`passes`]: one folder per pass, each naming the GL 3 calls it replaces
+//! - [`explain`]: `toonvk explain`: each pass's GL calls, Vulkan state and live values
 //! - [`renderer`]: the one `record` that serves the headless path and the window
 //! - [`headless`]: render to an offscreen image and read it back, write PNGs
 //! - [`sheet`]: labelled comparison sheets
@@ -16,6 +17,7 @@
 pub mod camera;
 pub mod camera_file;
 pub mod compare;
+pub mod error;
 pub mod explain;
 pub mod frame;
 pub mod gpu;
@@ -41,35 +43,4 @@ pub use light::Light;
 pub use renderer::{Renderer, Scene};
 pub use style::{load_style, Style};
 
-/// Errors of the renderer.
-#[derive(Debug, thiserror::Error)]
-pub enum Error {
-    /// From the Vulkan layer.
-    #[error(transparent)]
-    Vulkan(#[from] vk_core::VkError),
-    /// From loading a mesh.
-    #[error(transparent)]
-    Mesh(#[from] mesh::MeshError),
-    /// Writing or reading an image file.
-    #[error("{path}: {message}")]
-    Image {
-        /// The file.
-        path: String,
-        /// What went wrong.
-        message: String,
-    },
-    /// An output file cannot be written there (checked before rendering).
-    #[error("output {path}: {message}")]
-    Output {
-        /// The file.
-        path: String,
-        /// What is wrong.
-        message: String,
-    },
-    /// A parameter is out of range.
-    #[error("{0}")]
-    Invalid(String),
-}
-
-/// Result with an [`Error`].
-pub type Result<T> = std::result::Result<T, Error>;
+pub use error::{Error, Result};

@@ -20,7 +20,7 @@ use vk_core::query::TimestampQueries;
 use vk_core::{vk, MemoryLocation};
 
 use crate::camera::Camera;
-use crate::frame::{outline_widths, FrameUniforms, FRAME_UNIFORMS_SIZE};
+use crate::frame::{FrameParams, FrameUniforms, FRAME_UNIFORMS_SIZE};
 use crate::gpu_mesh::GpuMesh;
 use crate::passes::floor::FloorPass;
 use crate::passes::lines::{LinePass, LinePlan};
@@ -249,7 +249,9 @@ impl Renderer {
         let size = [extent.width, extent.height];
         let mesh = scene.mesh;
         let style = scene.style;
-        let uniforms = self.write_uniforms(slot, scene, extent)?;
+        // Computed once: the uniform block is made from it, and so are the passes' inputs.
+        let params = FrameParams::new(&scene.camera, style, &mesh.bounds, size, mesh.feature_size);
+        self.write_uniforms(slot, scene, &params, extent)?;
         let cx = PassContext {
             device: &self.device,
             layouts: &self.layouts,
@@ -268,27 +270,26 @@ impl Renderer {
         } else {
             None
         };
-        let e = uniforms.eye;
-        let (line_width, _, _) = outline_widths(&scene.camera, style, &mesh.bounds, size);
-        let outline = OutlineDraw::of(&style.outline, &self.device, self.target, line_width);
+        let outline = OutlineDraw::of(&style.outline, &self.device, self.target, params.line_px);
         if let Some(draw) = outline {
             self.outline.prepare(&cx, draw, mesh, extent)?;
         }
         self.culls = matches!(outline, Some(OutlineDraw::Lines { cull: true, .. }));
-        let (t, f) = (uniforms.line_tests, uniforms.feature_tests);
+        let (t, f) = (params.line_tests, params.feature_tests);
         let mut lines = self.lines.prepare(
             &cx,
             slot,
             mesh,
             style,
-            [e[0], e[1], e[2]],
+            params.eye.to_array(),
             [t[0], t[1], t[2], t[3], f[0], f[1], f[2], f[3]],
         )?;
         if let Some(plan) = &mut lines {
-            let m = |a: [[f32; 4]; 4]| glam::Mat4::from_cols_array_2d(&a);
-            let mvp = m(uniforms.proj) * m(uniforms.view) * m(uniforms.model);
-            let widest = uniforms.line_kinds.iter().map(|k| k[3]).fold(0.0, f32::max);
-            plan.limit_to(mvp, &mesh.bounds, extent, 0.5 * widest + 2.0);
+            let widest = crate::style::LineKind::ALL
+                .iter()
+                .map(|&k| style.lines.width_of(k))
+                .fold(0.0, f32::max);
+            plan.limit_to(params.mvp(), &mesh.bounds, extent, 0.5 * widest + 2.0);
         }
         Ok(FramePlan {
             slot,
@@ -306,7 +307,10 @@ impl Renderer {
         scene: &Scene<'_>,
         extent: vk::Extent2D,
     ) -> crate::Result<FramePlan> {
-        self.write_uniforms(slot, scene, extent)?;
+        let size = [extent.width, extent.height];
+        let m = scene.mesh;
+        let params = FrameParams::new(&scene.camera, scene.style, &m.bounds, size, m.feature_size);
+        self.write_uniforms(slot, scene, &params, extent)?;
         self.culls = false;
         let cx = PassContext {
             device: &self.device,
@@ -323,24 +327,24 @@ impl Renderer {
         })
     }
 
-    /// Writes frame `slot`'s uniform block for `scene` at `extent` and returns it.
+    /// Writes frame `slot`'s uniform block for `scene`, made from `params`, at `extent`.
     fn write_uniforms(
         &mut self,
         slot: usize,
         scene: &Scene<'_>,
+        params: &FrameParams,
         extent: vk::Extent2D,
-    ) -> crate::Result<FrameUniforms> {
+    ) -> crate::Result<()> {
         let mesh = scene.mesh;
-        let uniforms = FrameUniforms::new(
-            &scene.camera,
+        let uniforms = FrameUniforms::from_params(
+            params,
             scene.style,
             &mesh.bounds,
             [extent.width, extent.height],
             mesh.palette(),
-            mesh.feature_size,
         );
         self.slots[slot].ubo.write(0, uniforms.as_bytes())?;
-        Ok(uniforms)
+        Ok(())
     }
 
     /// After the frame of `slot` has completed: whether it must be drawn again because the

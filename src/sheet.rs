@@ -26,6 +26,53 @@ pub enum SheetKind {
     Textures,
 }
 
+impl SheetKind {
+    /// Every kind, in the order `toonvk sheet --help` lists them.
+    pub const ALL: [SheetKind; 5] = [
+        SheetKind::Bands,
+        SheetKind::Stages,
+        SheetKind::Lights,
+        SheetKind::Styles,
+        SheetKind::Textures,
+    ];
+
+    /// The name on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            SheetKind::Bands => "bands",
+            SheetKind::Stages => "stages",
+            SheetKind::Lights => "lights",
+            SheetKind::Styles => "styles",
+            SheetKind::Textures => "textures",
+        }
+    }
+
+    /// What its tiles compare (the command line's help).
+    pub fn about(self) -> &'static str {
+        match self {
+            SheetKind::Bands => "1 to 6 cel bands (the report's figure 4)",
+            SheetKind::Stages => "outline pass only, model pass only, both (figure 13)",
+            SheetKind::Lights => {
+                "directional light along (0,0,-1), (0,10,-1), (0,100,-1) (figure 15)"
+            }
+            SheetKind::Styles => "every built-in style",
+            SheetKind::Textures => {
+                "texture: original, cel levels, palette (figures 9 and 10, and the palette the report proposed)"
+            }
+        }
+    }
+}
+
+impl std::str::FromStr for SheetKind {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        Self::ALL
+            .into_iter()
+            .find(|k| k.name() == s)
+            .ok_or_else(|| format!("no sheet '{s}'"))
+    }
+}
+
 /// The labelled styles of a sheet's tiles, derived from `base`.
 pub fn variants(kind: SheetKind, base: &Style) -> Vec<(String, Style)> {
     let with = |label: String, f: &dyn Fn(&mut Style)| {

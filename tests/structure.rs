@@ -1,5 +1,6 @@
-//! The shape of the code: no import cycles between files, and no source file over 430
-//! lines unless its first lines say why (`//! Length: …`).
+//! The shape of the code: no import cycles between files, none between a crate's top-level
+//! modules (two folders that use each other), and no source file over 430 lines unless its
+//! first lines say why (`//! Length: …`).
 //!
 //! A file depends on another when it names that file's module through `crate::` or
 //! `super::` (a parent naming its own children by relative path, `pub use child::Item`, is
@@ -162,6 +163,35 @@ fn no_import_cycles_and_no_overlong_files() {
                 .map(|p| p.strip_prefix(root).unwrap().display().to_string())
                 .collect();
             problems.push(format!("import cycle: {} -> back", names.join(" -> ")));
+        }
+        // The same between folders (the crate's top-level modules): `explain/` may use
+        // `passes/`, not both ways. The crate root (lib.rs, main.rs) re-exports and is left out.
+        // Folders only: a top-level module with files of its own under it.
+        let top = |f: &PathBuf| {
+            module_of(src, f)
+                .first()
+                .filter(|m| src.join(m.as_str()).is_dir())
+                .cloned()
+        };
+        let mut folders: BTreeMap<String, BTreeSet<String>> = BTreeMap::new();
+        for (f, targets) in &edges {
+            for t in targets {
+                if let (Some(a), Some(b)) = (top(f), top(t)) {
+                    if a != b {
+                        folders.entry(a).or_default().insert(b);
+                    }
+                }
+            }
+        }
+        for (a, bs) in &folders {
+            for b in bs {
+                if a < b && folders.get(b).is_some_and(|back| back.contains(a)) {
+                    problems.push(format!(
+                        "folder cycle in {}: {a} and {b} use each other",
+                        src.strip_prefix(root).unwrap().display()
+                    ));
+                }
+            }
         }
     }
     assert!(problems.is_empty(), "{}", problems.join("\n"));

@@ -183,13 +183,10 @@ pub fn explain(f: &Facts<'_>) -> Explanation {
             .unwrap_or(usize::MAX)
     };
     let mut recorded = [
-        (
-            at("lines extraction"),
-            crate::passes::lines::describe_extraction(f),
-        ),
-        (at("model"), crate::passes::model::describe(f)),
-        (at("outline"), crate::passes::outline::describe(f)),
-        (at("lines"), crate::passes::lines::describe_draw(f)),
+        (at("lines extraction"), super::lines::describe_extraction(f)),
+        (at("model"), super::model::describe(f)),
+        (at("outline"), super::outline::describe(f)),
+        (at("lines"), super::lines::describe_draw(f)),
     ];
     recorded.sort_by_key(|(i, _)| *i);
     let mut passes = vec![frame(f)];

@@ -22,6 +22,9 @@ mod diagram;
 mod differences;
 mod format;
 mod frame;
+mod lines;
+mod model;
+mod outline;
 mod page;
 mod shaders;
 

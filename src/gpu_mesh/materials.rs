@@ -16,7 +16,6 @@ use vk_core::vk;
 
 use crate::images::{decode_image, load_image, RgbaImage};
 use crate::palette;
-use crate::passes::layouts::material_set_layout;
 use crate::style::{PaletteMode, TextureStyle};
 use crate::Result;
 
@@ -214,4 +213,17 @@ impl GpuMaterials {
             _sampler: sampler,
         })
     }
+}
+
+/// The layout of the material set: the texture (binding 0, fragment stage).
+pub fn material_set_layout(device: &Arc<Device>) -> crate::Result<DescriptorSetLayout> {
+    Ok(DescriptorSetLayout::new(
+        device,
+        "set 1: material texture",
+        &[vk::DescriptorSetLayoutBinding::default()
+            .binding(0)
+            .descriptor_type(vk::DescriptorType::COMBINED_IMAGE_SAMPLER)
+            .descriptor_count(1)
+            .stage_flags(vk::ShaderStageFlags::FRAGMENT)],
+    )?)
 }

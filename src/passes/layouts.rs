@@ -105,15 +105,4 @@ impl Layouts {
     }
 }
 
-/// The layout of the material set: the texture (binding 0, fragment stage).
-pub fn material_set_layout(device: &Arc<Device>) -> crate::Result<DescriptorSetLayout> {
-    Ok(DescriptorSetLayout::new(
-        device,
-        "set 1: material texture",
-        &[vk::DescriptorSetLayoutBinding::default()
-            .binding(0)
-            .descriptor_type(vk::DescriptorType::COMBINED_IMAGE_SAMPLER)
-            .descriptor_count(1)
-            .stage_flags(vk::ShaderStageFlags::FRAGMENT)],
-    )?)
-}
+pub use crate::gpu_mesh::materials::material_set_layout;

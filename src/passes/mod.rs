@@ -106,15 +106,16 @@ pub struct PassContext<'a> {
 /// principal direction, 5 principal curvatures, 6 curvature derivative).
 /// GL: `glVertexAttribPointer(i, size, GL_FLOAT, GL_FALSE, stride, offset_i)` per attribute.
 pub fn vertex_input(locations: &[u32]) -> VertexInput {
+    use crate::gpu_mesh::geometry::SURFACE_OFFSETS;
     use vk::Format as F;
     let table = [
         (0, F::R32G32B32_SFLOAT, mesh::vertex::POSITION_OFFSET),
         (0, F::R32G32B32_SFLOAT, mesh::vertex::NORMAL_OFFSET),
         (0, F::R32G32B32_SFLOAT, mesh::vertex::UVW_OFFSET),
-        (1, F::R32G32B32_SFLOAT, 0),
-        (1, F::R32G32B32_SFLOAT, 12),
-        (1, F::R32G32_SFLOAT, 24),
-        (1, F::R32G32B32A32_SFLOAT, 32),
+        (1, F::R32G32B32_SFLOAT, SURFACE_OFFSETS[0]),
+        (1, F::R32G32B32_SFLOAT, SURFACE_OFFSETS[1]),
+        (1, F::R32G32_SFLOAT, SURFACE_OFFSETS[2]),
+        (1, F::R32G32B32A32_SFLOAT, SURFACE_OFFSETS[3]),
     ];
     VertexInput {
         strides: vec![mesh::vertex::STRIDE, crate::gpu_mesh::SURFACE_STRIDE],

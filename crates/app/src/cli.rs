@@ -345,27 +345,12 @@ pub struct RenderArgs {
     pub scene: SceneArgs,
 }
 
-/// What a comparison sheet compares.
-#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
-pub enum SheetKind {
-    /// 1 to 6 cel bands (the report's figure 4).
-    Bands,
-    /// Outline pass only, model pass only, both (figure 13).
-    Stages,
-    /// Directional light along (0,0,−1), (0,10,−1), (0,100,−1) (figure 15).
-    Lights,
-    /// Every built-in style.
-    Styles,
-    /// Texture: original, cel levels, palette (figures 9 and 10, and the palette the report proposed).
-    Textures,
-}
-
 /// Options of `sheet`.
 #[derive(Args, Debug)]
 pub struct SheetArgs {
     /// What to compare.
-    #[arg(value_enum)]
-    pub kind: SheetKind,
+    #[arg(value_parser = parse::sheet_kind())]
+    pub kind: toonvk::sheet::SheetKind,
 
     /// OBJ file or builtin:NAME[:TRIANGLES].
     #[arg(default_value = mesh::DEFAULT_MODEL)]

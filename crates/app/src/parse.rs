@@ -106,3 +106,12 @@ pub fn parse_rgb(s: &str) -> Result<[f32; 3], String> {
     };
     Ok(srgb.map(toonvk::style::srgb_to_linear))
 }
+
+/// The sheet kinds as the command line takes them, each with its help: the names and
+/// texts are `toonvk::sheet::SheetKind`'s own (one definition).
+pub fn sheet_kind() -> impl clap::builder::TypedValueParser<Value = toonvk::sheet::SheetKind> {
+    use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
+    use toonvk::sheet::SheetKind;
+    PossibleValuesParser::new(SheetKind::ALL.map(|k| PossibleValue::new(k.name()).help(k.about())))
+        .map(|s| s.parse::<SheetKind>().expect("one of the listed names"))
+}

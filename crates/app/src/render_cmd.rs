@@ -9,7 +9,7 @@ use toonvk::style::apply_set;
 use toonvk::{load_style, Gpu, GpuOptions, RgbaImage, Scene};
 use vk_core::validation::ValidationMessage;
 
-use crate::cli::{RenderArgs, SheetArgs, SheetKind, StyleArgs};
+use crate::cli::{RenderArgs, SheetArgs, StyleArgs};
 use crate::scene_args::build_style;
 
 /// The instance and device, with the pipeline cache of earlier runs.
@@ -214,13 +214,7 @@ pub fn sheet(args: &SheetArgs, validate: bool) -> Result<Vec<ValidationMessage>>
     let plan = args.scene.view.plan()?;
     let mesh = mesh::Mesh::load_with(&args.model, &args.scene.load_options(&base, plan.up))?;
     let camera = plan.camera(&mesh.bounds)?;
-    let kind = match args.kind {
-        SheetKind::Bands => sheet::SheetKind::Bands,
-        SheetKind::Stages => sheet::SheetKind::Stages,
-        SheetKind::Lights => sheet::SheetKind::Lights,
-        SheetKind::Styles => sheet::SheetKind::Styles,
-        SheetKind::Textures => sheet::SheetKind::Textures,
-    };
+    let kind = args.kind;
     if kind == sheet::SheetKind::Textures
         && base.texture.file.is_none()
         && mesh.materials.iter().all(|m| m.diffuse_texture.is_none())

@@ -34,9 +34,10 @@ pub struct SceneArgs {
     pub no_outline: bool,
 
     /// Outline method: `lines` (the report's back-face wide lines), `hull` (inverted hull on
-    /// smoothed normals) or `edges` (silhouette edges found on the GPU, drawn as a band
-    /// outside them) [default: the style's, lines].
-    #[arg(long, value_name = "lines|hull|edges", value_parser = ["lines", "hull", "edges"])]
+    /// smoothed normals), `edges` (silhouette edges found on the GPU, drawn as a band
+    /// outside them) or `stencil` (the report's stencil method: the back-face lines only
+    /// outside the model's pixels) [default: the style's, lines].
+    #[arg(long, value_name = "lines|hull|edges|stencil", value_parser = ["lines", "hull", "edges", "stencil"])]
     pub outline_method: Option<String>,
 
     /// Outline width in pixels (`px`, constant on screen) or model units (`world`: the width

@@ -82,6 +82,9 @@ pub struct Scene<'a> {
     pub frame: &'a [u8],
     /// Interleaved 9-float vertices: position, normal, texture coordinate.
     pub vertices: &'a [f32],
+    /// Bytes per vertex, and the byte offsets of position, normal and texture coordinate
+    /// (attributes 0, 1, 2): the mesh's own layout (`mesh::vertex`).
+    pub vertex_layout: (u32, [u32; 3]),
     /// Triangle indices.
     pub indices: &'a [u32],
     /// One per material.

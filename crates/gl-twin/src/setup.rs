@@ -201,10 +201,18 @@ pub(crate) unsafe fn geometry(o: &mut Objects<'_>, scene: &Scene<'_>) -> Result<
             as_bytes(scene.vertices),
             glow::STATIC_DRAW,
         );
-        // Position, normal, texture coordinate: 3 floats each at 0, 12 and 24 bytes.
-        for (location, offset) in [(0u32, 0i32), (1, 12), (2, 24)] {
-            gl.enable_vertex_attrib_array(location);
-            gl.vertex_attrib_pointer_f32(location, 3, glow::FLOAT, false, 9 * 4, offset);
+        // Position, normal, texture coordinate: 3 floats each, at the mesh's offsets.
+        let (stride, offsets) = scene.vertex_layout;
+        for (location, offset) in offsets.into_iter().enumerate() {
+            gl.enable_vertex_attrib_array(location as u32);
+            gl.vertex_attrib_pointer_f32(
+                location as u32,
+                3,
+                glow::FLOAT,
+                false,
+                stride as i32,
+                offset as i32,
+            );
         }
         let ibo = gl.create_buffer().map_err(Error::Gl)?;
         o.buffers.push(ibo);

@@ -15,6 +15,7 @@
 //! - [`bounds`]: axis-aligned bounds and the bounding sphere the camera frames
 //! - [`shapes`]: generated models (`builtin:NAME[:TRIANGLES]`)
 
+pub mod adjacency;
 mod assemble;
 pub mod bounds;
 pub mod curvature;
@@ -34,6 +35,7 @@ pub mod ply;
 mod runs;
 pub mod shapes;
 pub mod stl;
+pub mod surface;
 pub mod vertex;
 pub mod weld;
 

@@ -1,16 +1,22 @@
 //! The interleaved vertex: 9 floats, as in the report ("a strided array of nine floating
 //! point values per vertex": position 3, normal 3, texture coordinate 3).
 
+use std::mem::{offset_of, size_of};
+
 /// Floats per vertex.
-pub const FLOATS_PER_VERTEX: usize = 9;
-/// Bytes per vertex (the vertex buffer stride).
-pub const STRIDE: u32 = (FLOATS_PER_VERTEX * 4) as u32;
+pub const FLOATS_PER_VERTEX: usize = size_of::<Vertex>() / size_of::<f32>();
+/// Bytes per vertex (the vertex buffer stride): the struct's own size.
+pub const STRIDE: u32 = size_of::<Vertex>() as u32;
 /// Byte offset of the position.
-pub const POSITION_OFFSET: u32 = 0;
+pub const POSITION_OFFSET: u32 = offset_of!(Vertex, position) as u32;
 /// Byte offset of the normal.
-pub const NORMAL_OFFSET: u32 = 12;
+pub const NORMAL_OFFSET: u32 = offset_of!(Vertex, normal) as u32;
 /// Byte offset of the texture coordinate (u, v, w; w is 0 for 2-D coordinates).
-pub const UVW_OFFSET: u32 = 24;
+pub const UVW_OFFSET: u32 = offset_of!(Vertex, uvw) as u32;
+
+// The report's layout: 9 floats, position, normal, texture coordinate, no padding.
+const _: () = assert!(FLOATS_PER_VERTEX == 9 && STRIDE == 36);
+const _: () = assert!(POSITION_OFFSET == 0 && NORMAL_OFFSET == 12 && UVW_OFFSET == 24);
 
 /// One vertex. `#[repr(C)]` so a slice of them is the vertex buffer's bytes.
 #[repr(C)]

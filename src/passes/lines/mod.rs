@@ -14,7 +14,6 @@
 //! | CPU loop over faces, `glBegin(GL_LINES)`            | `segments.comp`: one invocation per face, writing into a segment buffer |
 //! | `glDrawArrays(GL_LINES, 0, n)` with n from the CPU  | `vkCmdDrawIndirect`: the GPU wrote the count (`draw.rs`) |
 
-mod describe;
 mod draw;
 mod extract;
 mod sizes;
@@ -27,8 +26,6 @@ pub use variant::{ExtractVariant, KindSet, Phase};
 
 use sizes::max_segments;
 pub use sizes::{initial_capacity, LineHeader, SegmentData, SEGMENT_BYTES};
-
-pub use describe::{describe_draw, describe_extraction};
 
 use std::collections::HashMap;
 use std::sync::Arc;

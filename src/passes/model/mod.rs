@@ -19,11 +19,9 @@
 //! | `glShadeModel(GL_FLAT)` (the report's flat look)    | a `flat` normal, chosen by the `FLAT` constant  |
 //! | `glUseProgram(model); glDrawElements(...)`          | `vkCmdBindPipeline`, `vkCmdDrawIndexed` per material |
 
-mod describe;
 mod interface;
 mod variant;
 
-pub use describe::describe;
 pub use interface::ModelInterface;
 
 use std::collections::HashMap;

@@ -18,10 +18,8 @@
 //! | (every back face drawn)                            | on one sample: only the back faces whose lines can show, `vkCmdDrawIndexedIndirect` (`cull.rs`) |
 
 pub mod cull;
-mod describe;
 
 pub use cull::OutlineCull;
-pub use describe::describe;
 
 use std::sync::Arc;
 

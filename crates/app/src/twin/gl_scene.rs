@@ -5,7 +5,7 @@
 
 use anyhow::{bail, Result};
 use glam::Mat4;
-use toonvk::frame::{outline_widths, FrameUniforms, MaterialConstants};
+use toonvk::frame::{FrameParams, FrameUniforms, MaterialConstants};
 use toonvk::gpu_mesh::materials::MaterialImages;
 use toonvk::gpu_mesh::GpuMesh;
 use toonvk::passes::model::{ModelInterface, ModelVariant};
@@ -92,14 +92,10 @@ pub fn inputs(
     max_side: u32,
     gl_depth: bool,
 ) -> Result<GlInputs> {
-    let mut u = FrameUniforms::new(
-        camera,
-        style,
-        &gpu_mesh.bounds,
-        size,
-        gpu_mesh.palette(),
-        gpu_mesh.feature_size,
-    );
+    // The same parameters the Vulkan frame computes, once (toonvk::frame::FrameParams).
+    let params = FrameParams::new(camera, style, &gpu_mesh.bounds, size, gpu_mesh.feature_size);
+    let mut u =
+        FrameUniforms::from_params(&params, style, &gpu_mesh.bounds, size, gpu_mesh.palette());
     if gl_depth {
         gl_clip_depth(&mut u);
     }
@@ -123,7 +119,7 @@ pub fn inputs(
         .collect();
     let o = &style.outline;
     let outline = o.enabled.then(|| gl::OutlineLines {
-        width: outline_widths(camera, style, &gpu_mesh.bounds, size).0,
+        width: params.line_px,
         factor: o.depth_bias_slope,
         units: o.depth_bias_constant,
         stencil: o.method == OutlineMethod::Stencil,
@@ -171,6 +167,14 @@ pub fn scene<'a>(
         },
         frame: &inputs.frame,
         vertices: bytemuck_floats(&mesh.vertices),
+        vertex_layout: (
+            mesh::vertex::STRIDE,
+            [
+                mesh::vertex::POSITION_OFFSET,
+                mesh::vertex::NORMAL_OFFSET,
+                mesh::vertex::UVW_OFFSET,
+            ],
+        ),
         indices: &mesh.indices,
         draws: inputs.draws.clone(),
         images: inputs

@@ -1,6 +1,6 @@
 //! What the outline pass replaces, for `toonvk explain`: the report's outline render loop.
 
-use crate::explain::{
+use super::{
     cull_mode, depth_bias, depth_test, line_notes, line_width, Facts, Mapping, Origin,
     PassExplanation,
 };

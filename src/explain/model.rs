@@ -1,6 +1,6 @@
 //! What the model pass replaces, for `toonvk explain`: the report's model render loop.
 
-use crate::explain::{cull_mode, depth_bias, depth_test, Facts, Mapping, Origin, PassExplanation};
+use super::{cull_mode, depth_bias, depth_test, Facts, Mapping, Origin, PassExplanation};
 
 /// The model pass of the frame `f` recorded; `None` when the style drew no model.
 pub fn describe(f: &Facts<'_>) -> Option<PassExplanation> {

@@ -1,7 +1,7 @@
 //! What the extracted lines replace, for `toonvk explain`: rtsc's CPU loop over faces and its
 //! GL line drawing, and the report's shader-side contour test.
 
-use crate::explain::{depth_test, Facts, Mapping, Origin, PassExplanation};
+use super::{depth_test, Facts, Mapping, Origin, PassExplanation};
 
 fn m(origin: Origin, gl: &str, vulkan: &str, value: String) -> Mapping {
     Mapping {
