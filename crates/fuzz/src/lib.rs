@@ -2,6 +2,8 @@
 //! ([`rng`]) and the targets ([`targets`]); the `toonvk-fuzz` binary drives them and the
 //! tests replay the corpus.
 
+#![forbid(unsafe_code)]
+
 pub mod gen;
 pub mod graphs;
 pub mod rng;

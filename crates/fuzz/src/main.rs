@@ -11,6 +11,8 @@
 //! A failing input is written to `crates/fuzz/crashes/TARGET-N.*` and the run exits 1.
 //! Regression inputs found this way belong in `corpus/` (the tests load every file there).
 
+#![forbid(unsafe_code)]
+
 use toonvk_fuzz::{rng, targets};
 
 use std::path::PathBuf;

@@ -15,6 +15,8 @@
 //! - [`bounds`]: axis-aligned bounds and the bounding sphere the camera frames
 //! - [`shapes`]: generated models (`builtin:NAME[:TRIANGLES]`)
 
+#![forbid(unsafe_code)]
+
 pub mod adjacency;
 mod assemble;
 pub mod bounds;
