@@ -3,15 +3,6 @@
 
 use super::{depth_test, Facts, Mapping, Origin, PassExplanation};
 
-fn m(origin: Origin, gl: &str, vulkan: &str, value: String) -> Mapping {
-    Mapping {
-        origin,
-        gl: gl.into(),
-        vulkan: vulkan.into(),
-        value,
-    }
-}
-
 /// The compute pass that extracts the segments; `None` when the frame extracted nothing.
 pub fn describe_extraction(f: &Facts<'_>) -> Option<PassExplanation> {
     let s = "lines extraction";
@@ -38,19 +29,19 @@ pub fn describe_extraction(f: &Facts<'_>) -> Option<PassExplanation> {
         source: "src/passes/lines/mod.rs; glsl/segments.comp, report_lines.comp, feature_lines.glsl".into(),
         pipelines,
         mappings: vec![
-            m(
+            Mapping::new(
                 Origin::NoGl,
                 "(no GL 3 call: compute is GL 4.3) rtsc's CPU loop over faces, then glBegin(GL_LINES) (legacy GL, not in GL 3 core); the report's third method ran in its shaders: n.v per face against the neighbours, contour fragments set black, one pass (lines.method = \"report\" is that test here)",
                 "a compute pipeline, vkCmdDispatch over the faces; atomicAdd appends to a storage buffer",
                 format!("{bound}; {}", f.recorded(s, "vkCmdDispatch").join(", ")),
             ),
-            m(
+            Mapping::new(
                 Origin::Toonvk,
                 "glBufferSubData (reset the count)",
                 "vkCmdUpdateBuffer outside rendering",
                 f.recorded(s, "vkCmdUpdateBuffer").join("; "),
             ),
-            m(
+            Mapping::new(
                 Origin::Toonvk,
                 "glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT) (GL 4.3)",
                 "vkCmdPipelineBarrier2: compute writes before the vertex shader's and the indirect draw's reads",
@@ -92,25 +83,25 @@ pub fn describe_draw(f: &Facts<'_>) -> Option<PassExplanation> {
         None => format!("'{}': blend off", d.name),
     };
     let mut mappings = vec![
-        m(
+        Mapping::new(
             Origin::Rtsc,
             "glLineWidth(2.5); glEnable(GL_LINE_SMOOTH) (rtsc)",
             "segments.vert expands each segment into a screen-aligned quad of any width (no wideLines needed); the fragment shader cuts a round-capped capsule with an antialiased edge",
             format!("width {} px (style lines.width, per line type in the uniform block)", f.style.lines.width),
         ),
-        m(
+        Mapping::new(
             Origin::Rtsc,
             "glDepthFunc(GL_LEQUAL); glDepthMask(GL_FALSE)",
             "depthCompareOp, depthWriteEnable",
             depth_test(d),
         ),
-        m(
+        Mapping::new(
             Origin::Rtsc,
             "glEnable(GL_BLEND); glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) (rtsc's faded, smoothed lines)",
             "ink: alphaBlendOp = MIN into alpha only (overlapping segments do not darken twice), then a full-screen composite ONE_MINUS_DST_ALPHA / DST_ALPHA; \"over\" for transparent pictures and hidden lines",
             descs.iter().map(|d| blend(d)).collect::<Vec<_>>().join("; "),
         ),
-        m(
+        Mapping::new(
             Origin::Rtsc,
             "glDrawArrays(GL_LINES, 0, n) with n counted on the CPU",
             "vkCmdDrawIndirect: the count the compute pass wrote",
@@ -118,7 +109,7 @@ pub fn describe_draw(f: &Facts<'_>) -> Option<PassExplanation> {
         ),
     ];
     if let Some(h) = descs.iter().find(|d| d.name.contains("hidden")) {
-        mappings.push(m(
+        mappings.push(Mapping::new(
             Origin::Rtsc,
             "glDisable(GL_DEPTH_TEST) (the hidden lines, drawn first in grey)",
             "a second pipeline with depthTestEnable = false",

@@ -71,6 +71,18 @@ pub struct Mapping {
     pub value: String,
 }
 
+impl Mapping {
+    /// A mapping of `origin`'s GL call `gl` to `vulkan`, with its `value` in this frame.
+    pub fn new(origin: Origin, gl: &str, vulkan: &str, value: String) -> Self {
+        Self {
+            origin,
+            gl: gl.into(),
+            vulkan: vulkan.into(),
+            value,
+        }
+    }
+}
+
 /// One pass of the frame, explained.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct PassExplanation {

@@ -16,12 +16,7 @@ pub fn describe(f: &Facts<'_>) -> Option<PassExplanation> {
     let pushes = f.recorded(s, "vkCmdPushConstants");
     let draws = f.recorded(s, "vkCmdDrawIndexed");
     let sets = f.recorded(s, "vkCmdBindDescriptorSets");
-    let m = |origin: Origin, gl: &str, vulkan: &str, value: String| Mapping {
-        origin,
-        gl: gl.into(),
-        vulkan: vulkan.into(),
-        value,
-    };
+    let m = Mapping::new;
     Some(PassExplanation {
         name: s.into(),
         title: "the lit, cel-banded model (the report's model render loop, figure 3)".into(),

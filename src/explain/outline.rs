@@ -10,12 +10,7 @@ pub fn describe(f: &Facts<'_>) -> Option<PassExplanation> {
     let s = "outline";
     let d = *f.bound(s).first()?;
     let lines = d.raster.polygon_mode == vk_core::vk::PolygonMode::LINE;
-    let m = |origin: Origin, gl: &str, vulkan: &str, value: String| Mapping {
-        origin,
-        gl: gl.into(),
-        vulkan: vulkan.into(),
-        value,
-    };
+    let m = Mapping::new;
     let mut mappings = vec![
         m(
             Origin::Report,

@@ -10,15 +10,6 @@ use super::{Facts, Mapping, Origin, PassExplanation};
 use crate::passes::model::ModelInterface;
 use crate::shaders;
 
-fn m(origin: Origin, gl: &str, vulkan: &str, value: String) -> Mapping {
-    Mapping {
-        origin,
-        gl: gl.into(),
-        vulkan: vulkan.into(),
-        value,
-    }
-}
-
 /// The model pipeline's variant in this frame (its name lists its features).
 fn model_variant_bits(f: &Facts<'_>) -> Option<usize> {
     let d = f.bound("model").into_iter().next()?;
@@ -52,13 +43,13 @@ pub fn describe(f: &Facts<'_>) -> PassExplanation {
         .map(|d| d.specialization.len())
         .unwrap_or(0);
     let mappings = vec![
-        m(
+        Mapping::new(
             Origin::Report,
             "glShaderSource; glCompileShader; glAttachShader; glLinkProgram (at run time, per program)",
             "GLSL 450 compiled to SPIR-V 1.5 when toonvk is built (build.rs, shaderc, every core); vkCreateShaderModule takes the words; the driver compiles them to machine code in vkCreateGraphicsPipelines",
             format!("{sources} files in glsl/: {stages} stages, the rest #included; the model stages in 16 interface variants each"),
         ),
-        m(
+        Mapping::new(
             Origin::Report,
             "glGetUniformLocation + glUniform* per value",
             "uniform blocks only (no loose uniforms), each at an explicit set and binding with an explicit layout (std140): glsl/frame.glsl's Frame block, written as one buffer (src/frame.rs, its offsets checked against the SPIR-V)",
@@ -68,25 +59,25 @@ pub fn describe(f: &Facts<'_>) -> PassExplanation {
                 frame.last().map_or(0, |m| m.offset)
             ),
         ),
-        m(
+        Mapping::new(
             Origin::Report,
             "glUniform4fv(u_diffuse, Kd) per draw",
             "push constants: a std430 block of at most maxPushConstantsSize bytes, set with vkCmdPushConstants per draw",
             format!("Material: {} members, 32 bytes", material.len()),
         ),
-        m(
+        Mapping::new(
             Origin::Report,
             "glBindAttribLocation / the linker's locations; varyings matched by name",
             "explicit layout(location = N) on every input and output: stages are matched by location, not name (the GL twin strips them between stages)",
             format!("this frame's model vertex stage reads locations {inputs:?}"),
         ),
-        m(
+        Mapping::new(
             Origin::Report,
             "glUniform1i(sampler, unit) + glActiveTexture/glBindTexture",
             "descriptor set layouts (which binding holds what, for which stages), a descriptor pool, and sets written with vkUpdateDescriptorSets, bound with vkCmdBindDescriptorSets",
             f.set_layouts.join("; "),
         ),
-        m(
+        Mapping::new(
             Origin::Toonvk,
             "#define variants of one source, each compiled and linked at run time",
             "build.rs compiles the model stages per interface (#define HAS_SURFACE, HAS_FLAT, HAS_UV, HAS_LINES: inputs a specialization constant cannot remove); code paths are specialization constants, fixed at vkCreateGraphicsPipelines",
@@ -95,7 +86,7 @@ pub fn describe(f: &Facts<'_>) -> PassExplanation {
                 bits.map_or("none".to_owned(), |b| b.to_string())
             ),
         ),
-        m(
+        Mapping::new(
             Origin::NoGl,
             "(GL compiles at glLinkProgram and again when state changes a driver bakes in; no cache the program controls)",
             "vkCreateGraphicsPipelines with a VkPipelineCache, saved between runs (crates/app/src/pipeline_cache.rs); a pipeline is built the first time a style needs it",

@@ -32,6 +32,13 @@ fn figures(stdout: &str, pass: &str) -> (f32, f32) {
     (mean, share)
 }
 
+/// Every "N % of pixels differ" of a line, in order.
+fn shares(line: &str) -> Vec<f32> {
+    line.split(" % of pixels differ")
+        .filter_map(|part| part.rsplit(' ').next()?.parse().ok())
+        .collect()
+}
+
 fn twin(name: &str, args: &[&str]) -> (std::path::PathBuf, String) {
     let dir = temp_dir(name);
     let mut all = vec!["twin", "--out", "out"];
@@ -156,17 +163,8 @@ fn every_difference_is_demonstrated_both_ways() {
             .lines()
             .find(|l| l.starts_with(d))
             .unwrap_or_else(|| panic!("no {d} in:\n{out}"));
-        // The matched figures are the second of the line.
-        let matched = line.rsplit("FLIP mean ").next().unwrap();
-        let share: f32 = matched
-            .split(", ")
-            .nth(2)
-            .unwrap()
-            .split(' ')
-            .next()
-            .unwrap()
-            .parse()
-            .unwrap();
+        // Native first, matched second.
+        let share = shares(line)[1];
         assert!(share <= 0.05, "{d} matched: {line}");
         for f in [
             "gl-native.png",
@@ -185,16 +183,7 @@ fn every_difference_is_demonstrated_both_ways() {
         ("depth-format", 0.05),
     ] {
         let line = out.lines().find(|l| l.starts_with(d)).unwrap();
-        let native = line.split("FLIP mean ").nth(1).unwrap();
-        let share: f32 = native
-            .split(", ")
-            .nth(2)
-            .unwrap()
-            .split(' ')
-            .next()
-            .unwrap()
-            .parse()
-            .unwrap();
+        let share = shares(line)[0];
         assert!(
             share > at_least,
             "{d} at GL's default should differ: {line}"
@@ -212,4 +201,23 @@ fn a_style_the_twin_does_not_draw_is_refused_by_name() {
         err.contains("shading.model") && err.contains("GL twin"),
         "{err}"
     );
+}
+
+/// The twin's pictures never go over an input: a texture kept as DIR/gl.png is refused,
+/// named, and left as it was.
+#[test]
+fn the_twin_never_writes_over_an_input() {
+    let dir = temp_dir("twin-input");
+    std::fs::create_dir_all(dir.join("out")).unwrap();
+    let texture = image::RgbaImage::from_pixel(8, 8, image::Rgba([200, 100, 50, 255]));
+    texture.save(dir.join("out/gl.png")).unwrap();
+    let before = std::fs::read(dir.join("out/gl.png")).unwrap();
+    let o = toonvk(&dir, &["twin", "--out", "out", "--texture", "out/gl.png"]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = common::stderr(&o);
+    assert!(
+        err.contains("refusing to write") && err.contains("gl.png"),
+        "{err}"
+    );
+    assert_eq!(std::fs::read(dir.join("out/gl.png")).unwrap(), before);
 }

@@ -182,6 +182,23 @@ pub(crate) unsafe fn framebuffer(o: &mut Objects<'_>, scene: &Scene<'_>) -> Resu
     Ok(())
 }
 
+/// A buffer object bound to `target` and filled with `bytes` (`glGenBuffers`,
+/// `glBindBuffer`, `glBufferData(…, GL_STATIC_DRAW)`), owned by `o`.
+///
+/// # Safety
+/// `o.gl`'s context is current on this thread.
+unsafe fn buffer(o: &mut Objects<'_>, target: u32, bytes: &[u8]) -> Result<glow::Buffer, Error> {
+    let gl = o.gl;
+    // SAFETY: the caller's current context; `bytes` is live for the call.
+    unsafe {
+        let b = gl.create_buffer().map_err(Error::Gl)?;
+        o.buffers.push(b);
+        gl.bind_buffer(target, Some(b));
+        gl.buffer_data_u8_slice(target, bytes, glow::STATIC_DRAW);
+        Ok(b)
+    }
+}
+
 /// The VAO: the report's 9-float vertex in one buffer, and the index buffer.
 ///
 /// # Safety
@@ -193,14 +210,7 @@ pub(crate) unsafe fn geometry(o: &mut Objects<'_>, scene: &Scene<'_>) -> Result<
         let vao = gl.create_vertex_array().map_err(Error::Gl)?;
         o.vertex_array = Some(vao);
         gl.bind_vertex_array(Some(vao));
-        let vbo = gl.create_buffer().map_err(Error::Gl)?;
-        o.buffers.push(vbo);
-        gl.bind_buffer(glow::ARRAY_BUFFER, Some(vbo));
-        gl.buffer_data_u8_slice(
-            glow::ARRAY_BUFFER,
-            as_bytes(scene.vertices),
-            glow::STATIC_DRAW,
-        );
+        buffer(o, glow::ARRAY_BUFFER, as_bytes(scene.vertices))?;
         // Position, normal, texture coordinate: 3 floats each, at the mesh's offsets.
         let (stride, offsets) = scene.vertex_layout;
         for (location, offset) in offsets.into_iter().enumerate() {
@@ -214,14 +224,7 @@ pub(crate) unsafe fn geometry(o: &mut Objects<'_>, scene: &Scene<'_>) -> Result<
                 offset as i32,
             );
         }
-        let ibo = gl.create_buffer().map_err(Error::Gl)?;
-        o.buffers.push(ibo);
-        gl.bind_buffer(glow::ELEMENT_ARRAY_BUFFER, Some(ibo));
-        gl.buffer_data_u8_slice(
-            glow::ELEMENT_ARRAY_BUFFER,
-            as_bytes(scene.indices),
-            glow::STATIC_DRAW,
-        );
+        buffer(o, glow::ELEMENT_ARRAY_BUFFER, as_bytes(scene.indices))?;
     }
     Ok(())
 }
@@ -238,10 +241,7 @@ pub(crate) unsafe fn uniforms(
     let gl = o.gl;
     // SAFETY: the caller's current context; `scene.frame` is live for the call.
     unsafe {
-        let frame = gl.create_buffer().map_err(Error::Gl)?;
-        o.buffers.push(frame);
-        gl.bind_buffer(glow::UNIFORM_BUFFER, Some(frame));
-        gl.buffer_data_u8_slice(glow::UNIFORM_BUFFER, scene.frame, glow::STATIC_DRAW);
+        let frame = buffer(o, glow::UNIFORM_BUFFER, scene.frame)?;
         gl.bind_buffer_base(glow::UNIFORM_BUFFER, 0, Some(frame));
         let material = gl.create_buffer().map_err(Error::Gl)?;
         o.buffers.push(material);

@@ -230,9 +230,11 @@ pub fn pictures(
 }
 
 fn save(dir: &Path, name: &str, img: &RgbaImage) -> Result<()> {
-    let path = dir.join(name);
-    toonvk::output::write_atomic(&path, &img.png_bytes()?)
-        .with_context(|| format!("writing {}", path.display()))
+    // Never over an input (a texture or style kept in DIR): write_atomic refuses, naming both.
+    Ok(toonvk::output::write_atomic(
+        &dir.join(name),
+        &img.png_bytes()?,
+    )?)
 }
 
 /// `toonvk twin`.

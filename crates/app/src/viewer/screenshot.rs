@@ -6,7 +6,6 @@ use std::path::Path;
 use anyhow::{Context, Result};
 use toonvk::RgbaImage;
 use vk_core::buffer::Buffer;
-use vk_core::commands::ImageBarrier;
 use vk_core::device::Device;
 use vk_core::record::Recorder;
 use vk_core::{vk, MemoryLocation};
@@ -19,12 +18,6 @@ pub fn record_copy(
     image: vk::Image,
     extent: vk::Extent2D,
 ) -> Result<Buffer> {
-    rec.image_barrier(
-        image,
-        vk::ImageAspectFlags::COLOR,
-        ImageBarrier::RENDERED_TO_TRANSFER_SRC,
-        "the frame's colour writes finish before the screenshot copy reads the image",
-    );
     let buffer = Buffer::new(
         device,
         "screenshot",
@@ -32,14 +25,7 @@ pub fn record_copy(
         vk::BufferUsageFlags::TRANSFER_DST,
         MemoryLocation::GpuToCpu,
     )?;
-    rec.copy_image_to_buffer(image, &buffer, extent, extent.width);
-    rec.memory_barrier(
-        vk::PipelineStageFlags2::COPY,
-        vk::AccessFlags2::TRANSFER_WRITE,
-        vk::PipelineStageFlags2::HOST,
-        vk::AccessFlags2::HOST_READ,
-        "the screenshot copy's writes made visible to the host, which writes the PNG after the fence",
-    );
+    rec.read_back_rendered(image, &buffer, extent, "the screenshot");
     Ok(buffer)
 }
 

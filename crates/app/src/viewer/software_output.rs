@@ -19,7 +19,6 @@ use std::sync::Arc;
 use anyhow::{anyhow, Result};
 use toonvk::RgbaImage;
 use vk_core::buffer::Buffer;
-use vk_core::commands::ImageBarrier;
 use vk_core::device::Device;
 use vk_core::image::{Image, ImageDesc};
 use vk_core::record::Recorder;
@@ -140,21 +139,7 @@ impl SoftwareOutput {
     /// frame's passes.
     pub fn record_copy(&self, rec: &Recorder<'_>, slot: usize) {
         let s = &self.slots[slot];
-        rec.image_barrier(
-            s.image.raw(),
-            vk::ImageAspectFlags::COLOR,
-            ImageBarrier::RENDERED_TO_TRANSFER_SRC,
-            "the frame's colour writes finish, and the image becomes a copy source, before it is copied for the window",
-        );
-        rec.copy_image_to_buffer(s.image.raw(), &s.pixels, self.extent, self.extent.width);
-        // The copy's writes made visible to the host's reads after the fence.
-        rec.memory_barrier(
-            vk::PipelineStageFlags2::COPY,
-            vk::AccessFlags2::TRANSFER_WRITE,
-            vk::PipelineStageFlags2::HOST,
-            vk::AccessFlags2::HOST_READ,
-            "the copy's writes made visible to the host, which puts the pixels in the window after the fence",
-        );
+        rec.read_back_rendered(s.image.raw(), &s.pixels, self.extent, "the window");
     }
 
     /// Puts slot `slot`'s pixels (its frame's fence waited for) in the window.

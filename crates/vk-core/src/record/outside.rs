@@ -187,6 +187,36 @@ impl Recorder<'_> {
         };
     }
 
+    /// Records the read-back of a rendered colour `image` (in `COLOR_ATTACHMENT_OPTIMAL`)
+    /// into `buffer`, tight rows of `extent.width` texels, for the host to read after the
+    /// submission's fence: the layout change to a copy source, the copy, and the barrier
+    /// that makes the copy's writes visible to the host ([`crate::commands::COPY_TO_HOST`];
+    /// a fence wait alone does not). GL: `glReadPixels`. `what` names the reader, for the
+    /// barriers' hazards. The image is left in `TRANSFER_SRC_OPTIMAL`.
+    pub fn read_back_rendered(
+        &self,
+        image: vk::Image,
+        buffer: &Buffer,
+        extent: vk::Extent2D,
+        what: &str,
+    ) {
+        self.image_barrier(
+            image,
+            vk::ImageAspectFlags::COLOR,
+            ImageBarrier::RENDERED_TO_TRANSFER_SRC,
+            &format!("the frame's colour writes finish, and the image becomes a copy source, before {what} copies it"),
+        );
+        self.copy_image_to_buffer(image, buffer, extent, extent.width);
+        let (src_stage, src_access, dst_stage, dst_access) = crate::commands::COPY_TO_HOST;
+        self.memory_barrier(
+            src_stage,
+            src_access,
+            dst_stage,
+            dst_access,
+            &format!("the copy's writes made visible to the host, which reads them for {what} after the fence"),
+        );
+    }
+
     /// Records `barrier` for all mips and layers of `image` (a raw handle: a swapchain
     /// image, under [`Recorder::new`]'s contract; GL did layout changes itself).
     /// `why` names the hazard in words, as for [`Recorder::memory_barrier`].
