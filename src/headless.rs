@@ -4,9 +4,8 @@
 
 use std::sync::Arc;
 
-use vk_core::commands::CommandPool;
 use vk_core::device::Device;
-use vk_core::record::Recorder;
+use vk_core::frame_slot::FrameSlot;
 use vk_core::target::{OffscreenTarget, COLOR_FORMAT, DEPTH_FORMATS, DEPTH_STENCIL_FORMATS};
 use vk_core::vk;
 
@@ -83,9 +82,7 @@ pub struct Headless {
     device: Arc<Device>,
     renderer: Renderer,
     target: OffscreenTarget,
-    cmd: vk::CommandBuffer,
-    // After `cmd`'s users: the pool frees the command buffer.
-    _pool: CommandPool,
+    slot: FrameSlot,
     extent: vk::Extent2D,
 }
 
@@ -157,14 +154,11 @@ impl Headless {
             },
             1,
         )?;
-        let pool = CommandPool::new(device)?;
-        let cmd = pool.allocate("headless frame", 1)?[0];
         Ok(Self {
             device: device.clone(),
             renderer,
             target,
-            cmd,
-            _pool: pool,
+            slot: FrameSlot::new(device, "headless frame")?,
             extent,
         })
     }
@@ -224,24 +218,20 @@ impl Headless {
             } else {
                 self.renderer.prepare(0, scene, self.extent)?
             };
-            // SAFETY: `self.cmd` comes from `self._pool` of this device, the previous
-            // submission was waited for, and everything recorded lives in `self` or
-            // `scene`, which outlive `submit_and_wait` below.
-            let mut rec = unsafe { Recorder::new(&self.device, self.cmd) };
-            if trace.is_some() {
-                rec = rec.traced();
-            }
-            rec.begin()?;
-            if let Some(t) = timer {
-                t.queries.reset(&rec);
-            }
-            self.renderer
-                .record(&rec, &plan, &self.target.views(), scene, timer);
-            cpu = start.elapsed();
-            if let Some(t) = trace.as_deref_mut() {
-                *t = rec.take_trace();
-            }
-            rec.submit_and_wait(&self.device)?;
+            let Self {
+                slot,
+                renderer,
+                target,
+                ..
+            } = &mut *self;
+            let views = target.views();
+            slot.record_and_wait(trace.as_deref_mut(), |rec| {
+                if let Some(t) = timer {
+                    t.queries.reset(rec);
+                }
+                renderer.record(rec, &plan, &views, scene, timer);
+                cpu = start.elapsed();
+            })?;
             if !self.renderer.frame_incomplete(0) {
                 break;
             }

@@ -82,7 +82,6 @@ struct FrameSlot {
 pub struct Renderer {
     device: Arc<Device>,
     target: TargetFormat,
-    // Declaration order is drop order: pipelines, then the sets' pool, then the layouts.
     model: ModelPass,
     outline: OutlinePass,
     lines: LinePass,
@@ -92,7 +91,6 @@ pub struct Renderer {
     keep_depth: bool,
     /// Whether the last frame prepared culls the outline.
     culls: bool,
-    _pool: DescriptorPool,
     layouts: Layouts,
 }
 
@@ -135,7 +133,6 @@ impl Renderer {
             slots,
             keep_depth: false,
             culls: false,
-            _pool: pool,
             layouts,
         })
     }

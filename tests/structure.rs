@@ -196,3 +196,48 @@ fn no_import_cycles_and_no_overlong_files() {
     }
     assert!(problems.is_empty(), "{}", problems.join("\n"));
 }
+
+/// Where `unsafe` may be written: `[workspace.lints]` denies `unsafe_code`, and these are
+/// the only files that allow it back. A new `allow(unsafe_code)` fails here until it is
+/// added to this list (and to the boundary's description in docs/architecture.md).
+const UNSAFE_ALLOWED: [&str; 6] = [
+    "crates/vk-core/src/lib.rs",
+    "crates/gl-twin/src/lib.rs",
+    "crates/app/src/main.rs",
+    "src/probes/srgb_store.rs",
+    "crates/vk-core/tests/validation_sink.rs",
+    // This file, for the string above.
+    "tests/structure.rs",
+];
+
+#[test]
+fn unsafe_code_is_allowed_only_where_the_boundary_says() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut files = Vec::new();
+    for dir in ["src", "tests", "benches", "crates"] {
+        if root.join(dir).is_dir() {
+            sources(&root.join(dir), &mut files);
+        }
+    }
+    let allow = concat!("allow(", "unsafe_code)");
+    let mut found: Vec<String> = files
+        .iter()
+        .filter(|f| !f.components().any(|c| c.as_os_str() == "target"))
+        .filter(|f| std::fs::read_to_string(f).unwrap().contains(allow))
+        .map(|f| f.strip_prefix(root).unwrap().to_string_lossy().into_owned())
+        .collect();
+    found.sort();
+    let mut expected: Vec<String> = UNSAFE_ALLOWED.iter().map(|s| s.to_string()).collect();
+    expected.sort();
+    assert!(
+        files.len() > 100,
+        "the walk found the sources: {}",
+        files.len()
+    );
+    assert_eq!(found, expected, "files that allow unsafe code");
+    let lints = std::fs::read_to_string(root.join("Cargo.toml")).unwrap();
+    assert!(
+        lints.contains("unsafe_code = \"deny\""),
+        "the workspace denies unsafe_code"
+    );
+}

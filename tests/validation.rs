@@ -5,9 +5,8 @@
 
 use toonvk::{Gpu, GpuOptions};
 use vk_core::buffer::Buffer;
-use vk_core::commands::CommandPool;
 use vk_core::device::DeviceChoice;
-use vk_core::record::Recorder;
+use vk_core::frame_slot::FrameSlot;
 use vk_core::{vk, MemoryLocation};
 
 /// Writes a buffer, then copies from it, with or without the barrier between; returns the
@@ -24,26 +23,22 @@ fn write_then_copy(gpu: &Gpu, barrier: bool) -> Vec<String> {
         MemoryLocation::GpuOnly,
     )
     .unwrap();
-    let pool = CommandPool::new(device).unwrap();
-    let cmd = pool.allocate("hazard test commands", 1).unwrap()[0];
-    // SAFETY: `cmd` was just allocated from `pool` on this device and is used only here;
-    // both buffers outlive `submit_and_wait`.
-    let rec = unsafe { Recorder::new(device, cmd) };
-    rec.begin().unwrap();
-    rec.section("write then copy");
-    rec.update_buffer(&src, 0, &[7u8; 64]);
-    if barrier {
-        rec.memory_barrier(
-            vk::PipelineStageFlags2::COPY,
-            vk::AccessFlags2::TRANSFER_WRITE,
-            vk::PipelineStageFlags2::COPY,
-            vk::AccessFlags2::TRANSFER_READ,
-            "the update's write before the copy reads the source",
-        );
-    }
-    rec.copy_buffer(&src, 0, &dst, 0, 64);
-    rec.end_sections();
-    rec.submit_and_wait(device).unwrap();
+    let mut slot = FrameSlot::new(device, "hazard test commands").unwrap();
+    slot.record_and_wait(None, |rec| {
+        rec.section("write then copy");
+        rec.update_buffer(&src, 0, &[7u8; 64]);
+        if barrier {
+            rec.memory_barrier(
+                vk::PipelineStageFlags2::COPY,
+                vk::AccessFlags2::TRANSFER_WRITE,
+                vk::PipelineStageFlags2::COPY,
+                vk::AccessFlags2::TRANSFER_READ,
+                "the update's write before the copy reads the source",
+            );
+        }
+        rec.copy_buffer(&src, 0, &dst, 0, 64);
+    })
+    .unwrap();
     device
         .instance()
         .sink()
@@ -53,14 +48,18 @@ fn write_then_copy(gpu: &Gpu, barrier: bool) -> Vec<String> {
         .collect()
 }
 
-#[test]
-fn a_missing_barrier_is_reported_naming_the_buffer() {
-    let gpu = Gpu::new(&GpuOptions {
+fn lavapipe() -> Gpu {
+    Gpu::new(&GpuOptions {
         validation: true,
         device: DeviceChoice::Driver(vk::DriverId::MESA_LLVMPIPE),
         ..Default::default()
     })
-    .expect("lavapipe with the validation layer (scripts/setup.sh installs both)");
+    .expect("lavapipe with the validation layer (scripts/setup.sh installs both)")
+}
+
+#[test]
+fn a_missing_barrier_is_reported_naming_the_buffer() {
+    let gpu = lavapipe();
     assert!(gpu.device.instance().debug_utils_enabled());
     let clean = write_then_copy(&gpu, true);
     assert!(clean.is_empty(), "with the barrier: {clean:?}");
@@ -72,5 +71,70 @@ fn a_missing_barrier_is_reported_naming_the_buffer() {
                 && m.contains("name = hazard source")
                 && m.contains("[hazard source]")),
         "without the barrier: {hazard:?}"
+    );
+}
+
+/// A buffer dropped while a submission that uses it is still in flight is destroyed only
+/// after that submission completes (`Device::wait_for_submissions` in every vk-core
+/// `Drop`): the layer reports no "in use" destruction. Without the wait in `Buffer`'s
+/// `Drop` this test crashes (lavapipe copies out of freed memory: SIGSEGV).
+#[test]
+fn an_object_dropped_while_its_frame_is_in_flight_outlives_the_frame() {
+    let gpu = lavapipe();
+    let device = &gpu.device;
+    let usage = vk::BufferUsageFlags::TRANSFER_SRC | vk::BufferUsageFlags::TRANSFER_DST;
+    // Big enough that the copy is still running when the buffers are dropped.
+    let size = 64 << 20;
+    let mut slot = FrameSlot::new(device, "in-flight test commands").unwrap();
+    for _ in 0..4 {
+        let src = Buffer::new(
+            device,
+            "in-flight source",
+            size,
+            usage,
+            MemoryLocation::GpuOnly,
+        )
+        .unwrap();
+        let dst = Buffer::new(
+            device,
+            "in-flight copy",
+            size,
+            usage,
+            MemoryLocation::GpuOnly,
+        )
+        .unwrap();
+        slot.record(None, None, |rec| rec.copy_buffer(&src, 0, &dst, 0, size))
+            .unwrap();
+        drop(dst);
+        drop(src);
+    }
+    slot.wait().unwrap();
+    let messages: Vec<String> = device
+        .instance()
+        .sink()
+        .take()
+        .iter()
+        .map(|m| m.to_string())
+        .collect();
+    assert!(messages.is_empty(), "{messages:?}");
+}
+
+/// The recorder checks what the specification requires of a draw (debug builds, as the
+/// tests run): a draw with no rendering scope open panics with what is missing.
+#[test]
+#[cfg(debug_assertions)]
+fn a_draw_outside_rendering_is_caught_by_the_recorder() {
+    let gpu = lavapipe();
+    let mut slot = FrameSlot::new(&gpu.device, "misuse test commands").unwrap();
+    let caught = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        let _ = slot.record_and_wait(None, |rec| rec.draw(3));
+    }));
+    let message = caught
+        .err()
+        .and_then(|e| e.downcast_ref::<String>().cloned())
+        .expect("a draw outside rendering panics");
+    assert!(
+        message.contains("vkCmdDraw outside a rendering scope"),
+        "{message}"
     );
 }

@@ -38,9 +38,7 @@ pub struct GpuMaterials {
     pub palette: Vec<[f32; 3]>,
     /// What they were made for.
     pub style: TextureStyle,
-    // Owned for the descriptor sets; dropped after them (the pool frees the sets).
-    _pool: DescriptorPool,
-    _set_layout: DescriptorSetLayout,
+    // What the descriptor sets point at (each set holds its pool itself).
     _textures: Vec<Texture>,
     _sampler: Sampler,
 }
@@ -207,8 +205,6 @@ impl GpuMaterials {
             materials: mesh.materials.clone(),
             palette,
             style: style.clone(),
-            _pool: pool,
-            _set_layout: set_layout,
             _textures: textures,
             _sampler: sampler,
         })

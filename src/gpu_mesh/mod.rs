@@ -16,7 +16,7 @@ use crate::style::TextureStyle;
 use crate::Result;
 
 /// One `vkCmdDrawIndexed` with its material.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct DrawRange {
     /// First index.
     pub first: u32,

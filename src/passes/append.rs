@@ -101,7 +101,7 @@ impl AppendBuffer {
     /// Records the header's reset to `bytes` (at most 64, a multiple of 4; outside
     /// rendering), made visible to the compute shader that appends. The previous frame's
     /// draw may still read the list (write-after-read), which the first barrier orders.
-    pub fn record_reset(&self, rec: &Recorder<'_>, bytes: &[u8]) {
+    pub fn record_reset<'a>(&'a self, rec: &Recorder<'a>, bytes: &[u8]) {
         rec.memory_barrier(
             vk::PipelineStageFlags2::VERTEX_INPUT
                 | vk::PipelineStageFlags2::VERTEX_SHADER
@@ -128,9 +128,9 @@ impl AppendBuffer {
 
     /// After the appending dispatch of frame `slot`: makes the list visible to the draw
     /// (`consumers`) and copies the counter for the host.
-    pub fn record_done(
-        &self,
-        rec: &Recorder<'_>,
+    pub fn record_done<'a>(
+        &'a self,
+        rec: &Recorder<'a>,
         slot: usize,
         consumers: vk::PipelineStageFlags2,
         access: vk::AccessFlags2,

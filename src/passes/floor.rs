@@ -77,7 +77,7 @@ impl FloorPass {
 
     /// Records the draw of the sides the model pass draws (`two_sided`: both sides of an
     /// open mesh; set 0 and the vertex buffers are bound by the caller).
-    pub fn record(&self, rec: &Recorder<'_>, mesh: &GpuMesh, two_sided: bool) {
+    pub fn record<'a>(&'a self, rec: &Recorder<'a>, mesh: &'a GpuMesh, two_sided: bool) {
         rec.bind_pipeline(self.pipeline.as_ref().expect("prepared"));
         rec.set_cull_mode(if mesh.closed || !two_sided {
             vk::CullModeFlags::BACK

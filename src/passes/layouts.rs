@@ -15,33 +15,34 @@ use vk_core::vk;
 /// Bytes of the per-draw push constants (`glsl/frame.glsl`'s `Material`).
 pub const PUSH_CONSTANT_BYTES: u32 = 32;
 
-/// The shared layouts. Field order is drop order: pipeline layouts before set layouts.
+/// The shared layouts (each pipeline layout holds its set layouts, each pipeline its
+/// layout: no drop order to keep).
 pub struct Layouts {
     /// Set 0 + the material set + push constants: model, outline and hull pipelines.
-    pub model: PipelineLayout,
+    pub model: Arc<PipelineLayout>,
     /// Set 0 + the line set + push constants: extraction and segment pipelines.
-    pub lines: PipelineLayout,
+    pub lines: Arc<PipelineLayout>,
     /// Set 0 + the cull set + the lines' reach (compute push constant): the outline's
     /// occlusion culling (`outline/cull.rs`).
-    pub cull: PipelineLayout,
+    pub cull: Arc<PipelineLayout>,
     /// Set 0: the frame's uniform buffer (vertex, fragment and compute stages).
-    pub frame_set: DescriptorSetLayout,
+    pub frame_set: Arc<DescriptorSetLayout>,
     /// Set 1 of the model pass: the material's texture.
-    pub material_set: DescriptorSetLayout,
+    pub material_set: Arc<DescriptorSetLayout>,
     /// Set 1 of the line pipelines: vertices, surface, indices, segments, the indirect
     /// draw, adjacency, per-face offsets, per-face materials, the view data (storage
     /// buffers 0–8).
-    pub line_set: DescriptorSetLayout,
+    pub line_set: Arc<DescriptorSetLayout>,
     /// Set 1 of the outline culling: vertices, indices, the depth copy, its two max-depth
     /// levels, the faces kept, their indirect draw and the column maxima (storage
     /// buffers 0–7).
-    pub cull_set: DescriptorSetLayout,
+    pub cull_set: Arc<DescriptorSetLayout>,
 }
 
 impl Layouts {
     /// Creates every layout.
     pub fn new(device: &Arc<Device>) -> crate::Result<Self> {
-        let frame_set = DescriptorSetLayout::new(
+        let frame_set = Arc::new(DescriptorSetLayout::new(
             device,
             "set 0: frame uniforms",
             &[vk::DescriptorSetLayoutBinding::default()
@@ -53,8 +54,8 @@ impl Layouts {
                         | vk::ShaderStageFlags::FRAGMENT
                         | vk::ShaderStageFlags::COMPUTE,
                 )],
-        )?;
-        let material_set = material_set_layout(device)?;
+        )?);
+        let material_set = Arc::new(material_set_layout(device)?);
         let bindings: Vec<_> = (0..9)
             .map(|b| {
                 vk::DescriptorSetLayoutBinding::default()
@@ -64,9 +65,16 @@ impl Layouts {
                     .stage_flags(vk::ShaderStageFlags::COMPUTE | vk::ShaderStageFlags::VERTEX)
             })
             .collect();
-        let line_set = DescriptorSetLayout::new(device, "set 1: line buffers", &bindings)?;
-        let cull_set =
-            DescriptorSetLayout::new(device, "set 1: outline culling buffers", &bindings[..8])?;
+        let line_set = Arc::new(DescriptorSetLayout::new(
+            device,
+            "set 1: line buffers",
+            &bindings,
+        )?);
+        let cull_set = Arc::new(DescriptorSetLayout::new(
+            device,
+            "set 1: outline culling buffers",
+            &bindings[..8],
+        )?);
         let push = [vk::PushConstantRange::default()
             .stage_flags(vk::ShaderStageFlags::VERTEX | vk::ShaderStageFlags::FRAGMENT)
             .offset(0)

@@ -34,7 +34,7 @@ pub fn mesh_set(
     cx: &PassContext<'_>,
     mesh: &crate::gpu_mesh::GpuMesh,
     outputs: [&vk_core::buffer::Buffer; 4],
-) -> crate::Result<(vk_core::descriptors::DescriptorPool, DescriptorSet)> {
+) -> crate::Result<DescriptorSet> {
     storage_set(
         cx,
         "line extraction set",
@@ -53,14 +53,14 @@ pub fn mesh_set(
     )
 }
 
-/// A descriptor set of `layout` with `buffers` as storage buffers at bindings 0, 1, …, and
-/// the pool that holds it (drop the set's users before the pool).
+/// A descriptor set of `layout` with `buffers` as storage buffers at bindings 0, 1, … (from
+/// a pool of its own, which the set holds).
 pub fn storage_set(
     cx: &PassContext<'_>,
     name: &str,
     layout: &vk_core::descriptors::DescriptorSetLayout,
     buffers: &[&vk_core::buffer::Buffer],
-) -> crate::Result<(vk_core::descriptors::DescriptorPool, DescriptorSet)> {
+) -> crate::Result<DescriptorSet> {
     let pool = vk_core::descriptors::DescriptorPool::new(
         cx.device,
         1,
@@ -74,8 +74,7 @@ pub fn storage_set(
         .enumerate()
         .map(|(b, buf)| (b as u32, Write::Storage(buf)))
         .collect();
-    let set = pool.allocate(name, layout, &writes)?;
-    Ok((pool, set))
+    Ok(pool.allocate(name, layout, &writes)?)
 }
 
 /// Formats and sample count of the target the pipelines draw into.

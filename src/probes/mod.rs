@@ -11,8 +11,8 @@
 use std::sync::Arc;
 
 use serde::Serialize;
-use vk_core::commands::CommandPool;
 use vk_core::device::Device;
+use vk_core::frame_slot::FrameSlot;
 use vk_core::pipeline::{
     BlendState, DepthState, Pipeline, PipelineDesc, PipelineLayout, RasterState, VertexInput,
 };
@@ -88,11 +88,10 @@ impl Default for Draw {
 /// What the probes draw with.
 pub struct Prober {
     device: Arc<Device>,
-    layout: PipelineLayout,
+    layout: Arc<PipelineLayout>,
     vertex: ShaderModule,
     fragment: ShaderModule,
     ramp: ShaderModule,
-    pool: CommandPool,
 }
 
 impl Prober {
@@ -114,7 +113,6 @@ impl Prober {
             vertex: ShaderModule::new(device, crate::shaders::PROBE_VERT)?,
             fragment: ShaderModule::new(device, crate::shaders::PROBE_FRAG)?,
             ramp: ShaderModule::new(device, crate::shaders::PROBE_RAMP_FRAG)?,
-            pool: CommandPool::new(device)?,
         })
     }
 
@@ -158,47 +156,6 @@ impl Prober {
         )?)
     }
 
-    /// Records `draw` into a fresh `SIZE`×`SIZE` sRGB target at `samples`, inside a
-    /// rendering scope cleared to `clear` (with `timer`, timestamps before and after),
-    /// submits, waits and reads the picture back.
-    fn record(
-        &self,
-        samples: vk::SampleCountFlags,
-        clear: [f32; 4],
-        timer: Option<&TimestampQueries>,
-        draw: impl FnOnce(&Recorder<'_>),
-    ) -> Result<RgbaImage> {
-        let extent = vk::Extent2D {
-            width: SIZE,
-            height: SIZE,
-        };
-        let target = OffscreenTarget::new(&self.device, extent, samples)?;
-        let views = target.views();
-        let cmd = self.pool.allocate("probe", 1)?[0];
-        // SAFETY: `cmd` was just allocated from this prober's pool of `self.device` and is
-        // used only here; the target, the caller's pipelines and the queries live until
-        // `submit_and_wait` returns below.
-        let rec = unsafe { Recorder::new(&self.device, cmd) };
-        rec.begin()?;
-        if let Some(t) = timer {
-            t.reset(&rec);
-            t.write(&rec, vk::PipelineStageFlags2::ALL_COMMANDS, 0);
-        }
-        rec.begin_rendering(&views, Some(clear), false);
-        rec.set_viewport_gl(extent);
-        draw(&rec);
-        rec.end_rendering();
-        if let Some(t) = timer {
-            t.write(&rec, vk::PipelineStageFlags2::ALL_COMMANDS, 1);
-        }
-        rec.submit_and_wait(&self.device)?;
-        Ok(RgbaImage {
-            width: SIZE,
-            height: SIZE,
-            pixels: target.read_back()?,
-        })
-    }
-
     /// Draws `d` into a fresh `SIZE`×`SIZE` sRGB target and reads it back; with `timer`,
     /// timestamps before and after the draw are written into it.
     pub fn draw(&self, d: &Draw, timer: Option<&TimestampQueries>) -> Result<RgbaImage> {
@@ -211,7 +168,8 @@ impl Prober {
             dynamic: vec![vk::DynamicState::LINE_WIDTH],
             ..self.desc("probe", d.samples)?
         })?;
-        self.record(d.samples, d.clear, timer, |rec| {
+        let mut canvas = Canvas::new(&self.device, d.samples)?;
+        canvas.record(d.clear, timer, |rec| {
             if d.count > 0 {
                 rec.bind_pipeline(&pipeline);
                 rec.set_line_width(d.line_width);
@@ -239,7 +197,8 @@ impl Prober {
             &self.vertex,
             Some(&self.ramp),
         )?;
-        self.record(one, [0.0, 0.0, 0.0, 1.0], None, |rec| {
+        let mut canvas = Canvas::new(&self.device, one)?;
+        canvas.record([0.0, 0.0, 0.0, 1.0], None, |rec| {
             rec.bind_pipeline(&pipeline);
             let points = [[-1.0, -1.0, 0.5], [3.0, -1.0, 0.5], [-1.0, 3.0, 0.5]];
             rec.push_constants(
@@ -248,6 +207,56 @@ impl Prober {
                 &point_bytes(&points),
             );
             rec.draw(3);
+        })
+    }
+}
+
+/// A fresh `SIZE`×`SIZE` sRGB target at some sample count and the slot that records into
+/// it: made before a probe records, so that the probe's pipelines outlive the recording.
+struct Canvas {
+    target: OffscreenTarget,
+    slot: FrameSlot,
+}
+
+impl Canvas {
+    fn new(device: &Arc<Device>, samples: vk::SampleCountFlags) -> Result<Self> {
+        let extent = vk::Extent2D {
+            width: SIZE,
+            height: SIZE,
+        };
+        Ok(Self {
+            target: OffscreenTarget::new(device, extent, samples)?,
+            slot: FrameSlot::new(device, "probe")?,
+        })
+    }
+
+    /// Records `draw` inside a rendering scope cleared to `clear` (with `timer`,
+    /// timestamps before and after), submits, waits and reads the picture back.
+    fn record<'a>(
+        &'a mut self,
+        clear: [f32; 4],
+        timer: Option<&'a TimestampQueries>,
+        draw: impl FnOnce(&Recorder<'a>),
+    ) -> Result<RgbaImage> {
+        let Self { target, slot } = self;
+        let views = target.views();
+        slot.record_and_wait(None, |rec| {
+            if let Some(t) = timer {
+                t.reset(rec);
+                t.write(rec, vk::PipelineStageFlags2::ALL_COMMANDS, 0);
+            }
+            rec.begin_rendering(&views, Some(clear), false);
+            rec.set_viewport_gl(views.extent);
+            draw(rec);
+            rec.end_rendering();
+            if let Some(t) = timer {
+                t.write(rec, vk::PipelineStageFlags2::ALL_COMMANDS, 1);
+            }
+        })?;
+        Ok(RgbaImage {
+            width: SIZE,
+            height: SIZE,
+            pixels: target.read_back()?,
         })
     }
 }
@@ -298,7 +307,8 @@ impl Prober {
             dynamic: vec![vk::DynamicState::DEPTH_BIAS],
             ..self.desc("probe biased", one)?
         })?;
-        let img = self.record(one, [0.0, 0.0, 0.0, 1.0], None, |rec| {
+        let mut canvas = Canvas::new(&self.device, one)?;
+        let img = canvas.record([0.0, 0.0, 0.0, 1.0], None, |rec| {
             rec.bind_pipeline(&first);
             rec.push_constants(&self.layout, vk::ShaderStageFlags::VERTEX, &point_bytes(&a));
             rec.draw(3);

@@ -33,6 +33,7 @@ pub fn exact_levels(x: f32) -> f64 {
 /// lavapipe's sRGB store of `x` computed with this CPU's `rsqrtss` (x86-64 only): the
 /// byte Mesa 22's llvmpipe writes, from the formula its source documents.
 #[cfg(target_arch = "x86_64")]
+#[allow(unsafe_code)] // `rsqrtss` itself: its result differs between CPU vendors, which is the point
 pub fn llvmpipe_model(x: f32) -> u8 {
     use std::arch::x86_64::{_mm_cvtss_f32, _mm_rsqrt_ss, _mm_set_ss};
     // SAFETY: the three intrinsics need SSE, which is part of the x86-64 baseline: every

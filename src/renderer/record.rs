@@ -13,13 +13,13 @@ impl Renderer {
     /// Records `plan` for `scene` into `rec`: the model pass, a pause for compute work
     /// (line extraction, outline culling) if there is any, the outline and the lines. The
     /// image is left in `COLOR_ATTACHMENT_OPTIMAL`. `timing`: timestamps between passes.
-    pub fn record(
-        &self,
-        rec: &Recorder<'_>,
+    pub fn record<'a>(
+        &'a self,
+        rec: &Recorder<'a>,
         plan: &FramePlan,
-        views: &TargetViews,
-        scene: &Scene<'_>,
-        timing: Option<Timing<'_>>,
+        views: &TargetViews<'a>,
+        scene: &Scene<'a>,
+        timing: Option<Timing<'a>>,
     ) {
         let split = timing.is_some_and(|t| t.per_pass);
         let mark = |i: u32, inside: bool| {
@@ -34,7 +34,7 @@ impl Renderer {
                 }
             }
         };
-        let set = self.slots[plan.slot].set;
+        let set = &self.slots[plan.slot].set;
         let mesh = scene.mesh;
         // The whole frame under one debug label, the passes under theirs (sections).
         let frame_label = rec.begin_label(&format!(

@@ -21,7 +21,7 @@ use vk_core::query::TimestampQueries;
 use vk_core::validation::ValidationMessage;
 
 use crate::cli::BenchArgs;
-use crate::heap;
+use crate::process::heap;
 
 /// Median and 95th percentile of a sample.
 #[derive(Clone, Copy, Debug)]

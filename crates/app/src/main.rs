@@ -9,11 +9,11 @@ mod devices_cmd;
 mod diff_cmd;
 mod explain_cmd;
 mod frame_capture;
-mod heap;
-mod malloc_trim;
 mod outputs;
 mod parse;
 mod pipeline_cache;
+#[allow(unsafe_code)] // the counting allocator and mallopt: see process/mod.rs
+mod process;
 mod render_cmd;
 mod scene_args;
 mod twin;
@@ -25,10 +25,10 @@ use std::process::ExitCode;
 use clap::Parser;
 
 #[global_allocator]
-static HEAP: heap::Counting = heap::Counting;
+static HEAP: process::heap::Counting = process::heap::Counting;
 
 fn main() -> ExitCode {
-    malloc_trim::keep_freed_memory();
+    process::malloc_trim::keep_freed_memory();
     let cli = cli::Cli::parse();
     env_logger::Builder::from_env(env_logger::Env::default().default_filter_or(cli.log_level()))
         .format_timestamp(None)

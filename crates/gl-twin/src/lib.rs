@@ -14,6 +14,10 @@
 //! - [`draw`]: the frame: framebuffer object, VAO/VBO, programs, uniforms, the passes,
 //!   `glReadPixels`
 
+// `[workspace.lints]` denies `unsafe_code`; this crate is where it lives: the GL calls (glow's API is unsafe),
+// each block with its `// SAFETY:` line.
+#![allow(unsafe_code)]
+
 pub mod context;
 pub mod draw;
 pub mod scene;

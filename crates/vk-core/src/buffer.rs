@@ -19,6 +19,7 @@ pub struct Buffer {
     buffer: vk::Buffer,
     allocation: Option<Allocation>,
     size: u64,
+    usage: vk::BufferUsageFlags,
 }
 
 impl Buffer {
@@ -63,6 +64,7 @@ impl Buffer {
             buffer,
             allocation: Some(allocation),
             size,
+            usage,
         };
         let a = this.allocation.as_ref().expect("set above");
         // SAFETY: the allocation satisfies `requirements` and is bound to nothing else; on
@@ -155,6 +157,12 @@ impl Buffer {
         self.buffer
     }
 
+    /// What it was created for (the recorder checks it where the buffer is bound or
+    /// copied).
+    pub fn usage(&self) -> vk::BufferUsageFlags {
+        self.usage
+    }
+
     /// Size in bytes.
     pub fn size(&self) -> u64 {
         self.size
@@ -194,11 +202,11 @@ impl Buffer {
 
 impl Drop for Buffer {
     fn drop(&mut self) {
+        self.device.wait_for_submissions();
         if let Some(allocation) = self.allocation.take() {
             let _ = self.device.allocator().free(allocation);
         }
-        // SAFETY: owners make sure the GPU is done with the buffer (one-shot submissions wait,
-        // frame resources are fenced) before dropping it.
+        // SAFETY: `wait_for_submissions` above: no pending submission can use the buffer.
         unsafe { self.device.raw().destroy_buffer(self.buffer, None) };
     }
 }

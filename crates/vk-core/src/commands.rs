@@ -1,10 +1,12 @@
-//! Command pools, one-shot submissions, fences, semaphores and image barriers.
+//! Command pools, fences, semaphores, one-shot submissions and the one submit every
+//! command buffer goes through (image barriers: `barrier.rs`).
 //!
 //! GL equivalent: GL records nothing; every call executes "now" on an implicit queue, and
 //! the driver inserts the hazards' barriers itself. Here commands are recorded into a
 //! command buffer, submitted, and waited on with a fence, and layout transitions and memory
 //! dependencies are written out as barriers (synchronization2).
 
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Arc;
 
 use ash::vk;
@@ -59,7 +61,8 @@ impl CommandPool {
 
 impl Drop for CommandPool {
     fn drop(&mut self) {
-        // SAFETY: owners wait for their submissions before dropping the pool.
+        self.device.wait_for_submissions();
+        // SAFETY: no submission is pending (just waited for), so none of the pool's buffers is.
         unsafe { self.device.raw().destroy_command_pool(self.pool, None) };
     }
 }
@@ -68,6 +71,9 @@ impl Drop for CommandPool {
 pub struct Fence {
     device: Arc<Device>,
     fence: vk::Fence,
+    /// The serial of the submission that signals it (0: none yet); once a wait sees the
+    /// fence signalled, the device knows that submission and all before it are complete.
+    serial: AtomicU64,
 }
 
 impl Fence {
@@ -88,6 +94,7 @@ impl Fence {
         Ok(Self {
             device: device.clone(),
             fence,
+            serial: AtomicU64::new(0),
         })
     }
 
@@ -104,7 +111,10 @@ impl Fence {
                 .raw()
                 .wait_for_fences(&[self.fence], true, u64::MAX)
         }
-        .check("vkWaitForFences")
+        .check("vkWaitForFences")?;
+        self.device
+            .completed_up_to(self.serial.load(Ordering::Acquire));
+        Ok(())
     }
 
     /// Resets to unsignalled.
@@ -116,7 +126,8 @@ impl Fence {
 
 impl Drop for Fence {
     fn drop(&mut self) {
-        // SAFETY: owners wait for the fence's submission before dropping it.
+        self.device.wait_for_submissions();
+        // SAFETY: no submission is pending (just waited for), so none will signal the fence.
         unsafe { self.device.raw().destroy_fence(self.fence, None) };
     }
 }
@@ -151,7 +162,8 @@ impl Semaphore {
 
 impl Drop for Semaphore {
     fn drop(&mut self) {
-        // SAFETY: owners wait for the device before dropping semaphores.
+        self.device.wait_for_submissions();
+        // SAFETY: no submission is pending (just waited for), so none waits on or signals it.
         unsafe { self.device.raw().destroy_semaphore(self.semaphore, None) };
     }
 }
@@ -222,204 +234,69 @@ impl OneShot {
 /// `cmd` was allocated from a pool of `device`, is in the recording state, and is used by
 /// no other thread; everything recorded into it is alive.
 pub(crate) unsafe fn submit_and_wait(device: &Arc<Device>, cmd: vk::CommandBuffer) -> Result<()> {
-    let raw = device.raw();
-    // SAFETY: the caller's contract: `cmd` is recording and ours alone.
-    unsafe { raw.end_command_buffer(cmd) }.check("vkEndCommandBuffer")?;
     let fence = Fence::new(device, false)?;
-    let cmds = [vk::CommandBufferSubmitInfo::default().command_buffer(cmd)];
-    let submit = vk::SubmitInfo2::default().command_buffer_infos(&cmds);
-    {
-        let queue = device.queue();
-        // SAFETY: the queue is locked; `cmd` is executable; the fence is unsignalled.
-        unsafe { raw.queue_submit2(*queue, &[submit], fence.raw()) }.check("vkQueueSubmit2")?;
-    }
+    // SAFETY: the caller's contract; the fence was just made unsignalled.
+    unsafe { submit(device, cmd, None, &fence) }?;
     fence.wait()
 }
 
-/// Submits `cmd` (ended here) alone, with `fence` signalled at completion and no
-/// semaphores (a frame that no presentation engine waits for).
+/// Semaphores a frame's submission waits on and signals (the swapchain's acquire and
+/// present; GL has no counterpart: its swap waits implicitly).
+#[derive(Clone, Copy)]
+pub struct FrameSemaphores<'s> {
+    /// Signalled when the image is acquired.
+    pub wait: &'s Semaphore,
+    /// The stage that waits for it.
+    pub wait_stage: vk::PipelineStageFlags2,
+    /// Signalled when the frame's commands finish (the present waits on it).
+    pub signal: &'s Semaphore,
+}
+
+/// Ends `cmd` and submits it alone, with `semaphores` if given and `fence` signalled at
+/// completion; the fence remembers the submission's serial (see
+/// [`Device::wait_for_submissions`]).
 ///
 /// # Safety
 ///
 /// `cmd` was allocated from a pool of `device`, is recording, and is ours alone; everything
-/// recorded into it stays alive until `fence` signals; `fence` is unsignalled.
-pub(crate) unsafe fn submit_with_fence(
+/// recorded into it is alive; `fence` is unsignalled.
+pub(crate) unsafe fn submit(
     device: &Device,
     cmd: vk::CommandBuffer,
+    semaphores: Option<FrameSemaphores<'_>>,
     fence: &Fence,
 ) -> Result<()> {
     let raw = device.raw();
     // SAFETY: the caller's contract: `cmd` is recording and ours alone.
     unsafe { raw.end_command_buffer(cmd) }.check("vkEndCommandBuffer")?;
+    let waits: Vec<_> = semaphores
+        .iter()
+        .map(|s| {
+            vk::SemaphoreSubmitInfo::default()
+                .semaphore(s.wait.raw())
+                .stage_mask(s.wait_stage)
+        })
+        .collect();
+    let signals: Vec<_> = semaphores
+        .iter()
+        .map(|s| {
+            vk::SemaphoreSubmitInfo::default()
+                .semaphore(s.signal.raw())
+                .stage_mask(vk::PipelineStageFlags2::ALL_COMMANDS)
+        })
+        .collect();
     let cmds = [vk::CommandBufferSubmitInfo::default().command_buffer(cmd)];
-    let submit = vk::SubmitInfo2::default().command_buffer_infos(&cmds);
+    let info = vk::SubmitInfo2::default()
+        .wait_semaphore_infos(&waits)
+        .command_buffer_infos(&cmds)
+        .signal_semaphore_infos(&signals);
     let queue = device.queue();
+    let serial = device.next_serial(&queue);
     // SAFETY: the queue is locked; `cmd` is executable; the fence is unsignalled (caller).
-    unsafe { raw.queue_submit2(*queue, &[submit], fence.raw()) }.check("vkQueueSubmit2")
+    unsafe { raw.queue_submit2(*queue, &[info], fence.raw()) }.check("vkQueueSubmit2")?;
+    fence.serial.store(serial, Ordering::Release);
+    Ok(())
 }
 
-/// One image layout transition with its memory dependency (synchronization2).
-#[derive(Clone, Copy, Debug)]
-pub struct ImageBarrier {
-    /// Layout before.
-    pub old_layout: vk::ImageLayout,
-    /// Layout after.
-    pub new_layout: vk::ImageLayout,
-    /// Stages that must finish first.
-    pub src_stage: vk::PipelineStageFlags2,
-    /// Writes that must be made available.
-    pub src_access: vk::AccessFlags2,
-    /// Stages that wait.
-    pub dst_stage: vk::PipelineStageFlags2,
-    /// Accesses that must see the writes.
-    pub dst_access: vk::AccessFlags2,
-}
-
-/// The memory barrier before the host reads what a copy wrote (source stage and access,
-/// destination stage and access): a fence wait alone does not make device writes visible
-/// to the host.
-pub const COPY_TO_HOST: (
-    vk::PipelineStageFlags2,
-    vk::AccessFlags2,
-    vk::PipelineStageFlags2,
-    vk::AccessFlags2,
-) = (
-    vk::PipelineStageFlags2::COPY,
-    vk::AccessFlags2::TRANSFER_WRITE,
-    vk::PipelineStageFlags2::HOST,
-    vk::AccessFlags2::HOST_READ,
-);
-
-impl ImageBarrier {
-    /// A depth attachment rendered to becomes a copy source (its read-back).
-    pub const DEPTH_TO_TRANSFER_SRC: Self = Self {
-        old_layout: vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL,
-        new_layout: vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
-        src_stage: vk::PipelineStageFlags2::LATE_FRAGMENT_TESTS,
-        src_access: vk::AccessFlags2::DEPTH_STENCIL_ATTACHMENT_WRITE,
-        dst_stage: vk::PipelineStageFlags2::COPY,
-        dst_access: vk::AccessFlags2::TRANSFER_READ,
-    };
-
-    /// A depth attachment copied out (the outline's occlusion culling) goes back to being
-    /// drawn into: its copy must finish before the fragment tests read and write it again.
-    pub const TRANSFER_SRC_TO_DEPTH: Self = Self {
-        old_layout: vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
-        new_layout: vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL,
-        src_stage: vk::PipelineStageFlags2::COPY,
-        src_access: vk::AccessFlags2::NONE,
-        dst_stage: vk::PipelineStageFlags2::from_raw(
-            vk::PipelineStageFlags2::EARLY_FRAGMENT_TESTS.as_raw()
-                | vk::PipelineStageFlags2::LATE_FRAGMENT_TESTS.as_raw(),
-        ),
-        dst_access: vk::AccessFlags2::from_raw(
-            vk::AccessFlags2::DEPTH_STENCIL_ATTACHMENT_READ.as_raw()
-                | vk::AccessFlags2::DEPTH_STENCIL_ATTACHMENT_WRITE.as_raw(),
-        ),
-    };
-
-    /// A rendered colour image becomes a copy source (screenshots, read-back).
-    pub const RENDERED_TO_TRANSFER_SRC: Self = Self {
-        old_layout: vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
-        new_layout: vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
-        src_stage: vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT,
-        src_access: vk::AccessFlags2::COLOR_ATTACHMENT_WRITE,
-        dst_stage: vk::PipelineStageFlags2::COPY,
-        dst_access: vk::AccessFlags2::TRANSFER_READ,
-    };
-
-    /// An image in `old` layout, last used by `src_stage`/`src_access`, goes to the
-    /// presentation engine.
-    pub fn to_present(
-        old: vk::ImageLayout,
-        src_stage: vk::PipelineStageFlags2,
-        src_access: vk::AccessFlags2,
-    ) -> Self {
-        Self {
-            old_layout: old,
-            new_layout: vk::ImageLayout::PRESENT_SRC_KHR,
-            src_stage,
-            src_access,
-            dst_stage: vk::PipelineStageFlags2::NONE,
-            dst_access: vk::AccessFlags2::NONE,
-        }
-    }
-}
-
-/// Records `barrier` for all mips and layers of `image` with `aspect`.
-///
-/// # Safety
-///
-/// `cmd` is recording (from a pool of `device`, ours alone), `image` is a live image of
-/// `device` that stays alive until the command buffer completes, and its layout when the
-/// barrier executes is `barrier.old_layout` (or the barrier's old layout is UNDEFINED).
-pub(crate) unsafe fn image_barrier(
-    device: &Device,
-    cmd: vk::CommandBuffer,
-    image: vk::Image,
-    aspect: vk::ImageAspectFlags,
-    barrier: ImageBarrier,
-) {
-    let b = [vk::ImageMemoryBarrier2::default()
-        .src_stage_mask(barrier.src_stage)
-        .src_access_mask(barrier.src_access)
-        .dst_stage_mask(barrier.dst_stage)
-        .dst_access_mask(barrier.dst_access)
-        .old_layout(barrier.old_layout)
-        .new_layout(barrier.new_layout)
-        .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
-        .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
-        .image(image)
-        .subresource_range(
-            vk::ImageSubresourceRange::default()
-                .aspect_mask(aspect)
-                .level_count(vk::REMAINING_MIP_LEVELS)
-                .layer_count(vk::REMAINING_ARRAY_LAYERS),
-        )];
-    let dep = vk::DependencyInfo::default().image_memory_barriers(&b);
-    // SAFETY: the caller's contract: `cmd` is recording, `image` is live, the layouts match.
-    unsafe { device.raw().cmd_pipeline_barrier2(cmd, &dep) };
-}
-
-/// Records a copy of one aspect (colour, or depth) of an image in `TRANSFER_SRC_OPTIMAL` into `buffer`, rows of
-/// `row_length` texels (GL: `glReadPixels` with `GL_PACK_ROW_LENGTH`).
-///
-/// # Safety
-///
-/// `cmd` is recording (from a pool of `device`, ours alone); `image` is a live colour image
-/// of `device` in `TRANSFER_SRC_OPTIMAL` when the copy executes, at least `extent` large;
-/// `buffer` is a live buffer of `device` holding `row_length * extent.height` texels; both
-/// outlive the command buffer's completion.
-pub(crate) unsafe fn copy_image_to_buffer(
-    device: &Device,
-    cmd: vk::CommandBuffer,
-    image: vk::Image,
-    aspect: vk::ImageAspectFlags,
-    buffer: vk::Buffer,
-    extent: vk::Extent2D,
-    row_length: u32,
-) {
-    let region = vk::BufferImageCopy::default()
-        .buffer_row_length(row_length)
-        .image_subresource(
-            vk::ImageSubresourceLayers::default()
-                .aspect_mask(aspect)
-                .layer_count(1),
-        )
-        .image_extent(vk::Extent3D {
-            width: extent.width,
-            height: extent.height,
-            depth: 1,
-        });
-    // SAFETY: the caller's contract: `cmd` recording, `image` live in TRANSFER_SRC_OPTIMAL,
-    // `buffer` large enough.
-    unsafe {
-        device.raw().cmd_copy_image_to_buffer(
-            cmd,
-            image,
-            vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
-            buffer,
-            &[region],
-        )
-    };
-}
+pub(crate) use crate::barrier::{copy_image_to_buffer, image_barrier};
+pub use crate::barrier::{ImageBarrier, COPY_TO_HOST};

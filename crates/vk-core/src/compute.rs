@@ -17,6 +17,8 @@ use crate::shader::ShaderModule;
 pub struct ComputePipeline {
     device: Arc<Device>,
     pipeline: vk::Pipeline,
+    /// Its layout, held: it outlives the pipeline.
+    layout: Arc<PipelineLayout>,
     name: String,
     specialization: Vec<SpecConstant>,
 }
@@ -29,7 +31,7 @@ impl ComputePipeline {
     pub fn new(
         device: &Arc<Device>,
         name: &str,
-        layout: &PipelineLayout,
+        layout: &Arc<PipelineLayout>,
         shader: &ShaderModule,
         specialization: &[SpecConstant],
     ) -> Result<Self> {
@@ -59,9 +61,15 @@ impl ComputePipeline {
         Ok(Self {
             device: device.clone(),
             pipeline: pipelines[0],
+            layout: layout.clone(),
             name: name.to_owned(),
             specialization: specialization.to_vec(),
         })
+    }
+
+    /// The layout it was built with.
+    pub fn layout(&self) -> &PipelineLayout {
+        &self.layout
     }
 
     /// Its name, for messages and printing.
@@ -82,7 +90,8 @@ impl ComputePipeline {
 
 impl Drop for ComputePipeline {
     fn drop(&mut self) {
-        // SAFETY: owners wait for the device before dropping pipelines.
+        self.device.wait_for_submissions();
+        // SAFETY: no submission is pending (just waited for), so none uses the pipeline.
         unsafe { self.device.raw().destroy_pipeline(self.pipeline, None) };
     }
 }

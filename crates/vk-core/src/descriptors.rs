@@ -18,6 +18,22 @@ pub struct DescriptorSetLayout {
     device: Arc<Device>,
     layout: vk::DescriptorSetLayout,
     description: String,
+    bindings: Vec<LayoutBinding>,
+}
+
+/// One binding of a set layout as data: two layouts with the same list are "identically
+/// defined" (the specification's compatibility), so a set of one binds where the other
+/// is expected.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LayoutBinding {
+    /// Binding number.
+    pub binding: u32,
+    /// Descriptor type.
+    pub ty: vk::DescriptorType,
+    /// Array size.
+    pub count: u32,
+    /// Stages that see it.
+    pub stages: vk::ShaderStageFlags,
 }
 
 impl DescriptorSetLayout {
@@ -67,7 +83,21 @@ impl DescriptorSetLayout {
             device: device.clone(),
             layout,
             description,
+            bindings: bindings
+                .iter()
+                .map(|b| LayoutBinding {
+                    binding: b.binding,
+                    ty: b.descriptor_type,
+                    count: b.descriptor_count,
+                    stages: b.stage_flags,
+                })
+                .collect(),
         })
+    }
+
+    /// Its bindings, as data.
+    pub fn bindings(&self) -> &[LayoutBinding] {
+        &self.bindings
     }
 
     /// The raw handle.
@@ -99,12 +129,13 @@ pub struct DescriptorPool {
 }
 
 impl DescriptorPool {
-    /// Creates a pool for up to `max_sets` sets with the given totals.
+    /// Creates a pool for up to `max_sets` sets with the given totals (shared: each set
+    /// allocated from it holds it).
     pub fn new(
         device: &Arc<Device>,
         max_sets: u32,
         sizes: &[vk::DescriptorPoolSize],
-    ) -> Result<Self> {
+    ) -> Result<Arc<Self>> {
         let info = vk::DescriptorPoolCreateInfo::default()
             .max_sets(max_sets)
             .pool_sizes(sizes);
@@ -112,17 +143,17 @@ impl DescriptorPool {
         // outlive the call.
         let pool = unsafe { device.raw().create_descriptor_pool(&info, None) }
             .check("vkCreateDescriptorPool")?;
-        Ok(Self {
+        Ok(Arc::new(Self {
             device: device.clone(),
             pool,
-        })
+        }))
     }
 
     /// Allocates one set of `layout` with every binding written: the set never exists
     /// unwritten, and nothing can have recorded it before its writes (GL: the
     /// `glBindBufferBase` / `glBindTexture` state a draw reads, fixed here once).
     pub fn allocate(
-        &self,
+        self: &Arc<Self>,
         name: &str,
         layout: &DescriptorSetLayout,
         writes: &[(u32, Write<'_>)],
@@ -178,7 +209,11 @@ impl DescriptorPool {
             // them as long as the set is used).
             unsafe { self.device.raw().update_descriptor_sets(&[write], &[]) };
         }
-        Ok(DescriptorSet(set))
+        Ok(DescriptorSet {
+            set,
+            bindings: layout.bindings().to_vec(),
+            _pool: self.clone(),
+        })
     }
 }
 
@@ -193,21 +228,40 @@ pub enum Write<'a> {
 }
 
 /// A descriptor set allocated and written by [`DescriptorPool::allocate`]: the only way to
-/// get one, so a bound set is always a complete one. Its pool must outlive its uses (the
-/// owners drop pools after waiting for the device).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct DescriptorSet(vk::DescriptorSet);
+/// get one, so a bound set is always a complete one. It holds its pool (as vulkano's sets
+/// do), so the pool outlives every set made from it whatever order their owners drop in.
+#[derive(Clone)]
+pub struct DescriptorSet {
+    set: vk::DescriptorSet,
+    /// The bindings of the layout it was allocated with (the recorder checks them against
+    /// the pipeline layout's set where it is bound).
+    bindings: Vec<LayoutBinding>,
+    _pool: Arc<DescriptorPool>,
+}
+
+impl std::fmt::Debug for DescriptorSet {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "DescriptorSet({:?})", self.set)
+    }
+}
 
 impl DescriptorSet {
     /// The raw handle.
     pub fn raw(&self) -> vk::DescriptorSet {
-        self.0
+        self.set
+    }
+
+    /// The bindings of the layout it was allocated with.
+    pub fn bindings(&self) -> &[LayoutBinding] {
+        &self.bindings
     }
 }
 
 impl Drop for DescriptorPool {
     fn drop(&mut self) {
-        // SAFETY: owners wait for work using the sets before dropping the pool.
+        self.device.wait_for_submissions();
+        // SAFETY: no submission is pending (just waited for), so none uses a set of the pool;
+        // each `DescriptorSet` holds this pool's Arc, so none is alive either.
         unsafe { self.device.raw().destroy_descriptor_pool(self.pool, None) };
     }
 }

@@ -109,6 +109,11 @@ impl Image {
         self.image
     }
 
+    /// The image as a recorder takes it: borrowed, so it outlives the recording.
+    pub fn image_ref(&self) -> ImageRef<'_> {
+        ImageRef::new(self.image)
+    }
+
     /// The view of all mips.
     pub fn view(&self) -> vk::ImageView {
         self.view
@@ -120,9 +125,34 @@ impl Image {
     }
 }
 
+/// An image handle borrowed from its owner (an [`Image`], a [`crate::swapchain::Swapchain`],
+/// a [`crate::target::TargetViews`]): what the recorder's barriers and copies take, so that
+/// a recorded image outlives the recording ([`crate::record::Recorder`]). Made only in
+/// this crate, from a live owner.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ImageRef<'a> {
+    raw: vk::Image,
+    _owner: std::marker::PhantomData<&'a ()>,
+}
+
+impl ImageRef<'_> {
+    pub(crate) fn new(raw: vk::Image) -> Self {
+        Self {
+            raw,
+            _owner: std::marker::PhantomData,
+        }
+    }
+
+    /// The raw handle.
+    pub fn raw(&self) -> vk::Image {
+        self.raw
+    }
+}
+
 impl Drop for Image {
     fn drop(&mut self) {
-        // SAFETY: owners make sure the GPU no longer uses the image (fenced or idle).
+        self.device.wait_for_submissions();
+        // SAFETY: no submission is pending (just waited for), so none uses the image or view.
         unsafe {
             if self.view != vk::ImageView::null() {
                 self.device.raw().destroy_image_view(self.view, None);

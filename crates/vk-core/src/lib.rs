@@ -10,7 +10,8 @@
 //! - [`validation`]: where validation messages go (log, and a sink tests check)
 //! - [`device`]: physical-device listing and choice, logical device, queue, features
 //! - [`buffer`], [`image`]: memory-backed resources through gpu-allocator
-//! - [`commands`]: command pool, one-shot submissions, barriers
+//! - [`commands`]: command pool, fences, semaphores, one-shot submissions, the submit
+//! - [`barrier`]: image layout transitions and the host read-back barrier
 //! - [`descriptors`]: descriptor set layouts, pools and sets
 //! - [`shader`]: shader modules from SPIR-V
 //! - [`surface`], [`swapchain`]: presenting to a window
@@ -19,10 +20,16 @@
 //! - [`texture`]: sampled textures with mipmaps, and samplers
 //! - [`depth`]: depth and depth/stencil formats, their aspects and layouts
 //! - [`target`]: the offscreen colour + depth target with MSAA resolve, and read-back
+//! - [`frame_slot`]: a command buffer with its pool and fence, the one way to record and submit
 //! - [`record`]: the safe wrapper for recording draw commands (`vkCmd*`)
 //! - [`query`]: GPU timestamp queries
 //! - [`reflect`]: block layouts read back from SPIR-V (member names and offsets)
 
+// `[workspace.lints]` denies `unsafe_code`; this crate is where it lives: all the Vulkan calls,
+// each block with its `// SAFETY:` line.
+#![allow(unsafe_code)]
+
+pub mod barrier;
 pub mod buffer;
 pub mod commands;
 pub mod compute;
@@ -30,6 +37,7 @@ pub mod depth;
 pub mod descriptors;
 pub mod device;
 pub mod error;
+pub mod frame_slot;
 pub mod image;
 pub mod instance;
 pub mod pipeline;

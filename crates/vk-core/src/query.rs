@@ -42,7 +42,7 @@ impl TimestampQueries {
 
     /// Records a reset of all queries into `rec` (outside rendering; must precede writes
     /// in each use).
-    pub fn reset(&self, rec: &Recorder<'_>) {
+    pub fn reset<'a>(&'a self, rec: &Recorder<'a>) {
         // SAFETY: `rec` records into a live command buffer of this device (its contract);
         // the pool is alive and resets are recorded outside rendering by the callers.
         unsafe {
@@ -53,7 +53,7 @@ impl TimestampQueries {
     }
 
     /// Records a timestamp into `rec` after all previous commands reach `stage`.
-    pub fn write(&self, rec: &Recorder<'_>, stage: vk::PipelineStageFlags2, index: u32) {
+    pub fn write<'a>(&'a self, rec: &Recorder<'a>, stage: vk::PipelineStageFlags2, index: u32) {
         assert!(index < self.count, "timestamp {index} of {}", self.count);
         // SAFETY: `rec` records into a live command buffer of this device; `index` is in
         // the pool (asserted above).
@@ -84,7 +84,8 @@ impl TimestampQueries {
 
 impl Drop for TimestampQueries {
     fn drop(&mut self) {
-        // SAFETY: owners wait for the work that writes the queries before dropping.
+        self.device.wait_for_submissions();
+        // SAFETY: no submission is pending (just waited for), so none writes the queries.
         unsafe { self.device.raw().destroy_query_pool(self.pool, None) };
     }
 }

@@ -9,7 +9,7 @@ use std::sync::Arc;
 
 use ash::vk;
 
-use crate::commands::{Fence, Semaphore};
+use crate::commands::Semaphore;
 use crate::device::Device;
 use crate::error::{Check, Result, VkError};
 use crate::surface::Surface;
@@ -224,6 +224,11 @@ impl Swapchain {
         &self.images
     }
 
+    /// Image `index`, borrowed for recording.
+    pub fn image(&self, index: u32) -> crate::image::ImageRef<'_> {
+        crate::image::ImageRef::new(self.images[index as usize])
+    }
+
     /// The image views.
     pub fn views(&self) -> &[vk::ImageView] {
         &self.views
@@ -253,8 +258,9 @@ impl Swapchain {
 
 impl Drop for Swapchain {
     fn drop(&mut self) {
-        // SAFETY: owners wait for the device to be idle before dropping a swapchain, so no
-        // image or view is in use.
+        self.device.wait_for_submissions();
+        // SAFETY: no submission is pending (just waited for), so no image or view is in use
+        // by our commands; the viewer also waits for the device before recreating.
         unsafe {
             for &v in &self.views {
                 self.device.raw().destroy_image_view(v, None);
@@ -262,37 +268,4 @@ impl Drop for Swapchain {
             self.loader.destroy_swapchain(self.swapchain, None);
         }
     }
-}
-
-/// Submits `cmd` (ended here) waiting on `wait` at `wait_stage`, signalling `signal`, with
-/// `fence` signalled at completion.
-///
-/// # Safety
-///
-/// `cmd` was allocated from a pool of `device`, is recording, and is ours alone;
-/// everything recorded into it stays alive until `fence` signals.
-pub(crate) unsafe fn submit_frame(
-    device: &Device,
-    cmd: vk::CommandBuffer,
-    wait: &Semaphore,
-    wait_stage: vk::PipelineStageFlags2,
-    signal: &Semaphore,
-    fence: &Fence,
-) -> Result<()> {
-    // SAFETY: the caller's contract: `cmd` is recording and ours alone.
-    unsafe { device.raw().end_command_buffer(cmd) }.check("vkEndCommandBuffer")?;
-    let waits = [vk::SemaphoreSubmitInfo::default()
-        .semaphore(wait.raw())
-        .stage_mask(wait_stage)];
-    let signals = [vk::SemaphoreSubmitInfo::default()
-        .semaphore(signal.raw())
-        .stage_mask(vk::PipelineStageFlags2::ALL_COMMANDS)];
-    let cmds = [vk::CommandBufferSubmitInfo::default().command_buffer(cmd)];
-    let submit = vk::SubmitInfo2::default()
-        .wait_semaphore_infos(&waits)
-        .command_buffer_infos(&cmds)
-        .signal_semaphore_infos(&signals);
-    let queue = device.queue();
-    // SAFETY: the queue is locked; the fence is unsignalled (reset by the caller).
-    unsafe { device.raw().queue_submit2(*queue, &[submit], fence.raw()) }.check("vkQueueSubmit2")
 }

@@ -12,7 +12,7 @@ use crate::buffer::Buffer;
 use crate::commands::{image_barrier, ImageBarrier, OneShot};
 use crate::device::Device;
 use crate::error::Result;
-use crate::image::{Image, ImageDesc};
+use crate::image::{Image, ImageDesc, ImageRef};
 use crate::MemoryLocation;
 
 /// Colour format of offscreen targets: 8-bit sRGB, so shading happens in linear light and
@@ -52,9 +52,10 @@ fn depth_image(
 }
 
 /// The image views and formats a frame is rendered into, whatever owns them (an
-/// [`OffscreenTarget`] or a swapchain).
+/// [`OffscreenTarget`] or a swapchain): borrowed from the owner for `'a`, so the recorder
+/// can hold a frame's images to outlive its recording. Made only by their owners here.
 #[derive(Clone, Copy, Debug)]
-pub struct TargetViews {
+pub struct TargetViews<'a> {
     /// Where the rasterizer writes (multisampled, or the final image if samples = 1).
     pub color: vk::ImageView,
     /// The single-sample image that receives the resolve (None when samples = 1).
@@ -62,11 +63,11 @@ pub struct TargetViews {
     /// Depth attachment.
     pub depth: vk::ImageView,
     /// The image that ends up holding the picture (resolve image or colour image).
-    pub final_image: vk::Image,
+    pub final_image: ImageRef<'a>,
     /// The multisampled colour image (for layout transitions).
-    pub color_image: vk::Image,
+    pub color_image: ImageRef<'a>,
     /// The depth image (for layout transitions).
-    pub depth_image: vk::Image,
+    pub depth_image: ImageRef<'a>,
     /// Size in pixels.
     pub extent: vk::Extent2D,
     /// Colour format.
@@ -75,6 +76,7 @@ pub struct TargetViews {
     pub depth_format: vk::Format,
     /// MSAA samples.
     pub samples: vk::SampleCountFlags,
+    _owner: std::marker::PhantomData<&'a ()>,
 }
 
 /// An offscreen colour + depth target with optional MSAA resolve.
@@ -151,19 +153,20 @@ impl OffscreenTarget {
     }
 
     /// The views to render into.
-    pub fn views(&self) -> TargetViews {
+    pub fn views(&self) -> TargetViews<'_> {
         let final_image = self.resolve.as_ref().unwrap_or(&self.color);
         TargetViews {
             color: self.color.view(),
             resolve: self.resolve.as_ref().map(|r| r.view()),
             depth: self.depth.view(),
-            final_image: final_image.raw(),
-            color_image: self.color.raw(),
-            depth_image: self.depth.raw(),
+            final_image: final_image.image_ref(),
+            color_image: self.color.image_ref(),
+            depth_image: self.depth.image_ref(),
             extent: self.color.desc().extent,
             color_format: COLOR_FORMAT,
             depth_format: self.depth.desc().format,
             samples: self.color.desc().samples,
+            _owner: std::marker::PhantomData,
         }
     }
 
@@ -171,7 +174,7 @@ impl OffscreenTarget {
     /// it) to host memory as tightly packed RGBA8 rows, top row first.
     pub fn read_back(&self) -> Result<Vec<u8>> {
         let views = self.views();
-        read_back_image(&self.device, views.final_image, views.extent)
+        read_back_image(&self.device, views.final_image.raw(), views.extent)
     }
 }
 
@@ -386,34 +389,38 @@ impl Attachments {
         self.depth.desc().format
     }
 
-    /// Views for rendering into `image`/`view` (which receives the resolve).
-    pub fn views(&self, image: vk::Image, view: vk::ImageView) -> TargetViews {
+    /// Views for rendering into swapchain image `index` (which receives the resolve).
+    pub fn views_of_swapchain<'a>(
+        &'a self,
+        swapchain: &'a crate::swapchain::Swapchain,
+        index: u32,
+    ) -> TargetViews<'a> {
+        self.views_into(swapchain.image(index), swapchain.views()[index as usize])
+    }
+
+    /// Views for rendering into `image` (which receives the resolve).
+    pub fn views_of<'a>(&'a self, image: &'a Image) -> TargetViews<'a> {
+        self.views_into(image.image_ref(), image.view())
+    }
+
+    fn views_into<'a>(&'a self, image: ImageRef<'a>, view: vk::ImageView) -> TargetViews<'a> {
         let extent = self.depth.desc().extent;
-        match &self.color {
-            Some(c) => TargetViews {
-                color: c.view(),
-                resolve: Some(view),
-                depth: self.depth.view(),
-                final_image: image,
-                color_image: c.raw(),
-                depth_image: self.depth.raw(),
-                extent,
-                color_format: self.format,
-                depth_format: self.depth.desc().format,
-                samples: self.samples,
-            },
-            None => TargetViews {
-                color: view,
-                resolve: None,
-                depth: self.depth.view(),
-                final_image: image,
-                color_image: image,
-                depth_image: self.depth.raw(),
-                extent,
-                color_format: self.format,
-                depth_format: self.depth.desc().format,
-                samples: self.samples,
-            },
+        let (color, resolve, color_image) = match &self.color {
+            Some(c) => (c.view(), Some(view), c.image_ref()),
+            None => (view, None, image),
+        };
+        TargetViews {
+            color,
+            resolve,
+            depth: self.depth.view(),
+            final_image: image,
+            color_image,
+            depth_image: self.depth.image_ref(),
+            extent,
+            color_format: self.format,
+            depth_format: self.depth.desc().format,
+            samples: self.samples,
+            _owner: std::marker::PhantomData,
         }
     }
 }

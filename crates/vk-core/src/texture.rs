@@ -59,7 +59,8 @@ impl Sampler {
 
 impl Drop for Sampler {
     fn drop(&mut self) {
-        // SAFETY: owners drop samplers after the work that uses them.
+        self.device.wait_for_submissions();
+        // SAFETY: no submission is pending (just waited for), so none samples with it.
         unsafe { self.device.raw().destroy_sampler(self.sampler, None) };
     }
 }

@@ -51,7 +51,10 @@ fn every_command_the_recorder_makes_is_traced() {
                 .chars()
                 .take_while(|c| c.is_ascii_alphanumeric())
                 .collect();
-            if name != "vkCmdPipelineBarrier2" {
+            // Only the names given to the trace (`self.log("vkCmd…"`), not those in
+            // the recorder's checks' messages.
+            let logs = src[..i].trim_end().ends_with("log(");
+            if logs && name != "vkCmdPipelineBarrier2" {
                 *logged.entry(name).or_default() += 1;
             }
         }

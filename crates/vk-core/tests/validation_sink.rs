@@ -1,6 +1,9 @@
 //! The validation sink catches real mistakes: a deliberately invalid call must land in it.
 //! (Every other Vulkan test asserts the sink stays empty; this one proves it can fill.)
 
+// A deliberately invalid raw call: the one unsafe block of the tests.
+#![allow(unsafe_code)]
+
 use ash::vk;
 use vk_core::device::{Device, DeviceChoice, DeviceDesc};
 use vk_core::instance::{Instance, InstanceDesc};

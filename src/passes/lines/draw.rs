@@ -223,12 +223,12 @@ impl SegmentPipelines {
 impl LinePass {
     /// Draws the extracted segments (inside rendering, after the model pass): hidden ones
     /// first if asked for, then the visible ones, as ink per colour or blended "over".
-    pub fn draw(
-        &self,
-        rec: &Recorder<'_>,
+    pub fn draw<'a>(
+        &'a self,
+        rec: &Recorder<'a>,
         plan: &LinePlan,
-        frame_set: vk_core::descriptors::DescriptorSet,
-        layouts: &crate::passes::Layouts,
+        frame_set: &'a vk_core::descriptors::DescriptorSet,
+        layouts: &'a crate::passes::Layouts,
     ) {
         let b = self.buffers.as_ref().expect("prepared");
         let push = |mask: KindSet, color: [f32; 3]| {
@@ -246,7 +246,7 @@ impl LinePass {
         let segments = |paint: SegmentPaint, mask: KindSet| {
             rec.bind_pipeline(self.pipelines.get(paint));
             rec.bind_descriptor_set(&layouts.lines, 0, frame_set);
-            rec.bind_descriptor_set(&layouts.lines, 1, b.set);
+            rec.bind_descriptor_set(&layouts.lines, 1, &b.set);
             push(mask, [0.0; 3]);
             rec.draw_indirect(&b.list.header);
         };

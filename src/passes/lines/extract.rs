@@ -11,13 +11,13 @@ impl LinePass {
     /// Records the extraction (outside rendering) if `plan` asks for it: reset the draw
     /// command, run the compute shader over the faces, copy the count for the host, and
     /// make the writes visible to the draw.
-    pub fn extract(
-        &self,
-        rec: &Recorder<'_>,
+    pub fn extract<'a>(
+        &'a self,
+        rec: &Recorder<'a>,
         plan: &LinePlan,
         slot: usize,
-        frame_set: vk_core::descriptors::DescriptorSet,
-        layouts: &crate::passes::Layouts,
+        frame_set: &'a vk_core::descriptors::DescriptorSet,
+        layouts: &'a crate::passes::Layouts,
     ) {
         if !plan.extract {
             return;
@@ -31,7 +31,7 @@ impl LinePass {
         };
         b.list.record_reset(rec, bytemuck::bytes_of(&header));
         rec.bind_compute_descriptor_set(&layouts.lines, 0, frame_set);
-        rec.bind_compute_descriptor_set(&layouts.lines, 1, b.set);
+        rec.bind_compute_descriptor_set(&layouts.lines, 1, &b.set);
         if plan.variant.needs_view_pass() {
             // Facing per face, n·v, kr and num per vertex, once each (line_view.comp).
             rec.bind_compute_pipeline(&self.view[&plan.variant.view_pass()]);
@@ -59,7 +59,7 @@ impl LinePass {
 
     /// The first two phases of the ordered extraction: each face's segments counted, the
     /// counts scanned into offsets (sets 0 and 1 are bound by the caller).
-    fn record_count_and_scan(&self, rec: &Recorder<'_>, plan: &LinePlan, faces: u32) {
+    fn record_count_and_scan<'a>(&'a self, rec: &Recorder<'a>, plan: &LinePlan, faces: u32) {
         // Count, scan, write: the segments land in face order whatever the threads do
         // (one atomic append would order them by timing, and overlapping faded quads would
         // blend in a different order from run to run).

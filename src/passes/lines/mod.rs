@@ -31,7 +31,6 @@ use std::collections::HashMap;
 use std::sync::Arc;
 
 use vk_core::compute::ComputePipeline;
-use vk_core::descriptors::DescriptorPool;
 use vk_core::device::Device;
 use vk_core::pipeline::{DepthBias, Pipeline};
 use vk_core::shader::ShaderModule;
@@ -96,8 +95,6 @@ struct LineBuffers {
     vertices: u32,
     extracted: Option<ExtractKey>,
     set: vk_core::descriptors::DescriptorSet,
-    // After `set`: the pool frees it.
-    _pool: DescriptorPool,
 }
 
 impl LineBuffers {
@@ -137,7 +134,7 @@ impl LineBuffers {
             vk::BufferUsageFlags::STORAGE_BUFFER,
             vk_core::MemoryLocation::GpuOnly,
         )?;
-        let (pool, set) = super::mesh_set(cx, mesh, [&list.items, &list.header, &offsets, &view])?;
+        let set = super::mesh_set(cx, mesh, [&list.items, &list.header, &offsets, &view])?;
         log::info!(
             "feature size of '{}': {:.6} (thresholds are divided by it, as rtsc's)",
             mesh.name,
@@ -157,7 +154,6 @@ impl LineBuffers {
             vertices: mesh.vertex_count as u32,
             extracted: None,
             set,
-            _pool: pool,
         })
     }
 }

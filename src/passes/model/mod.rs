@@ -144,12 +144,12 @@ impl ModelPass {
     /// Records one draw per material, each with its texture set and push constants; the
     /// frame's set 0 and the vertex buffers are bound by the caller. `biased` pushes the
     /// surface back for extracted lines.
-    pub fn record(
-        &self,
-        rec: &Recorder<'_>,
-        cx_layouts: &super::Layouts,
+    pub fn record<'a>(
+        &'a self,
+        rec: &Recorder<'a>,
+        cx_layouts: &'a super::Layouts,
         variant: &ModelVariant,
-        mesh: &GpuMesh,
+        mesh: &'a GpuMesh,
         style: &Style,
         biased: bool,
     ) {
@@ -180,7 +180,7 @@ impl ModelPass {
                     range.textured,
                     style,
                 );
-                rec.bind_descriptor_set(layout, 1, range.set);
+                rec.bind_descriptor_set(layout, 1, &range.set);
                 rec.push_constants(
                     layout,
                     vk::ShaderStageFlags::VERTEX | vk::ShaderStageFlags::FRAGMENT,

@@ -32,7 +32,7 @@
 use vk_core::buffer::Buffer;
 use vk_core::commands::ImageBarrier;
 use vk_core::compute::ComputePipeline;
-use vk_core::descriptors::{DescriptorPool, DescriptorSet};
+use vk_core::descriptors::DescriptorSet;
 use vk_core::pipeline::SpecConstant;
 use vk_core::record::Recorder;
 use vk_core::shader::ShaderModule;
@@ -83,8 +83,6 @@ struct CullBuffers {
     kept: Buffer,
     draw: Buffer,
     set: DescriptorSet,
-    // After `set`: the pool frees it.
-    _pool: DescriptorPool,
 }
 
 impl OutlineCull {
@@ -181,7 +179,7 @@ impl OutlineCull {
             storage | vk::BufferUsageFlags::INDIRECT_BUFFER | vk::BufferUsageFlags::TRANSFER_DST,
             MemoryLocation::GpuToCpu,
         )?;
-        let (pool, set) = super::super::storage_set(
+        let set = super::super::storage_set(
             cx,
             "outline culling set",
             &cx.layouts.cull_set,
@@ -207,7 +205,6 @@ impl OutlineCull {
             kept,
             draw,
             set,
-            _pool: pool,
         });
         Ok(())
     }
@@ -216,12 +213,12 @@ impl OutlineCull {
     /// the depth copied out, its two levels, the faces tested. `reach` is how far (pixels)
     /// a face's lines reach past its corners. Leaves the depth image in
     /// `DEPTH_ATTACHMENT_OPTIMAL` and the kept faces ready for [`OutlineCull::record_draw`].
-    pub fn record(
-        &self,
-        rec: &Recorder<'_>,
-        views: &TargetViews,
-        frame_set: DescriptorSet,
-        layouts: &crate::passes::Layouts,
+    pub fn record<'a>(
+        &'a self,
+        rec: &Recorder<'a>,
+        views: &TargetViews<'a>,
+        frame_set: &'a DescriptorSet,
+        layouts: &'a crate::passes::Layouts,
         reach: f32,
     ) {
         let b = self.buffers.as_ref().expect("prepared");
@@ -260,7 +257,7 @@ impl OutlineCull {
             "the draw header (vkCmdUpdateBuffer) and the depth copy land before the culling shaders read them",
         );
         rec.bind_compute_descriptor_set(&layouts.cull, 0, frame_set);
-        rec.bind_compute_descriptor_set(&layouts.cull, 1, b.set);
+        rec.bind_compute_descriptor_set(&layouts.cull, 1, &b.set);
         rec.push_constants(
             &layouts.cull,
             vk::ShaderStageFlags::COMPUTE,
@@ -299,7 +296,7 @@ impl OutlineCull {
 
     /// Draws the kept faces with the pipeline bound (inside rendering), then binds the
     /// mesh's own index buffer again for the passes after.
-    pub fn record_draw(&self, rec: &Recorder<'_>, mesh: &GpuMesh) {
+    pub fn record_draw<'a>(&'a self, rec: &Recorder<'a>, mesh: &'a GpuMesh) {
         let b = self.buffers.as_ref().expect("prepared");
         rec.bind_index_buffer(&b.kept);
         rec.draw_indexed_indirect(&b.draw);

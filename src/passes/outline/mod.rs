@@ -262,13 +262,13 @@ impl OutlinePass {
     /// Records the culling of `draw` if it culls (outside rendering, after the model pass
     /// stored its depth); how far a face's lines reach past its corners follows from the
     /// line width.
-    pub fn record_cull(
-        &self,
-        rec: &Recorder<'_>,
+    pub fn record_cull<'a>(
+        &'a self,
+        rec: &Recorder<'a>,
         draw: OutlineDraw,
-        views: &vk_core::target::TargetViews,
-        frame_set: vk_core::descriptors::DescriptorSet,
-        layouts: &super::Layouts,
+        views: &vk_core::target::TargetViews<'a>,
+        frame_set: &'a vk_core::descriptors::DescriptorSet,
+        layouts: &'a super::Layouts,
     ) {
         if let OutlineDraw::Lines {
             width, cull: true, ..
@@ -283,7 +283,13 @@ impl OutlinePass {
     }
 
     /// Records the outline draws (set 0 and the vertex buffers are bound by the caller).
-    pub fn record(&self, rec: &Recorder<'_>, draw: OutlineDraw, mesh: &GpuMesh, outline: &Outline) {
+    pub fn record<'a>(
+        &'a self,
+        rec: &Recorder<'a>,
+        draw: OutlineDraw,
+        mesh: &'a GpuMesh,
+        outline: &Outline,
+    ) {
         match draw {
             OutlineDraw::Lines {
                 width,

@@ -7,26 +7,31 @@ use anyhow::{Context, Result};
 use toonvk::RgbaImage;
 use vk_core::buffer::Buffer;
 use vk_core::device::Device;
+use vk_core::image::ImageRef;
 use vk_core::record::Recorder;
 use vk_core::{vk, MemoryLocation};
 
-/// Records the copy of the rendered swapchain `image` into a host buffer (read after the
-/// frame's fence); the image is left in TRANSFER_SRC_OPTIMAL.
-pub fn record_copy(
-    device: &std::sync::Arc<Device>,
-    rec: &Recorder<'_>,
-    image: vk::Image,
-    extent: vk::Extent2D,
-) -> Result<Buffer> {
-    let buffer = Buffer::new(
+/// The host buffer a screenshot of `extent` is copied into (made before the frame records
+/// its copy: what a recording uses outlives it).
+pub fn buffer(device: &std::sync::Arc<Device>, extent: vk::Extent2D) -> Result<Buffer> {
+    Ok(Buffer::new(
         device,
         "screenshot",
         extent.width as u64 * extent.height as u64 * 4,
         vk::BufferUsageFlags::TRANSFER_DST,
         MemoryLocation::GpuToCpu,
-    )?;
-    rec.read_back_rendered(image, &buffer, extent, "the screenshot");
-    Ok(buffer)
+    )?)
+}
+
+/// Records the copy of the rendered swapchain `image` into `buffer` (read after the
+/// frame's fence); the image is left in TRANSFER_SRC_OPTIMAL.
+pub fn record_copy<'a>(
+    rec: &Recorder<'a>,
+    image: ImageRef<'a>,
+    buffer: &'a Buffer,
+    extent: vk::Extent2D,
+) {
+    rec.read_back_rendered(image, buffer, extent, "the screenshot");
 }
 
 /// Writes the copied image (of `format`, its frame's fence waited for) to `path` as PNG.

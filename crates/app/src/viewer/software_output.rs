@@ -130,16 +130,16 @@ impl SoftwareOutput {
     }
 
     /// The views slot `slot` renders into.
-    pub fn views(&self, slot: usize) -> TargetViews {
+    pub fn views(&self, slot: usize) -> TargetViews<'_> {
         let s = &self.slots[slot];
-        s.attachments.views(s.image.raw(), s.image.view())
+        s.attachments.views_of(&s.image)
     }
 
     /// Records the copy of slot `slot`'s rendered image into its host buffer, after the
     /// frame's passes.
-    pub fn record_copy(&self, rec: &Recorder<'_>, slot: usize) {
+    pub fn record_copy<'a>(&'a self, rec: &Recorder<'a>, slot: usize) {
         let s = &self.slots[slot];
-        rec.read_back_rendered(s.image.raw(), &s.pixels, self.extent, "the window");
+        rec.read_back_rendered(s.image.image_ref(), &s.pixels, self.extent, "the window");
     }
 
     /// Puts slot `slot`'s pixels (its frame's fence waited for) in the window.

@@ -13,9 +13,9 @@ use std::sync::Arc;
 use anyhow::Result;
 use toonvk::passes::TargetFormat;
 use toonvk::{Renderer, Scene};
-use vk_core::commands::{CommandPool, Fence, ImageBarrier, Semaphore};
+use vk_core::commands::{FrameSemaphores, ImageBarrier, Semaphore};
 use vk_core::device::Device;
-use vk_core::record::Recorder;
+use vk_core::frame_slot::FrameSlot;
 use vk_core::surface::Surface;
 use vk_core::swapchain::{Acquired, Swapchain};
 use vk_core::target::Attachments;
@@ -28,9 +28,10 @@ use super::window_log::WindowLog;
 /// Frames the CPU may record ahead of the GPU.
 pub const FRAMES_IN_FLIGHT: usize = 2;
 
-struct FrameSlot {
-    cmd: vk::CommandBuffer,
-    fence: Fence,
+/// One frame in flight: its command buffer with pool and fence, and the semaphore its
+/// swapchain image is acquired with.
+struct Frame {
+    slot: FrameSlot,
     acquired: Semaphore,
 }
 
@@ -76,8 +77,7 @@ pub struct WindowRenderer {
     // Field order is drop order (after `Drop::drop` waits for the device).
     renderer: Option<Renderer>,
     output: Output,
-    slots: Vec<FrameSlot>,
-    _pool: CommandPool,
+    frames: Vec<Frame>,
     frame: usize,
     samples: vk::SampleCountFlags,
     stale: bool,
@@ -96,14 +96,10 @@ impl WindowRenderer {
         target: WindowTarget,
         samples: vk::SampleCountFlags,
     ) -> Result<Self> {
-        let pool = CommandPool::new(device)?;
-        let cmds = pool.allocate("window frame", FRAMES_IN_FLIGHT as u32)?;
-        let slots = cmds
-            .into_iter()
-            .map(|cmd| {
-                Ok(FrameSlot {
-                    cmd,
-                    fence: Fence::new(device, true)?,
+        let frames = (0..FRAMES_IN_FLIGHT)
+            .map(|i| {
+                Ok(Frame {
+                    slot: FrameSlot::new(device, &format!("window frame {i}"))?,
                     acquired: Semaphore::new(device)?,
                 })
             })
@@ -123,8 +119,7 @@ impl WindowRenderer {
         Ok(Self {
             renderer: None,
             output,
-            slots,
-            _pool: pool,
+            frames,
             frame: 0,
             samples,
             stale: true,
@@ -284,31 +279,28 @@ impl WindowRenderer {
     /// put in the window, so that the CPU's copy overlaps the device's next frame.
     fn draw_software(&mut self, scene: &Scene<'_>, screenshot: Option<&Path>) -> Result<Drawn> {
         let slot_index = self.frame % FRAMES_IN_FLIGHT;
-        let slot = &self.slots[slot_index];
-        slot.fence.wait()?;
-        slot.fence.reset()?;
         let Output::Software { out, pending } = &mut self.output else {
             unreachable!("draw_software is called for the software output")
         };
         let extent = out.extent();
-        let views = out.views(slot_index);
+        let frame = &mut self.frames[slot_index];
+        frame.slot.wait()?;
         let renderer = self.renderer.as_mut().expect("made with the targets");
         let plan = renderer.prepare(slot_index, scene, extent)?;
-        // SAFETY: `slot.cmd` belongs to this frame slot's pool, its fence was waited for
-        // above, and the mesh, target and pipelines recorded outlive the frame in flight
-        // (the renderer waits for the device before dropping any of them).
-        let rec = unsafe { Recorder::new(&self.device, slot.cmd) };
-        rec.begin()?;
-        renderer.record(&rec, &plan, &views, scene, None);
-        out.record_copy(&rec, slot_index);
-        rec.submit_with_fence(&slot.fence)?;
+        let renderer = &*renderer;
+        let out_ref = &*out;
+        let views = out_ref.views(slot_index);
+        frame.slot.record(None, None, |rec| {
+            renderer.record(rec, &plan, &views, scene, None);
+            out_ref.record_copy(rec, slot_index);
+        })?;
         self.frame += 1;
         if let Some(previous) = pending.replace(slot_index) {
-            self.slots[previous].fence.wait()?;
+            self.frames[previous].slot.wait()?;
             out.present(previous)?;
         }
         if let Some(path) = screenshot {
-            slot.fence.wait()?;
+            self.frames[slot_index].slot.wait()?;
             screenshot::save_picture(out.picture(slot_index)?, path)?;
         }
         Ok(Drawn::Presented)
@@ -319,7 +311,7 @@ impl WindowRenderer {
     pub fn finish(&mut self) -> Result<()> {
         if let Output::Software { out, pending } = &mut self.output {
             if let Some(slot) = pending.take() {
-                self.slots[slot].fence.wait()?;
+                self.frames[slot].slot.wait()?;
                 out.present(slot)?;
             }
         }
@@ -331,8 +323,8 @@ impl WindowRenderer {
             unreachable!("draw_swapchain is called for the swapchain output")
         };
         let slot_index = self.frame % FRAMES_IN_FLIGHT;
-        let slot = &self.slots[slot_index];
-        slot.fence.wait()?;
+        let frame = &mut self.frames[slot_index];
+        frame.slot.wait()?;
         let swapchain = sc.swapchain.as_ref().expect("made above");
         let logged = self.log.as_ref().is_some_and(|l| l.logs_frame());
         let when = self
@@ -342,57 +334,54 @@ impl WindowRenderer {
         if logged {
             self.log.as_mut().expect("logged").frame_start(&when);
         }
-        let (index, suboptimal) = match swapchain.acquire(&slot.acquired)? {
+        let (index, suboptimal) = match swapchain.acquire(&frame.acquired)? {
             Acquired::Image { index, suboptimal } => (index, suboptimal),
             Acquired::OutOfDate => {
                 self.stale = true;
                 return Ok(Drawn::Skipped);
             }
         };
-        slot.fence.reset()?;
         let extent = swapchain.extent();
-        let image = swapchain.images()[index as usize];
         let views = sc
             .attachments
             .as_ref()
             .expect("made with the swapchain")
-            .views(image, swapchain.views()[index as usize]);
+            .views_of_swapchain(swapchain, index);
         let renderer = self.renderer.as_mut().expect("made with the swapchain");
         let plan = renderer.prepare(slot_index, scene, extent)?;
-        // SAFETY: `slot.cmd` belongs to this frame slot's pool, its fence was waited for
-        // above, and the mesh, target and pipelines recorded outlive the frame in flight
-        // (the renderer waits for the device before dropping any of them).
-        let rec = unsafe { Recorder::new(&self.device, slot.cmd) };
-        rec.begin()?;
-        renderer.record(&rec, &plan, &views, scene, None);
-
-        let to_present = ImageBarrier::to_present;
-        let mut readback = None;
-        if screenshot.is_some() {
-            readback = Some(screenshot::record_copy(&self.device, &rec, image, extent)?);
-        }
-        // To the presentation engine, from wherever the image is now.
-        let present = if readback.is_some() {
-            to_present(
-                vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
-                vk::PipelineStageFlags2::COPY,
-                vk::AccessFlags2::NONE,
-            )
-        } else {
-            to_present(
-                vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
-                vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT,
-                vk::AccessFlags2::COLOR_ATTACHMENT_WRITE,
-            )
+        let renderer = &*renderer;
+        let readback = match screenshot {
+            Some(_) => Some(screenshot::buffer(&self.device, extent)?),
+            None => None,
         };
-        rec.image_barrier(image, vk::ImageAspectFlags::COLOR, present, "the last writes (drawing or the screenshot copy) finish, and the image goes to PRESENT_SRC, before the presentation engine reads it");
+        let image = swapchain.image(index);
         let finished = &sc.render_finished[index as usize];
-        rec.submit_frame(
-            &slot.acquired,
-            vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT,
-            finished,
-            &slot.fence,
-        )?;
+        let semaphores = FrameSemaphores {
+            wait: &frame.acquired,
+            wait_stage: vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT,
+            signal: finished,
+        };
+        frame.slot.record(Some(semaphores), None, |rec| {
+            renderer.record(rec, &plan, &views, scene, None);
+            if let Some(buffer) = &readback {
+                screenshot::record_copy(rec, image, buffer, extent);
+            }
+            // To the presentation engine, from wherever the image is now.
+            let present = if readback.is_some() {
+                ImageBarrier::to_present(
+                    vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
+                    vk::PipelineStageFlags2::COPY,
+                    vk::AccessFlags2::NONE,
+                )
+            } else {
+                ImageBarrier::to_present(
+                    vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL,
+                    vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT,
+                    vk::AccessFlags2::COLOR_ATTACHMENT_WRITE,
+                )
+            };
+            rec.image_barrier(image, vk::ImageAspectFlags::COLOR, present, "the last writes (drawing or the screenshot copy) finish, and the image goes to PRESENT_SRC, before the presentation engine reads it");
+        })?;
         let recreate = swapchain.present(index, finished)?;
         if logged {
             self.log.as_mut().expect("logged").frame_end(&when);
@@ -400,7 +389,7 @@ impl WindowRenderer {
         self.stale |= recreate || suboptimal;
         self.frame += 1;
         if let (Some(buffer), Some(path)) = (readback, screenshot) {
-            slot.fence.wait()?;
+            self.frames[slot_index].slot.wait()?;
             screenshot::save(&buffer, swapchain.format(), extent, path)?;
         }
         Ok(Drawn::Presented)

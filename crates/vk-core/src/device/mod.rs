@@ -16,6 +16,7 @@ use crate::error::{Check, Result, VkError};
 use crate::instance::Instance;
 
 mod physical;
+mod submissions;
 
 pub use physical::{
     choose, enumerate, ApiLevel, DeviceChoice, PhysicalDeviceInfo, RendererFeatures, EXTENSIONS_12,
@@ -100,6 +101,8 @@ pub struct Device {
     pipeline_cache: vk::PipelineCache,
     allocator: ManuallyDrop<Mutex<Allocator>>,
     debug_utils: Option<ash::ext::debug_utils::Device>,
+    /// Which submissions are made and which are known complete.
+    submissions: submissions::Submissions,
 }
 
 impl Device {
@@ -232,6 +235,7 @@ impl Device {
             pipeline_cache,
             allocator: ManuallyDrop::new(Mutex::new(allocator)),
             debug_utils,
+            submissions: submissions::Submissions::default(),
         }))
     }
 
@@ -353,13 +357,6 @@ impl Device {
             .filter(|a| a.size >= min_bytes)
             .map(|a| (a.name, a.size))
             .collect()
-    }
-
-    /// Waits until the device is idle.
-    pub fn wait_idle(&self) -> Result<()> {
-        let _queue = self.queue();
-        // SAFETY: valid device; the queue lock keeps other threads from submitting meanwhile.
-        unsafe { self.device.device_wait_idle() }.check("vkDeviceWaitIdle")
     }
 
     /// Formats from `candidates` usable as a depth attachment, first match wins.

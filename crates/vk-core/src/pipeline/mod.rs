@@ -61,6 +61,10 @@ pub struct PipelineDesc {
 pub struct PipelineLayout {
     device: Arc<Device>,
     layout: vk::PipelineLayout,
+    /// Its set layouts, held (sets bound with it are checked against them).
+    sets: Vec<Arc<DescriptorSetLayout>>,
+    /// Bytes of push constants it declares (pushes are checked against it).
+    push_bytes: u32,
 }
 
 impl PipelineLayout {
@@ -69,9 +73,9 @@ impl PipelineLayout {
     pub fn new(
         device: &Arc<Device>,
         name: &str,
-        sets: &[&DescriptorSetLayout],
+        sets: &[&Arc<DescriptorSetLayout>],
         push_constants: &[vk::PushConstantRange],
-    ) -> Result<Self> {
+    ) -> Result<Arc<Self>> {
         let raw_sets: Vec<_> = sets.iter().map(|s| s.raw()).collect();
         let info = vk::PipelineLayoutCreateInfo::default()
             .set_layouts(&raw_sets)
@@ -81,21 +85,39 @@ impl PipelineLayout {
             .check("vkCreatePipelineLayout")?;
         // SAFETY: just created on this device, ours alone.
         unsafe { device.set_name(layout, name) };
-        Ok(Self {
+        Ok(Arc::new(Self {
             device: device.clone(),
             layout,
-        })
+            sets: sets.iter().map(|s| Arc::clone(s)).collect(),
+            push_bytes: push_constants
+                .iter()
+                .map(|r| r.offset + r.size)
+                .max()
+                .unwrap_or(0),
+        }))
     }
 
     /// The raw handle.
     pub fn raw(&self) -> vk::PipelineLayout {
         self.layout
     }
+
+    /// The layout of set `index` (None past the last set).
+    pub fn set_layout(&self, index: u32) -> Option<&DescriptorSetLayout> {
+        self.sets.get(index as usize).map(|s| &**s)
+    }
+
+    /// Bytes of push constants the layout declares.
+    pub fn push_constant_bytes(&self) -> u32 {
+        self.push_bytes
+    }
 }
 
 impl Drop for PipelineLayout {
     fn drop(&mut self) {
-        // SAFETY: owners drop pipelines and wait for the device first.
+        self.device.wait_for_submissions();
+        // SAFETY: no submission is pending (just waited for); every `Pipeline` made with this
+        // layout holds its Arc, so none is alive.
         unsafe { self.device.raw().destroy_pipeline_layout(self.layout, None) };
     }
 }
@@ -104,6 +126,8 @@ impl Drop for PipelineLayout {
 pub struct Pipeline {
     device: Arc<Device>,
     pipeline: vk::Pipeline,
+    /// Its layout, held: it outlives the pipeline whatever order their owners drop in.
+    layout: Arc<PipelineLayout>,
     desc: PipelineDesc,
     created_in: std::time::Duration,
 }
@@ -115,7 +139,7 @@ impl Pipeline {
     /// device lacks (callers choose a fallback before getting here).
     pub fn new(
         device: &Arc<Device>,
-        layout: &PipelineLayout,
+        layout: &Arc<PipelineLayout>,
         desc: &PipelineDesc,
         vertex: &ShaderModule,
         fragment: Option<&ShaderModule>,
@@ -313,6 +337,7 @@ impl Pipeline {
         Ok(Self {
             device: device.clone(),
             pipeline: pipelines[0],
+            layout: layout.clone(),
             desc: desc.clone(),
             created_in: started.elapsed(),
         })
@@ -326,6 +351,11 @@ impl Pipeline {
     /// The description it was built from.
     pub fn desc(&self) -> &PipelineDesc {
         &self.desc
+    }
+
+    /// The layout it was built with (what its descriptor sets and push constants bind to).
+    pub fn layout(&self) -> &PipelineLayout {
+        &self.layout
     }
 
     /// How long `vkCreateGraphicsPipelines` (and the checks before it) took: the driver
@@ -371,7 +401,8 @@ impl SpecializationData {
 
 impl Drop for Pipeline {
     fn drop(&mut self) {
-        // SAFETY: owners wait for the device before dropping pipelines.
+        self.device.wait_for_submissions();
+        // SAFETY: no submission is pending (just waited for), so none uses the pipeline.
         unsafe { self.device.raw().destroy_pipeline(self.pipeline, None) };
     }
 }

@@ -1,26 +1,45 @@
 //! A thin safe wrapper over the `vkCmd*` calls the passes record.
 //!
-//! What the `SAFETY:` lines rely on: [`Recorder::new`] is an `unsafe fn` whose caller
-//! promises the command buffer is ours, recording after [`Recorder::begin`], and that every
-//! object recorded stays alive until the submission completes (headless renders wait on a
-//! fence; the viewer fences each frame in flight). The objects themselves come as wrapper
-//! types (`&Buffer`, `&Pipeline`, `DescriptorSet`), so a handle cannot be made up. What is
-//! left to the passes, and checked by the validation layer in every test, is order: a draw
-//! inside a rendering scope with a pipeline bound, dynamic state set before the draw that
-//! needs it. Each method names the GL 3 call it stands for.
+//! What the `SAFETY:` lines rely on, and what holds it:
+//! - **The command buffer is ours and recording.** Only [`crate::frame_slot::FrameSlot`]
+//!   makes a recorder (through the crate-private `unsafe fn Recorder::new`): it owns the
+//!   pool, the command buffer and the fence, waits for the buffer's last submission, begins
+//!   it, and submits it when the closure that records returns.
+//! - **Every object recorded outlives the recording.** A `Recorder<'a>` takes objects as
+//!   `&'a` borrows (`&'a Buffer`, `&'a Pipeline`, `&'a DescriptorSet`, images as
+//!   [`crate::image::ImageRef`]`<'a>`, views as [`crate::target::TargetViews`]`<'a>`), and
+//!   `'a` is invariant and outlives the slot's `record` call, so nothing made inside the
+//!   closure can be recorded (the `std::thread::scope` argument).
+//! - **…and the submission.** Every vk-core object's `Drop` first waits for the
+//!   submissions not yet known complete ([`Device::wait_for_submissions`]), so none is
+//!   destroyed while a frame in flight can use it.
+//! - **Order and state.** The recorder keeps the bound pipeline and whether a rendering
+//!   scope is open, and debug-asserts what the specification requires of each command: a
+//!   draw inside rendering with a graphics pipeline bound whose every dynamic state was
+//!   set; a dispatch outside it with a compute pipeline bound; buffers with the usage they
+//!   are bound or copied with; sets whose layout is the pipeline layout's; pushes inside
+//!   its range. Image layouts and hazards are left to the validation layer, which is on in
+//!   every test.
+//!
+//! Each method names the GL 3 call it stands for.
 //!
 //! A recorder made with [`Recorder::traced`] also keeps a list of the commands and their
 //! arguments as recorded ([`Traced`]), with the passes marked ([`Recorder::section`]):
 //! `toonvk explain` prints the dynamic state a frame really sets from it.
 
 use std::cell::{Cell, RefCell};
+use std::marker::PhantomData;
 
+mod checks;
+mod labels;
 mod outside;
 mod rendering;
 
 use ash::vk;
 
 use crate::buffer::Buffer;
+use crate::compute::ComputePipeline;
+use crate::descriptors::DescriptorSet;
 use crate::device::Device;
 use crate::pipeline::{DepthBias, Pipeline, PipelineLayout};
 
@@ -34,10 +53,21 @@ pub struct Traced {
     pub args: String,
 }
 
-/// Records commands into one command buffer.
+/// Records commands into one command buffer; everything it records is borrowed for `'a`
+/// (see the module's text). Made by [`crate::frame_slot::FrameSlot::record`].
 pub struct Recorder<'a> {
     device: &'a Device,
     cmd: vk::CommandBuffer,
+    /// The graphics pipeline bound last (its description holds its dynamic state).
+    graphics: Cell<Option<&'a Pipeline>>,
+    /// Whether a compute pipeline is bound.
+    compute: Cell<bool>,
+    /// Whether a rendering scope is open.
+    rendering: Cell<bool>,
+    /// The dynamic states set so far (a draw needs each of its pipeline's).
+    dynamic_set: RefCell<Vec<vk::DynamicState>>,
+    /// `'a` is invariant: a callee cannot shorten it to record something that dies sooner.
+    _invariant: PhantomData<fn(&'a ()) -> &'a ()>,
     trace: Option<RefCell<Vec<Traced>>>,
     /// The depth of [`Recorder::begin_label`] labels under which a [`Recorder::section`]'s
     /// debug label is open, if one is (sections sit beside each other, not inside labels
@@ -54,14 +84,17 @@ impl<'a> Recorder<'a> {
     ///
     /// `cmd` was allocated from a pool of `device`, is not pending execution when
     /// [`Recorder::begin`] is called, and is used by no other thread while this recorder
-    /// lives; every object recorded into it stays alive until its submission completes,
-    /// and every raw handle given to its methods ([`Recorder::image_barrier`],
-    /// [`Recorder::copy_image_to_buffer`], the views of a `TargetViews`) is a live object
-    /// of `device` in the layout the method says.
-    pub unsafe fn new(device: &'a Device, cmd: vk::CommandBuffer) -> Self {
+    /// lives; it is submitted only after the recorder is dropped, and `'a` outlives that
+    /// submission's recording (what [`crate::frame_slot::FrameSlot::record`] does).
+    pub(crate) unsafe fn new(device: &'a Device, cmd: vk::CommandBuffer) -> Self {
         Self {
             device,
             cmd,
+            graphics: Cell::new(None),
+            compute: Cell::new(false),
+            rendering: Cell::new(false),
+            dynamic_set: RefCell::new(Vec::new()),
+            _invariant: PhantomData,
             trace: None,
             section_open: Cell::new(None),
             depth: Cell::new(0),
@@ -80,77 +113,6 @@ impl<'a> Recorder<'a> {
             .as_ref()
             .map(|t| std::mem::take(&mut *t.borrow_mut()))
             .unwrap_or_default()
-    }
-
-    /// Marks the start of a pass: in the trace, and, with VK_EXT_debug_utils, as a debug
-    /// label that ends where the next section starts or at [`Recorder::end_sections`]
-    /// (RenderDoc and gfxreconstruct show the frame as these passes; GL: KHR_debug's
-    /// `glPushDebugGroup`/`glPopDebugGroup`).
-    pub fn section(&self, name: &str) {
-        self.log("section", || name.to_owned());
-        self.end_sections();
-        if let Some(d) = self.device.debug_utils() {
-            self.raw_begin_label(d, name);
-            self.section_open.set(Some(self.depth.get()));
-        }
-    }
-
-    /// Ends the last section's label (call before the command buffer ends).
-    pub fn end_sections(&self) {
-        if let Some(depth) = self.section_open.take() {
-            assert_eq!(
-                depth,
-                self.depth.get(),
-                "a label opened inside a section is still open where the section ends"
-            );
-            if let Some(d) = self.device.debug_utils() {
-                // SAFETY: recording; closes the section label `section` opened.
-                unsafe { d.cmd_end_debug_utils_label(self.cmd) };
-            }
-        }
-    }
-
-    fn raw_begin_label(&self, d: &ash::ext::debug_utils::Device, name: &str) {
-        let name = std::ffi::CString::new(name.replace('\0', "")).unwrap_or_default();
-        let label = vk::DebugUtilsLabelEXT::default().label_name(&name);
-        // SAFETY: recording (`Recorder::new`); the label struct and its name outlive the call.
-        unsafe { d.cmd_begin_debug_utils_label(self.cmd, &label) };
-    }
-
-    /// Opens a debug label called `name` (`vkCmdBeginDebugUtilsLabelEXT`); returns whether
-    /// one was opened (the extension is on). Each must be closed by [`Recorder::end_label`]
-    /// in the same command buffer.
-    pub fn begin_label(&self, name: &str) -> bool {
-        let Some(d) = self.device.debug_utils() else {
-            return false;
-        };
-        self.raw_begin_label(d, name);
-        self.depth.set(self.depth.get() + 1);
-        true
-    }
-
-    /// Closes the innermost label [`Recorder::begin_label`] opened (no-op without the
-    /// extension, or with none open).
-    pub fn end_label(&self) {
-        let Some(d) = self.device.debug_utils() else {
-            return;
-        };
-        if self.depth.get() == 0 {
-            return;
-        }
-        self.depth.set(self.depth.get() - 1);
-        // SAFETY: recording; a `begin_label` of this command buffer is open (depth > 0).
-        unsafe { d.cmd_end_debug_utils_label(self.cmd) };
-    }
-
-    /// Records `f` inside a debug label called `name`.
-    pub fn labelled<T>(&self, name: &str, f: impl FnOnce() -> T) -> T {
-        let open = self.begin_label(name);
-        let r = f();
-        if open {
-            self.end_label();
-        }
-        r
     }
 
     /// Logs `call` like [`Recorder::log`] and opens a debug label `barrier: ARGS` around
@@ -172,7 +134,7 @@ impl<'a> Recorder<'a> {
     }
 
     /// Begins recording (implicitly resetting the buffer; its pool allows that).
-    pub fn begin(&self) -> crate::Result<()> {
+    pub(crate) fn begin(&self) -> crate::Result<()> {
         let info = vk::CommandBufferBeginInfo::default()
             .flags(vk::CommandBufferUsageFlags::ONE_TIME_SUBMIT);
         // SAFETY: the buffer is not pending: its owner waited for the previous submission.
@@ -185,7 +147,7 @@ impl<'a> Recorder<'a> {
     }
 
     /// The command buffer.
-    pub fn cmd(&self) -> vk::CommandBuffer {
+    pub(crate) fn cmd(&self) -> vk::CommandBuffer {
         self.cmd
     }
 
@@ -195,10 +157,11 @@ impl<'a> Recorder<'a> {
     }
 
     /// Binds a graphics pipeline (GL: `glUseProgram` plus all the fixed-function state).
-    pub fn bind_pipeline(&self, pipeline: &Pipeline) {
+    pub fn bind_pipeline(&self, pipeline: &'a Pipeline) {
         self.log("vkCmdBindPipeline", || {
             format!("GRAPHICS '{}'", pipeline.desc().name)
         });
+        self.graphics.set(Some(pipeline));
         // SAFETY: recording (`Recorder::new`); the pipeline is alive.
         unsafe {
             self.device.raw().cmd_bind_pipeline(
@@ -212,13 +175,14 @@ impl<'a> Recorder<'a> {
     /// Binds descriptor set number `index` (GL: `glBindBufferBase` / `glBindTexture`).
     pub fn bind_descriptor_set(
         &self,
-        layout: &PipelineLayout,
+        layout: &'a PipelineLayout,
         index: u32,
-        set: crate::descriptors::DescriptorSet,
+        set: &'a DescriptorSet,
     ) {
         self.log("vkCmdBindDescriptorSets", || {
             format!("GRAPHICS set {index}")
         });
+        Self::check_set(layout, index, set);
         // SAFETY: recording (`Recorder::new`); the set matches set `index` of `layout` and is fully written.
         unsafe {
             self.device.raw().cmd_bind_descriptor_sets(
@@ -235,13 +199,19 @@ impl<'a> Recorder<'a> {
     /// Pushes constants (GL: `glUniform*` for small per-draw values).
     pub fn push_constants(
         &self,
-        layout: &PipelineLayout,
+        layout: &'a PipelineLayout,
         stages: vk::ShaderStageFlags,
         bytes: &[u8],
     ) {
         self.log("vkCmdPushConstants", || {
             format!("{} bytes to {stages:?}", bytes.len())
         });
+        debug_assert!(
+            bytes.len() as u32 <= layout.push_constant_bytes(),
+            "{} bytes pushed into a layout of {}",
+            bytes.len(),
+            layout.push_constant_bytes()
+        );
         // SAFETY: recording (`Recorder::new`); the range lies within the layout's push-constant range.
         unsafe {
             self.device
@@ -251,10 +221,14 @@ impl<'a> Recorder<'a> {
     }
 
     /// Binds vertex buffers to bindings 0, 1, ... (at most 4; GL: `glBindVertexArray`).
-    pub fn bind_vertex_buffers(&self, buffers: &[&Buffer]) {
+    pub fn bind_vertex_buffers(&self, buffers: &[&'a Buffer]) {
         self.log("vkCmdBindVertexBuffers", || {
             format!("{} bindings from 0", buffers.len())
         });
+        debug_assert!(buffers.len() <= 4, "at most 4 vertex buffers");
+        for b in buffers {
+            Self::check_usage(b, vk::BufferUsageFlags::VERTEX_BUFFER, "a vertex buffer");
+        }
         let n = buffers.len().min(4);
         let mut raw = [vk::Buffer::null(); 4];
         for (r, b) in raw.iter_mut().zip(buffers) {
@@ -270,8 +244,13 @@ impl<'a> Recorder<'a> {
     }
 
     /// Binds a 32-bit index buffer (GL: `GL_ELEMENT_ARRAY_BUFFER`).
-    pub fn bind_index_buffer(&self, buffer: &Buffer) {
+    pub fn bind_index_buffer(&self, buffer: &'a Buffer) {
         self.log("vkCmdBindIndexBuffer", || "UINT32".into());
+        Self::check_usage(
+            buffer,
+            vk::BufferUsageFlags::INDEX_BUFFER,
+            "an index buffer",
+        );
         // SAFETY: recording (`Recorder::new`); the buffer is alive and has INDEX_BUFFER usage.
         unsafe {
             self.device.raw().cmd_bind_index_buffer(
@@ -288,6 +267,7 @@ impl<'a> Recorder<'a> {
         self.log("vkCmdDrawIndexed", || {
             format!("{index_count} indices from {first_index}")
         });
+        self.check_draw("vkCmdDrawIndexed");
         // SAFETY: recording (`Recorder::new`) inside rendering with a pipeline and buffers bound.
         unsafe {
             self.device
@@ -299,16 +279,27 @@ impl<'a> Recorder<'a> {
     /// Draws non-indexed vertices (GL: `glDrawArrays`).
     pub fn draw(&self, vertex_count: u32) {
         self.log("vkCmdDraw", || format!("{vertex_count} vertices"));
+        self.check_draw("vkCmdDraw");
         // SAFETY: recording (`Recorder::new`) inside rendering with a pipeline bound.
         unsafe { self.device.raw().cmd_draw(self.cmd, vertex_count, 1, 0, 0) };
     }
 
     /// Draws indexed triangles with parameters from `buffer`, which holds one
     /// `VkDrawIndexedIndirectCommand` (GL: `glDrawElementsIndirect`).
-    pub fn draw_indexed_indirect(&self, buffer: &Buffer) {
+    pub fn draw_indexed_indirect(&self, buffer: &'a Buffer) {
         self.log("vkCmdDrawIndexedIndirect", || {
             "count written by the GPU".into()
         });
+        self.check_draw("vkCmdDrawIndexedIndirect");
+        Self::check_usage(
+            buffer,
+            vk::BufferUsageFlags::INDIRECT_BUFFER,
+            "an indirect draw",
+        );
+        debug_assert!(
+            buffer.size() >= 20,
+            "an indirect buffer without room for the command"
+        );
         // SAFETY: recording (`Recorder::new`) inside rendering with a pipeline and an index buffer bound;
         // the buffer has INDIRECT_BUFFER usage and holds the 20-byte command at offset 0.
         unsafe {
@@ -327,13 +318,25 @@ impl<'a> Recorder<'a> {
                 format!("{mode:?}")
             }
         });
-        // SAFETY: recording (`Recorder::new`); the bound pipeline has CULL_MODE dynamic.
+        self.set_dynamic(vk::DynamicState::CULL_MODE);
+        // SAFETY: recording (`Recorder::new`); dynamic state may be set whatever is bound
+        // (a draw checks its pipeline's dynamic states were set).
         unsafe { self.device.raw().cmd_set_cull_mode(self.cmd, mode) };
     }
 
     /// Draws with parameters from `buffer` (GL: `glDrawArraysIndirect`).
-    pub fn draw_indirect(&self, buffer: &Buffer) {
+    pub fn draw_indirect(&self, buffer: &'a Buffer) {
         self.log("vkCmdDrawIndirect", || "count written by the GPU".into());
+        self.check_draw("vkCmdDrawIndirect");
+        Self::check_usage(
+            buffer,
+            vk::BufferUsageFlags::INDIRECT_BUFFER,
+            "an indirect draw",
+        );
+        debug_assert!(
+            buffer.size() >= 16,
+            "an indirect buffer without room for the command"
+        );
         // SAFETY: recording (`Recorder::new`) inside rendering; the buffer holds one VkDrawIndirectCommand and
         // has INDIRECT_BUFFER usage.
         unsafe {
@@ -354,7 +357,9 @@ impl<'a> Recorder<'a> {
                 format!("{width} (asked {asked}; clamped to what the device draws)")
             }
         });
-        // SAFETY: recording (`Recorder::new`); the bound pipeline has LINE_WIDTH dynamic; `width` is legal.
+        self.set_dynamic(vk::DynamicState::LINE_WIDTH);
+        // SAFETY: recording (`Recorder::new`); `width` is clamped to the device's range (and
+        // to 1 without wideLines).
         unsafe { self.device.raw().cmd_set_line_width(self.cmd, width) };
     }
 
@@ -371,7 +376,8 @@ impl<'a> Recorder<'a> {
                 bias.constant, bias.slope
             )
         });
-        // SAFETY: recording (`Recorder::new`); the bound pipeline has DEPTH_BIAS dynamic.
+        self.set_dynamic(vk::DynamicState::DEPTH_BIAS);
+        // SAFETY: recording (`Recorder::new`); the clamp is 0 without depthBiasClamp.
         unsafe {
             self.device
                 .raw()

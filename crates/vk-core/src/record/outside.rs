@@ -4,28 +4,34 @@
 
 use ash::vk;
 
-use std::sync::Arc;
-
-use super::Recorder;
+use super::{ComputePipeline, DescriptorSet, PipelineLayout, Recorder};
 use crate::buffer::Buffer;
-use crate::commands::{Fence, ImageBarrier, Semaphore};
-use crate::compute::ComputePipeline;
-use crate::device::Device;
-use crate::error::Result;
-use crate::pipeline::PipelineLayout;
+use crate::commands::ImageBarrier;
+use crate::image::ImageRef;
 
-impl Recorder<'_> {
+impl<'a> Recorder<'a> {
     /// Copies `size` bytes from `src` at `src_offset` to `dst` at `dst_offset`, outside
     /// rendering (GL: `glCopyBufferSubData`).
     pub fn copy_buffer(
         &self,
-        src: &Buffer,
+        src: &'a Buffer,
         src_offset: u64,
-        dst: &Buffer,
+        dst: &'a Buffer,
         dst_offset: u64,
         size: u64,
     ) {
         self.log("vkCmdCopyBuffer", || format!("{size} bytes"));
+        debug_assert!(!self.rendering.get(), "vkCmdCopyBuffer inside rendering");
+        Self::check_usage(src, vk::BufferUsageFlags::TRANSFER_SRC, "a copy source");
+        Self::check_usage(
+            dst,
+            vk::BufferUsageFlags::TRANSFER_DST,
+            "a copy destination",
+        );
+        debug_assert!(
+            src_offset + size <= src.size() && dst_offset + size <= dst.size(),
+            "a copy of {size} bytes past a buffer's end"
+        );
         let region = vk::BufferCopy {
             src_offset,
             dst_offset,
@@ -40,10 +46,11 @@ impl Recorder<'_> {
         };
     }
     /// Binds a compute pipeline (GL: `glUseProgram` of a compute program).
-    pub fn bind_compute_pipeline(&self, pipeline: &ComputePipeline) {
+    pub fn bind_compute_pipeline(&self, pipeline: &'a ComputePipeline) {
         self.log("vkCmdBindPipeline", || {
             format!("COMPUTE '{}'", pipeline.name())
         });
+        self.compute.set(true);
         // SAFETY: recording (`Recorder::new`); the pipeline is alive.
         unsafe {
             self.device.raw().cmd_bind_pipeline(
@@ -56,11 +63,12 @@ impl Recorder<'_> {
     /// Binds descriptor set `index` for compute.
     pub fn bind_compute_descriptor_set(
         &self,
-        layout: &PipelineLayout,
+        layout: &'a PipelineLayout,
         index: u32,
-        set: crate::descriptors::DescriptorSet,
+        set: &'a DescriptorSet,
     ) {
         self.log("vkCmdBindDescriptorSets", || format!("COMPUTE set {index}"));
+        Self::check_set(layout, index, set);
         // SAFETY: recording (`Recorder::new`); the set matches set `index` of `layout`.
         unsafe {
             self.device.raw().cmd_bind_descriptor_sets(
@@ -76,6 +84,11 @@ impl Recorder<'_> {
     /// Runs `groups` workgroups (GL: `glDispatchCompute`).
     pub fn dispatch(&self, groups: u32) {
         self.log("vkCmdDispatch", || format!("{} workgroups", groups.max(1)));
+        debug_assert!(!self.rendering.get(), "vkCmdDispatch inside rendering");
+        debug_assert!(
+            self.compute.get(),
+            "vkCmdDispatch with no compute pipeline bound"
+        );
         // SAFETY: recording (`Recorder::new`) outside rendering with a compute pipeline bound.
         unsafe {
             self.device
@@ -85,10 +98,23 @@ impl Recorder<'_> {
     }
     /// Writes `data` (at most 64 KiB, a multiple of 4 bytes) into `buffer` at `offset`
     /// (GL: `glBufferSubData`).
-    pub fn update_buffer(&self, buffer: &Buffer, offset: u64, data: &[u8]) {
+    pub fn update_buffer(&self, buffer: &'a Buffer, offset: u64, data: &[u8]) {
         self.log("vkCmdUpdateBuffer", || {
             format!("{} bytes at {offset}", data.len())
         });
+        debug_assert!(!self.rendering.get(), "vkCmdUpdateBuffer inside rendering");
+        Self::check_usage(
+            buffer,
+            vk::BufferUsageFlags::TRANSFER_DST,
+            "an update's destination",
+        );
+        debug_assert!(
+            data.len() <= 65536
+                && data.len().is_multiple_of(4)
+                && offset + data.len() as u64 <= buffer.size(),
+            "vkCmdUpdateBuffer of {} bytes at {offset}",
+            data.len()
+        );
         // SAFETY: recording (`Recorder::new`) outside rendering; the range lies inside the buffer, which has
         // TRANSFER_DST usage.
         unsafe {
@@ -130,8 +156,8 @@ impl Recorder<'_> {
     /// `row_length` texels (GL: `glReadPixels` with `GL_PACK_ROW_LENGTH`).
     pub fn copy_image_to_buffer(
         &self,
-        image: vk::Image,
-        buffer: &Buffer,
+        image: ImageRef<'a>,
+        buffer: &'a Buffer,
         extent: vk::Extent2D,
         row_length: u32,
     ) {
@@ -147,7 +173,12 @@ impl Recorder<'_> {
     /// Copies the depth aspect of a single-sample `D32_SFLOAT` image in
     /// `TRANSFER_SRC_OPTIMAL` into `buffer`, one float per texel in tight rows, top row first
     /// (GL: `glReadPixels(GL_DEPTH_COMPONENT, GL_FLOAT)` into a pixel-pack buffer).
-    pub fn copy_depth_to_buffer(&self, image: vk::Image, buffer: &Buffer, extent: vk::Extent2D) {
+    pub fn copy_depth_to_buffer(
+        &self,
+        image: ImageRef<'a>,
+        buffer: &'a Buffer,
+        extent: vk::Extent2D,
+    ) {
         self.copy_aspect_to_buffer(
             image,
             vk::ImageAspectFlags::DEPTH,
@@ -159,9 +190,9 @@ impl Recorder<'_> {
 
     fn copy_aspect_to_buffer(
         &self,
-        image: vk::Image,
+        image: ImageRef<'a>,
         aspect: vk::ImageAspectFlags,
-        buffer: &Buffer,
+        buffer: &'a Buffer,
         extent: vk::Extent2D,
         row_length: u32,
     ) {
@@ -171,6 +202,21 @@ impl Recorder<'_> {
                 extent.width, extent.height
             )
         });
+        debug_assert!(
+            !self.rendering.get(),
+            "vkCmdCopyImageToBuffer inside rendering"
+        );
+        Self::check_usage(
+            buffer,
+            vk::BufferUsageFlags::TRANSFER_DST,
+            "a copy destination",
+        );
+        debug_assert!(
+            u64::from(row_length) * u64::from(extent.height) * 4 <= buffer.size(),
+            "a read-back buffer too small for {}x{} texels",
+            row_length,
+            extent.height
+        );
         // SAFETY: recording (`Recorder::new`), and by the same contract `image` is a live
         // image of this device with `aspect`, here in TRANSFER_SRC_OPTIMAL; `buffer` is a
         // live buffer the caller sized for `row_length * height` texels of the aspect.
@@ -178,7 +224,7 @@ impl Recorder<'_> {
             crate::commands::copy_image_to_buffer(
                 self.device,
                 self.cmd,
-                image,
+                image.raw(),
                 aspect,
                 buffer.raw(),
                 extent,
@@ -195,8 +241,8 @@ impl Recorder<'_> {
     /// barriers' hazards. The image is left in `TRANSFER_SRC_OPTIMAL`.
     pub fn read_back_rendered(
         &self,
-        image: vk::Image,
-        buffer: &Buffer,
+        image: ImageRef<'a>,
+        buffer: &'a Buffer,
         extent: vk::Extent2D,
         what: &str,
     ) {
@@ -217,12 +263,11 @@ impl Recorder<'_> {
         );
     }
 
-    /// Records `barrier` for all mips and layers of `image` (a raw handle: a swapchain
-    /// image, under [`Recorder::new`]'s contract; GL did layout changes itself).
+    /// Records `barrier` for all mips and layers of `image` (GL did layout changes itself).
     /// `why` names the hazard in words, as for [`Recorder::memory_barrier`].
     pub fn image_barrier(
         &self,
-        image: vk::Image,
+        image: ImageRef<'a>,
         aspect: vk::ImageAspectFlags,
         barrier: ImageBarrier,
         why: &str,
@@ -238,55 +283,22 @@ impl Recorder<'_> {
                 access_text(barrier.dst_access)
             )
         });
-        // SAFETY: `self.cmd` is recording and ours ([`Recorder::new`]); `image` is a live
-        // image of this device in `barrier.old_layout` by the same contract.
-        unsafe { crate::commands::image_barrier(self.device, self.cmd, image, aspect, barrier) };
+        // SAFETY: `self.cmd` is recording and ours ([`Recorder::new`]); `image` is borrowed
+        // from its live owner for `'a`; its layout is the caller's (validation checks it).
+        unsafe {
+            crate::commands::image_barrier(self.device, self.cmd, image.raw(), aspect, barrier)
+        };
         if label {
             self.end_label();
         }
     }
 
-    /// Ends the command buffer, submits it alone and waits for it (GL: `glFinish`).
-    /// `device` must be the recorder's own (checked).
-    pub fn submit_and_wait(&self, device: &Arc<Device>) -> Result<()> {
-        self.same_device(device)?;
-        // SAFETY: `self.cmd` was allocated from a pool of this device, is recording and is
-        // ours alone ([`Recorder::new`]); what it recorded is alive until the wait returns.
-        unsafe { crate::commands::submit_and_wait(device, self.cmd) }
-    }
-
-    /// Ends the command buffer and submits it for a frame: waits on `wait` at `wait_stage`,
-    /// signals `signal`, and `fence` at completion.
-    pub fn submit_frame(
-        &self,
-        wait: &Semaphore,
-        wait_stage: vk::PipelineStageFlags2,
-        signal: &Semaphore,
-        fence: &Fence,
-    ) -> Result<()> {
-        // SAFETY: `self.cmd` is recording and ours ([`Recorder::new`]), and what it recorded
-        // stays alive until `fence` signals by the same contract.
-        unsafe {
-            crate::swapchain::submit_frame(self.device, self.cmd, wait, wait_stage, signal, fence)
-        }
-    }
-
-    /// Ends the command buffer and submits it with only `fence` to signal (a frame copied
-    /// out by the CPU instead of presented: see the viewer's software output).
-    pub fn submit_with_fence(&self, fence: &Fence) -> Result<()> {
-        // SAFETY: `self.cmd` is recording and ours ([`Recorder::new`]), and what it recorded
-        // stays alive until `fence` signals by the same contract.
-        unsafe { crate::commands::submit_with_fence(self.device, self.cmd, fence) }
-    }
-
-    fn same_device(&self, device: &Device) -> Result<()> {
-        if device.raw().handle() == self.device.raw().handle() {
-            Ok(())
-        } else {
-            Err(crate::VkError::Unsupported(
-                "submit_and_wait: the command buffer belongs to another device".into(),
-            ))
-        }
+    /// What ends a recording: no rendering scope or label left open (checked), the
+    /// last section's label closed.
+    pub(crate) fn finish(&self) {
+        assert!(!self.rendering.get(), "a rendering scope is still open");
+        self.end_sections();
+        assert_eq!(self.depth.get(), 0, "a debug label is still open");
     }
 }
 

@@ -8,14 +8,18 @@ use super::Recorder;
 use crate::commands::{image_barrier, ImageBarrier};
 use crate::target::TargetViews;
 
-impl Recorder<'_> {
+impl<'a> Recorder<'a> {
     /// Transitions the target's images for drawing and begins dynamic rendering with the
     /// colour cleared to `clear` and depth to 1 (GL: `glBindFramebuffer` + `glClearColor` +
     /// `glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)`). With `clear` None, rendering
     /// resumes on what an earlier rendering scope of this frame left (loaded, not
     /// cleared). `keep` stores the multisampled colour and the depth at the end, so that a
     /// later scope can resume (otherwise they are discarded after the resolve).
-    pub fn begin_rendering(&self, views: &TargetViews, clear: Option<[f32; 4]>, keep: bool) {
+    pub fn begin_rendering(&self, views: &TargetViews<'a>, clear: Option<[f32; 4]>, keep: bool) {
+        debug_assert!(
+            !self.rendering.get(),
+            "vkCmdBeginRendering inside rendering"
+        );
         if clear.is_none() {
             // The previous scope's attachment writes before this scope's loads and writes.
             let stages = vk::PipelineStageFlags2::COLOR_ATTACHMENT_OUTPUT
@@ -39,7 +43,7 @@ impl Recorder<'_> {
         self.begin_rendering_scope(views, clear, keep);
     }
 
-    fn transition_for_rendering(&self, views: &TargetViews) {
+    fn transition_for_rendering(&self, views: &TargetViews<'a>) {
         let label = self.log_barrier(|| {
             "colour and depth images UNDEFINED -> ATTACHMENT_OPTIMAL — their old contents are \
              discarded (loadOp CLEAR follows), and the frame's attachment writes wait for the layout \
@@ -86,7 +90,7 @@ impl Recorder<'_> {
         }
     }
 
-    fn begin_rendering_scope(&self, views: &TargetViews, clear: Option<[f32; 4]>, keep: bool) {
+    fn begin_rendering_scope(&self, views: &TargetViews<'a>, clear: Option<[f32; 4]>, keep: bool) {
         self.log("vkCmdBeginRendering", || {
             let store = if keep {
                 "STORE (a later scope or the read-back loads it)"
@@ -174,11 +178,17 @@ impl Recorder<'_> {
         }
         // SAFETY: recording (`Recorder::new`); the views are alive and in the layouts just transitioned to.
         unsafe { self.device.raw().cmd_begin_rendering(self.cmd, &info) };
+        self.rendering.set(true);
     }
 
     /// Ends dynamic rendering; the final image stays in `COLOR_ATTACHMENT_OPTIMAL`.
     pub fn end_rendering(&self) {
         self.log("vkCmdEndRendering", String::new);
+        debug_assert!(
+            self.rendering.get(),
+            "vkCmdEndRendering with no rendering scope open"
+        );
+        self.rendering.set(false);
         // SAFETY: matches `begin_rendering`.
         unsafe { self.device.raw().cmd_end_rendering(self.cmd) };
     }
@@ -213,6 +223,8 @@ impl Recorder<'_> {
                 extent.width, extent.height
             )
         });
+        self.set_dynamic(vk::DynamicState::VIEWPORT);
+        self.set_dynamic(vk::DynamicState::SCISSOR);
         // SAFETY: recording (`Recorder::new`); viewport and scissor are dynamic in every pipeline.
         unsafe {
             self.device.raw().cmd_set_viewport(self.cmd, 0, &[viewport]);
@@ -229,6 +241,7 @@ impl Recorder<'_> {
                 rect.offset.x, rect.offset.y, rect.extent.width, rect.extent.height
             )
         });
+        self.set_dynamic(vk::DynamicState::SCISSOR);
         // SAFETY: recording (`Recorder::new`); the scissor is dynamic in every pipeline, and
         // a rectangle with a non-negative offset is valid whatever its size.
         unsafe { self.device.raw().cmd_set_scissor(self.cmd, 0, &[rect]) };
@@ -237,13 +250,13 @@ impl Recorder<'_> {
     /// A barrier on one of the target's attachments.
     fn attachment_barrier(
         &self,
-        image: vk::Image,
+        image: crate::image::ImageRef<'a>,
         aspect: vk::ImageAspectFlags,
         barrier: ImageBarrier,
     ) {
         // SAFETY: `self.cmd` is recording and ours, and the target's images are live images
         // of this device ([`Recorder::new`]'s contract covers the views of `TargetViews`);
         // every barrier here starts from UNDEFINED.
-        unsafe { image_barrier(self.device, self.cmd, image, aspect, barrier) };
+        unsafe { image_barrier(self.device, self.cmd, image.raw(), aspect, barrier) };
     }
 }
