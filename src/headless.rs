@@ -213,23 +213,24 @@ impl Headless {
         // The buffer grows to the most any view can need, so a second draw always fits.
         for _ in 0..3 {
             let start = std::time::Instant::now();
-            let plan = if floor {
-                self.renderer.prepare_floor(0, scene, self.extent)?
-            } else {
-                self.renderer.prepare(0, scene, self.extent)?
-            };
             let Self {
                 slot,
                 renderer,
                 target,
+                extent,
                 ..
             } = &mut *self;
+            let frame = if floor {
+                renderer.prepare_floor(0, scene, *extent)?
+            } else {
+                renderer.prepare(0, scene, *extent)?
+            };
             let views = target.views();
             slot.record_and_wait(trace.as_deref_mut(), |rec| {
                 if let Some(t) = timer {
                     t.queries.reset(rec);
                 }
-                renderer.record(rec, &plan, &views, scene, timer);
+                frame.record(rec, &views, scene, timer);
                 cpu = start.elapsed();
             })?;
             if !self.renderer.frame_incomplete(0) {

@@ -4,8 +4,9 @@
 //!
 //! A frame is two calls: [`Renderer::prepare`] writes the uniforms and makes sure every
 //! pipeline and buffer the style needs exists (building a style's pipelines the first time
-//! it is drawn), and returns a [`FramePlan`]; [`Renderer::record`] (`renderer/record.rs`)
-//! records the plan.
+//! it is drawn), and returns a [`PreparedFrame`] holding exactly what the frame records;
+//! [`PreparedFrame::record`] (`renderer/record.rs`) records it. Nothing is looked up, or
+//! `expect`ed to exist, while recording.
 
 mod record;
 
@@ -22,10 +23,10 @@ use vk_core::{vk, MemoryLocation};
 use crate::camera::Camera;
 use crate::frame::{FrameParams, FrameUniforms, FRAME_UNIFORMS_SIZE};
 use crate::gpu_mesh::GpuMesh;
-use crate::passes::floor::FloorPass;
-use crate::passes::lines::{LinePass, LinePlan};
-use crate::passes::model::{ModelPass, ModelVariant};
-use crate::passes::outline::{OutlineDraw, OutlinePass};
+use crate::passes::floor::{FloorPass, PreparedFloor};
+use crate::passes::lines::{LinePass, LinePlan, PreparedLines};
+use crate::passes::model::{ModelPass, ModelVariant, PreparedModel};
+use crate::passes::outline::{OutlineDraw, OutlinePass, PreparedOutline};
 use crate::passes::{Layouts, PassContext, TargetFormat};
 use crate::style::Style;
 
@@ -57,7 +58,7 @@ pub struct Timing<'a> {
     pub per_pass: bool,
 }
 
-/// What [`Renderer::record`] draws for one frame, decided by [`Renderer::prepare`].
+/// What a frame draws, as data (from [`PreparedFrame::plan`]).
 #[derive(Clone, Copy, Debug)]
 pub struct FramePlan {
     /// The frame-in-flight slot whose uniforms were written.
@@ -70,6 +71,33 @@ pub struct FramePlan {
     pub lines: Option<LinePlan>,
     /// Only the benchmark floor: one depth-only draw (nothing else is drawn).
     pub floor: bool,
+}
+
+/// One frame as prepared: every pipeline, buffer and set it records, borrowed from the
+/// renderer (which stays borrowed until the frame is recorded).
+pub struct PreparedFrame<'r> {
+    slot: usize,
+    frame_set: &'r DescriptorSet,
+    layouts: &'r Layouts,
+    samples: vk::SampleCountFlags,
+    keep_depth: bool,
+    model: Option<PreparedModel<'r>>,
+    outline: Option<PreparedOutline<'r>>,
+    lines: Option<PreparedLines<'r>>,
+    floor: Option<PreparedFloor<'r>>,
+}
+
+impl PreparedFrame<'_> {
+    /// What the frame draws, as data.
+    pub fn plan(&self) -> FramePlan {
+        FramePlan {
+            slot: self.slot,
+            model: self.model.as_ref().map(|m| m.variant),
+            outline: self.outline.as_ref().map(|o| o.draw),
+            lines: self.lines.as_ref().map(|l| l.plan),
+            floor: self.floor.is_some(),
+        }
+    }
 }
 
 /// Per-frame-in-flight resources: a uniform buffer and the descriptor set pointing at it.
@@ -235,43 +263,42 @@ impl Renderer {
     }
 
     /// Writes the uniform block of frame `slot` for `scene` at `extent`, builds whatever
-    /// pipeline or buffer the frame needs, and plans it. The caller makes sure the GPU no
-    /// longer uses that slot (a fence per frame in flight).
+    /// pipeline or buffer the frame needs, and returns what it records. The caller makes
+    /// sure the GPU no longer uses that slot (a fence per frame in flight).
     pub fn prepare(
         &mut self,
         slot: usize,
         scene: &Scene<'_>,
         extent: vk::Extent2D,
-    ) -> crate::Result<FramePlan> {
+    ) -> crate::Result<PreparedFrame<'_>> {
         let size = [extent.width, extent.height];
         let mesh = scene.mesh;
         let style = scene.style;
         // Computed once: the uniform block is made from it, and so are the passes' inputs.
         let params = FrameParams::new(&scene.camera, style, &mesh.bounds, size, mesh.feature_size);
         self.write_uniforms(slot, scene, &params, extent)?;
-        let cx = PassContext {
-            device: &self.device,
-            layouts: &self.layouts,
-            target: self.target,
-        };
         if style.needs_stencil() && !vk_core::target::has_stencil(self.target.depth) {
             return Err(crate::Error::Invalid(format!(
                 "outline.method = \"stencil\" needs a stencil buffer, and this target's depth format {:?} has none (headless renders and the viewer make one by themselves)",
                 self.target.depth
             )));
         }
+        let cx = PassContext {
+            device: &self.device,
+            layouts: &self.layouts,
+            target: self.target,
+        };
         let model = if style.passes.model {
-            let v = ModelVariant::of(style, mesh);
-            self.model.prepare(&cx, &v)?;
-            Some(v)
+            Some(self.model.prepare(&cx, &ModelVariant::of(style, mesh))?)
         } else {
             None
         };
         let outline = OutlineDraw::of(&style.outline, &self.device, self.target, params.line_px);
-        if let Some(draw) = outline {
-            self.outline.prepare(&cx, draw, mesh, extent)?;
-        }
-        self.culls = matches!(outline, Some(OutlineDraw::Lines { cull: true, .. }));
+        let outline = match outline {
+            Some(draw) => Some(self.outline.prepare(&cx, draw, mesh, extent)?),
+            None => None,
+        };
+        self.culls = outline.as_ref().is_some_and(PreparedOutline::culls);
         let (t, f) = (params.line_tests, params.feature_tests);
         let mut lines = self.lines.prepare(
             &cx,
@@ -281,19 +308,24 @@ impl Renderer {
             params.eye.to_array(),
             [t[0], t[1], t[2], t[3], f[0], f[1], f[2], f[3]],
         )?;
-        if let Some(plan) = &mut lines {
+        if let Some(l) = &mut lines {
             let widest = crate::style::LineKind::ALL
                 .iter()
                 .map(|&k| style.lines.width_of(k))
                 .fold(0.0, f32::max);
-            plan.limit_to(params.mvp(), &mesh.bounds, extent, 0.5 * widest + 2.0);
+            l.plan
+                .limit_to(params.mvp(), &mesh.bounds, extent, 0.5 * widest + 2.0);
         }
-        Ok(FramePlan {
+        Ok(PreparedFrame {
             slot,
+            frame_set: &self.slots[slot].set,
+            layouts: &self.layouts,
+            samples: self.target.samples,
+            keep_depth: self.keep_depth,
             model,
             outline,
             lines,
-            floor: false,
+            floor: None,
         })
     }
 
@@ -303,7 +335,7 @@ impl Renderer {
         slot: usize,
         scene: &Scene<'_>,
         extent: vk::Extent2D,
-    ) -> crate::Result<FramePlan> {
+    ) -> crate::Result<PreparedFrame<'_>> {
         let size = [extent.width, extent.height];
         let m = scene.mesh;
         let params = FrameParams::new(&scene.camera, scene.style, &m.bounds, size, m.feature_size);
@@ -314,13 +346,17 @@ impl Renderer {
             layouts: &self.layouts,
             target: self.target,
         };
-        self.floor.prepare(&cx)?;
-        Ok(FramePlan {
+        let floor = self.floor.prepare(&cx)?;
+        Ok(PreparedFrame {
             slot,
+            frame_set: &self.slots[slot].set,
+            layouts: &self.layouts,
+            samples: self.target.samples,
+            keep_depth: self.keep_depth,
             model: None,
             outline: None,
             lines: None,
-            floor: true,
+            floor: Some(floor),
         })
     }
 

@@ -212,7 +212,12 @@ fn lines_are_extracted_only_when_the_view_changes() {
         };
         let r = headless.renderer_mut();
         let extracts = |r: &mut toonvk::Renderer, scene: &Scene<'_>| {
-            r.prepare(0, scene, extent).unwrap().lines.unwrap().extract
+            r.prepare(0, scene, extent)
+                .unwrap()
+                .plan()
+                .lines
+                .unwrap()
+                .extract
         };
         assert!(extracts(r, &scene), "the first frame extracts");
         assert!(!extracts(r, &scene), "the same view again does not");

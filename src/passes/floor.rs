@@ -56,29 +56,37 @@ impl FloorPass {
         })
     }
 
-    /// Builds the pipeline unless it exists.
-    pub fn prepare(&mut self, cx: &PassContext<'_>) -> crate::Result<()> {
-        if self.pipeline.is_none() {
-            self.pipeline = Some(Pipeline::new(
+    /// Builds the pipeline unless it exists; returns what the frame records.
+    pub fn prepare(&mut self, cx: &PassContext<'_>) -> crate::Result<PreparedFloor<'_>> {
+        let vertex = &self.vertex;
+        let pipeline = super::built(&mut self.pipeline, || {
+            Pipeline::new(
                 cx.device,
                 &cx.layouts.model,
                 &pipeline_desc(cx.target),
-                &self.vertex,
+                vertex,
                 None,
-            )?);
-        }
-        Ok(())
+            )
+        })?;
+        Ok(PreparedFloor { pipeline })
     }
 
     /// The pipeline, once built.
     pub fn pipeline(&self) -> Option<&Pipeline> {
         self.pipeline.as_ref()
     }
+}
 
+/// What the floor records this frame, made by [`FloorPass::prepare`].
+pub struct PreparedFloor<'r> {
+    pipeline: &'r Pipeline,
+}
+
+impl PreparedFloor<'_> {
     /// Records the draw of the sides the model pass draws (`two_sided`: both sides of an
     /// open mesh; set 0 and the vertex buffers are bound by the caller).
     pub fn record<'a>(&'a self, rec: &Recorder<'a>, mesh: &'a GpuMesh, two_sided: bool) {
-        rec.bind_pipeline(self.pipeline.as_ref().expect("prepared"));
+        rec.bind_pipeline(self.pipeline);
         rec.set_cull_mode(if mesh.closed || !two_sided {
             vk::CullModeFlags::BACK
         } else {

@@ -77,6 +77,18 @@ pub fn storage_set(
     Ok(pool.allocate(name, layout, &writes)?)
 }
 
+/// `slot`'s value, made by `make` first when it has none: std's `get_or_insert_with` for a
+/// `make` that can fail (a pipeline or a buffer, built the first time a frame needs it).
+pub(crate) fn built<T, E>(
+    slot: &mut Option<T>,
+    make: impl FnOnce() -> Result<T, E>,
+) -> Result<&mut T, E> {
+    if slot.is_none() {
+        *slot = Some(make()?);
+    }
+    Ok(slot.get_or_insert_with(|| unreachable!("filled above")))
+}
+
 /// Formats and sample count of the target the pipelines draw into.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct TargetFormat {

@@ -6,17 +6,15 @@ use vk_core::record::Recorder;
 use vk_core::target::TargetViews;
 use vk_core::vk;
 
-use super::{FramePlan, Renderer, Scene, Timing};
-use crate::passes::outline::OutlineDraw;
+use super::{PreparedFrame, Scene, Timing};
 
-impl Renderer {
-    /// Records `plan` for `scene` into `rec`: the model pass, a pause for compute work
+impl PreparedFrame<'_> {
+    /// Records the frame for `scene` into `rec`: the model pass, a pause for compute work
     /// (line extraction, outline culling) if there is any, the outline and the lines. The
     /// image is left in `COLOR_ATTACHMENT_OPTIMAL`. `timing`: timestamps between passes.
     pub fn record<'a>(
         &'a self,
         rec: &Recorder<'a>,
-        plan: &FramePlan,
         views: &TargetViews<'a>,
         scene: &Scene<'a>,
         timing: Option<Timing<'a>>,
@@ -34,7 +32,7 @@ impl Renderer {
                 }
             }
         };
-        let set = &self.slots[plan.slot].set;
+        let (set, layouts) = (self.frame_set, self.layouts);
         let mesh = scene.mesh;
         // The whole frame under one debug label, the passes under theirs (sections).
         let frame_label = rec.begin_label(&format!(
@@ -47,15 +45,14 @@ impl Renderer {
         // the model, instead of one waiting for the other. A multisampled target would
         // store, resolve and load its samples for the pause: there it runs first, as it
         // does with per-pass timing, where each pass is timed by itself.
-        let extract_late = plan.model.is_some()
+        let extract_late = self.model.is_some()
             && !split
-            && self.target.samples == vk::SampleCountFlags::TYPE_1
-            && plan.lines.as_ref().is_some_and(|l| l.extract);
+            && self.samples == vk::SampleCountFlags::TYPE_1
+            && self.lines.as_ref().is_some_and(|l| l.plan.extract);
         let extract = || {
-            if let Some(lines) = &plan.lines {
+            if let Some(lines) = &self.lines {
                 rec.section("lines extraction");
-                self.lines
-                    .extract(rec, lines, plan.slot, set, &self.layouts);
+                lines.extract(rec, self.slot, set, layouts);
             }
         };
         mark(0, false);
@@ -72,25 +69,26 @@ impl Renderer {
             [bg[0], bg[1], bg[2], 1.0]
         };
         rec.section("frame");
-        let cull = matches!(plan.outline, Some(OutlineDraw::Lines { cull: true, .. }));
+        let cull = self.outline.as_ref().is_some_and(|o| o.culls());
         let pause = cull || extract_late;
         rec.begin_rendering(views, Some(clear), split || self.keep_depth || pause);
         rec.set_viewport_gl(views.extent);
         rec.bind_vertex_buffers(&[&mesh.vertices, &mesh.surface]);
         rec.bind_index_buffer(&mesh.indices);
-        rec.bind_descriptor_set(&self.layouts.model, 0, set);
-        if plan.floor {
-            self.floor.record(rec, mesh, scene.style.shading.two_sided);
+        rec.bind_descriptor_set(&layouts.model, 0, set);
+        if let Some(floor) = &self.floor {
+            floor.record(rec, mesh, scene.style.shading.two_sided);
         }
-        if let Some(variant) = &plan.model {
+        if let Some(model) = &self.model {
             rec.section("model");
-            self.model.record(
+            model.record(
                 rec,
-                &self.layouts,
-                variant,
+                layouts,
                 mesh,
                 scene.style,
-                plan.lines.is_some_and(|l| !l.variant.kinds.is_empty()),
+                self.lines
+                    .as_ref()
+                    .is_some_and(|l| !l.plan.variant.kinds.is_empty()),
             );
         }
         mark(2, true);
@@ -101,20 +99,19 @@ impl Renderer {
             if extract_late {
                 extract();
             }
-            if let Some(draw) = plan.outline.filter(|_| cull) {
-                self.outline
-                    .record_cull(rec, draw, views, set, &self.layouts);
+            if let Some(outline) = &self.outline {
+                outline.record_cull(rec, views, set, layouts);
             }
             rec.begin_rendering(views, None, split || self.keep_depth);
         }
-        if let Some(draw) = plan.outline {
+        if let Some(outline) = &self.outline {
             rec.section("outline");
-            self.outline.record(rec, draw, mesh, &scene.style.outline);
+            outline.record(rec, mesh, &scene.style.outline);
         }
         mark(3, true);
-        if let Some(lines) = &plan.lines {
+        if let Some(lines) = &self.lines {
             rec.section("lines");
-            self.lines.draw(rec, lines, set, &self.layouts);
+            lines.draw(rec, set, layouts);
         }
         rec.section("end");
         rec.end_rendering();

@@ -26,7 +26,7 @@ use vk_core::shader::ShaderModule;
 use vk_core::vk;
 
 use super::variant::KindSet;
-use super::{LinePass, LinePlan};
+use super::{LinePlan, PreparedLines};
 use crate::passes::{PassContext, TargetFormat};
 use crate::style::{Style, LINE_KINDS};
 
@@ -50,6 +50,15 @@ impl SegmentPaint {
         SegmentPaint::Ink,
         SegmentPaint::Composite,
     ];
+
+    /// Whether a frame of `plan` draws with this paint.
+    fn drawn_in(self, plan: &LinePlan) -> bool {
+        match self {
+            SegmentPaint::Hidden => plan.hidden,
+            SegmentPaint::Over => !plan.ink,
+            SegmentPaint::Ink | SegmentPaint::Composite => plan.ink,
+        }
+    }
 }
 
 /// The ink step's blending: alpha keeps the smaller value (MIN ignores the factors), the
@@ -159,6 +168,25 @@ impl InkGroups {
     }
 }
 
+/// The pipelines one frame's segments are drawn with.
+pub(super) struct SegmentPaints<'r> {
+    /// Hidden lines first (None: not drawn).
+    hidden: Option<&'r Pipeline>,
+    /// Then the visible ones.
+    visible: Visible<'r>,
+}
+
+/// How the visible segments are drawn.
+enum Visible<'r> {
+    /// Blended over the picture (transparent pictures).
+    Over(&'r Pipeline),
+    /// As ink, one step per colour: the ink pass, then the composite.
+    Ink {
+        ink: &'r Pipeline,
+        composite: &'r Pipeline,
+    },
+}
+
 /// The drawing half of the line pass: one pipeline per [`SegmentPaint`], built when first
 /// needed.
 pub(super) struct SegmentPipelines {
@@ -185,14 +213,9 @@ impl SegmentPipelines {
     }
 
     /// Builds the pipelines `plan` draws with.
-    pub(super) fn prepare(&mut self, cx: &PassContext<'_>, plan: &LinePlan) -> crate::Result<()> {
+    pub(super) fn build(&mut self, cx: &PassContext<'_>, plan: &LinePlan) -> crate::Result<()> {
         for (i, paint) in SegmentPaint::ALL.into_iter().enumerate() {
-            let wanted = match paint {
-                SegmentPaint::Hidden => plan.hidden,
-                SegmentPaint::Over => !plan.ink,
-                SegmentPaint::Ink | SegmentPaint::Composite => plan.ink,
-            };
-            if wanted && self.built[i].is_none() {
+            if paint.drawn_in(plan) && self.built[i].is_none() {
                 let vertex = if paint == SegmentPaint::Composite {
                     &self.fullscreen
                 } else {
@@ -210,8 +233,24 @@ impl SegmentPipelines {
         Ok(())
     }
 
-    fn get(&self, paint: SegmentPaint) -> &Pipeline {
-        self.built[paint as usize].as_ref().expect("prepared")
+    /// The pipelines `plan` draws with (after [`SegmentPipelines::build`] for it).
+    pub(super) fn paints(&self, plan: &LinePlan) -> SegmentPaints<'_> {
+        let get = |paint: SegmentPaint| {
+            self.built[paint as usize]
+                .as_ref()
+                .expect("built for this plan by `build`")
+        };
+        SegmentPaints {
+            hidden: plan.hidden.then(|| get(SegmentPaint::Hidden)),
+            visible: if plan.ink {
+                Visible::Ink {
+                    ink: get(SegmentPaint::Ink),
+                    composite: get(SegmentPaint::Composite),
+                }
+            } else {
+                Visible::Over(get(SegmentPaint::Over))
+            },
+        }
     }
 
     /// The pipelines built so far.
@@ -220,17 +259,16 @@ impl SegmentPipelines {
     }
 }
 
-impl LinePass {
+impl PreparedLines<'_> {
     /// Draws the extracted segments (inside rendering, after the model pass): hidden ones
     /// first if asked for, then the visible ones, as ink per colour or blended "over".
     pub fn draw<'a>(
         &'a self,
         rec: &Recorder<'a>,
-        plan: &LinePlan,
         frame_set: &'a vk_core::descriptors::DescriptorSet,
         layouts: &'a crate::passes::Layouts,
     ) {
-        let b = self.buffers.as_ref().expect("prepared");
+        let (plan, b) = (&self.plan, self.buffers);
         let push = |mask: KindSet, color: [f32; 3]| {
             let c = LineDraw {
                 kind_mask: mask.0 as u32,
@@ -243,8 +281,8 @@ impl LinePass {
                 bytemuck::bytes_of(&c),
             );
         };
-        let segments = |paint: SegmentPaint, mask: KindSet| {
-            rec.bind_pipeline(self.pipelines.get(paint));
+        let segments = |pipeline: &'a Pipeline, mask: KindSet| {
+            rec.bind_pipeline(pipeline);
             rec.bind_descriptor_set(&layouts.lines, 0, frame_set);
             rec.bind_descriptor_set(&layouts.lines, 1, &b.set);
             push(mask, [0.0; 3]);
@@ -254,13 +292,16 @@ impl LinePass {
         if plan.variant.outline {
             all.0 |= KindSet::OUTLINE;
         }
-        if plan.hidden {
-            segments(SegmentPaint::Hidden, plan.variant.kinds);
+        if let Some(hidden) = self.paints.hidden {
+            segments(hidden, plan.variant.kinds);
         }
-        if !plan.ink {
-            segments(SegmentPaint::Over, all);
-            return;
-        }
+        let (ink, composite) = match self.paints.visible {
+            Visible::Over(over) => {
+                segments(over, all);
+                return;
+            }
+            Visible::Ink { ink, composite } => (ink, composite),
+        };
         let [x, y, width, height] = plan.area;
         let area = vk::Rect2D {
             offset: vk::Offset2D {
@@ -270,10 +311,10 @@ impl LinePass {
             extent: vk::Extent2D { width, height },
         };
         for &(mask, color) in plan.groups.iter() {
-            segments(SegmentPaint::Ink, mask);
+            segments(ink, mask);
             // The composite only where lines can be: the rest of the target is untouched.
             rec.set_scissor(area);
-            rec.bind_pipeline(self.pipelines.get(SegmentPaint::Composite));
+            rec.bind_pipeline(composite);
             push(mask, color);
             rec.draw(3);
             rec.set_scissor(vk::Rect2D {

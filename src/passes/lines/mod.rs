@@ -22,6 +22,7 @@ mod variant;
 pub use draw::{
     outline_edges, pipeline_desc, segment_kinds, uses_segments, InkGroups, SegmentPaint,
 };
+pub use extract::PreparedLines;
 pub use variant::{ExtractVariant, KindSet, Phase};
 
 use sizes::max_segments;
@@ -175,7 +176,6 @@ pub struct LinePass {
     /// Extract in face order (count, scan, write) rather than with one atomic append.
     ordered: bool,
     scan: Option<ComputePipeline>,
-    device: Arc<Device>,
 }
 
 impl LinePass {
@@ -194,7 +194,6 @@ impl LinePass {
             view_shader: ShaderModule::new(device, shaders::LINE_VIEW_COMP)?,
             ordered: true,
             scan: None,
-            device: device.clone(),
         })
     }
 
@@ -210,7 +209,7 @@ impl LinePass {
         style: &Style,
         eye: [f32; 3],
         tests: [f32; 8],
-    ) -> crate::Result<Option<LinePlan>> {
+    ) -> crate::Result<Option<PreparedLines<'_>>> {
         if !uses_segments(style) {
             return Ok(None);
         }
@@ -286,13 +285,11 @@ impl LinePass {
             area: [0, 0, 0, 0],
             extent: vk::Extent2D::default(),
         };
-        self.pipelines.prepare(cx, &plan_shape)?;
+        self.pipelines.build(cx, &plan_shape)?;
         let wanted = self.buffers.as_mut().and_then(|b| b.list.take_count(slot));
         let stale_mesh = self.buffers.as_ref().map(|b| b.mesh) != Some(mesh.uid);
         let capacity = self.capacity();
         if stale_mesh || wanted.is_some_and(|n| n > capacity) {
-            // Frames in flight may still read the old buffers.
-            self.device.wait_idle()?;
             let per_face = variant.face_segments();
             let most = max_segments(cx.device, mesh.triangles, per_face);
             let capacity = match wanted {
@@ -305,23 +302,50 @@ impl LinePass {
                     .unwrap_or_else(|| initial_capacity(mesh.triangles as u32, per_face))
                     .min(most),
             };
+            // The old ones go first (their Drop waits for frames in flight that read them).
             self.buffers = None;
             self.buffers = Some(LineBuffers::new(cx, mesh, self.frames, capacity)?);
         }
-        let buffers = self.buffers.as_mut().expect("made above");
         let key = ExtractKey {
             variant,
             eye,
             tests,
         };
-        let extract = buffers.extracted != Some(key);
-        if extract {
-            buffers.extracted = Some(key);
-            buffers.list.will_count(slot);
-        }
-        Ok(Some(LinePlan {
+        let extract = match self.buffers.as_mut() {
+            Some(b) if b.extracted == Some(key) => false,
+            Some(b) => {
+                b.extracted = Some(key);
+                b.list.will_count(slot);
+                true
+            }
+            None => unreachable!("the buffers were made above"),
+        };
+        let plan = LinePlan {
             extract,
             ..plan_shape
+        };
+        let this = &*self;
+        let Some(buffers) = &this.buffers else {
+            unreachable!("the buffers were made above")
+        };
+        Ok(Some(PreparedLines {
+            plan,
+            buffers,
+            view: variant.needs_view_pass().then(|| &this.view[&view_variant]),
+            count_and_scan: if variant.phase == Phase::Append {
+                None
+            } else {
+                let count = ExtractVariant {
+                    phase: Phase::Count,
+                    ..variant
+                };
+                Some((
+                    &this.compute[&count],
+                    this.scan.as_ref().expect("made above"),
+                ))
+            },
+            extract: &this.compute[&variant],
+            paints: this.pipelines.paints(&plan),
         }))
     }
 

@@ -111,11 +111,22 @@ impl ModelPass {
         })
     }
 
-    /// Builds the pipeline of `variant` unless it exists. Returns whether it was built.
-    pub fn prepare(&mut self, cx: &PassContext<'_>, variant: &ModelVariant) -> crate::Result<bool> {
-        if self.pipelines.contains_key(variant) {
-            return Ok(false);
+    /// Builds the pipeline of `variant` unless it exists; returns what the frame records.
+    pub fn prepare(
+        &mut self,
+        cx: &PassContext<'_>,
+        variant: &ModelVariant,
+    ) -> crate::Result<PreparedModel<'_>> {
+        if !self.pipelines.contains_key(variant) {
+            self.build(cx, variant)?;
         }
+        Ok(PreparedModel {
+            variant: *variant,
+            pipeline: &self.pipelines[variant],
+        })
+    }
+
+    fn build(&mut self, cx: &PassContext<'_>, variant: &ModelVariant) -> crate::Result<()> {
         let t = std::time::Instant::now();
         let desc = pipeline_desc(cx.target, variant);
         let interface = ModelInterface::of(variant);
@@ -133,14 +144,23 @@ impl ModelPass {
             t.elapsed().as_secs_f64() * 1e3
         );
         self.pipelines.insert(*variant, pipeline);
-        Ok(true)
+        Ok(())
     }
 
     /// The pipelines built so far.
     pub fn pipelines(&self) -> impl Iterator<Item = (&ModelVariant, &Pipeline)> {
         self.pipelines.iter()
     }
+}
 
+/// What the model pass records this frame, made by [`ModelPass::prepare`].
+pub struct PreparedModel<'r> {
+    /// The shader variant.
+    pub variant: ModelVariant,
+    pipeline: &'r Pipeline,
+}
+
+impl PreparedModel<'_> {
     /// Records one draw per material, each with its texture set and push constants; the
     /// frame's set 0 and the vertex buffers are bound by the caller. `biased` pushes the
     /// surface back for extracted lines.
@@ -148,13 +168,11 @@ impl ModelPass {
         &'a self,
         rec: &Recorder<'a>,
         cx_layouts: &'a super::Layouts,
-        variant: &ModelVariant,
         mesh: &'a GpuMesh,
         style: &Style,
         biased: bool,
     ) {
-        let pipeline = &self.pipelines[variant];
-        rec.bind_pipeline(pipeline);
+        rec.bind_pipeline(self.pipeline);
         rec.set_depth_bias(if biased {
             super::lines::SURFACE_BIAS
         } else {

@@ -124,25 +124,43 @@ impl OutlineCull {
     }
 
     /// Makes the buffers for `mesh` at `extent` unless they exist (a new mesh or a new
-    /// size makes new ones; nothing is allocated per frame).
+    /// size makes new ones; nothing is allocated per frame); returns what the frame
+    /// records.
     pub fn prepare(
         &mut self,
         cx: &PassContext<'_>,
         mesh: &GpuMesh,
         extent: vk::Extent2D,
-    ) -> crate::Result<()> {
-        if self
-            .buffers
-            .as_ref()
-            .is_some_and(|b| b.mesh == mesh.uid && b.extent == extent)
-        {
-            return Ok(());
+    ) -> crate::Result<PreparedCull<'_>> {
+        let fits = |b: &CullBuffers| b.mesh == mesh.uid && b.extent == extent;
+        if !self.buffers.as_ref().is_some_and(fits) {
+            // The old ones go first (their Drop waits for frames in flight that use them).
+            self.buffers = None;
+            self.buffers = Some(CullBuffers::new(cx, mesh, extent)?);
         }
-        // The old buffers may be in use by a frame in flight.
-        if self.buffers.is_some() {
-            cx.device.wait_idle()?;
+        let this = &*self;
+        match &this.buffers {
+            Some(buffers) => Ok(PreparedCull {
+                cull: this,
+                buffers,
+            }),
+            None => unreachable!("made above"),
         }
-        self.buffers = None;
+    }
+
+    /// How many faces the last completed frame kept, of how many (None before any).
+    pub fn kept_faces(&self) -> crate::Result<Option<(u32, u32)>> {
+        let Some(b) = &self.buffers else {
+            return Ok(None);
+        };
+        let bytes = b.draw.mapped()?;
+        let indices = u32::from_le_bytes([bytes[0], bytes[1], bytes[2], bytes[3]]);
+        Ok(Some((indices / 3, b.faces)))
+    }
+}
+
+impl CullBuffers {
+    fn new(cx: &PassContext<'_>, mesh: &GpuMesh, extent: vk::Extent2D) -> crate::Result<Self> {
         let floats = |n: u32| 4 * n as u64;
         let storage = vk::BufferUsageFlags::STORAGE_BUFFER;
         let gpu =
@@ -194,7 +212,7 @@ impl OutlineCull {
                 &columns,
             ],
         )?;
-        self.buffers = Some(CullBuffers {
+        Ok(CullBuffers {
             mesh: mesh.uid,
             extent,
             faces,
@@ -205,10 +223,18 @@ impl OutlineCull {
             kept,
             draw,
             set,
-        });
-        Ok(())
+        })
     }
+}
 
+/// What the culling records this frame, made by [`OutlineCull::prepare`]: its pipelines
+/// and the buffers for this mesh and size.
+pub struct PreparedCull<'r> {
+    cull: &'r OutlineCull,
+    buffers: &'r CullBuffers,
+}
+
+impl PreparedCull<'_> {
     /// Records the culling, outside rendering, after the model pass stored its depth:
     /// the depth copied out, its two levels, the faces tested. `reach` is how far (pixels)
     /// a face's lines reach past its corners. Leaves the depth image in
@@ -221,7 +247,7 @@ impl OutlineCull {
         layouts: &'a crate::passes::Layouts,
         reach: f32,
     ) {
-        let b = self.buffers.as_ref().expect("prepared");
+        let (b, c) = (self.buffers, self.cull);
         rec.section("outline culling");
         // The previous frame's culling and draw may still read these buffers (one set of
         // buffers serves every frame in flight): they finish before this frame writes.
@@ -274,16 +300,16 @@ impl OutlineCull {
         };
         let tiles_x = views.extent.width.div_ceil(TILE);
         let tiles_y = views.extent.height.div_ceil(TILE);
-        rec.bind_compute_pipeline(&self.columns);
+        rec.bind_compute_pipeline(&c.columns);
         rec.dispatch((views.extent.width * tiles_y).div_ceil(64));
         between(rec);
-        rec.bind_compute_pipeline(&self.tiles);
+        rec.bind_compute_pipeline(&c.tiles);
         rec.dispatch((tiles_x * tiles_y).div_ceil(64));
         between(rec);
-        rec.bind_compute_pipeline(&self.blocks);
+        rec.bind_compute_pipeline(&c.blocks);
         rec.dispatch((tiles_x.div_ceil(TILE) * tiles_y.div_ceil(TILE)).div_ceil(64));
         between(rec);
-        rec.bind_compute_pipeline(&self.faces);
+        rec.bind_compute_pipeline(&c.faces);
         rec.dispatch(b.faces.div_ceil(64));
         rec.memory_barrier(
             vk::PipelineStageFlags2::COMPUTE_SHADER,
@@ -297,19 +323,9 @@ impl OutlineCull {
     /// Draws the kept faces with the pipeline bound (inside rendering), then binds the
     /// mesh's own index buffer again for the passes after.
     pub fn record_draw<'a>(&'a self, rec: &Recorder<'a>, mesh: &'a GpuMesh) {
-        let b = self.buffers.as_ref().expect("prepared");
+        let b = self.buffers;
         rec.bind_index_buffer(&b.kept);
         rec.draw_indexed_indirect(&b.draw);
         rec.bind_index_buffer(&mesh.indices);
-    }
-
-    /// How many faces the last completed frame kept, of how many (None before any).
-    pub fn kept_faces(&self) -> crate::Result<Option<(u32, u32)>> {
-        let Some(b) = &self.buffers else {
-            return Ok(None);
-        };
-        let bytes = b.draw.mapped()?;
-        let indices = u32::from_le_bytes([bytes[0], bytes[1], bytes[2], bytes[3]]);
-        Ok(Some((indices / 3, b.faces)))
     }
 }

@@ -201,21 +201,21 @@ impl OutlinePass {
     }
 
     /// Builds the pipeline `draw` needs unless it exists, and the culling's buffers for
-    /// `mesh` at `extent` when it culls.
+    /// `mesh` at `extent` when it culls; returns what the frame records.
     pub fn prepare(
         &mut self,
         cx: &PassContext<'_>,
         draw: OutlineDraw,
         mesh: &GpuMesh,
         extent: vk::Extent2D,
-    ) -> crate::Result<()> {
-        if let OutlineDraw::Lines { cull: true, .. } = draw {
-            if self.cull.is_none() {
-                self.cull = Some(OutlineCull::new(cx)?);
+    ) -> crate::Result<PreparedOutline<'_>> {
+        let cull = match draw {
+            OutlineDraw::Lines { cull: true, .. } => {
+                let cull = super::built(&mut self.cull, || OutlineCull::new(cx))?;
+                Some(cull.prepare(cx, mesh, extent)?)
             }
-            let cull = self.cull.as_mut().expect("just made");
-            cull.prepare(cx, mesh, extent)?;
-        }
+            _ => None,
+        };
         let (built, desc, vertex) = match draw {
             OutlineDraw::Lines { bresenham: b, .. } => (
                 &mut self.lines[b as usize],
@@ -233,16 +233,15 @@ impl OutlinePass {
                 &self.hull_vertex,
             ),
         };
-        if built.is_none() {
-            *built = Some(Pipeline::new(
-                cx.device,
-                &cx.layouts.model,
-                &desc,
-                vertex,
-                Some(&self.fragment),
-            )?);
-        }
-        Ok(())
+        let fragment = &self.fragment;
+        let pipeline = super::built(built, || {
+            Pipeline::new(cx.device, &cx.layouts.model, &desc, vertex, Some(fragment))
+        })?;
+        Ok(PreparedOutline {
+            draw,
+            pipeline,
+            cull,
+        })
     }
 
     /// The pipelines built so far.
@@ -258,58 +257,45 @@ impl OutlinePass {
     pub fn culling(&self) -> Option<&OutlineCull> {
         self.cull.as_ref()
     }
+}
 
-    /// Records the culling of `draw` if it culls (outside rendering, after the model pass
-    /// stored its depth); how far a face's lines reach past its corners follows from the
-    /// line width.
+/// What the outline records this frame, made by [`OutlinePass::prepare`]: the draw, its
+/// pipeline, and the culling when it culls.
+pub struct PreparedOutline<'r> {
+    /// Which outline.
+    pub draw: OutlineDraw,
+    pipeline: &'r Pipeline,
+    cull: Option<cull::PreparedCull<'r>>,
+}
+
+impl PreparedOutline<'_> {
+    /// Whether the outline is culled (its culling runs between the model pass and it).
+    pub fn culls(&self) -> bool {
+        self.cull.is_some()
+    }
+
+    /// Records the culling if it culls (outside rendering, after the model pass stored its
+    /// depth); how far a face's lines reach past its corners follows from the line width.
     pub fn record_cull<'a>(
         &'a self,
         rec: &Recorder<'a>,
-        draw: OutlineDraw,
         views: &vk_core::target::TargetViews<'a>,
         frame_set: &'a vk_core::descriptors::DescriptorSet,
         layouts: &'a super::Layouts,
     ) {
-        if let OutlineDraw::Lines {
-            width, cull: true, ..
-        } = draw
-        {
+        if let (Some(cull), OutlineDraw::Lines { width, .. }) = (&self.cull, self.draw) {
             // Half the width, the half pixel lavapipe's lines reach past their ends, and
             // a pixel for rounding (more is only slower, never wrong).
             let reach = 0.5 * width + 2.0;
-            let cull = self.cull.as_ref().expect("prepared");
             cull.record(rec, views, frame_set, layouts, reach);
         }
     }
 
     /// Records the outline draws (set 0 and the vertex buffers are bound by the caller).
-    pub fn record<'a>(
-        &'a self,
-        rec: &Recorder<'a>,
-        draw: OutlineDraw,
-        mesh: &'a GpuMesh,
-        outline: &Outline,
-    ) {
-        match draw {
-            OutlineDraw::Lines {
-                width,
-                cull,
-                bresenham,
-            } => {
-                rec.bind_pipeline(self.lines[bresenham as usize].as_ref().expect("prepared"));
-                rec.set_line_width(width);
-                rec.set_depth_bias(DepthBias {
-                    constant: outline.depth_bias_constant,
-                    slope: outline.depth_bias_slope,
-                    clamp: 0.0,
-                });
-                if cull {
-                    self.cull.as_ref().expect("prepared").record_draw(rec, mesh);
-                    return;
-                }
-            }
-            OutlineDraw::Stencil { width, bresenham } => {
-                rec.bind_pipeline(self.stencil[bresenham as usize].as_ref().expect("prepared"));
+    pub fn record<'a>(&'a self, rec: &Recorder<'a>, mesh: &'a GpuMesh, outline: &Outline) {
+        rec.bind_pipeline(self.pipeline);
+        match self.draw {
+            OutlineDraw::Lines { width, .. } | OutlineDraw::Stencil { width, .. } => {
                 rec.set_line_width(width);
                 rec.set_depth_bias(DepthBias {
                     constant: outline.depth_bias_constant,
@@ -317,9 +303,11 @@ impl OutlinePass {
                     clamp: 0.0,
                 });
             }
-            OutlineDraw::Hull { world } => {
-                rec.bind_pipeline(self.hull[world as usize].as_ref().expect("prepared"));
-            }
+            OutlineDraw::Hull { .. } => {}
+        }
+        if let Some(cull) = &self.cull {
+            cull.record_draw(rec, mesh);
+            return;
         }
         for range in mesh.ranges() {
             rec.draw_indexed(range.count, range.first);

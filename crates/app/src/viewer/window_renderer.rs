@@ -286,12 +286,11 @@ impl WindowRenderer {
         let frame = &mut self.frames[slot_index];
         frame.slot.wait()?;
         let renderer = self.renderer.as_mut().expect("made with the targets");
-        let plan = renderer.prepare(slot_index, scene, extent)?;
-        let renderer = &*renderer;
+        let prepared = renderer.prepare(slot_index, scene, extent)?;
         let out_ref = &*out;
         let views = out_ref.views(slot_index);
         frame.slot.record(None, None, |rec| {
-            renderer.record(rec, &plan, &views, scene, None);
+            prepared.record(rec, &views, scene, None);
             out_ref.record_copy(rec, slot_index);
         })?;
         self.frame += 1;
@@ -348,8 +347,7 @@ impl WindowRenderer {
             .expect("made with the swapchain")
             .views_of_swapchain(swapchain, index);
         let renderer = self.renderer.as_mut().expect("made with the swapchain");
-        let plan = renderer.prepare(slot_index, scene, extent)?;
-        let renderer = &*renderer;
+        let prepared = renderer.prepare(slot_index, scene, extent)?;
         let readback = match screenshot {
             Some(_) => Some(screenshot::buffer(&self.device, extent)?),
             None => None,
@@ -362,7 +360,7 @@ impl WindowRenderer {
             signal: finished,
         };
         frame.slot.record(Some(semaphores), None, |rec| {
-            renderer.record(rec, &plan, &views, scene, None);
+            prepared.record(rec, &views, scene, None);
             if let Some(buffer) = &readback {
                 screenshot::record_copy(rec, image, buffer, extent);
             }
