@@ -62,10 +62,10 @@ impl RgbaImage {
         Ok(out)
     }
 
-    /// Writes a PNG atomically ([`crate::output::write_atomic`]): an existing file is
+    /// Writes a PNG atomically ([`crate::safe_write::write_atomic`]): an existing file is
     /// replaced only by a complete one.
     pub fn save_png(&self, path: &Path) -> Result<()> {
-        crate::output::write_atomic(path, &self.png_bytes()?)
+        crate::safe_write::write_atomic(path, &self.png_bytes()?)
     }
 
     /// Reads a PNG (any colour type; converted to RGBA8), through the one image loader

@@ -25,14 +25,15 @@ pub mod gpu_mesh;
 pub mod headless;
 pub mod images;
 pub mod light;
-pub mod output;
 pub mod palette;
 pub mod passes;
 pub mod probes;
 pub mod renderer;
+pub mod safe_write;
 pub mod shaders;
 pub mod sheet;
 pub mod style;
+pub mod style_files;
 pub mod svg;
 
 pub use camera::{Camera, ViewPreset};

@@ -105,7 +105,7 @@ fn a_ramp_image_becomes_eight_linear_stops() {
         "[shading]\nmodel = \"tf2\"\n\n[tf2]\nramp_image = \"ramp.png\"\n",
     );
     let mut s = load_style(p.to_str().unwrap()).unwrap();
-    s.resolve_files().unwrap();
+    toonvk::style_files::resolve_files(&mut s).unwrap();
     assert_eq!(s.tf2.ramp.len(), 8);
     assert_eq!(s.tf2.ramp[0].color, [0.0; 3]);
     assert!(

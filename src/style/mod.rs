@@ -124,31 +124,6 @@ impl Style {
         self.outline.enabled && self.outline.method == OutlineMethod::Stencil
     }
 
-    /// Reads the files the style names that are turned into parameters (the TF2 ramp
-    /// image becomes 8 ramp stops).
-    pub fn resolve_files(&mut self) -> Result<(), String> {
-        if let Some(path) = &self.tf2.ramp_image {
-            let img =
-                crate::images::load_image(path).map_err(|e| format!("tf2.ramp_image: {e}"))?;
-            let row = img.height / 2;
-            let n = MAX_RAMP_STOPS as u32;
-            self.tf2.ramp = (0..n)
-                .map(|i| {
-                    let x = ((i as f32 + 0.5) / n as f32 * img.width as f32) as u32;
-                    let p =
-                        &img.pixels[((row * img.width + x.min(img.width - 1)) * 4) as usize..][..3];
-                    // Ramp images are sRGB-encoded; stops are linear.
-                    let lin = |c: u8| srgb_to_linear(c as f32 / 255.0);
-                    RampStop {
-                        at: i as f32 / (n - 1) as f32,
-                        color: [lin(p[0]), lin(p[1]), lin(p[2])],
-                    }
-                })
-                .collect();
-        }
-        Ok(())
-    }
-
     /// Checks ranges, section by section; the message names the key and what is allowed.
     pub fn validate(&self) -> Result<(), String> {
         if self.passes.msaa != 0 && !(self.passes.msaa.is_power_of_two() && self.passes.msaa <= 64)

@@ -283,7 +283,7 @@ pub fn run(args: &BenchArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
     let base_style = toonvk::load_style(&args.style).map_err(anyhow::Error::msg)?;
     if let Some(path) = &args.json {
         // Fail before measuring, not after.
-        toonvk::output::check(path, &["json"])
+        toonvk::safe_write::check(path, &["json"])
             .map_err(|e| crate::usage::Usage(format!("--json: {e}")))?;
     }
     let gpu = crate::render_cmd::gpu(args.device.as_deref(), validate)?;
@@ -399,7 +399,7 @@ pub fn run(args: &BenchArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
                 },
                 "scale": scale,
             });
-            toonvk::output::write_atomic(
+            toonvk::safe_write::write_atomic(
                 path,
                 (serde_json::to_string_pretty(&out)? + "\n").as_bytes(),
             )

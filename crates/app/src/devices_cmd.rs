@@ -1,7 +1,7 @@
 //! `toonvk devices`: what each Vulkan device offers this renderer, and which one is picked.
 
 use anyhow::Result;
-use vk_core::device::{choose, enumerate, DeviceChoice};
+use vk_core::device::{choose, enumerate};
 use vk_core::instance::{Instance, InstanceDesc};
 use vk_core::validation::ValidationMessage;
 
@@ -41,7 +41,7 @@ pub fn run(args: &DeviceArgs, validate: bool) -> Result<Vec<ValidationMessage>> 
         );
         println!("    MSAA              {:?}", d.msaa_samples);
     }
-    let choice = choice(args.device.as_deref());
+    let choice = crate::cli::device_choice(args.device.as_deref());
     match choose(&list, &choice) {
         Ok(i) => println!("picked: [{i}] {} ({choice:?})", list[i].name),
         Err(e) => println!("picked: none: {e}"),
@@ -49,17 +49,4 @@ pub fn run(args: &DeviceArgs, validate: bool) -> Result<Vec<ValidationMessage>> 
     let sink = instance.sink().clone();
     drop(instance);
     Ok(sink.take())
-}
-
-/// `--device NAME` if given, else `TOONVK_DEVICE`, else automatic. `driver:NAME` picks by
-/// driver id instead of device name (`DeviceChoice::parse`).
-pub fn choice(name: Option<&str>) -> DeviceChoice {
-    match name.map(str::to_owned).or_else(|| {
-        std::env::var("TOONVK_DEVICE")
-            .ok()
-            .filter(|s| !s.is_empty())
-    }) {
-        Some(n) => DeviceChoice::parse(&n),
-        None => DeviceChoice::Auto,
-    }
 }

@@ -40,7 +40,7 @@ pub fn check(
 /// `toonvk diff`.
 pub fn run(args: &DiffArgs) -> Result<Vec<ValidationMessage>> {
     if let Some(out) = &args.output {
-        toonvk::output::check(out, &["png"]).map_err(|e| crate::usage::Usage(e.to_string()))?;
+        toonvk::safe_write::check(out, &["png"]).map_err(|e| crate::usage::Usage(e.to_string()))?;
     }
     if let Some(n) = args.max_image_pixels {
         mesh::files::set_image_pixel_limit(n);
@@ -49,7 +49,7 @@ pub fn run(args: &DiffArgs) -> Result<Vec<ValidationMessage>> {
     let test = RgbaImage::load_png(&args.test)?;
     if let Some(out) = &args.output {
         // Not over either picture compared (a heat map written over its reference).
-        toonvk::output::refuse_input(out).map_err(|e| crate::usage::Usage(e.to_string()))?;
+        toonvk::safe_write::refuse_input(out).map_err(|e| crate::usage::Usage(e.to_string()))?;
     }
     check(
         &args.reference,

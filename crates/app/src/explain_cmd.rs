@@ -138,7 +138,7 @@ pub fn run(args: &ExplainArgs, validate: bool) -> Result<Vec<ValidationMessage>>
             ExplainFormat::Html => shown.html(&pictures(&gpu, &style, &args.model, &shown)?),
         };
         match &args.output {
-            Some(path) => toonvk::output::write_atomic(path, text.as_bytes())
+            Some(path) => toonvk::safe_write::write_atomic(path, text.as_bytes())
                 .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?,
             None => print!("{text}"),
         }

@@ -9,7 +9,7 @@ mod devices_cmd;
 mod diff_cmd;
 mod explain_cmd;
 mod frame_capture;
-mod outputs;
+mod output_plan;
 mod parse;
 mod pipeline_cache;
 #[allow(unsafe_code)] // the counting allocator and mallopt: see process/mod.rs
@@ -34,6 +34,9 @@ fn main() -> ExitCode {
         .format_timestamp(None)
         .init();
     let validate = cli.validate || cli::validation_requested();
+    if let Some(scene) = cli.command.as_ref().and_then(cli::Command::scene_args) {
+        scene.apply_read_limits();
+    }
     let result = match &cli.command {
         Some(cli::Command::Render(args)) => render_cmd::run(args, validate),
         Some(cli::Command::Devices(args)) => devices_cmd::run(args, validate),

@@ -3,7 +3,7 @@
 use anyhow::{bail, Context, Result};
 use toonvk::gpu_mesh::GpuMesh;
 use toonvk::headless::{sample_count, Headless};
-use toonvk::output::ImageFormat;
+use toonvk::safe_write::ImageFormat;
 use toonvk::sheet;
 use toonvk::style::apply_set;
 use toonvk::{load_style, Gpu, GpuOptions, RgbaImage, Scene};
@@ -16,7 +16,7 @@ use crate::scene_args::build_style;
 pub fn gpu(device: Option<&str>, validate: bool) -> Result<Gpu> {
     Ok(Gpu::new(&GpuOptions {
         validation: validate,
-        device: crate::devices_cmd::choice(device),
+        device: crate::cli::device_choice(device),
         pipeline_cache: crate::pipeline_cache::load(),
         ..Default::default()
     })?)
@@ -26,12 +26,12 @@ pub fn gpu(device: Option<&str>, validate: bool) -> Result<Gpu> {
 /// messages (empty when all is well).
 pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
     // Before any work: a wrong name or combination fails now, not after rendering.
-    let out = crate::outputs::plan(args)?;
+    let out = crate::output_plan::plan(args)?;
     // Every file named as an input, and no output over one of them (a model saved as
     // x.png rendered to -o x.png; --reference r.png -o r.png).
-    crate::outputs::note_inputs(args);
+    crate::output_plan::note_inputs(args);
     for m in &args.models {
-        out.refuse_inputs(&crate::outputs::model_name(m), args.reference.is_some())?;
+        out.refuse_inputs(&crate::output_plan::model_name(m), args.reference.is_some())?;
     }
     if args.reference.is_some() && ((args.models.len() > 1 && !args.one_scene) || out.frames > 1) {
         return crate::usage::usage("--reference compares one picture: one model, no --turntable");
@@ -60,134 +60,19 @@ pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> 
     };
     let gpu = gpu(args.scene.device.as_deref(), validate)?;
     let sink = gpu.device.instance().sink().clone();
-    let mut wrote_lines = Vec::new();
-    let mut mismatch = None;
-    {
-        let (w, h) = args.size;
-        let samples = sample_count(&gpu.device, style.passes.msaa)?;
-        let mut headless = Headless::with_samples(&gpu.device, w, h, samples)?;
-        // The SVG's hidden-line removal reads the depth buffer back, which needs one
-        // sample: a multisampled picture gets a second, single-sample frame for its lines.
-        let mut capture = match out.wants_svg() && samples != vk_core::vk::SampleCountFlags::TYPE_1
-        {
-            true => Some(Headless::with_samples(
-                &gpu.device,
-                w,
-                h,
-                vk_core::vk::SampleCountFlags::TYPE_1,
-            )?),
-            false => None,
-        };
-        let mut rd = crate::frame_capture::FrameCapture::detect();
+    let (wrote_lines, mismatch) = {
+        let mut renders = Renders::new(&gpu, args, &out, &style, reference)?;
         let mut next = Some(first);
         for source in sources {
             let mesh = match next.take() {
                 Some(m) => m,
                 None => mesh::Mesh::load_with(source, &options)?,
             };
-            crate::outputs::note_mesh_inputs(&mesh);
-            out.refuse_inputs(
-                &crate::outputs::model_name(source),
-                args.reference.is_some(),
-            )?;
             let camera = plan.camera(&mesh.bounds)?;
-            let gpu_mesh = GpuMesh::upload(&gpu.device, &mesh, &style.texture)?;
-            let name = crate::outputs::model_name(source);
-            let mut gif = match out.format {
-                ImageFormat::Gif => Some(out.gif(&out.path(&name, 0), args.fps)?),
-                _ => None,
-            };
-            for f in 0..out.frames {
-                let mut camera = camera;
-                camera.yaw_deg += 360.0 * f as f32 / out.frames as f32;
-                let scene = Scene {
-                    mesh: &gpu_mesh,
-                    camera,
-                    style: &style,
-                };
-                let mut image = None;
-                if out.wants_svg() {
-                    let target = capture.as_mut().unwrap_or(&mut headless);
-                    let (picture, frame) = rd
-                        .frame(|| target.render_capture(&scene))
-                        .with_context(|| format!("rendering {source}"))?;
-                    let title = format!("{} (toonvk, style {})", mesh.name, style.name);
-                    let drawing = toonvk::svg::LineDrawing::build(&frame, &style, &title);
-                    if drawing.groups.iter().all(|g| g.lines.is_empty()) && f == 0 {
-                        log::warn!(
-                            "{source}: the SVG has no lines: style {} draws no outline or line type that shows here (--lines, --outline-method)",
-                            style.name
-                        );
-                    }
-                    let svg = drawing.to_svg();
-                    let path = match out.svg_path(&name, f) {
-                        Some(p) => p,
-                        None => out.path(&name, f),
-                    };
-                    out.put(&path, svg.as_bytes())?;
-                    if capture.is_none() {
-                        image = Some(picture);
-                    }
-                }
-                if out.format == ImageFormat::Svg {
-                    continue;
-                }
-                let image = match image {
-                    Some(i) => i,
-                    None => rd
-                        .frame(|| headless.render(&scene))
-                        .with_context(|| format!("rendering {source}"))?,
-                };
-                if let Some(g) = &mut gif {
-                    g.push(&image)?;
-                } else {
-                    out.write(&out.path(&name, f), &image, args.quality)?;
-                    if let Some((path, reference)) = &reference {
-                        let heat =
-                            (!out.stdout()).then(|| out.path(&name, f).with_extension("diff.png"));
-                        // Over the threshold: the picture and its heat map are still
-                        // written (to look at), and the run fails after.
-                        let verdict = crate::diff_cmd::check(
-                            path,
-                            reference,
-                            &image,
-                            args.reference_threshold,
-                            heat.as_deref(),
-                            &mut |p, heat| out.put(p, &heat.png_bytes()?),
-                        );
-                        if let Err(e) = verdict {
-                            mismatch = Some(e);
-                        }
-                    }
-                }
-            }
-            let path = out.path(&name, 0);
-            if let Some(g) = gif {
-                out.finish_gif(g)?;
-            }
-            let mut wrote = match (out.frames, out.format) {
-                _ if out.stdout() => "standard output".to_owned(),
-                (1, _) | (_, ImageFormat::Gif) => path.display().to_string(),
-                (n, _) => format!(
-                    "{} ... {} ({n} frames)",
-                    path.display(),
-                    out.path(&name, n - 1).display()
-                ),
-            };
-            if let Some(svg) = out.svg_path(&name, 0) {
-                wrote += &format!(" and {}", svg.display());
-            }
-            // The picture may be on standard output: the report goes to standard error then.
-            let line = format!(
-                "wrote {wrote} ({w}x{h}, {} of {}, style {}, on {})",
-                mesh::files::count(mesh.triangle_count(), "triangle", "triangles"),
-                mesh.name,
-                style.name,
-                gpu.device.info().name
-            );
-            wrote_lines.push(line);
+            renders.model(source, &mesh, camera)?;
         }
-    }
+        (renders.wrote, renders.mismatch)
+    };
     // Every picture made: only now do the files go in place (a failure above leaves none).
     out.commit()?;
     for line in wrote_lines {
@@ -206,9 +91,188 @@ pub fn run(args: &RenderArgs, validate: bool) -> Result<Vec<ValidationMessage>> 
     Ok(sink.take())
 }
 
+/// The pictures of one `render` run: the targets, the outputs, and what was written.
+struct Renders<'a> {
+    gpu: &'a Gpu,
+    args: &'a RenderArgs,
+    out: &'a crate::output_plan::OutputPlan,
+    style: &'a toonvk::Style,
+    /// `--reference`: its path and picture.
+    reference: Option<(&'a std::path::Path, RgbaImage)>,
+    headless: Headless,
+    /// The SVG's hidden-line removal reads the depth buffer back, which needs one sample:
+    /// a multisampled picture gets a second, single-sample frame for its lines.
+    capture: Option<Headless>,
+    rd: crate::frame_capture::FrameCapture,
+    /// A "wrote …" line per model.
+    wrote: Vec<String>,
+    /// The first picture over `--reference-threshold` (the run fails after writing all).
+    mismatch: Option<anyhow::Error>,
+}
+
+impl<'a> Renders<'a> {
+    fn new(
+        gpu: &'a Gpu,
+        args: &'a RenderArgs,
+        out: &'a crate::output_plan::OutputPlan,
+        style: &'a toonvk::Style,
+        reference: Option<(&'a std::path::Path, RgbaImage)>,
+    ) -> Result<Self> {
+        let (w, h) = args.size;
+        let samples = sample_count(&gpu.device, style.passes.msaa)?;
+        let one = vk_core::vk::SampleCountFlags::TYPE_1;
+        Ok(Self {
+            gpu,
+            args,
+            out,
+            style,
+            reference,
+            headless: Headless::with_samples(&gpu.device, w, h, samples)?,
+            capture: match out.wants_svg() && samples != one {
+                true => Some(Headless::with_samples(&gpu.device, w, h, one)?),
+                false => None,
+            },
+            rd: crate::frame_capture::FrameCapture::detect(),
+            wrote: Vec::new(),
+            mismatch: None,
+        })
+    }
+
+    /// Every frame of the model read from `source`, written.
+    fn model(&mut self, source: &str, mesh: &mesh::Mesh, camera: toonvk::Camera) -> Result<()> {
+        let out = self.out;
+        crate::output_plan::note_mesh_inputs(mesh);
+        out.refuse_inputs(
+            &crate::output_plan::model_name(source),
+            self.reference.is_some(),
+        )?;
+        let gpu_mesh = GpuMesh::upload(&self.gpu.device, mesh, &self.style.texture)?;
+        let name = crate::output_plan::model_name(source);
+        let mut gif = match out.format {
+            ImageFormat::Gif => Some(out.gif(&out.path(&name, 0), self.args.fps)?),
+            _ => None,
+        };
+        for f in 0..out.frames {
+            let mut camera = camera;
+            camera.yaw_deg += 360.0 * f as f32 / out.frames as f32;
+            let scene = Scene {
+                mesh: &gpu_mesh,
+                camera,
+                style: self.style,
+            };
+            let mut image = None;
+            if out.wants_svg() {
+                image = self.svg(source, mesh, &name, f, &scene)?;
+            }
+            if out.format == ImageFormat::Svg {
+                continue;
+            }
+            let image = match image {
+                Some(i) => i,
+                None => {
+                    let headless = &mut self.headless;
+                    self.rd
+                        .frame(|| headless.render(&scene))
+                        .with_context(|| format!("rendering {source}"))?
+                }
+            };
+            if let Some(g) = &mut gif {
+                g.push(&image)?;
+            } else {
+                out.write(&out.path(&name, f), &image, self.args.quality)?;
+                self.compare(&name, f, &image);
+            }
+        }
+        if let Some(g) = gif {
+            out.finish_gif(g)?;
+        }
+        self.wrote.push(self.wrote_line(&name, mesh));
+        Ok(())
+    }
+
+    /// Frame `f`'s SVG, written; returns the picture drawn with it when it is the one the
+    /// raster output wants (one sample).
+    fn svg(
+        &mut self,
+        source: &str,
+        mesh: &mesh::Mesh,
+        name: &str,
+        f: u32,
+        scene: &Scene<'_>,
+    ) -> Result<Option<RgbaImage>> {
+        let (out, style) = (self.out, self.style);
+        let target = self.capture.as_mut().unwrap_or(&mut self.headless);
+        let (picture, frame) = self
+            .rd
+            .frame(|| target.render_capture(scene))
+            .with_context(|| format!("rendering {source}"))?;
+        let title = format!("{} (toonvk, style {})", mesh.name, style.name);
+        let drawing = toonvk::svg::LineDrawing::build(&frame, style, &title);
+        if drawing.groups.iter().all(|g| g.lines.is_empty()) && f == 0 {
+            log::warn!(
+                "{source}: the SVG has no lines: style {} draws no outline or line type that shows here (--lines, --outline-method)",
+                style.name
+            );
+        }
+        let path = match out.svg_path(name, f) {
+            Some(p) => p,
+            None => out.path(name, f),
+        };
+        out.put(&path, drawing.to_svg().as_bytes())?;
+        Ok(self.capture.is_none().then_some(picture))
+    }
+
+    /// `--reference`: frame `f` compared; over the threshold, the picture and its heat map
+    /// are still written (to look at), and the run fails after.
+    fn compare(&mut self, name: &str, f: u32, image: &RgbaImage) {
+        let out = self.out;
+        let Some((path, reference)) = &self.reference else {
+            return;
+        };
+        let heat = (!out.stdout()).then(|| out.path(name, f).with_extension("diff.png"));
+        let verdict = crate::diff_cmd::check(
+            path,
+            reference,
+            image,
+            self.args.reference_threshold,
+            heat.as_deref(),
+            &mut |p, heat| out.put(p, &heat.png_bytes()?),
+        );
+        if let Err(e) = verdict {
+            self.mismatch = Some(e);
+        }
+    }
+
+    /// "wrote x.png (800x600, 1,234 triangles of cat, style report, on llvmpipe)".
+    fn wrote_line(&self, name: &str, mesh: &mesh::Mesh) -> String {
+        let out = self.out;
+        let path = out.path(name, 0);
+        let mut wrote = match (out.frames, out.format) {
+            _ if out.stdout() => "standard output".to_owned(),
+            (1, _) | (_, ImageFormat::Gif) => path.display().to_string(),
+            (n, _) => format!(
+                "{} ... {} ({n} frames)",
+                path.display(),
+                out.path(name, n - 1).display()
+            ),
+        };
+        if let Some(svg) = out.svg_path(name, 0) {
+            wrote += &format!(" and {}", svg.display());
+        }
+        let (w, h) = self.args.size;
+        format!(
+            "wrote {wrote} ({w}x{h}, {} of {}, style {}, on {})",
+            mesh::files::count(mesh.triangle_count(), "triangle", "triangles"),
+            mesh.name,
+            self.style.name,
+            self.gpu.device.info().name
+        )
+    }
+}
+
 /// Writes a comparison sheet.
 pub fn sheet(args: &SheetArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
-    toonvk::output::check(&args.output, &["png"])
+    toonvk::safe_write::check(&args.output, &["png"])
         .map_err(|e| crate::usage::Usage(e.to_string()))?;
     let base = build_style(&args.scene)?;
     let plan = args.scene.view.plan()?;

@@ -140,14 +140,22 @@ impl SceneArgs {
     }
 }
 
+impl SceneArgs {
+    /// Sets the process's read limits from `--max-file-size` and `--max-image-pixels`:
+    /// they cover style files, textures and ramp images, read far from the model loader
+    /// (which gets the file size limit through `LoadOptions` too). Called once, by `main`.
+    pub fn apply_read_limits(&self) {
+        if let Some(n) = self.max_file_size {
+            mesh::files::set_file_limit(n);
+        }
+        if let Some(n) = self.max_image_pixels {
+            mesh::files::set_image_pixel_limit(n);
+        }
+    }
+}
+
 /// The style: `--style`, then each `--set`, then the shorthand flags.
 pub fn build_style(args: &SceneArgs) -> Result<Style> {
-    if let Some(n) = args.max_file_size {
-        mesh::files::set_file_limit(n);
-    }
-    if let Some(n) = args.max_image_pixels {
-        mesh::files::set_image_pixel_limit(n);
-    }
     let mut style = load_style(&args.style).map_err(anyhow::Error::msg)?;
     // A wrong `--set` is a usage error (exit 2), as the parser's own are.
     for s in &args.set {
@@ -220,7 +228,7 @@ pub fn build_style(args: &SceneArgs) -> Result<Style> {
         toonvk::headless::samples_flag(n).map_err(|e| anyhow::anyhow!("--msaa: {e}"))?;
         style.passes.msaa = n;
     }
-    style.resolve_files().map_err(anyhow::Error::msg)?;
+    toonvk::style_files::resolve_files(&mut style).map_err(anyhow::Error::msg)?;
     style
         .validate()
         .map_err(|e| anyhow::anyhow!("invalid option: {e}"))?;

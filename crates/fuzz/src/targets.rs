@@ -386,7 +386,7 @@ pub fn style(input: &Input, work: &Path) {
             style = s;
         }
     }
-    if style.resolve_files().is_ok() && style.validate().is_ok() {
+    if toonvk::style_files::resolve_files(&mut style).is_ok() && style.validate().is_ok() {
         for l in &style.lighting.lights {
             assert!(
                 l.as_vec4().iter().all(|x| x.is_finite()),

@@ -256,8 +256,7 @@ impl Suite {
                     *f = std::path::PathBuf::from(rel(&f.to_string_lossy()));
                 }
             }
-            style
-                .resolve_files()
+            toonvk::style_files::resolve_files(&mut style)
                 .map_err(|e| anyhow::anyhow!("{here}: {e}"))?;
             let camera = match (&spec.camera, &spec.view) {
                 (Some(_), Some(_)) => bail!("{here}: give camera or view, not both"),
@@ -319,9 +318,7 @@ impl Suite {
                     apply_set(&scene.style, s).map_err(|e| anyhow::anyhow!("--set {s}: {e}"))?;
             }
             if !sets.is_empty() {
-                scene
-                    .style
-                    .resolve_files()
+                toonvk::style_files::resolve_files(&mut scene.style)
                     .map_err(|e| anyhow::anyhow!("--set: {e}"))?;
             }
         }

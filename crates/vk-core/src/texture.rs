@@ -91,26 +91,7 @@ impl Texture {
         } else {
             vk::Format::R8G8B8A8_UNORM
         };
-        // SAFETY: valid physical device.
-        let props = unsafe {
-            device
-                .instance()
-                .raw()
-                .get_physical_device_format_properties(device.info().handle, format)
-        };
-        let can_blit = props.optimal_tiling_features.contains(
-            vk::FormatFeatureFlags::SAMPLED_IMAGE_FILTER_LINEAR
-                | vk::FormatFeatureFlags::BLIT_SRC
-                | vk::FormatFeatureFlags::BLIT_DST,
-        );
-        let mip_levels = if can_blit {
-            32 - width.max(height).leading_zeros()
-        } else {
-            log::warn!(
-                "{format:?} cannot be blitted with linear filtering: texture without mipmaps"
-            );
-            1
-        };
+        let mip_levels = mip_levels(device, format, width, height);
         let image = Image::new(
             device,
             "texture",
@@ -134,122 +115,13 @@ impl Texture {
         )?;
         staging.write(0, pixels)?;
         let once = OneShot::begin(device)?;
-        let cmd = once.cmd();
-        let raw = device.raw();
-        // SAFETY: `cmd` is this one-shot buffer, recording and ours; `image` was created
-        // just above and is UNDEFINED; both outlive `submit_and_wait` below.
+        // SAFETY: `once.cmd()` is this one-shot buffer, recording and ours; `image` was
+        // created just above (UNDEFINED, `mip_levels` levels of `width`×`height`) and
+        // `staging` holds its pixels; both outlive `submit_and_wait` below.
         unsafe {
-            image_barrier(
-                device,
-                cmd,
-                image.raw(),
-                vk::ImageAspectFlags::COLOR,
-                ImageBarrier {
-                    old_layout: vk::ImageLayout::UNDEFINED,
-                    new_layout: vk::ImageLayout::TRANSFER_DST_OPTIMAL,
-                    src_stage: vk::PipelineStageFlags2::NONE,
-                    src_access: vk::AccessFlags2::NONE,
-                    dst_stage: vk::PipelineStageFlags2::ALL_TRANSFER,
-                    dst_access: vk::AccessFlags2::TRANSFER_WRITE,
-                },
-            );
+            record_upload(device, once.cmd(), &image, &staging);
+            record_mip_chain(device, once.cmd(), &image, mip_levels);
         }
-        let layers = |mip: u32| {
-            vk::ImageSubresourceLayers::default()
-                .aspect_mask(vk::ImageAspectFlags::COLOR)
-                .mip_level(mip)
-                .layer_count(1)
-        };
-        let region = vk::BufferImageCopy::default()
-            .image_subresource(layers(0))
-            .image_extent(vk::Extent3D {
-                width,
-                height,
-                depth: 1,
-            });
-        // SAFETY: recording; the image is in TRANSFER_DST layout; staging holds the pixels.
-        unsafe {
-            raw.cmd_copy_buffer_to_image(
-                cmd,
-                staging.raw(),
-                image.raw(),
-                vk::ImageLayout::TRANSFER_DST_OPTIMAL,
-                &[region],
-            )
-        };
-        let level_barrier = |mip: u32, old, new, src_access, dst_access| {
-            let b = [vk::ImageMemoryBarrier2::default()
-                .src_stage_mask(vk::PipelineStageFlags2::ALL_TRANSFER)
-                .src_access_mask(src_access)
-                .dst_stage_mask(
-                    vk::PipelineStageFlags2::ALL_TRANSFER
-                        | vk::PipelineStageFlags2::FRAGMENT_SHADER,
-                )
-                .dst_access_mask(dst_access)
-                .old_layout(old)
-                .new_layout(new)
-                .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
-                .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
-                .image(image.raw())
-                .subresource_range(
-                    vk::ImageSubresourceRange::default()
-                        .aspect_mask(vk::ImageAspectFlags::COLOR)
-                        .base_mip_level(mip)
-                        .level_count(1)
-                        .layer_count(1),
-                )];
-            // SAFETY: recording; the level is in `old` layout as tracked by this loop.
-            unsafe {
-                raw.cmd_pipeline_barrier2(
-                    cmd,
-                    &vk::DependencyInfo::default().image_memory_barriers(&b),
-                )
-            };
-        };
-        let (mut w, mut h) = (width as i32, height as i32);
-        for mip in 1..mip_levels {
-            // Level mip-1 becomes a blit source; level mip is still TRANSFER_DST.
-            level_barrier(
-                mip - 1,
-                vk::ImageLayout::TRANSFER_DST_OPTIMAL,
-                vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
-                vk::AccessFlags2::TRANSFER_WRITE,
-                vk::AccessFlags2::TRANSFER_READ,
-            );
-            let (nw, nh) = ((w / 2).max(1), (h / 2).max(1));
-            let blit = vk::ImageBlit::default()
-                .src_subresource(layers(mip - 1))
-                .src_offsets([vk::Offset3D::default(), vk::Offset3D { x: w, y: h, z: 1 }])
-                .dst_subresource(layers(mip))
-                .dst_offsets([vk::Offset3D::default(), vk::Offset3D { x: nw, y: nh, z: 1 }]);
-            // SAFETY: recording; source and destination levels are in the right layouts.
-            unsafe {
-                raw.cmd_blit_image(
-                    cmd,
-                    image.raw(),
-                    vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
-                    image.raw(),
-                    vk::ImageLayout::TRANSFER_DST_OPTIMAL,
-                    &[blit],
-                    vk::Filter::LINEAR,
-                )
-            };
-            level_barrier(
-                mip - 1,
-                vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
-                vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL,
-                vk::AccessFlags2::TRANSFER_READ,
-                vk::AccessFlags2::SHADER_SAMPLED_READ,
-            );
-            (w, h) = (nw, nh);
-        }
-        level_barrier(
-            mip_levels - 1,
-            vk::ImageLayout::TRANSFER_DST_OPTIMAL,
-            vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL,
-            vk::AccessFlags2::TRANSFER_WRITE,
-            vk::AccessFlags2::SHADER_SAMPLED_READ,
-        );
         once.submit_and_wait()?;
         drop(staging);
         Ok(Self { image })
@@ -264,4 +136,170 @@ impl Texture {
     pub fn mip_levels(&self) -> u32 {
         self.image.desc().mip_levels
     }
+}
+
+/// How many mip levels a `width`×`height` texture of `format` gets: the full chain where
+/// the device can blit the format with linear filtering (GL: `glGenerateMipmap`), else 1.
+fn mip_levels(device: &Device, format: vk::Format, width: u32, height: u32) -> u32 {
+    // SAFETY: valid physical device of a live instance.
+    let props = unsafe {
+        device
+            .instance()
+            .raw()
+            .get_physical_device_format_properties(device.info().handle, format)
+    };
+    let can_blit = props.optimal_tiling_features.contains(
+        vk::FormatFeatureFlags::SAMPLED_IMAGE_FILTER_LINEAR
+            | vk::FormatFeatureFlags::BLIT_SRC
+            | vk::FormatFeatureFlags::BLIT_DST,
+    );
+    if can_blit {
+        32 - width.max(height).leading_zeros()
+    } else {
+        log::warn!("{format:?} cannot be blitted with linear filtering: texture without mipmaps");
+        1
+    }
+}
+
+fn layers(mip: u32) -> vk::ImageSubresourceLayers {
+    vk::ImageSubresourceLayers::default()
+        .aspect_mask(vk::ImageAspectFlags::COLOR)
+        .mip_level(mip)
+        .layer_count(1)
+}
+
+/// Records every level of `image` to TRANSFER_DST and the copy of `staging` into level 0
+/// (GL: `glTexImage2D`).
+///
+/// # Safety
+///
+/// `cmd` is recording, from a pool of `device`, ours alone; `image` is UNDEFINED and
+/// `staging` holds its level 0's pixels; both outlive the submission's completion.
+unsafe fn record_upload(device: &Device, cmd: vk::CommandBuffer, image: &Image, staging: &Buffer) {
+    let extent = image.desc().extent;
+    // SAFETY: the caller's contract: `cmd` recording, `image` live and UNDEFINED.
+    unsafe {
+        image_barrier(
+            device,
+            cmd,
+            image.raw(),
+            vk::ImageAspectFlags::COLOR,
+            ImageBarrier {
+                old_layout: vk::ImageLayout::UNDEFINED,
+                new_layout: vk::ImageLayout::TRANSFER_DST_OPTIMAL,
+                src_stage: vk::PipelineStageFlags2::NONE,
+                src_access: vk::AccessFlags2::NONE,
+                dst_stage: vk::PipelineStageFlags2::ALL_TRANSFER,
+                dst_access: vk::AccessFlags2::TRANSFER_WRITE,
+            },
+        );
+    }
+    let region = vk::BufferImageCopy::default()
+        .image_subresource(layers(0))
+        .image_extent(vk::Extent3D {
+            width: extent.width,
+            height: extent.height,
+            depth: 1,
+        });
+    // SAFETY: recording; the image is in TRANSFER_DST layout; staging holds the pixels.
+    unsafe {
+        device.raw().cmd_copy_buffer_to_image(
+            cmd,
+            staging.raw(),
+            image.raw(),
+            vk::ImageLayout::TRANSFER_DST_OPTIMAL,
+            &[region],
+        )
+    };
+}
+
+/// Records the mip chain: each level blitted, halved, from the one above, and every
+/// level left in SHADER_READ_ONLY (GL: `glGenerateMipmap`).
+///
+/// # Safety
+///
+/// `cmd` is recording, from a pool of `device`, ours alone; every level of `image` is in
+/// TRANSFER_DST with level 0 written before (as [`record_upload`] leaves it); `image`
+/// outlives the submission's completion.
+unsafe fn record_mip_chain(
+    device: &Device,
+    cmd: vk::CommandBuffer,
+    image: &Image,
+    mip_levels: u32,
+) {
+    let raw = device.raw();
+    let level_barrier = |mip: u32, old, new, src_access, dst_access| {
+        let b = [vk::ImageMemoryBarrier2::default()
+            .src_stage_mask(vk::PipelineStageFlags2::ALL_TRANSFER)
+            .src_access_mask(src_access)
+            .dst_stage_mask(
+                vk::PipelineStageFlags2::ALL_TRANSFER | vk::PipelineStageFlags2::FRAGMENT_SHADER,
+            )
+            .dst_access_mask(dst_access)
+            .old_layout(old)
+            .new_layout(new)
+            .src_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
+            .dst_queue_family_index(vk::QUEUE_FAMILY_IGNORED)
+            .image(image.raw())
+            .subresource_range(
+                vk::ImageSubresourceRange::default()
+                    .aspect_mask(vk::ImageAspectFlags::COLOR)
+                    .base_mip_level(mip)
+                    .level_count(1)
+                    .layer_count(1),
+            )];
+        // SAFETY: recording (the caller's contract); the level is in `old` layout as
+        // tracked by the loop below.
+        unsafe {
+            raw.cmd_pipeline_barrier2(
+                cmd,
+                &vk::DependencyInfo::default().image_memory_barriers(&b),
+            )
+        };
+    };
+    let extent = image.desc().extent;
+    let (mut w, mut h) = (extent.width as i32, extent.height as i32);
+    for mip in 1..mip_levels {
+        // Level mip-1 becomes a blit source; level mip is still TRANSFER_DST.
+        level_barrier(
+            mip - 1,
+            vk::ImageLayout::TRANSFER_DST_OPTIMAL,
+            vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
+            vk::AccessFlags2::TRANSFER_WRITE,
+            vk::AccessFlags2::TRANSFER_READ,
+        );
+        let (nw, nh) = ((w / 2).max(1), (h / 2).max(1));
+        let blit = vk::ImageBlit::default()
+            .src_subresource(layers(mip - 1))
+            .src_offsets([vk::Offset3D::default(), vk::Offset3D { x: w, y: h, z: 1 }])
+            .dst_subresource(layers(mip))
+            .dst_offsets([vk::Offset3D::default(), vk::Offset3D { x: nw, y: nh, z: 1 }]);
+        // SAFETY: recording; source and destination levels are in the right layouts.
+        unsafe {
+            raw.cmd_blit_image(
+                cmd,
+                image.raw(),
+                vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
+                image.raw(),
+                vk::ImageLayout::TRANSFER_DST_OPTIMAL,
+                &[blit],
+                vk::Filter::LINEAR,
+            )
+        };
+        level_barrier(
+            mip - 1,
+            vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
+            vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL,
+            vk::AccessFlags2::TRANSFER_READ,
+            vk::AccessFlags2::SHADER_SAMPLED_READ,
+        );
+        (w, h) = (nw, nh);
+    }
+    level_barrier(
+        mip_levels - 1,
+        vk::ImageLayout::TRANSFER_DST_OPTIMAL,
+        vk::ImageLayout::SHADER_READ_ONLY_OPTIMAL,
+        vk::AccessFlags2::TRANSFER_WRITE,
+        vk::AccessFlags2::SHADER_SAMPLED_READ,
+    );
 }

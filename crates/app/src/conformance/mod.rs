@@ -3,27 +3,23 @@
 //! JUnit XML, JSON and a self-contained HTML page; or, for deqp-runner's `gtest-runner`, the
 //! same scenes listed and run in googletest's protocol.
 
-pub mod args;
 mod compare;
 pub mod host;
+mod judged;
 mod modes;
 mod report;
 mod run;
 pub mod spread;
 mod traces;
 
-use std::io::{IsTerminal, Write as _};
-use std::path::PathBuf;
-use std::sync::atomic::{AtomicUsize, Ordering};
-
-use anyhow::{Context, Result};
+use anyhow::Result;
 use vk_core::validation::ValidationMessage;
 use vk_core::vk;
 
 pub use toonvk_suite::{suite, Baseline, Scene, Status, Suite, Verdict};
 
+pub use crate::cli::ConformanceArgs;
 use crate::usage::usage;
-pub use args::ConformanceArgs;
 pub(crate) use run::{draw, run_all, run_scene, Places, SceneResult};
 
 /// The name a driver's references and baselines go under: `lavapipe`, `nvidia`, `radv`…
@@ -49,30 +45,8 @@ pub fn driver_key(id: vk::DriverId, name: &str) -> String {
 
 /// `toonvk conformance`.
 pub fn run(args: &ConformanceArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
-    if let Some(args::ConformanceCommand::Compare {
-        a,
-        b,
-        out,
-        threshold,
-    }) = &args.command
-    {
-        return match compare::compare(a, b, out, *threshold)? {
-            0 => Ok(Vec::new()),
-            _ => Err(crate::usage::Exit(1).into()),
-        };
-    }
-    if let Some(args::ConformanceCommand::Spread {
-        runs,
-        out,
-        check,
-        suite,
-        spread,
-    }) = &args.command
-    {
-        return match check {
-            true => spread::check(suite.as_deref(), spread.as_deref()).map(|_| Vec::new()),
-            false => spread::run(runs, out.as_deref()).map(|_| Vec::new()),
-        };
+    if let Some(command) = &args.command {
+        return subcommand(command);
     }
     let mut suite =
         Suite::load(args.suite.as_deref()).map_err(|e| crate::usage::Usage(format!("{e:#}")))?;
@@ -80,50 +54,10 @@ pub fn run(args: &ConformanceArgs, validate: bool) -> Result<Vec<ValidationMessa
         .set_all(&args.set)
         .map_err(|e| crate::usage::Usage(format!("{e:#}")))?;
     if args.gtest_list_tests {
-        // googletest's layout: `Group.` then `  test`, nothing else on standard output.
-        println!("{}.", suite.name);
-        for s in &suite.scenes {
-            println!("  {}", s.name);
-        }
-        println!("probes.");
-        for n in toonvk::probes::NAMES {
-            println!("  {n}");
-        }
+        list_tests(&suite);
         return Ok(Vec::new());
     }
-    let probe_names: Vec<String> = toonvk::probes::NAMES
-        .iter()
-        .map(|n| format!("probes.{n}"))
-        .collect();
-    let (selected, probes): (Vec<&Scene>, Vec<String>) = match &args.gtest_filter {
-        Some(f) => {
-            let names: Vec<&str> = f.split(':').filter(|n| !n.is_empty()).collect();
-            for n in &names {
-                if !suite.scenes.iter().any(|s| &s.full_name == n)
-                    && !probe_names.iter().any(|p| p == n)
-                {
-                    return usage(format!(
-                        "--gtest_filter: no test {n} in suite {}",
-                        suite.name
-                    ));
-                }
-            }
-            (
-                suite
-                    .scenes
-                    .iter()
-                    .filter(|s| names.contains(&s.full_name.as_str()))
-                    .collect(),
-                probe_names
-                    .iter()
-                    .filter(|p| names.contains(&p.as_str()))
-                    .cloned()
-                    .collect(),
-            )
-        }
-        None => (suite.scenes.iter().collect(), probe_names.clone()),
-    };
-
+    let (selected, probes) = select(&suite, args.gtest_filter.as_deref())?;
     let gpu = crate::render_cmd::gpu(args.device.as_deref(), validate)?;
     let sink = gpu.device.instance().sink().clone();
     let info = gpu.device.info().clone();
@@ -132,11 +66,10 @@ pub fn run(args: &ConformanceArgs, validate: bool) -> Result<Vec<ValidationMessa
         .reference_driver
         .clone()
         .unwrap_or_else(|| driver.clone());
-    let root = suite::dir();
     let references = args
         .references
         .clone()
-        .unwrap_or_else(|| root.join("references"))
+        .unwrap_or_else(|| suite::dir().join("references"))
         .join(&reference_driver);
     let code = if let Some(dir) = &args.traces {
         traces::write(&suite, dir, &references, args.device.as_deref(), &driver)?
@@ -145,123 +78,12 @@ pub fn run(args: &ConformanceArgs, validate: bool) -> Result<Vec<ValidationMessa
     } else if args.bless {
         modes::bless(&gpu, &suite, &selected, &references, &info)?
     } else {
-        let base = |ext: &str, given: &Option<PathBuf>| {
-            given
-                .clone()
-                .unwrap_or_else(|| root.join(format!("{reference_driver}-{ext}.txt")))
-        };
-        // A broken baseline or an --out that cannot be a folder is a setup error (exit 2),
-        // not a failing scene (exit 1).
-        let setup = |e: anyhow::Error| crate::usage::Usage(format!("{e:#}"));
-        let baseline = Baseline::load(
-            &base("fails", &args.baseline),
-            &base("flakes", &args.flakes),
-            &base("skips", &args.skips),
-            [
-                args.baseline.is_some(),
-                args.flakes.is_some(),
-                args.skips.is_some(),
-            ],
-        )
-        .map_err(setup)?;
-        if args.out.exists() && !args.out.is_dir() {
-            return usage(format!(
-                "--out {}: not a folder (the reports and pictures go in a folder)",
-                args.out.display()
-            ));
-        }
-        std::fs::create_dir_all(&args.out)
-            .with_context(|| format!("--out {}", args.out.display()))
-            .map_err(setup)?;
-        let places = Places {
-            references: references.clone(),
-            out: Some(args.out.clone()),
-        };
-        let (run, skipped): (Vec<&Scene>, Vec<&Scene>) = selected
-            .iter()
-            .partition(|s| !baseline.skipped(&s.full_name));
-        let done = AtomicUsize::new(0);
-        let total = run.len();
-        // A progress bar on a terminal, a line per scene otherwise (CI logs).
-        let bar = std::io::stderr().is_terminal().then(|| {
-            let b = indicatif::ProgressBar::new(total as u64);
-            b.set_style(
-                indicatif::ProgressStyle::with_template("{bar:30} {pos}/{len} {msg}")
-                    .expect("a valid template"),
-            );
-            b
-        });
-        let progress = |r: &SceneResult| {
-            let k = done.fetch_add(1, Ordering::Relaxed) + 1;
-            match &bar {
-                Some(b) => {
-                    b.set_message(format!("{} {:?}", r.name, r.status));
-                    b.inc(1);
-                }
-                None => {
-                    let _ = writeln!(
-                        std::io::stderr().lock(),
-                        "[{k}/{total}] {} {:?}",
-                        r.name,
-                        r.status
-                    );
-                }
-            }
-        };
-        let mut results = run_all(&gpu, &suite, &run, &places, args.jobs as usize, &progress);
-        if let Some(b) = &bar {
-            b.finish_and_clear();
-        }
-        results.extend(modes::probe_results(&gpu, &probes)?);
-        for s in skipped {
-            results.push(SceneResult {
-                name: s.full_name.clone(),
-                status: Status::Skip,
-                verdict: Verdict::Skip,
-                levels: None,
-                tolerance: None,
-                flip_mean: None,
-                flip_p99: None,
-                message: "skipped by the skips file".into(),
-                millis: 0,
-                actual: None,
-                heat_map: None,
-                reference: None,
-            });
-        }
-        for r in &mut results {
-            r.verdict = baseline.judge(&r.name, r.status);
-        }
-        let header = report::Header {
-            suite: suite.name.clone(),
-            device: info.name.clone(),
-            driver: info.driver.clone(),
-            driver_key: driver.clone(),
-            reference_driver: reference_driver.clone(),
-            cpu: host::cpu_model(),
-            code_path: host::code_path(),
-        };
-        report::write_all(&args.out, &header, &results)?;
-        let bad: Vec<&SceneResult> = results.iter().filter(|r| r.verdict.unexpected()).collect();
-        for r in &bad {
-            eprintln!("{:?}: {}: {}", r.verdict, r.name, r.message);
-        }
-        println!(
-            "{}: {} scenes and probes on {} ({}), references {}: {} as expected, {} unexpected; reports in {}",
-            suite.name,
-            results.len(),
-            info.name,
+        let drivers = judged::Drivers {
             driver,
             reference_driver,
-            results.len() - bad.len(),
-            bad.len(),
-            args.out.display()
-        );
-        if bad.is_empty() {
-            0
-        } else {
-            1
-        }
+            references,
+        };
+        judged::run(&gpu, &suite, &selected, &probes, args, &drivers)?
     };
     drop(gpu);
     let messages = sink.take();
@@ -270,4 +92,74 @@ pub fn run(args: &ConformanceArgs, validate: bool) -> Result<Vec<ValidationMessa
         return Err(crate::usage::Exit(1).into());
     }
     Ok(messages)
+}
+
+/// `conformance compare` and `conformance spread`.
+fn subcommand(command: &crate::cli::ConformanceCommand) -> Result<Vec<ValidationMessage>> {
+    match command {
+        crate::cli::ConformanceCommand::Compare {
+            a,
+            b,
+            out,
+            threshold,
+        } => match compare::compare(a, b, out, *threshold)? {
+            0 => Ok(Vec::new()),
+            _ => Err(crate::usage::Exit(1).into()),
+        },
+        crate::cli::ConformanceCommand::Spread {
+            runs,
+            out,
+            check,
+            suite,
+            spread,
+        } => match check {
+            true => spread::check(suite.as_deref(), spread.as_deref()).map(|_| Vec::new()),
+            false => spread::run(runs, out.as_deref()).map(|_| Vec::new()),
+        },
+    }
+}
+
+/// `--gtest_list_tests`: googletest's layout, `Group.` then `  test`, nothing else on
+/// standard output.
+fn list_tests(suite: &Suite) {
+    println!("{}.", suite.name);
+    for s in &suite.scenes {
+        println!("  {}", s.name);
+    }
+    println!("probes.");
+    for n in toonvk::probes::NAMES {
+        println!("  {n}");
+    }
+}
+
+/// The scenes and probes to run: all, or those `--gtest_filter` names (an unknown name is
+/// a usage error).
+fn select<'s>(suite: &'s Suite, filter: Option<&str>) -> Result<(Vec<&'s Scene>, Vec<String>)> {
+    let probe_names: Vec<String> = toonvk::probes::NAMES
+        .iter()
+        .map(|n| format!("probes.{n}"))
+        .collect();
+    let Some(f) = filter else {
+        return Ok((suite.scenes.iter().collect(), probe_names));
+    };
+    let names: Vec<&str> = f.split(':').filter(|n| !n.is_empty()).collect();
+    for n in &names {
+        if !suite.scenes.iter().any(|s| &s.full_name == n) && !probe_names.iter().any(|p| p == n) {
+            return usage(format!(
+                "--gtest_filter: no test {n} in suite {}",
+                suite.name
+            ));
+        }
+    }
+    Ok((
+        suite
+            .scenes
+            .iter()
+            .filter(|s| names.contains(&s.full_name.as_str()))
+            .collect(),
+        probe_names
+            .into_iter()
+            .filter(|p| names.contains(&p.as_str()))
+            .collect(),
+    ))
 }

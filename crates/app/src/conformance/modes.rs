@@ -129,7 +129,7 @@ pub(super) fn bless(
         image.save_png(&path)?;
         println!("{}: {what}", s.full_name);
     }
-    toonvk::output::write_atomic(
+    toonvk::safe_write::write_atomic(
         &references.join("DRIVER.txt"),
         format!(
             "device: {}\ndriver: {}\nvulkan: {}\ncpu: {}\ncode path: {}\n",

@@ -166,12 +166,12 @@ pub fn html(out: &Path, h: &Header, results: &[SceneResult]) -> String {
 
 /// Writes `junit.xml`, `results.json` and `report.html` into `out`.
 pub fn write_all(out: &Path, h: &Header, results: &[SceneResult]) -> Result<()> {
-    toonvk::output::write_atomic(&out.join("junit.xml"), junit(h, results).as_bytes())?;
+    toonvk::safe_write::write_atomic(&out.join("junit.xml"), junit(h, results).as_bytes())?;
     let json = serde_json::json!({ "header": h, "results": results });
-    toonvk::output::write_atomic(
+    toonvk::safe_write::write_atomic(
         &out.join("results.json"),
         serde_json::to_string_pretty(&json)?.as_bytes(),
     )?;
-    toonvk::output::write_atomic(&out.join("report.html"), html(out, h, results).as_bytes())?;
+    toonvk::safe_write::write_atomic(&out.join("report.html"), html(out, h, results).as_bytes())?;
     Ok(())
 }

@@ -207,7 +207,7 @@ pub fn run(runs: &[std::path::PathBuf], out: Option<&Path>) -> Result<()> {
             s.suite,
             toml::to_string(&s)?
         );
-        toonvk::output::write_atomic(out, text.as_bytes())?;
+        toonvk::safe_write::write_atomic(out, text.as_bytes())?;
         eprintln!("wrote {}", out.display());
     }
     Ok(())

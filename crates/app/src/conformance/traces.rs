@@ -61,7 +61,7 @@ pub fn stable(suite: &Suite, spreads: &[spread::Spread]) -> Vec<String> {
 /// gfxreconstruct layer; returns the picture presented.
 fn capture(scene: &Scene, trace: &Path, device: Option<&str>, work: &Path) -> Result<RgbaImage> {
     let style = work.join(format!("{}.style.toml", scene.name));
-    toonvk::output::write_atomic(&style, toml::to_string(&scene.style)?.as_bytes())?;
+    toonvk::safe_write::write_atomic(&style, toml::to_string(&scene.style)?.as_bytes())?;
     let shot = work.join(format!("{}.png", scene.name));
     let mut cmd = Command::new(std::env::current_exe()?);
     cmd.arg("view")
@@ -170,7 +170,7 @@ pub fn write(
         );
     }
     let _ = std::fs::remove_dir_all(&work);
-    toonvk::output::write_atomic(&dir.join("traces.yml"), yml.as_bytes())?;
+    toonvk::safe_write::write_atomic(&dir.join("traces.yml"), yml.as_bytes())?;
     println!(
         "{}: {} traces and traces.yml in {}; the other {} scenes differ on some CPU (see conformance/spread/)",
         suite.name,

@@ -231,7 +231,7 @@ pub fn pictures(
 
 fn save(dir: &Path, name: &str, img: &RgbaImage) -> Result<()> {
     // Never over an input (a texture or style kept in DIR): write_atomic refuses, naming both.
-    Ok(toonvk::output::write_atomic(
+    Ok(toonvk::safe_write::write_atomic(
         &dir.join(name),
         &img.png_bytes()?,
     )?)

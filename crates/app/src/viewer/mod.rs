@@ -95,7 +95,7 @@ fn without_source_path(message: &str) -> &str {
 /// Runs the viewer; returns the validation messages.
 pub fn run(args: ViewArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
     if let Some(shot) = &args.screenshot {
-        toonvk::output::check(shot, &["png"])
+        toonvk::safe_write::check(shot, &["png"])
             .map_err(|e| crate::usage::Usage(format!("--screenshot: {e}")))?;
     }
     let style = crate::scene_args::build_style(&args.scene)?;
@@ -183,7 +183,7 @@ impl App {
         let device = Device::new(
             instance,
             &DeviceDesc {
-                choice: crate::devices_cmd::choice(self.args.scene.device.as_deref()),
+                choice: crate::cli::device_choice(self.args.scene.device.as_deref()),
                 extensions: vec![vk_core::swapchain::EXTENSION],
                 present_to: Some(surface.clone()),
                 pipeline_cache: crate::pipeline_cache::load(),
@@ -407,7 +407,7 @@ impl App {
         let file =
             toonvk::CameraFile::from_camera(&self.orbit.camera, &live.mesh.bounds, aspect, self.up);
         let path = self.args.save_camera.clone();
-        match toonvk::output::write_atomic(&path, file.to_toml().as_bytes()) {
+        match toonvk::safe_write::write_atomic(&path, file.to_toml().as_bytes()) {
             Ok(()) => println!(
                 "camera saved to {}: toonvk render {} --camera-file {} --size {}x{}\n  or: {}",
                 path.display(),
@@ -585,7 +585,7 @@ impl ApplicationHandler for App {
             if let (Some(path), Some(log)) = (&self.args.explain_window, live.renderer.window_log())
             {
                 let page = log.markdown(&live.device.info().driver);
-                if let Err(e) = toonvk::output::write_atomic(path, page.as_bytes()) {
+                if let Err(e) = toonvk::safe_write::write_atomic(path, page.as_bytes()) {
                     self.error = Some(anyhow::anyhow!("{}: {e}", path.display()));
                 } else {
                     println!("window explanation: {}", path.display());

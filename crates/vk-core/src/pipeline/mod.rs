@@ -14,6 +14,7 @@ use ash::vk;
 
 mod blend;
 mod display;
+mod mapping;
 mod state;
 
 pub use blend::{BlendEquation, BlendFactors, BlendState};
@@ -145,14 +146,7 @@ impl Pipeline {
         fragment: Option<&ShaderModule>,
     ) -> Result<Self> {
         let started = std::time::Instant::now();
-        let features = device.features();
-        let r = &desc.raster;
-        if r.polygon_mode != vk::PolygonMode::FILL && !features.fill_mode_non_solid {
-            return Err(VkError::Unsupported(format!(
-                "pipeline '{}' needs fillModeNonSolid for polygonMode {:?}",
-                desc.name, r.polygon_mode
-            )));
-        }
+        mapping::check_supported(desc, &device.features())?;
         let spec = SpecializationData::new(&desc.specialization);
         let spec_info = spec.info();
         let mut stages = vec![vk::PipelineShaderStageCreateInfo::default()
@@ -171,30 +165,7 @@ impl Pipeline {
                     .specialization_info(&spec_info),
             );
         }
-        let bindings: Vec<_> = desc
-            .vertex_input
-            .strides
-            .iter()
-            .enumerate()
-            .map(|(b, &stride)| {
-                vk::VertexInputBindingDescription::default()
-                    .binding(b as u32)
-                    .stride(stride)
-                    .input_rate(vk::VertexInputRate::VERTEX)
-            })
-            .collect();
-        let attributes: Vec<_> = desc
-            .vertex_input
-            .attributes
-            .iter()
-            .map(|a| {
-                vk::VertexInputAttributeDescription::default()
-                    .location(a.location)
-                    .binding(a.binding)
-                    .format(a.format)
-                    .offset(a.offset)
-            })
-            .collect();
+        let (bindings, attributes) = mapping::vertex_input(&desc.vertex_input);
         let vertex_input = vk::PipelineVertexInputStateCreateInfo::default()
             .vertex_binding_descriptions(&bindings)
             .vertex_attribute_descriptions(&attributes);
@@ -204,47 +175,13 @@ impl Pipeline {
         let viewport = vk::PipelineViewportStateCreateInfo::default()
             .viewport_count(1)
             .scissor_count(1);
-        let bias = r.depth_bias.unwrap_or(DepthBias {
-            constant: 0.0,
-            slope: 0.0,
-            clamp: 0.0,
-        });
-        let clamp = if features.depth_bias_clamp {
-            bias.clamp
-        } else {
-            0.0
-        };
-        let line_width = if desc.dynamic.contains(&vk::DynamicState::LINE_WIDTH) {
-            1.0
-        } else {
-            device.clamp_line_width(r.line_width)
-        };
-        if r.line_mode == LineMode::Bresenham && !features.bresenham_lines {
-            return Err(VkError::Unsupported(format!(
-                "pipeline '{}' asks for Bresenham lines; the device has no VK_EXT_line_rasterization bresenhamLines",
-                desc.name
-            )));
-        }
-        if r.provoking_last && !features.provoking_vertex_last {
-            return Err(VkError::Unsupported(format!(
-                "pipeline '{}' asks for the last provoking vertex; the device has no VK_EXT_provoking_vertex provokingVertexLast",
-                desc.name
-            )));
-        }
+        let r = &desc.raster;
         let mut line_state = vk::PipelineRasterizationLineStateCreateInfoEXT::default()
             .line_rasterization_mode(vk::LineRasterizationModeEXT::BRESENHAM);
         let mut provoking_state =
             vk::PipelineRasterizationProvokingVertexStateCreateInfoEXT::default()
                 .provoking_vertex_mode(vk::ProvokingVertexModeEXT::LAST_VERTEX);
-        let mut raster = vk::PipelineRasterizationStateCreateInfo::default()
-            .polygon_mode(r.polygon_mode)
-            .cull_mode(r.cull_mode)
-            .front_face(r.front_face)
-            .line_width(line_width)
-            .depth_bias_enable(r.depth_bias.is_some())
-            .depth_bias_constant_factor(bias.constant)
-            .depth_bias_slope_factor(bias.slope)
-            .depth_bias_clamp(clamp);
+        let mut raster = mapping::rasterization(desc, device);
         if r.line_mode == LineMode::Bresenham {
             raster = raster.push_next(&mut line_state);
         }
@@ -253,44 +190,8 @@ impl Pipeline {
         }
         let multisample =
             vk::PipelineMultisampleStateCreateInfo::default().rasterization_samples(desc.samples);
-        if desc.stencil.is_some() && !crate::target::has_stencil(desc.depth_format) {
-            return Err(VkError::Unsupported(format!(
-                "pipeline '{}' tests the stencil but its depth format {:?} has no stencil aspect",
-                desc.name, desc.depth_format
-            )));
-        }
-        let st = desc.stencil.unwrap_or(StencilTest {
-            compare: vk::CompareOp::ALWAYS,
-            pass: vk::StencilOp::KEEP,
-            reference: 0,
-            compare_mask: 0,
-            write_mask: 0,
-        });
-        let face = vk::StencilOpState::default()
-            .fail_op(vk::StencilOp::KEEP)
-            .depth_fail_op(vk::StencilOp::KEEP)
-            .pass_op(st.pass)
-            .compare_op(st.compare)
-            .compare_mask(st.compare_mask)
-            .write_mask(st.write_mask)
-            .reference(st.reference);
-        let depth = vk::PipelineDepthStencilStateCreateInfo::default()
-            .depth_test_enable(desc.depth.test)
-            .depth_write_enable(desc.depth.write)
-            .depth_compare_op(desc.depth.compare)
-            .stencil_test_enable(desc.stencil.is_some())
-            .front(face)
-            .back(face);
-        let eq = desc.blend.equation.unwrap_or(BlendEquation::OVER);
-        let blend_attachment = [vk::PipelineColorBlendAttachmentState::default()
-            .blend_enable(desc.blend.equation.is_some())
-            .src_color_blend_factor(eq.color.src)
-            .dst_color_blend_factor(eq.color.dst)
-            .color_blend_op(eq.color.op)
-            .src_alpha_blend_factor(eq.alpha.src)
-            .dst_alpha_blend_factor(eq.alpha.dst)
-            .alpha_blend_op(eq.alpha.op)
-            .color_write_mask(desc.blend.write_mask)];
+        let depth = mapping::depth_stencil(desc);
+        let blend_attachment = [mapping::blend_attachment(&desc.blend)];
         let blend = vk::PipelineColorBlendStateCreateInfo::default().attachments(&blend_attachment);
         let mut dynamic_states = vec![vk::DynamicState::VIEWPORT, vk::DynamicState::SCISSOR];
         dynamic_states.extend(desc.dynamic.iter().copied());

@@ -6,7 +6,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use anyhow::Result;
-use toonvk::output::{check, ImageFormat, IMAGE_EXTENSIONS};
+use toonvk::safe_write::{check, ImageFormat, IMAGE_EXTENSIONS};
 use toonvk::RgbaImage;
 
 use crate::cli::RenderArgs;
@@ -23,19 +23,19 @@ pub struct OutputPlan {
     pub frames: u32,
     /// Files written but not in place: [`OutputPlan::commit`] puts them there once the
     /// whole run succeeded; dropped, they vanish (a failed run leaves nothing).
-    staged: std::cell::RefCell<Vec<toonvk::output::Staged>>,
+    staged: std::cell::RefCell<Vec<toonvk::safe_write::Staged>>,
 }
 
 /// An animated GIF being written as its frames come ([`OutputPlan::gif`]).
 pub enum GifOut {
     /// Into a staged file (a second handle on it syncs it at the end).
     File(
-        toonvk::output::Staged,
-        toonvk::output::GifStream<std::fs::File>,
+        toonvk::safe_write::Staged,
+        toonvk::safe_write::GifStream<std::fs::File>,
         std::fs::File,
     ),
     /// Onto standard output.
-    Stdout(toonvk::output::GifStream<std::io::Stdout>),
+    Stdout(toonvk::safe_write::GifStream<std::io::Stdout>),
 }
 
 impl GifOut {
@@ -187,7 +187,7 @@ impl OutputPlan {
     pub fn write(&self, path: &Path, image: &RgbaImage, quality: u8) -> Result<()> {
         let bytes = match self.format {
             ImageFormat::Jpeg => image.jpeg_bytes(quality)?,
-            ImageFormat::Gif => toonvk::output::gif_bytes(std::slice::from_ref(image), 1)?,
+            ImageFormat::Gif => toonvk::safe_write::gif_bytes(std::slice::from_ref(image), 1)?,
             ImageFormat::Png => image.png_bytes()?,
             ImageFormat::Svg => anyhow::bail!("an SVG is written from its line drawing"),
         };
@@ -202,7 +202,7 @@ impl OutputPlan {
             out.write_all(bytes)?;
             out.flush()?;
         } else {
-            let s = toonvk::output::stage(path, bytes)?;
+            let s = toonvk::safe_write::stage(path, bytes)?;
             self.staged.borrow_mut().push(s);
         }
         Ok(())
@@ -211,14 +211,14 @@ impl OutputPlan {
     /// Starts the animated GIF for `path` at `fps`, written frame by frame.
     pub fn gif(&self, path: &Path, fps: u32) -> Result<GifOut> {
         if self.stdout() {
-            return Ok(GifOut::Stdout(toonvk::output::GifStream::new(
+            return Ok(GifOut::Stdout(toonvk::safe_write::GifStream::new(
                 std::io::stdout(),
                 fps,
             )?));
         }
-        let (staged, file) = toonvk::output::Staged::create(path)?;
+        let (staged, file) = toonvk::safe_write::Staged::create(path)?;
         let sync = file.try_clone()?;
-        let stream = toonvk::output::GifStream::new(file, fps)?;
+        let stream = toonvk::safe_write::GifStream::new(file, fps)?;
         Ok(GifOut::File(staged, stream, sync))
     }
 
