@@ -83,6 +83,8 @@ pub struct Headless {
     renderer: Renderer,
     target: OffscreenTarget,
     slot: FrameSlot,
+    /// The outline culling's measure (made the first time it is asked for).
+    shown: Option<crate::passes::outline::shown::ShownFaces>,
     extent: vk::Extent2D,
 }
 
@@ -159,6 +161,7 @@ impl Headless {
             renderer,
             target,
             slot: FrameSlot::new(device, "headless frame")?,
+            shown: None,
             extent,
         })
     }
@@ -238,6 +241,38 @@ impl Headless {
             }
         }
         Ok(cpu)
+    }
+
+    /// The back faces whose outline lines show in `scene`'s final picture (sorted face
+    /// numbers; `passes::outline::shown`), what the outline culling is measured against;
+    /// None when the style draws no line outline. Draws nothing into the target.
+    pub fn outline_faces_shown(&mut self, scene: &Scene<'_>) -> Result<Option<Vec<u32>>> {
+        use crate::passes::outline::shown::{OutlineLines, ShownFaces};
+        let o = &scene.style.outline;
+        if !o.enabled || o.method != crate::style::OutlineMethod::Lines {
+            return Ok(None);
+        }
+        let extent = self.extent;
+        let device = self.device.clone();
+        let (frame_set, layouts, params) = self.renderer.write_frame(0, scene, extent)?;
+        let shown = crate::passes::built(&mut self.shown, || {
+            ShownFaces::new(&device, layouts, extent)
+        })?;
+        let two_sided = scene.style.shading.two_sided && !scene.mesh.closed;
+        let outline = OutlineLines {
+            width: params.line_px,
+            bias: vk_core::pipeline::DepthBias {
+                constant: o.depth_bias_constant,
+                slope: o.depth_bias_slope,
+                clamp: 0.0,
+            },
+            cull_mode: if two_sided {
+                vk::CullModeFlags::NONE
+            } else {
+                vk::CullModeFlags::BACK
+            },
+        };
+        Ok(Some(shown.faces(scene.mesh, frame_set, layouts, outline)?))
     }
 
     /// Renders `scene` and reads the picture back.

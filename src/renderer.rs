@@ -360,6 +360,22 @@ impl Renderer {
         })
     }
 
+    /// Writes frame `slot`'s uniform block for `scene` at `extent` and nothing else (no pass
+    /// is prepared: for a measurement drawn with the frame's uniforms, as
+    /// `passes::outline::shown` is); returns the frame's set, the layouts and the parameters.
+    pub fn write_frame(
+        &mut self,
+        slot: usize,
+        scene: &Scene<'_>,
+        extent: vk::Extent2D,
+    ) -> crate::Result<(&DescriptorSet, &Layouts, FrameParams)> {
+        let m = scene.mesh;
+        let size = [extent.width, extent.height];
+        let params = FrameParams::new(&scene.camera, scene.style, &m.bounds, size, m.feature_size);
+        self.write_uniforms(slot, scene, &params, extent)?;
+        Ok((&self.slots[slot].set, &self.layouts, params))
+    }
+
     /// Writes frame `slot`'s uniform block for `scene`, made from `params`, at `extent`.
     fn write_uniforms(
         &mut self,

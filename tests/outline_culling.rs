@@ -258,3 +258,63 @@ fn culling_runs_only_where_it_cannot_change_the_picture() {
         }
     });
 }
+
+/// The culling's measure (`Headless::outline_faces_shown`, what `toonvk bench` reports the
+/// culling against): the faces whose lines show are all back faces as seen from the eye
+/// (their plane faces away from it: the outline draws back faces only), there are some,
+/// and the culling kept at least as many as show. Writing each corner's number instead of
+/// its face's into the face-number target fails it (front faces and out-of-range numbers
+/// appear).
+#[test]
+fn the_faces_whose_lines_show_are_back_faces_and_no_more_than_those_kept() {
+    with_gpu(|gpu| {
+        let style = builtin("report").unwrap();
+        for (model, yaw, pitch) in [
+            ("builtin:blob", 30.0, 20.0),
+            ("builtin:torus:8000", -40.0, 35.0),
+        ] {
+            let mesh = mesh::Mesh::load(model).unwrap();
+            let camera = camera(yaw, pitch, None, &mesh);
+            let gpu_mesh = GpuMesh::upload(&gpu.device, &mesh, &style.texture).unwrap();
+            let size = (320, 240);
+            let mut headless =
+                Headless::with_samples(&gpu.device, size.0, size.1, vk::SampleCountFlags::TYPE_1)
+                    .unwrap();
+            let scene = Scene {
+                mesh: &gpu_mesh,
+                camera,
+                style: &style,
+            };
+            headless.render(&scene).unwrap();
+            let (kept, faces) = headless.renderer().outline_kept_faces().unwrap().unwrap();
+            let shown = headless.outline_faces_shown(&scene).unwrap().unwrap();
+            assert!(!shown.is_empty(), "{model}: some back face's lines show");
+            assert!(
+                shown.len() as u32 <= kept,
+                "{model}: {} faces show, the culling kept {kept}",
+                shown.len()
+            );
+            let eye = toonvk::frame::FrameParams::new(
+                &camera,
+                &style,
+                &mesh.bounds,
+                [size.0, size.1],
+                gpu_mesh.feature_size,
+            )
+            .eye;
+            let p = |i: u32| glam::Vec3::from(mesh.vertices[i as usize].position);
+            for &f in &shown {
+                assert!(f < faces, "{model}: face {f} of {faces}");
+                let t = &mesh.indices[3 * f as usize..][..3];
+                let (a, b, c) = (p(t[0]), p(t[1]), p(t[2]));
+                let n = (b - a).cross(c - a);
+                let facing = n.dot(eye - a) / (n.length() * (eye - a).length()).max(1e-12);
+                assert!(facing < 1e-3, "{model}: face {f} faces the eye ({facing})");
+            }
+            eprintln!(
+                "{model}: {} faces show, {kept} kept of {faces}",
+                shown.len()
+            );
+        }
+    });
+}

@@ -58,6 +58,9 @@ struct Measured {
     passes: Vec<(&'static str, f64)>,
     /// Faces the outline culling kept in the last frame, of all faces.
     kept: Option<(u32, u32)>,
+    /// Back faces whose outline lines show in the last frame's picture (what the culling
+    /// is measured against: `Headless::outline_faces_shown`).
+    shown: Option<usize>,
 }
 
 impl Measured {
@@ -121,13 +124,18 @@ fn measure(
             times.push((t[p + 1] - t[p]) / 1e6);
         }
     }
-    let kept = if floor {
-        None
+    let (kept, shown) = if floor {
+        (None, None)
     } else {
-        headless.renderer().outline_kept_faces()?
+        // The last frame's view: the faces kept then, and those whose lines show in it.
+        let mut last = *scene;
+        last.camera.yaw_deg += frames.saturating_sub(1) as f32;
+        let kept = headless.renderer().outline_kept_faces()?;
+        (kept, headless.outline_faces_shown(&last)?.map(|f| f.len()))
     };
     Ok(Measured {
         kept,
+        shown,
         name: name.to_owned(),
         first_ms,
         gpu: Stats::of(&gpu),
@@ -209,10 +217,15 @@ fn print_row(m: &Measured, base: f64, floor: Option<f64>) {
         m.fps(),
         m.gpu.median / base
     );
-    let kept = m
-        .kept
-        .map(|(k, n)| format!("; outline culling kept {k} of {n} faces"))
-        .unwrap_or_default();
+    let kept = match (m.kept, m.shown) {
+        (Some((k, n)), Some(s)) => format!(
+            "; outline culling kept {k} of {n} faces, whose lines show for {s} ({:.0} % of those kept)",
+            100.0 * s as f64 / k.max(1) as f64
+        ),
+        (Some((k, n)), None) => format!("; outline culling kept {k} of {n} faces"),
+        (None, Some(s)) => format!("; the outline's lines show for {s} faces (no culling)"),
+        (None, None) => String::new(),
+    };
     println!(
         "  {:<38} per pass (split rendering, ms): {}; first frame {:.1} ms{kept}",
         "",
@@ -233,6 +246,8 @@ fn measured_json(m: &Measured, base: f64, floor: Option<f64>) -> Value {
         "ratio_to_model_pass": m.gpu.median / base,
         "ratio_to_floor": floor.map(|f| m.gpu.median / f),
         "outline_faces_kept": m.kept.map(|(k, n)| json!({ "kept": k, "faces": n })),
+        "outline_faces_shown": m.shown,
+        "outline_cull_efficiency": m.kept.zip(m.shown).map(|((k, _), s)| s as f64 / k.max(1) as f64),
     })
 }
 

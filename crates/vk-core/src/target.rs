@@ -105,6 +105,18 @@ impl OffscreenTarget {
         samples: vk::SampleCountFlags,
         depth_formats: &[vk::Format],
     ) -> Result<Self> {
+        Self::with_formats(device, extent, samples, COLOR_FORMAT, depth_formats)
+    }
+
+    /// Like [`OffscreenTarget::with_depth_formats`] with a colour format of 4 bytes per
+    /// pixel other than [`COLOR_FORMAT`] (`R32_UINT`: face numbers).
+    pub fn with_formats(
+        device: &Arc<Device>,
+        extent: vk::Extent2D,
+        samples: vk::SampleCountFlags,
+        color_format: vk::Format,
+        depth_formats: &[vk::Format],
+    ) -> Result<Self> {
         let depth_format = device.find_depth_format(depth_formats)?;
         let msaa = samples != vk::SampleCountFlags::TYPE_1;
         let final_usage = vk::ImageUsageFlags::COLOR_ATTACHMENT
@@ -115,7 +127,7 @@ impl OffscreenTarget {
             "offscreen colour",
             ImageDesc {
                 extent,
-                format: COLOR_FORMAT,
+                format: color_format,
                 usage: if msaa {
                     vk::ImageUsageFlags::COLOR_ATTACHMENT
                         | vk::ImageUsageFlags::TRANSIENT_ATTACHMENT
@@ -134,7 +146,7 @@ impl OffscreenTarget {
                 "offscreen resolve",
                 ImageDesc {
                     extent,
-                    format: COLOR_FORMAT,
+                    format: color_format,
                     usage: final_usage,
                     samples: vk::SampleCountFlags::TYPE_1,
                     aspect: vk::ImageAspectFlags::COLOR,
@@ -163,7 +175,7 @@ impl OffscreenTarget {
             color_image: self.color.image_ref(),
             depth_image: self.depth.image_ref(),
             extent: self.color.desc().extent,
-            color_format: COLOR_FORMAT,
+            color_format: self.color.desc().format,
             depth_format: self.depth.desc().format,
             samples: self.color.desc().samples,
             _owner: std::marker::PhantomData,

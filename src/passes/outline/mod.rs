@@ -18,6 +18,7 @@
 //! | (every back face drawn)                            | on one sample: only the back faces whose lines can show, `vkCmdDrawIndexedIndirect` (`cull.rs`) |
 
 pub mod cull;
+pub mod shown;
 
 pub use cull::OutlineCull;
 

@@ -20,12 +20,20 @@ impl Recorder<'_> {
     }
 
     /// What a draw needs: an open rendering scope and a graphics pipeline whose every
-    /// dynamic state (viewport and scissor included) was set.
+    /// dynamic state (viewport and scissor included) was set and whose every vertex
+    /// binding has a buffer.
     pub(super) fn check_draw(&self, call: &str) {
         debug_assert!(self.rendering.get(), "{call} outside a rendering scope");
         let Some(p) = self.graphics.get() else {
             panic!("{call} with no graphics pipeline bound");
         };
+        debug_assert!(
+            self.vertex_buffers.get() >= p.desc().vertex_input.strides.len(),
+            "{call} with pipeline '{}' reading {} vertex bindings, {} bound",
+            p.desc().name,
+            p.desc().vertex_input.strides.len(),
+            self.vertex_buffers.get()
+        );
         if cfg!(debug_assertions) {
             let set = self.dynamic_set.borrow();
             for state in p

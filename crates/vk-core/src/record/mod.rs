@@ -64,6 +64,8 @@ pub struct Recorder<'a> {
     compute: Cell<bool>,
     /// Whether a rendering scope is open.
     rendering: Cell<bool>,
+    /// How many vertex buffers are bound (bindings 0, 1, …).
+    vertex_buffers: Cell<usize>,
     /// The dynamic states set so far (a draw needs each of its pipeline's).
     dynamic_set: RefCell<Vec<vk::DynamicState>>,
     /// `'a` is invariant: a callee cannot shorten it to record something that dies sooner.
@@ -93,6 +95,7 @@ impl<'a> Recorder<'a> {
             graphics: Cell::new(None),
             compute: Cell::new(false),
             rendering: Cell::new(false),
+            vertex_buffers: Cell::new(0),
             dynamic_set: RefCell::new(Vec::new()),
             _invariant: PhantomData,
             trace: None,
@@ -226,6 +229,7 @@ impl<'a> Recorder<'a> {
             format!("{} bindings from 0", buffers.len())
         });
         debug_assert!(buffers.len() <= 4, "at most 4 vertex buffers");
+        self.vertex_buffers.set(buffers.len());
         for b in buffers {
             Self::check_usage(b, vk::BufferUsageFlags::VERTEX_BUFFER, "a vertex buffer");
         }
