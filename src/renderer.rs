@@ -293,7 +293,13 @@ impl Renderer {
         } else {
             None
         };
-        let outline = OutlineDraw::of(&style.outline, &self.device, self.target, params.line_px);
+        let outline = OutlineDraw::of(
+            &style.outline,
+            &self.device,
+            self.target,
+            params.line_px,
+            mesh.triangles,
+        );
         let outline = match outline {
             Some(draw) => Some(self.outline.prepare(&cx, draw, mesh, extent)?),
             None => None,
@@ -360,9 +366,8 @@ impl Renderer {
         })
     }
 
-    /// Writes frame `slot`'s uniform block for `scene` at `extent` and nothing else (no pass
-    /// is prepared: for a measurement drawn with the frame's uniforms, as
-    /// `passes::outline::shown` is); returns the frame's set, the layouts and the parameters.
+    /// Writes frame `slot`'s uniform block for `scene` at `extent`, preparing no pass (for a
+    /// measurement with the frame's uniforms: `passes::outline::shown`).
     pub fn write_frame(
         &mut self,
         slot: usize,

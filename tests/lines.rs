@@ -376,6 +376,7 @@ fn extraction_runs_in_the_pause_after_the_model_pass() {
         let mut report = builtin("report").unwrap();
         report.lines.contours = true;
         report.lines.method = LineMethod::Segments;
+        report.outline.cull_min_faces = 0; // the bump has 2000 faces
         for (name, style) in [("ink", builtin("ink").unwrap()), ("report", report)] {
             let calls = calls(&style, one);
             let at = |s: &str| calls.iter().position(|c| c == s);

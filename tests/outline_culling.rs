@@ -192,6 +192,8 @@ fn culled_back_face_lines_draw_exactly_the_same_picture() {
         for case in cases() {
             let mut style = builtin("report").unwrap();
             style.outline.width = case.width;
+            // Every case culls, small meshes too (they are culled from 5000 faces by default).
+            style.outline.cull_min_faces = 0;
             let gpu_mesh = GpuMesh::upload(&gpu.device, &case.mesh, &style.texture).unwrap();
             let (culled, kept) = render(gpu, &gpu_mesh, case.camera, &style, case.size);
             style.outline.cull = false;
@@ -256,6 +258,25 @@ fn culling_runs_only_where_it_cannot_change_the_picture() {
         if gpu.device.supports_samples(vk::SampleCountFlags::TYPE_4) {
             assert!(!culls(&report, vk::SampleCountFlags::TYPE_4));
         }
+        // A mesh under `outline.cull_min_faces` faces is drawn whole (the culling would cost
+        // more than it saves), unless the floor is lowered.
+        let small = mesh::Mesh::load("builtin:blob:1000").unwrap();
+        let small = GpuMesh::upload(&gpu.device, &small, &report.texture).unwrap();
+        assert!(small.triangles < report.outline.cull_min_faces as usize);
+        let culls_small = |style: &Style| {
+            let mut h = Headless::with_samples(&gpu.device, 64, 48, one).unwrap();
+            let scene = Scene {
+                mesh: &small,
+                camera: cam,
+                style,
+            };
+            h.render(&scene).unwrap();
+            h.renderer().outline_kept_faces().unwrap().is_some()
+        };
+        assert!(!culls_small(&report));
+        let mut lowered = report.clone();
+        lowered.outline.cull_min_faces = 0;
+        assert!(culls_small(&lowered));
     });
 }
 

@@ -71,6 +71,10 @@ pub struct Outline {
     /// `lines` only: draw only the back faces whose lines can show, found from the model
     /// pass's depth (default true; the picture is the same, `outline/cull.rs`).
     pub cull: bool,
+    /// The fewest faces a mesh has for the culling to run (default 5000): below it the
+    /// culling's fixed cost (the depth copy, its tiles and blocks: about 3 ms at 1280×720 on
+    /// lavapipe) is more than the lines it saves (docs/performance.md).
+    pub cull_min_faces: u32,
     /// `default` | `bresenham`: how the back-face lines are rasterized (default `default`;
     /// `bresenham` draws them as GL does, on devices with VK_EXT_line_rasterization).
     pub line_rasterization: LineRasterization,
@@ -87,6 +91,7 @@ impl Default for Outline {
             depth_bias_constant: 8.0,
             depth_bias_slope: 4.0,
             cull: true,
+            cull_min_faces: 5000,
             line_rasterization: LineRasterization::Default,
         }
     }

@@ -493,7 +493,8 @@ fn bench_reports_medians_and_ratios() {
         &dir,
         &[
             "bench",
-            "builtin:torus:2000",
+            // Culled from 5000 faces (outline.cull_min_faces).
+            "builtin:torus:6000",
             "--size",
             "96x64",
             "--frames",

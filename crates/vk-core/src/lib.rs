@@ -20,6 +20,7 @@
 //! - [`texture`]: sampled textures with mipmaps, and samplers
 //! - [`depth`]: depth and depth/stencil formats, their aspects and layouts
 //! - [`target`]: the offscreen colour + depth target with MSAA resolve, and read-back
+//! - [`attachments`]: the window's multisampled colour and depth, resolved into its image
 //! - [`frame_slot`]: a command buffer with its pool and fence, the one way to record and submit
 //! - [`record`]: the safe wrapper for recording draw commands (`vkCmd*`)
 //! - [`query`]: GPU timestamp queries
@@ -29,6 +30,7 @@
 // each block with its `// SAFETY:` line.
 #![allow(unsafe_code)]
 
+pub mod attachments;
 pub mod barrier;
 pub mod buffer;
 pub mod commands;

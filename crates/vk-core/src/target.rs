@@ -24,7 +24,7 @@ pub use crate::depth::{
 };
 
 /// A depth attachment (GL: `glRenderbufferStorageMultisample(GL_DEPTH_COMPONENT32F)`).
-fn depth_image(
+pub(crate) fn depth_image(
     device: &Arc<Device>,
     name: &str,
     extent: vk::Extent2D,
@@ -76,7 +76,7 @@ pub struct TargetViews<'a> {
     pub depth_format: vk::Format,
     /// MSAA samples.
     pub samples: vk::SampleCountFlags,
-    _owner: std::marker::PhantomData<&'a ()>,
+    pub(crate) _owner: std::marker::PhantomData<&'a ()>,
 }
 
 /// An offscreen colour + depth target with optional MSAA resolve.
@@ -344,95 +344,4 @@ pub fn read_back_image(
         out.extend_from_slice(&mapped[start..start + tight as usize]);
     }
     Ok(out)
-}
-
-/// Multisampled colour and depth attachments for rendering into an image owned elsewhere
-/// (a swapchain image): the frame resolves into it.
-pub struct Attachments {
-    color: Option<Image>,
-    depth: Image,
-    format: vk::Format,
-    samples: vk::SampleCountFlags,
-}
-
-impl Attachments {
-    /// Creates attachments of `extent` for a final image of `format`; with `stencil`, the
-    /// depth image has a stencil aspect ([`DEPTH_STENCIL_FORMATS`]).
-    pub fn new(
-        device: &Arc<Device>,
-        extent: vk::Extent2D,
-        format: vk::Format,
-        samples: vk::SampleCountFlags,
-        stencil: bool,
-    ) -> Result<Self> {
-        let depth_format = device.find_depth_format(if stencil {
-            &DEPTH_STENCIL_FORMATS
-        } else {
-            &DEPTH_FORMATS
-        })?;
-        let color = if samples != vk::SampleCountFlags::TYPE_1 {
-            Some(Image::new(
-                device,
-                "window msaa colour",
-                ImageDesc {
-                    extent,
-                    format,
-                    usage: vk::ImageUsageFlags::COLOR_ATTACHMENT
-                        | vk::ImageUsageFlags::TRANSIENT_ATTACHMENT,
-                    samples,
-                    aspect: vk::ImageAspectFlags::COLOR,
-                    mip_levels: 1,
-                },
-            )?)
-        } else {
-            None
-        };
-        let depth = depth_image(device, "window depth", extent, depth_format, samples)?;
-        Ok(Self {
-            color,
-            depth,
-            format,
-            samples,
-        })
-    }
-
-    /// The depth format.
-    pub fn depth_format(&self) -> vk::Format {
-        self.depth.desc().format
-    }
-
-    /// Views for rendering into swapchain image `index` (which receives the resolve).
-    pub fn views_of_swapchain<'a>(
-        &'a self,
-        swapchain: &'a crate::swapchain::Swapchain,
-        index: u32,
-    ) -> TargetViews<'a> {
-        self.views_into(swapchain.image(index), swapchain.views()[index as usize])
-    }
-
-    /// Views for rendering into `image` (which receives the resolve).
-    pub fn views_of<'a>(&'a self, image: &'a Image) -> TargetViews<'a> {
-        self.views_into(image.image_ref(), image.view())
-    }
-
-    fn views_into<'a>(&'a self, image: ImageRef<'a>, view: vk::ImageView) -> TargetViews<'a> {
-        let extent = self.depth.desc().extent;
-        let (color, resolve, color_image) = match &self.color {
-            Some(c) => (c.view(), Some(view), c.image_ref()),
-            None => (view, None, image),
-        };
-        TargetViews {
-            color,
-            resolve,
-            depth: self.depth.view(),
-            final_image: image,
-            color_image,
-            depth_image: self.depth.image_ref(),
-            extent,
-            color_format: self.format,
-            depth_format: self.depth.desc().format,
-            samples: self.samples,
-            _owner: std::marker::PhantomData,
-        }
-    }
 }

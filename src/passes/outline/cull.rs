@@ -50,12 +50,14 @@ const TILE: u32 = 8;
 /// Bytes of the indirect command and the face count (`Draw` in `outline_cull.glsl`).
 const DRAW_BYTES: u64 = 24;
 
-/// Whether the back-face lines of `outline` can be culled on `target`: the style asks for
-/// it, the bias only pushes lines back, and the depth can be copied out as floats
+/// Whether the back-face lines of `outline` are culled for a mesh of `faces` faces on
+/// `target`: the style asks for it, the mesh has `outline.cull_min_faces` faces or more,
+/// the bias only pushes lines back, and the depth can be copied out as floats
 /// (single-sample `D32_SFLOAT`; a multisampled depth image cannot be copied, and GPUs,
 /// which default to 4 samples, draw wide lines cheaply).
-pub fn applies(outline: &Outline, target: TargetFormat) -> bool {
+pub fn applies(outline: &Outline, target: TargetFormat, faces: usize) -> bool {
     outline.cull
+        && faces >= outline.cull_min_faces as usize
         && outline.depth_bias_constant >= 0.0
         && outline.depth_bias_slope >= 0.0
         && target.samples == vk::SampleCountFlags::TYPE_1

@@ -146,13 +146,14 @@ pub enum OutlineDraw {
 }
 
 impl OutlineDraw {
-    /// The outline `outline` asks for on `device` drawing into `target`, with lines
-    /// `width` pixels wide.
+    /// The outline `outline` asks for on `device` drawing a mesh of `faces` faces into
+    /// `target`, with lines `width` pixels wide.
     pub fn of(
         outline: &Outline,
         device: &Device,
         target: TargetFormat,
         width: f32,
+        faces: usize,
     ) -> Option<Self> {
         if !outline.enabled || outline.method == OutlineMethod::Edges {
             // Edges are drawn with the extracted lines (passes/lines/).
@@ -163,7 +164,7 @@ impl OutlineDraw {
             match (outline.method, device.features().fill_mode_non_solid) {
                 (OutlineMethod::Lines, true) => OutlineDraw::Lines {
                     width,
-                    cull: cull::applies(outline, target),
+                    cull: cull::applies(outline, target, faces),
                     bresenham,
                 },
                 (OutlineMethod::Stencil, true) => OutlineDraw::Stencil { width, bresenham },

@@ -18,11 +18,12 @@ use std::sync::Arc;
 
 use anyhow::{anyhow, Result};
 use toonvk::RgbaImage;
+use vk_core::attachments::Attachments;
 use vk_core::buffer::Buffer;
 use vk_core::device::Device;
 use vk_core::image::{Image, ImageDesc};
 use vk_core::record::Recorder;
-use vk_core::target::{Attachments, TargetViews};
+use vk_core::target::TargetViews;
 use vk_core::{vk, MemoryLocation};
 use winit::window::Window;
 

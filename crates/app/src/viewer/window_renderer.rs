@@ -13,12 +13,12 @@ use std::sync::Arc;
 use anyhow::Result;
 use toonvk::passes::TargetFormat;
 use toonvk::{Renderer, Scene};
+use vk_core::attachments::Attachments;
 use vk_core::commands::{FrameSemaphores, ImageBarrier, Semaphore};
 use vk_core::device::Device;
 use vk_core::frame_slot::FrameSlot;
 use vk_core::surface::Surface;
 use vk_core::swapchain::{Acquired, Swapchain};
-use vk_core::target::Attachments;
 use vk_core::vk;
 
 use super::screenshot;
