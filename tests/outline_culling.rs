@@ -235,16 +235,17 @@ fn culling_runs_only_where_it_cannot_change_the_picture() {
         let cam = camera(0.0, 0.0, None, &mesh);
         let report = builtin("report").unwrap();
         let gpu_mesh = GpuMesh::upload(&gpu.device, &mesh, &report.texture).unwrap();
-        let culls = |style: &Style, samples| {
+        let culls_mesh = |mesh: &GpuMesh, style: &Style, samples| {
             let mut h = Headless::with_samples(&gpu.device, 64, 48, samples).unwrap();
             let scene = Scene {
-                mesh: &gpu_mesh,
+                mesh,
                 camera: cam,
                 style,
             };
             h.render(&scene).unwrap();
             h.renderer().outline_kept_faces().unwrap().is_some()
         };
+        let culls = |style: &Style, samples| culls_mesh(&gpu_mesh, style, samples);
         let one = vk::SampleCountFlags::TYPE_1;
         assert!(culls(&report, one));
         // A bias that pulls lines forward could show a line the depth test rules out.
@@ -263,16 +264,7 @@ fn culling_runs_only_where_it_cannot_change_the_picture() {
         let small = mesh::Mesh::load("builtin:blob:1000").unwrap();
         let small = GpuMesh::upload(&gpu.device, &small, &report.texture).unwrap();
         assert!(small.triangles < report.outline.cull_min_faces as usize);
-        let culls_small = |style: &Style| {
-            let mut h = Headless::with_samples(&gpu.device, 64, 48, one).unwrap();
-            let scene = Scene {
-                mesh: &small,
-                camera: cam,
-                style,
-            };
-            h.render(&scene).unwrap();
-            h.renderer().outline_kept_faces().unwrap().is_some()
-        };
+        let culls_small = |style: &Style| culls_mesh(&small, style, one);
         assert!(!culls_small(&report));
         let mut lowered = report.clone();
         lowered.outline.cull_min_faces = 0;

@@ -54,7 +54,6 @@ pub enum WindowTarget {
 
 /// The swapchain and what is made with it.
 struct SwapchainOutput {
-    // Field order is drop order.
     attachments: Option<Attachments>,
     render_finished: Vec<Semaphore>,
     swapchain: Option<Swapchain>,
@@ -74,7 +73,6 @@ enum Output {
 /// The window's frames in flight, its output and everything that depends on its size and
 /// format.
 pub struct WindowRenderer {
-    // Field order is drop order (after `Drop::drop` waits for the device).
     renderer: Option<Renderer>,
     output: Output,
     frames: Vec<Frame>,
