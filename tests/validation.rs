@@ -137,4 +137,22 @@ fn a_draw_outside_rendering_is_caught_by_the_recorder() {
         message.contains("vkCmdDraw outside a rendering scope"),
         "{message}"
     );
+    // The slot is still usable: its fence was not reset for the recording that panicked
+    // (the next one does not wait forever), and the unfinished buffer is reset.
+    // On a thread of its own, so that a hang fails the test instead of stopping it.
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let _ = tx.send(slot.record_and_wait(None, |_| ()).is_ok());
+    });
+    let done = rx.recv_timeout(std::time::Duration::from_secs(60));
+    assert_eq!(done, Ok(true), "a recording after a panicked one completes");
+    let messages: Vec<String> = gpu
+        .device
+        .instance()
+        .sink()
+        .take()
+        .iter()
+        .map(|m| m.to_string())
+        .collect();
+    assert!(messages.is_empty(), "{messages:?}");
 }

@@ -109,7 +109,6 @@ impl FrameSlot {
         f: impl FnOnce(&Recorder<'a>) -> R,
     ) -> Result<R> {
         self.fence.wait()?;
-        self.fence.reset()?;
         // SAFETY: `self.cmd` was allocated from this slot's pool of `self.device`; its last
         // submission completed (the fence wait above); the caller's `&mut` keeps every other
         // use away while the recorder lives, and it is submitted only below, after `f`.
@@ -117,25 +116,30 @@ impl FrameSlot {
         if trace.is_some() {
             rec = rec.traced();
         }
-        if let Err(e) = rec.begin() {
-            // The fence was reset: signal it again so that the next wait does not hang.
-            self.signal_unused()?;
-            return Err(e);
-        }
+        rec.begin()?;
         let r = f(&rec);
         rec.finish();
         if let Some(t) = trace {
             *t = rec.take_trace();
         }
         drop(rec);
+        // The fence stays signalled until the submission replaces it: a recording that
+        // fails or panics leaves a slot the next `record` does not wait on forever.
+        self.fence.reset()?;
         // SAFETY: the buffer is recording (begun above) and ours alone; everything `f`
         // recorded is borrowed for `'a` and so alive now, and its owners' `Drop` waits for
-        // this submission; the fence was reset above.
-        unsafe { crate::commands::submit(&self.device, self.cmd, semaphores, &self.fence) }?;
+        // this submission; the fence was reset just above.
+        let submitted =
+            unsafe { crate::commands::submit(&self.device, self.cmd, semaphores, &self.fence) };
+        if let Err(e) = submitted {
+            // Nothing will signal the reset fence: signal it, so that no wait hangs.
+            self.signal_unused()?;
+            return Err(e);
+        }
         Ok(r)
     }
 
-    /// Submits nothing but a signal of the fence (after a failed begin).
+    /// Submits nothing but a signal of the fence (after a failed submission).
     fn signal_unused(&self) -> Result<()> {
         let queue = self.device.queue();
         // SAFETY: the queue is locked; an empty submission with an unsignalled fence.

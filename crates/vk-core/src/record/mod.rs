@@ -140,7 +140,19 @@ impl<'a> Recorder<'a> {
     pub(crate) fn begin(&self) -> crate::Result<()> {
         let info = vk::CommandBufferBeginInfo::default()
             .flags(vk::CommandBufferUsageFlags::ONE_TIME_SUBMIT);
-        // SAFETY: the buffer is not pending: its owner waited for the previous submission.
+        // SAFETY: the buffer is not pending (its owner waited for the previous submission),
+        // and its pool lets buffers be reset one by one: a recording left unfinished (its
+        // closure panicked) goes back to the initial state, which beginning requires.
+        unsafe {
+            self.device
+                .raw()
+                .reset_command_buffer(self.cmd, vk::CommandBufferResetFlags::empty())
+        }
+        .map_err(|result| crate::VkError::Call {
+            call: "vkResetCommandBuffer",
+            result,
+        })?;
+        // SAFETY: as above; the buffer is in the initial state now.
         unsafe { self.device.raw().begin_command_buffer(self.cmd, &info) }.map_err(|result| {
             crate::VkError::Call {
                 call: "vkBeginCommandBuffer",
