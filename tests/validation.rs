@@ -39,7 +39,12 @@ fn write_then_copy(gpu: &Gpu, barrier: bool) -> Vec<String> {
         rec.copy_buffer(&src, 0, &dst, 0, 64);
     })
     .unwrap();
-    device
+    taken(gpu)
+}
+
+/// The messages the layer reported since the last call, as text.
+fn taken(gpu: &Gpu) -> Vec<String> {
+    gpu.device
         .instance()
         .sink()
         .take()
@@ -109,13 +114,7 @@ fn an_object_dropped_while_its_frame_is_in_flight_outlives_the_frame() {
         drop(src);
     }
     slot.wait().unwrap();
-    let messages: Vec<String> = device
-        .instance()
-        .sink()
-        .take()
-        .iter()
-        .map(|m| m.to_string())
-        .collect();
+    let messages = taken(&gpu);
     assert!(messages.is_empty(), "{messages:?}");
 }
 
@@ -146,13 +145,6 @@ fn a_draw_outside_rendering_is_caught_by_the_recorder() {
     });
     let done = rx.recv_timeout(std::time::Duration::from_secs(60));
     assert_eq!(done, Ok(true), "a recording after a panicked one completes");
-    let messages: Vec<String> = gpu
-        .device
-        .instance()
-        .sink()
-        .take()
-        .iter()
-        .map(|m| m.to_string())
-        .collect();
+    let messages = taken(&gpu);
     assert!(messages.is_empty(), "{messages:?}");
 }

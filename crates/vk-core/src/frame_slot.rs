@@ -49,6 +49,9 @@ pub struct FrameSlot {
     // Declared first: `Drop` of the pool and fence wait for pending submissions anyway.
     cmd: vk::CommandBuffer,
     fence: Fence,
+    /// A recording began and was not submitted (its closure panicked, or it failed): the
+    /// buffer must be reset before it begins again.
+    unfinished: std::cell::Cell<bool>,
     _pool: CommandPool,
     device: Arc<Device>,
 }
@@ -61,6 +64,7 @@ impl FrameSlot {
         Ok(Self {
             cmd,
             fence: Fence::new(device, true)?,
+            unfinished: std::cell::Cell::new(false),
             _pool: pool,
             device: device.clone(),
         })
@@ -109,6 +113,20 @@ impl FrameSlot {
         f: impl FnOnce(&Recorder<'a>) -> R,
     ) -> Result<R> {
         self.fence.wait()?;
+        if self.unfinished.get() {
+            // SAFETY: not pending (the fence wait above), ours alone; its pool lets buffers
+            // be reset one by one.
+            unsafe {
+                self.device
+                    .raw()
+                    .reset_command_buffer(self.cmd, vk::CommandBufferResetFlags::empty())
+            }
+            .map_err(|result| crate::VkError::Call {
+                call: "vkResetCommandBuffer",
+                result,
+            })?;
+            self.unfinished.set(false);
+        }
         // SAFETY: `self.cmd` was allocated from this slot's pool of `self.device`; its last
         // submission completed (the fence wait above); the caller's `&mut` keeps every other
         // use away while the recorder lives, and it is submitted only below, after `f`.
@@ -117,6 +135,7 @@ impl FrameSlot {
             rec = rec.traced();
         }
         rec.begin()?;
+        self.unfinished.set(true);
         let r = f(&rec);
         rec.finish();
         if let Some(t) = trace {
@@ -136,6 +155,7 @@ impl FrameSlot {
             self.signal_unused()?;
             return Err(e);
         }
+        self.unfinished.set(false);
         Ok(r)
     }
 

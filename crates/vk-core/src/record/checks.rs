@@ -13,6 +13,9 @@ use crate::pipeline::PipelineLayout;
 impl Recorder<'_> {
     /// Notes that dynamic state `state` was set.
     pub(super) fn set_dynamic(&self, state: vk::DynamicState) {
+        if !cfg!(debug_assertions) {
+            return; // only the debug checks read it
+        }
         let mut set = self.dynamic_set.borrow_mut();
         if !set.contains(&state) {
             set.push(state);
@@ -57,6 +60,20 @@ impl Recorder<'_> {
             buffer.usage().contains(usage),
             "a buffer of usage {:?} bound as {what} (needs {usage:?})",
             buffer.usage()
+        );
+    }
+
+    /// What an indirect draw from `buffer` needs: INDIRECT_BUFFER usage and room for its
+    /// `bytes`-byte command at offset 0.
+    pub(super) fn check_indirect(buffer: &Buffer, bytes: u64) {
+        Self::check_usage(
+            buffer,
+            vk::BufferUsageFlags::INDIRECT_BUFFER,
+            "an indirect draw",
+        );
+        debug_assert!(
+            buffer.size() >= bytes,
+            "an indirect buffer without room for the command"
         );
     }
 

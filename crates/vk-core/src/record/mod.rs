@@ -140,19 +140,8 @@ impl<'a> Recorder<'a> {
     pub(crate) fn begin(&self) -> crate::Result<()> {
         let info = vk::CommandBufferBeginInfo::default()
             .flags(vk::CommandBufferUsageFlags::ONE_TIME_SUBMIT);
-        // SAFETY: the buffer is not pending (its owner waited for the previous submission),
-        // and its pool lets buffers be reset one by one: a recording left unfinished (its
-        // closure panicked) goes back to the initial state, which beginning requires.
-        unsafe {
-            self.device
-                .raw()
-                .reset_command_buffer(self.cmd, vk::CommandBufferResetFlags::empty())
-        }
-        .map_err(|result| crate::VkError::Call {
-            call: "vkResetCommandBuffer",
-            result,
-        })?;
-        // SAFETY: as above; the buffer is in the initial state now.
+        // SAFETY: the buffer is not pending (its owner waited for the previous submission)
+        // and not recording (`FrameSlot` resets one whose recording was left unfinished).
         unsafe { self.device.raw().begin_command_buffer(self.cmd, &info) }.map_err(|result| {
             crate::VkError::Call {
                 call: "vkBeginCommandBuffer",
@@ -307,15 +296,7 @@ impl<'a> Recorder<'a> {
             "count written by the GPU".into()
         });
         self.check_draw("vkCmdDrawIndexedIndirect");
-        Self::check_usage(
-            buffer,
-            vk::BufferUsageFlags::INDIRECT_BUFFER,
-            "an indirect draw",
-        );
-        debug_assert!(
-            buffer.size() >= 20,
-            "an indirect buffer without room for the command"
-        );
+        Self::check_indirect(buffer, 20);
         // SAFETY: recording (`Recorder::new`) inside rendering with a pipeline and an index buffer bound;
         // the buffer has INDIRECT_BUFFER usage and holds the 20-byte command at offset 0.
         unsafe {
@@ -344,15 +325,7 @@ impl<'a> Recorder<'a> {
     pub fn draw_indirect(&self, buffer: &'a Buffer) {
         self.log("vkCmdDrawIndirect", || "count written by the GPU".into());
         self.check_draw("vkCmdDrawIndirect");
-        Self::check_usage(
-            buffer,
-            vk::BufferUsageFlags::INDIRECT_BUFFER,
-            "an indirect draw",
-        );
-        debug_assert!(
-            buffer.size() >= 16,
-            "an indirect buffer without room for the command"
-        );
+        Self::check_indirect(buffer, 16);
         // SAFETY: recording (`Recorder::new`) inside rendering; the buffer holds one VkDrawIndirectCommand and
         // has INDIRECT_BUFFER usage.
         unsafe {
