@@ -25,6 +25,7 @@ pub mod gpu_mesh;
 pub mod headless;
 pub mod images;
 pub mod light;
+pub mod overlay;
 pub mod palette;
 pub mod passes;
 pub mod probes;

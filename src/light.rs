@@ -41,6 +41,9 @@ impl Default for Light {
     }
 }
 
+/// The largest light coordinate a style takes (model units; far past any model).
+pub const MAX_COORDINATE: f32 = 1e6;
+
 impl Light {
     /// Parses `dir:X,Y,Z` or `point:X,Y,Z`.
     pub fn parse(spec: &str) -> Result<Self, String> {
@@ -75,6 +78,11 @@ impl Light {
     pub fn check(&self) -> Result<(), String> {
         if !self.vector.is_finite() {
             return Err("every component must be a finite number".into());
+        }
+        if self.vector.abs().max_element() > MAX_COORDINATE {
+            return Err(format!(
+                "allowed -{MAX_COORDINATE:e} to {MAX_COORDINATE:e} per component"
+            ));
         }
         if self.kind == LightKind::Directional && self.vector.normalize_or_zero() == Vec3::ZERO {
             return Err(if self.vector == Vec3::ZERO {

@@ -43,13 +43,20 @@ pub struct Scene<'a> {
 
 /// The passes a frame records, as timed by [`Renderer::record`]'s timestamps (query i + 1
 /// is written after pass i; query 0 before the first).
-pub const PASS_NAMES: [&str; 4] = ["line extraction", "model", "outline", "line drawing"];
+pub const PASS_NAMES: [&str; 5] = [
+    "line extraction",
+    "model",
+    "outline culling",
+    "outline",
+    "line drawing",
+];
 
 /// How [`Renderer::record`] times a frame with timestamps (query i + 1 after pass i of
-/// [`PASS_NAMES`], query 0 before the first; the caller resets the queries).
+/// [`PASS_NAMES`], query 0 before the first; with the viewer's panel, one more after it;
+/// the caller resets the queries).
 #[derive(Clone, Copy)]
 pub struct Timing<'a> {
-    /// At least 5 timestamp queries.
+    /// At least `PASS_NAMES.len() + 1` timestamp queries (+ 1 with a panel).
     pub queries: &'a TimestampQueries,
     /// Ends and resumes rendering between passes so that each pass's timestamp is taken
     /// when its drawing is done. A tiled or deferred rasterizer (lavapipe included) runs a
@@ -405,6 +412,12 @@ impl Renderer {
     /// line buffer was too small for its view (the next `prepare` makes it larger).
     pub fn frame_incomplete(&mut self, slot: usize) -> bool {
         self.lines.overflowed(slot)
+    }
+
+    /// The line segments frame `slot` extracted (read after it completed); None without
+    /// extracted lines.
+    pub fn segments_extracted(&self, slot: usize) -> Option<u32> {
+        self.lines.segments(slot)
     }
 
     /// How many faces the outline culling kept in the last frame (read once it has

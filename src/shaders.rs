@@ -78,6 +78,10 @@ pub const OUTLINE_CULL_COMP: &[u8] = spirv!("outline_cull.comp");
 pub const OUTLINE_FACES_VERT: &[u8] = spirv!("outline_faces.vert");
 /// The face numbers into an integer target.
 pub const OUTLINE_FACES_FRAG: &[u8] = spirv!("outline_faces.frag");
+/// The viewer's panel: egui's triangles in points.
+pub const OVERLAY_VERT: &[u8] = spirv!("overlay.vert");
+/// The panel's colour, egui's sRGB-encoded product decoded for an sRGB target.
+pub const OVERLAY_FRAG: &[u8] = spirv!("overlay.frag");
 
 include!(concat!(env!("OUT_DIR"), "/glsl_sources.rs"));
 

@@ -152,6 +152,13 @@ impl AppendBuffer {
         );
     }
 
+    /// The items the last append of slot `slot` reached, without taking the count (after
+    /// that frame completed; a frame that did not append leaves the one before's).
+    pub fn peek_count(&self, slot: usize) -> Option<u32> {
+        let bytes = self.counts[slot].mapped().ok()?;
+        Some(u32::from_ne_bytes(bytes[..4].try_into().ok()?) / self.count_per_item)
+    }
+
     /// The items slot `slot`'s last append reached (its counter over `count_per_item`),
     /// once, after that frame completed.
     pub fn take_count(&mut self, slot: usize) -> Option<u32> {

@@ -7,6 +7,7 @@ use vk_core::target::TargetViews;
 use vk_core::vk;
 
 use super::{PreparedFrame, Scene, Timing};
+use crate::overlay::PreparedOverlay;
 
 impl PreparedFrame<'_> {
     /// Records the frame for `scene` into `rec`: the model pass, a pause for compute work
@@ -18,6 +19,19 @@ impl PreparedFrame<'_> {
         views: &TargetViews<'a>,
         scene: &Scene<'a>,
         timing: Option<Timing<'a>>,
+    ) {
+        self.record_with_overlay(rec, views, scene, timing, None);
+    }
+
+    /// As [`record`](Self::record), with `overlay` (the viewer's panel) drawn last in the
+    /// frame's rendering scope, over everything, before the resolve.
+    pub fn record_with_overlay<'a>(
+        &'a self,
+        rec: &Recorder<'a>,
+        views: &TargetViews<'a>,
+        scene: &Scene<'a>,
+        timing: Option<Timing<'a>>,
+        overlay: Option<&'a PreparedOverlay<'a>>,
     ) {
         let split = timing.is_some_and(|t| t.per_pass);
         let mark = |i: u32, inside: bool| {
@@ -102,20 +116,27 @@ impl PreparedFrame<'_> {
             if let Some(outline) = &self.outline {
                 outline.record_cull(rec, views, set, layouts);
             }
+            mark(3, false);
             rec.begin_rendering(views, None, split || self.keep_depth);
+        } else {
+            mark(3, true);
         }
         if let Some(outline) = &self.outline {
             rec.section("outline");
             outline.record(rec, mesh, &scene.style.outline);
         }
-        mark(3, true);
+        mark(4, true);
         if let Some(lines) = &self.lines {
             rec.section("lines");
             lines.draw(rec, set, layouts);
         }
+        if let Some(overlay) = overlay {
+            mark(5, true);
+            overlay.record(rec);
+        }
         rec.section("end");
         rec.end_rendering();
-        mark(4, false);
+        mark(if overlay.is_some() { 6 } else { 5 }, false);
         rec.end_sections();
         if frame_label {
             rec.end_label();

@@ -19,6 +19,7 @@ mod texture;
 
 pub use color::{linear_to_srgb, srgb_to_linear};
 mod overrides;
+pub mod schema;
 
 use serde::{Deserialize, Serialize};
 

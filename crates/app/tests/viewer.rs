@@ -712,3 +712,138 @@ fn the_window_explanation_is_current() {
         );
     }
 }
+
+/// The position egui laid widget `key` out at, from the panel's debug log
+/// (`widget KEY at X,Y`, window pixels), waiting for it.
+fn panel_widget(live: &LiveOutput, key: &str) -> (i32, i32) {
+    let needle = format!("widget {key} at ");
+    live.wait_for("panel: 10 frames laid out", true, Duration::from_secs(60));
+    let text = live.wait_for(&needle, true, Duration::from_secs(60));
+    let line = text.lines().rfind(|l| l.contains(&needle)).expect("found");
+    let at = line.split(&needle).nth(1).expect("a position");
+    let (x, y) = at.trim().split_once(',').expect("X,Y");
+    (x.parse().expect("x"), y.parse().expect("y"))
+}
+
+/// The control panel end to end, under Xvfb with validation on: xdotool clicks the
+/// contours checkbox and the picture changes; the panel's "save style" and "save camera"
+/// then give files that `toonvk render` turns into the window's picture (the panel hidden
+/// with F1 for the screenshot).
+#[test]
+fn the_panel_s_line_checkbox_changes_the_picture_and_its_saves_reproduce_it() {
+    let Some(d) = keyboard_display() else { return };
+    let dir = temp_dir("panel");
+    let (w, h) = (900u16, 600u16);
+    let mut child = toonvk(&d, &dir)
+        .env("RUST_LOG", "toonvk::panel=debug")
+        .args([
+            "view",
+            "builtin:torus:6000",
+            "--size",
+            "900x600",
+            "--panel",
+            "--set",
+            "outline.enabled=false",
+        ])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let live = LiveOutput::new(&mut child);
+    let wid = window_id(&d);
+    assert!(!wid.is_empty(), "no toonvk window appeared");
+    let (x, y) = panel_widget(&live, "lines.contours");
+    // The model's side of the window (the panel is about 330 px wide on the left).
+    let model_side = |pixels: &[u8]| -> Vec<u8> {
+        pixels
+            .chunks_exact(w as usize * 3)
+            .flat_map(|row| row[400 * 3..].to_vec())
+            .collect()
+    };
+    let before = model_side(&window_pixels(&d, &wid, w, h));
+    let click = |x: i32, y: i32| {
+        xdotool(
+            &d,
+            &[
+                "mousemove",
+                "--window",
+                &wid,
+                &x.to_string(),
+                &y.to_string(),
+                "click",
+                "1",
+            ],
+        );
+    };
+    click(x, y);
+    live.wait_for("set lines.contours = true", true, Duration::from_secs(60));
+    // The next frames show the contours.
+    let start = Instant::now();
+    let changed = loop {
+        let now = model_side(&window_pixels(&d, &wid, w, h));
+        let differ = now.iter().zip(&before).filter(|(a, b)| a != b).count();
+        if differ > 500 {
+            break differ;
+        }
+        assert!(
+            start.elapsed() < Duration::from_secs(60),
+            "the contours did not appear in the window ({differ} values changed)"
+        );
+        std::thread::sleep(Duration::from_millis(100));
+    };
+    println!("contours on: {changed} pixel values changed");
+    let (sx, sy) = panel_widget(&live, "button:save style");
+    click(sx, sy);
+    live.wait_for(
+        "style saved to toonvk-style.toml",
+        false,
+        Duration::from_secs(60),
+    );
+    let (cx, cy) = panel_widget(&live, "button:save camera");
+    click(cx, cy);
+    live.wait_for(
+        "camera saved to toonvk-camera.toml",
+        false,
+        Duration::from_secs(60),
+    );
+    // F1 hides the panel (the pointer off it, so the keys reach the viewer), then S.
+    xdotool(&d, &["mousemove", "--window", &wid, "700", "300"]);
+    keys(&d, &wid, &["F1", "s"]);
+    let out = live.wait_for("screenshot: ", false, Duration::from_secs(60));
+    keys(&d, &wid, &["q"]);
+    let status = wait_exit(
+        &mut child,
+        Duration::from_secs(60),
+        "the viewer did not quit on q",
+    );
+    let err = live.err.lock().unwrap().clone();
+    assert!(status.success(), "exit {status:?}: {err}");
+    assert!(!err.contains("VUID") && !err.contains("panicked"), "{err}");
+    let shot = out
+        .lines()
+        .find_map(|l| l.strip_prefix("screenshot: "))
+        .expect("the screenshot's path")
+        .trim()
+        .to_owned();
+    let saved = std::fs::read_to_string(dir.join("toonvk-style.toml")).unwrap();
+    assert!(saved.contains("contours = true"), "{saved}");
+    let o = toonvk(&d, &dir)
+        .args([
+            "render",
+            "builtin:torus:6000",
+            "--style",
+            "toonvk-style.toml",
+            "--camera-file",
+            "toonvk-camera.toml",
+            "--size",
+            "900x600",
+            "-o",
+            "saved.png",
+        ])
+        .output()
+        .unwrap();
+    check(&o);
+    let mean = flip_mean(&dir.join("saved.png"), &dir.join(&shot));
+    println!("window vs the saved style and camera rendered: FLIP mean {mean:.6} (limit 0.001)");
+    assert!(mean <= 0.001, "FLIP mean {mean}");
+}

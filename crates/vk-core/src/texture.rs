@@ -51,6 +51,28 @@ impl Sampler {
         })
     }
 
+    /// Bilinear, clamped to the edge, one level (GL: `GL_LINEAR` with
+    /// `GL_CLAMP_TO_EDGE`): a user interface's textures.
+    pub fn clamped_linear(device: &Arc<Device>, name: &str) -> Result<Self> {
+        let info = vk::SamplerCreateInfo::default()
+            .mag_filter(vk::Filter::LINEAR)
+            .min_filter(vk::Filter::LINEAR)
+            .mipmap_mode(vk::SamplerMipmapMode::NEAREST)
+            .address_mode_u(vk::SamplerAddressMode::CLAMP_TO_EDGE)
+            .address_mode_v(vk::SamplerAddressMode::CLAMP_TO_EDGE)
+            .address_mode_w(vk::SamplerAddressMode::CLAMP_TO_EDGE)
+            .max_lod(0.0);
+        // SAFETY: valid device; the create info is a local and enables no feature.
+        let sampler =
+            unsafe { device.raw().create_sampler(&info, None) }.check("vkCreateSampler")?;
+        // SAFETY: just created on this device, ours alone.
+        unsafe { device.set_name(sampler, name) };
+        Ok(Self {
+            device: device.clone(),
+            sampler,
+        })
+    }
+
     /// The raw handle.
     pub fn raw(&self) -> vk::Sampler {
         self.sampler
@@ -92,6 +114,34 @@ impl Texture {
             vk::Format::R8G8B8A8_UNORM
         };
         let mip_levels = mip_levels(device, format, width, height);
+        Self::upload(device, width, height, pixels, format, mip_levels)
+    }
+
+    /// Uploads `pixels` as one `R8G8B8A8_UNORM` level: the bytes sampled as they are, no
+    /// mips (a user interface's glyphs and images, drawn at their size).
+    pub fn single_level_rgba8(
+        device: &Arc<Device>,
+        width: u32,
+        height: u32,
+        pixels: &[u8],
+    ) -> Result<Self> {
+        if width == 0 || height == 0 || pixels.len() != (width * height * 4) as usize {
+            return Err(VkError::Unsupported(format!(
+                "texture {width}x{height} with {} bytes",
+                pixels.len()
+            )));
+        }
+        Self::upload(device, width, height, pixels, vk::Format::R8G8B8A8_UNORM, 1)
+    }
+
+    fn upload(
+        device: &Arc<Device>,
+        width: u32,
+        height: u32,
+        pixels: &[u8],
+        format: vk::Format,
+        mip_levels: u32,
+    ) -> Result<Self> {
         let image = Image::new(
             device,
             "texture",

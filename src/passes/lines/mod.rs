@@ -366,6 +366,13 @@ impl LinePass {
         }
     }
 
+    /// The segments frame `slot`'s extraction found (after it completed), at most the
+    /// capacity; None before the first.
+    pub fn segments(&self, slot: usize) -> Option<u32> {
+        let b = self.buffers.as_ref()?;
+        b.list.peek_count(slot).map(|n| n.min(b.list.capacity))
+    }
+
     /// Segment capacity of the current buffers (0 before the first extraction).
     pub fn capacity(&self) -> u32 {
         self.buffers.as_ref().map_or(0, |b| b.list.capacity)

@@ -63,6 +63,10 @@ pub struct ViewArgs {
     #[arg(long, value_name = "FILE")]
     pub drop: Option<std::path::PathBuf>,
 
+    /// Start with the control panel shown (F1 shows and hides it).
+    #[arg(long)]
+    pub panel: bool,
+
     /// Model, style, camera and light; a style file given with --style is reloaded when it
     /// changes on disk.
     #[command(flatten)]

@@ -41,6 +41,10 @@ pub const KEYMAP: &[(&str, &str)] = &[
         "K",
         "save the camera (--save-camera file) and print it as render options",
     ),
+    (
+        "F1",
+        "control panel on/off: every style key, the lists, saving, frame timing",
+    ),
     ("H or ?", "print this key map"),
     ("Esc / Q", "quit"),
 ];
@@ -204,6 +208,8 @@ pub enum Action {
     SaveCamera,
     /// Key map.
     Help,
+    /// Show / hide the control panel.
+    Panel,
 }
 
 impl Action {
@@ -223,6 +229,7 @@ impl Action {
 pub fn action(key: &Key) -> Option<Action> {
     Some(match key {
         Key::Named(NamedKey::Escape) => Action::Quit,
+        Key::Named(NamedKey::F1) => Action::Panel,
         Key::Named(NamedKey::Tab) => Action::NextStyle,
         Key::Named(NamedKey::ArrowLeft) => Action::Light(-10.0, 0.0),
         Key::Named(NamedKey::ArrowRight) => Action::Light(10.0, 0.0),

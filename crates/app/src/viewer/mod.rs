@@ -10,6 +10,7 @@
 
 pub mod controls;
 mod frame_stats;
+pub mod panel;
 mod screenshot;
 mod software_output;
 mod window_log;
@@ -78,6 +79,8 @@ struct App {
     /// `--frames`, else the first), on either present path.
     renderdoc: crate::frame_capture::FrameCapture,
     captured: bool,
+    /// The control panel (made with the window).
+    panel: Option<panel::Panel>,
 }
 
 /// winit's OS errors read "os error at /path/to/winit/src/….rs:765: what": the user needs
@@ -145,6 +148,7 @@ pub fn run(args: ViewArgs, validate: bool) -> Result<Vec<ValidationMessage>> {
         minimized: false,
         renderdoc: crate::frame_capture::FrameCapture::detect(),
         captured: false,
+        panel: None,
     };
     event_loop.run_app(&mut app).context("event loop")?;
     if app.frames > 0 {
@@ -224,6 +228,11 @@ impl App {
             device.info().name,
             renderer.output_name()
         );
+        self.panel = Some(panel::Panel::new(
+            &window,
+            panel::ui::PanelState::new(&self.style, &self.mesh_source.name),
+            self.args.panel,
+        ));
         self.live = Some(Live {
             renderer,
             mesh,
@@ -381,10 +390,7 @@ impl App {
                 }
             }
             Action::NextStyle => {
-                self.style_index = (self.style_index + 1) % BUILTIN_STYLES.len();
-                let mut s = builtin(BUILTIN_STYLES[self.style_index]).expect("built-in");
-                s.lighting.lights = self.style.lighting.lights.clone();
-                self.set_style(s);
+                self.builtin_style((self.style_index + 1) % BUILTIN_STYLES.len());
             }
             Action::Screenshot => {
                 let stamp = SystemTime::now()
@@ -393,31 +399,104 @@ impl App {
                     .unwrap_or(0);
                 self.screenshot_next = Some(PathBuf::from(format!("toonvk-{stamp}.png")));
             }
-            Action::SaveCamera => self.save_camera(),
+            Action::SaveCamera => {
+                self.save_camera();
+            }
             Action::Help => controls::print_keymap(),
+            Action::Panel => {
+                if let Some(p) = &mut self.panel {
+                    p.shown = !p.shown;
+                }
+            }
         }
         self.update_title();
     }
 
-    /// Writes the camera as a file `render --camera-file` reads, and prints it as options.
-    fn save_camera(&mut self) {
-        let Some(live) = &self.live else { return };
+    /// Switches to built-in style `index`, keeping the lights.
+    fn builtin_style(&mut self, index: usize) {
+        self.style_index = index;
+        let mut s = builtin(BUILTIN_STYLES[index]).expect("built-in");
+        s.lighting.lights = self.style.lighting.lights.clone();
+        self.set_style(s);
+    }
+
+    /// Does what the panel asked.
+    fn panel_action(&mut self, action: panel::ui::PanelAction) {
+        use panel::ui::PanelAction;
+        self.frame_style = None;
+        let message = match action {
+            PanelAction::Style(s) => {
+                self.set_style(*s);
+                None
+            }
+            PanelAction::Builtin(name) => {
+                let i = BUILTIN_STYLES.iter().position(|s| *s == name).unwrap_or(0);
+                self.builtin_style(i);
+                None
+            }
+            PanelAction::Model(m) => {
+                self.load_model(PathBuf::from(m));
+                None
+            }
+            PanelAction::SaveStyle(path) => Some(self.save_style(&path)),
+            PanelAction::SaveCamera => self.save_camera(),
+        };
+        if let (Some(p), Some(m)) = (&mut self.panel, message) {
+            p.state.message = Some(m);
+        }
+    }
+
+    /// Writes the style drawn (keys and light applied) as TOML `--style` loads.
+    fn save_style(&mut self, path: &std::path::Path) -> String {
+        let style = match &self.frame_style {
+            Some((_, s)) => s.clone(),
+            None => self.style.clone(),
+        };
+        let result = toonvk::safe_write::check(path, &["toml"])
+            .map_err(|e| e.to_string())
+            .and_then(|_| toml::to_string(&style).map_err(|e| e.to_string()))
+            .and_then(|text| {
+                toonvk::safe_write::write_atomic(path, text.as_bytes()).map_err(|e| e.to_string())
+            });
+        let message = match result {
+            Ok(()) => format!(
+                "style saved to {}: toonvk render --style {}",
+                path.display(),
+                path.display()
+            ),
+            Err(e) => format!("error: {}: {e}", path.display()),
+        };
+        println!("{message}");
+        message
+    }
+
+    /// Writes the camera as a file `render --camera-file` reads, and prints it as options
+    /// (returned too, for the panel).
+    fn save_camera(&mut self) -> Option<String> {
+        let live = self.live.as_ref()?;
         let size = live.window.inner_size();
         let aspect = size.width.max(1) as f32 / size.height.max(1) as f32;
         let file =
             toonvk::CameraFile::from_camera(&self.orbit.camera, &live.mesh.bounds, aspect, self.up);
         let path = self.args.save_camera.clone();
         match toonvk::safe_write::write_atomic(&path, file.to_toml().as_bytes()) {
-            Ok(()) => println!(
-                "camera saved to {}: toonvk render {} --camera-file {} --size {}x{}\n  or: {}",
-                path.display(),
-                self.mesh_source.name,
-                path.display(),
-                size.width,
-                size.height,
-                file.command_line()
-            ),
-            Err(e) => self.set_status(format!("error: {e}")),
+            Ok(()) => {
+                let message = format!(
+                    "camera saved to {}: toonvk render {} --camera-file {} --size {}x{}\n  or: {}",
+                    path.display(),
+                    self.mesh_source.name,
+                    path.display(),
+                    size.width,
+                    size.height,
+                    file.command_line()
+                );
+                println!("{message}");
+                Some(message)
+            }
+            Err(e) => {
+                self.set_status(format!("error: {e}"));
+                None
+            }
         }
     }
 
@@ -434,6 +513,7 @@ impl App {
         if self.frame_style.as_ref().map(|(d, _)| *d) != Some(distance) {
             self.frame_style = Some((distance, self.effective_style(distance)));
         }
+        let paint = self.run_panel(distance);
         let Some(live) = &mut self.live else {
             return Ok(());
         };
@@ -454,11 +534,21 @@ impl App {
         let drawn = if capture {
             self.captured = true;
             let renderer = &mut live.renderer;
-            self.renderdoc
-                .frame(|| renderer.draw(&scene, (size.width, size.height), shot.as_deref()))?
+            self.renderdoc.frame(|| {
+                renderer.draw(
+                    &scene,
+                    (size.width, size.height),
+                    shot.as_deref(),
+                    paint.as_ref(),
+                )
+            })?
         } else {
-            live.renderer
-                .draw(&scene, (size.width, size.height), shot.as_deref())?
+            live.renderer.draw(
+                &scene,
+                (size.width, size.height),
+                shot.as_deref(),
+                paint.as_ref(),
+            )?
         };
         if drawn == Drawn::Presented {
             if self.frames == 0 {
@@ -482,6 +572,9 @@ impl App {
             }
             self.orbit.camera.yaw_deg += self.args.spin;
             self.stats.presented();
+            if let Some(p) = self.panel.as_mut().filter(|p| p.shown) {
+                p.state.frames.presented(Instant::now());
+            }
             self.fps.1 += 1;
             let dt = self.fps.0.elapsed().as_secs_f32();
             if dt >= 1.0 {
@@ -499,6 +592,37 @@ impl App {
     }
 }
 
+impl App {
+    /// With the panel shown: runs its frame (its actions change the style, the model or
+    /// save) and returns what it draws; hidden, nothing runs.
+    fn run_panel(&mut self, distance: f32) -> Option<panel::PanelPaint> {
+        let (panel, live) = (self.panel.as_mut()?, self.live.as_ref()?);
+        if !panel.shown {
+            return None;
+        }
+        let state = &mut panel.state;
+        if let Some((_, style)) = &self.frame_style {
+            state.show_style(style);
+        }
+        state.show_model(&self.mesh_source.name);
+        state.gpu = live.renderer.gpu.clone();
+        state.uploads = panel::ui::Uploads {
+            geometry: toonvk::gpu_mesh::geometry::uploads(),
+            materials: toonvk::gpu_mesh::materials::uploads(),
+            panel: live.renderer.panel_uploads(),
+        };
+        let window = live.window.clone();
+        let (actions, paint) = panel.frame(&window);
+        for a in actions {
+            self.panel_action(a);
+        }
+        if self.frame_style.is_none() {
+            self.frame_style = Some((distance, self.effective_style(distance)));
+        }
+        Some(paint)
+    }
+}
+
 impl ApplicationHandler for App {
     fn resumed(&mut self, event_loop: &ActiveEventLoop) {
         if self.live.is_none() {
@@ -510,6 +634,21 @@ impl ApplicationHandler for App {
     }
 
     fn window_event(&mut self, event_loop: &ActiveEventLoop, _id: WindowId, event: WindowEvent) {
+        // The panel sees input first: what it uses (a click on a widget, typing in a field)
+        // does not turn the camera or toggle an effect. A button's release always reaches
+        // the camera, so a drag that ends over the panel ends.
+        if let (Some(panel), Some(live)) = (&mut self.panel, &self.live) {
+            let release = matches!(
+                event,
+                WindowEvent::MouseInput {
+                    state: ElementState::Released,
+                    ..
+                }
+            );
+            if panel.on_event(&live.window, &event) && !release {
+                return;
+            }
+        }
         match event {
             WindowEvent::CloseRequested => event_loop.exit(),
             WindowEvent::Resized(size) => {

@@ -11,22 +11,35 @@ use std::path::Path;
 use std::sync::Arc;
 
 use anyhow::Result;
+use toonvk::overlay::{OverlayMesh, OverlayPass, PreparedOverlay};
 use toonvk::passes::TargetFormat;
+use toonvk::renderer::{Timing, PASS_NAMES};
 use toonvk::{Renderer, Scene};
 use vk_core::attachments::Attachments;
 use vk_core::commands::{FrameSemaphores, ImageBarrier, Semaphore};
 use vk_core::device::Device;
 use vk_core::frame_slot::FrameSlot;
+use vk_core::query::TimestampQueries;
 use vk_core::surface::Surface;
 use vk_core::swapchain::{Acquired, Swapchain};
 use vk_core::vk;
 
+use super::panel::timing::GpuTimes;
+use super::panel::PanelPaint;
 use super::screenshot;
 use super::software_output::{self, SoftwareOutput};
 use super::window_log::WindowLog;
 
 /// Frames the CPU may record ahead of the GPU.
 pub const FRAMES_IN_FLIGHT: usize = 2;
+
+/// With the panel shown, one frame in this many is split between passes for their GPU
+/// times (a split frame stores and loads its attachments at each pass: on lavapipe a
+/// rendering scope runs its draws only when it ends, so timestamps inside one read alike).
+const SPLIT_EVERY: u64 = 10;
+
+/// Timestamps of a frame with the panel: before the first pass, after each, after the panel.
+const TIMESTAMPS: u32 = PASS_NAMES.len() as u32 + 2;
 
 /// One frame in flight: its command buffer with pool and fence, and the semaphore its
 /// swapchain image is acquired with.
@@ -83,6 +96,13 @@ pub struct WindowRenderer {
     stencil: bool,
     /// The window's calls, when `--explain-window` asked for them.
     log: Option<WindowLog>,
+    /// The panel's painter (made when the panel is first shown).
+    overlay: Option<OverlayPass>,
+    /// Per frame in flight: its timestamp queries (made when the panel is first shown)
+    /// and, once recorded, whether that frame was split between passes.
+    timers: Vec<(Option<TimestampQueries>, Option<bool>)>,
+    /// What the last timed frames measured (shown on the panel).
+    pub gpu: GpuTimes,
     device: Arc<Device>,
 }
 
@@ -123,6 +143,9 @@ impl WindowRenderer {
             stale: true,
             stencil: false,
             log: None,
+            overlay: None,
+            timers: (0..FRAMES_IN_FLIGHT).map(|_| (None, None)).collect(),
+            gpu: GpuTimes::default(),
             device: device.clone(),
         })
     }
@@ -240,13 +263,62 @@ impl WindowRenderer {
         Ok(true)
     }
 
-    /// Draws and presents one frame of `scene` for a window of `size`. With `screenshot`,
-    /// the presented image is also copied out and written there as a PNG.
+    /// The panel's texture uploads so far.
+    pub fn panel_uploads(&self) -> u64 {
+        self.overlay
+            .as_ref()
+            .map_or(0, OverlayPass::texture_uploads)
+    }
+
+    /// After frame `slot`'s fence: reads what it measured (its timestamps, the faces the
+    /// outline kept, the segments extracted) into [`Self::gpu`].
+    fn collect(&mut self, slot: usize) {
+        let (queries, split) = &mut self.timers[slot];
+        let Some(split) = split.take() else { return };
+        if let Some(t) = queries.as_ref().and_then(|q| q.results_ns().ok()) {
+            let last = t.len() - 1;
+            self.gpu.frame_ms = Some((t[last] - t[0]) / 1e6);
+            if split {
+                self.gpu.passes = PASS_NAMES
+                    .iter()
+                    .copied()
+                    .chain(["panel"])
+                    .enumerate()
+                    .map(|(i, name)| (name, (t[i + 1] - t[i]) / 1e6))
+                    .collect();
+            }
+        }
+        if let Some(renderer) = &self.renderer {
+            // The culling's count is one buffer for both frames in flight: the other
+            // frame may be writing it; a u32 read torn is impossible, a frame old is fine.
+            self.gpu.kept_faces = renderer.outline_kept_faces().ok().flatten();
+            self.gpu.segments = renderer.segments_extracted(slot);
+        }
+    }
+
+    /// Frame `slot`'s timing for this frame, with the panel shown (None hidden, or without
+    /// timestamps on the device).
+    fn timing_for(&mut self, slot: usize, panel: bool) -> Result<Option<(usize, bool)>> {
+        if !panel || !self.device.info().timestamps {
+            return Ok(None);
+        }
+        if self.timers[slot].0.is_none() {
+            self.timers[slot].0 = Some(TimestampQueries::new(&self.device, TIMESTAMPS)?);
+        }
+        let split = (self.frame as u64).is_multiple_of(SPLIT_EVERY);
+        self.timers[slot].1 = Some(split);
+        Ok(Some((slot, split)))
+    }
+
+    /// Draws and presents one frame of `scene` for a window of `size`, with the panel's
+    /// `panel` drawn over it. With `screenshot`, the presented image is also copied out
+    /// and written there as a PNG.
     pub fn draw(
         &mut self,
         scene: &Scene<'_>,
         size: (u32, u32),
         screenshot: Option<&Path>,
+        panel: Option<&PanelPaint>,
     ) -> Result<Drawn> {
         if size.0 == 0 || size.1 == 0 {
             return Ok(Drawn::Skipped);
@@ -265,30 +337,59 @@ impl WindowRenderer {
         if (self.stale || missing) && !self.recreate(size)? {
             return Ok(Drawn::Skipped);
         }
-        if matches!(self.output, Output::Software { .. }) {
-            self.draw_software(scene, screenshot)
+        let drawn = if matches!(self.output, Output::Software { .. }) {
+            self.draw_software(scene, screenshot, panel)
         } else {
-            self.draw_swapchain(scene, screenshot)
+            self.draw_swapchain(scene, screenshot, panel)
+        };
+        if let (Some(overlay), Some(panel)) = (&mut self.overlay, panel) {
+            for &id in &panel.free {
+                overlay.free_texture(id);
+            }
         }
+        drawn
     }
 
     /// A frame into slot `frame % FRAMES_IN_FLIGHT`'s target, copied out; then the frame
     /// before it (done by now, or finishing while this one waits its turn on the queue) is
     /// put in the window, so that the CPU's copy overlaps the device's next frame.
-    fn draw_software(&mut self, scene: &Scene<'_>, screenshot: Option<&Path>) -> Result<Drawn> {
+    fn draw_software(
+        &mut self,
+        scene: &Scene<'_>,
+        screenshot: Option<&Path>,
+        panel: Option<&PanelPaint>,
+    ) -> Result<Drawn> {
         let slot_index = self.frame % FRAMES_IN_FLIGHT;
+        self.frames[slot_index].slot.wait()?;
+        self.collect(slot_index);
+        let timed = self.timing_for(slot_index, panel.is_some())?;
         let Output::Software { out, pending } = &mut self.output else {
             unreachable!("draw_software is called for the software output")
         };
         let extent = out.extent();
         let frame = &mut self.frames[slot_index];
-        frame.slot.wait()?;
         let renderer = self.renderer.as_mut().expect("made with the targets");
+        let target = renderer.target();
         let prepared = renderer.prepare(slot_index, scene, extent)?;
+        let overlay = match panel {
+            Some(p) => Some(prepare_overlay(
+                &mut self.overlay,
+                &self.device,
+                slot_index,
+                target,
+                extent,
+                p,
+            )?),
+            None => None,
+        };
+        let timing = timing(&self.timers, timed);
         let out_ref = &*out;
         let views = out_ref.views(slot_index);
         frame.slot.record(None, None, |rec| {
-            prepared.record(rec, &views, scene, None);
+            if let Some(t) = timing {
+                t.queries.reset(rec);
+            }
+            prepared.record_with_overlay(rec, &views, scene, timing, overlay.as_ref());
             out_ref.record_copy(rec, slot_index);
         })?;
         self.frame += 1;
@@ -315,13 +416,20 @@ impl WindowRenderer {
         Ok(())
     }
 
-    fn draw_swapchain(&mut self, scene: &Scene<'_>, screenshot: Option<&Path>) -> Result<Drawn> {
+    fn draw_swapchain(
+        &mut self,
+        scene: &Scene<'_>,
+        screenshot: Option<&Path>,
+        panel: Option<&PanelPaint>,
+    ) -> Result<Drawn> {
+        let slot_index = self.frame % FRAMES_IN_FLIGHT;
+        self.frames[slot_index].slot.wait()?;
+        self.collect(slot_index);
+        let timed = self.timing_for(slot_index, panel.is_some())?;
         let Output::Swapchain(sc) = &mut self.output else {
             unreachable!("draw_swapchain is called for the swapchain output")
         };
-        let slot_index = self.frame % FRAMES_IN_FLIGHT;
         let frame = &mut self.frames[slot_index];
-        frame.slot.wait()?;
         let swapchain = sc.swapchain.as_ref().expect("made above");
         let logged = self.log.as_ref().is_some_and(|l| l.logs_frame());
         let when = self
@@ -345,7 +453,20 @@ impl WindowRenderer {
             .expect("made with the swapchain")
             .views_of_swapchain(swapchain, index);
         let renderer = self.renderer.as_mut().expect("made with the swapchain");
+        let target = renderer.target();
         let prepared = renderer.prepare(slot_index, scene, extent)?;
+        let overlay = match panel {
+            Some(p) => Some(prepare_overlay(
+                &mut self.overlay,
+                &self.device,
+                slot_index,
+                target,
+                extent,
+                p,
+            )?),
+            None => None,
+        };
+        let timing = timing(&self.timers, timed);
         let readback = match screenshot {
             Some(_) => Some(screenshot::buffer(&self.device, extent)?),
             None => None,
@@ -358,7 +479,10 @@ impl WindowRenderer {
             signal: finished,
         };
         frame.slot.record(Some(semaphores), None, |rec| {
-            prepared.record(rec, &views, scene, None);
+            if let Some(t) = timing {
+                t.queries.reset(rec);
+            }
+            prepared.record_with_overlay(rec, &views, scene, timing, overlay.as_ref());
             if let Some(buffer) = &readback {
                 screenshot::record_copy(rec, image, buffer, extent);
             }
@@ -390,6 +514,49 @@ impl WindowRenderer {
         }
         Ok(Drawn::Presented)
     }
+}
+
+/// The timing of a frame `timed` says is timed, with its slot's queries.
+fn timing(
+    timers: &[(Option<TimestampQueries>, Option<bool>)],
+    timed: Option<(usize, bool)>,
+) -> Option<Timing<'_>> {
+    let (slot, per_pass) = timed?;
+    Some(Timing {
+        queries: timers[slot].0.as_ref()?,
+        per_pass,
+    })
+}
+
+/// The panel's textures set and its triangles written for frame `slot` (the painter is
+/// made on first use).
+fn prepare_overlay<'o>(
+    pass: &'o mut Option<OverlayPass>,
+    device: &Arc<Device>,
+    slot: usize,
+    target: TargetFormat,
+    extent: vk::Extent2D,
+    paint: &PanelPaint,
+) -> Result<PreparedOverlay<'o>> {
+    if pass.is_none() {
+        *pass = Some(OverlayPass::new(device, FRAMES_IN_FLIGHT)?);
+    }
+    let pass = pass.as_mut().expect("made above");
+    for t in &paint.set {
+        pass.set_texture(t.id, t.at, t.size, &t.rgba)
+            .map_err(anyhow::Error::msg)?;
+    }
+    let meshes: Vec<OverlayMesh<'_>> = paint
+        .meshes
+        .iter()
+        .map(|m| OverlayMesh {
+            clip: m.clip,
+            texture: m.texture,
+            vertices: &m.vertices,
+            indices: &m.indices,
+        })
+        .collect();
+    Ok(pass.prepare(slot, target, extent, paint.pixels_per_point, &meshes)?)
 }
 
 impl Drop for WindowRenderer {
