@@ -2,6 +2,9 @@
 //! triangles with a scissor per clip rectangle (egui's output, converted by the viewer),
 //! after the frame's passes and before the resolve, in the frame's own rendering scope.
 //!
+//! Length: one pass with its texture store and per-frame buffers; the GL table below and the
+//! scissor's tests belong with it.
+//!
 //! | GL 3                                                  | Vulkan (this file)                             |
 //! |-------------------------------------------------------|------------------------------------------------|
 //! | `glEnable(GL_BLEND); glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA)` | blend `ONE`, `ONE_MINUS_SRC_ALPHA` (premultiplied "over") |

@@ -2,6 +2,9 @@
 //! draws a scene into any target — an offscreen image (headless, tests) or a swapchain
 //! image (window).
 //!
+//! Length: the renderer's state and `prepare`, which asks each pass in turn; the
+//! recording is `renderer/record.rs`.
+//!
 //! A frame is two calls: [`Renderer::prepare`] writes the uniforms and makes sure every
 //! pipeline and buffer the style needs exists (building a style's pipelines the first time
 //! it is drawn), and returns a [`PreparedFrame`] holding exactly what the frame records;

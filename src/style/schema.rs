@@ -1,6 +1,8 @@
 //! The style's keys as data: each key's kind, its allowed range or choices, and a line of
 //! documentation. The viewer's panel builds its widgets from this table and the style's
-//! own TOML tree; `toonvk style --keys` prints it.
+//! own TOML tree.
+//!
+//! Length: the table is data, one entry per key of every section.
 //!
 //! The table cannot drift from the code: the tests below check that every key of every
 //! built-in style has an entry, and that each entry's range and choices are exactly what

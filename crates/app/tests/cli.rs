@@ -567,7 +567,18 @@ fn bench_reports_medians_and_ratios() {
         assert!(r["fps"].as_f64().unwrap() > 0.0, "{r}");
         assert!(r["ratio_to_floor"].as_f64().unwrap() > 0.0, "{r}");
         let passes = r["passes_split_ms"].as_object().unwrap();
-        assert_eq!(passes.len(), 4, "{r}");
+        let names: Vec<&str> = passes.keys().map(|k| k.as_str()).collect();
+        assert_eq!(
+            names,
+            [
+                "line drawing",
+                "line extraction",
+                "model",
+                "outline",
+                "outline culling"
+            ],
+            "{r}"
+        );
     }
     assert_eq!(results[0]["ratio_to_model_pass"].as_f64(), Some(1.0));
 }

@@ -1,6 +1,9 @@
 //! Drawing into the window: the swapchain (or the software output), two frames in
 //! flight, recreation, screenshots.
 //!
+//! Length: both present paths share the frames in flight, the panel's painter and its
+//! timestamps; splitting them apart would pass all of it between files.
+//!
 //! Per frame in flight: a command buffer, a fence and an "image acquired" semaphore. Per
 //! swapchain image: a "render finished" semaphore (indexed by the acquired image, as
 //! current validation layers require). The same `Renderer::record` as the headless path

@@ -2,6 +2,8 @@
 //! (`toonvk::style::schema::KEYS`, with its range, choices and documentation), editing the
 //! style's TOML tree. Keys of the tree the schema does not list get a widget by their TOML
 //! type, so a new style key is on the panel before anyone writes a widget for it.
+//!
+//! Length: one widget per kind of key, the lists of tables, and the tree paths they edit.
 
 use std::collections::BTreeMap;
 
