@@ -9,6 +9,9 @@
 // an edge-on face) is kept, so the picture is the one every back face gives.
 #include "outline_cull.glsl"
 
+// The kept faces' offsets are written for the edge pass (outline_edges.comp).
+layout(constant_id = 0) const bool EACH_EDGE_ONCE = false;
+
 layout(local_size_x = 64) in;
 
 // The farthest depth the model left in the pixel box lo..hi (inclusive), or 1.0 (the
@@ -41,6 +44,26 @@ float farthest_under(uvec2 lo, uvec2 hi) {
     return 1.0;
 }
 
+// The depth offset the rasterizer gives a polygon (Vulkan's depth bias, as lavapipe computes
+// it for a float depth buffer): the slope factor times the larger of |dz/dx| and |dz/dy|
+// in window coordinates, plus the constant factor times the smallest step of a float at
+// the polygon's largest depth (2^(e - 23) for its exponent e).
+float polygon_offset(vec2 s[3], float z[3]) {
+    vec3 e = vec3(s[0] - s[2], z[0] - z[2]);
+    vec3 g = vec3(s[1] - s[2], z[1] - z[2]);
+    float det = e.x * g.y - e.y * g.x;
+    float a = e.y * g.z - e.z * g.y;
+    float b = e.z * g.x - e.x * g.z;
+    float slope = max(abs(a / det), abs(b / det));
+    float zmax = max(abs(z[0]), max(abs(z[1]), abs(z[2])));
+    int exponent = int((floatBitsToUint(zmax) >> 23u) & 0xffu) - 23;
+    float step = exponent > 0 ? uintBitsToFloat(uint(exponent) << 23u) : 0.0;
+    return cull.reach.y * step + cull.reach.z * slope;
+}
+
+// Set by lines_can_show for a face with a corner behind the eye.
+bool behind_eye = false;
+
 bool lines_can_show(uint f) {
     vec4 c[3];
     for (uint k = 0u; k < 3u; k++) {
@@ -49,6 +72,7 @@ bool lines_can_show(uint f) {
         c[k] = frame.mvp * vec4(p, 1.0);
     }
     if (min(c[0].w, min(c[1].w, c[2].w)) <= 0.0) {
+        behind_eye = true;
         return true; // a corner behind the eye: no box to test
     }
     vec2 size = frame.viewport.xy;
@@ -63,7 +87,8 @@ bool lines_can_show(uint f) {
     // Twice the signed area in window pixels; counter-clockwise in GL terms (front) is
     // negative here, as the y axis points down. Only clearly front faces are dropped.
     vec2 e1 = s[1] - s[0], e2 = s[2] - s[0];
-    if (e1.x * e2.y - e1.y * e2.x < -0.01) {
+    float area = e1.x * e2.y - e1.y * e2.x;
+    if (area < -0.01) {
         return false;
     }
     vec2 lo = min(s[0], min(s[1], s[2])) - cull.reach.x;
@@ -81,12 +106,30 @@ bool lines_can_show(uint f) {
     float nearest = min(z[0], min(z[1], z[2])) - 2.0 * slope - 1e-6;
     uvec2 a = uvec2(max(lo, vec2(0.0)));
     uvec2 b = min(uvec2(max(hi, vec2(0.0))), image_size() - 1u);
-    return nearest < farthest_under(a, b);
+    bool show = nearest < farthest_under(a, b);
+    if (EACH_EDGE_ONCE && show && area > 0.0) {
+        // Drawn as a back face: its edges take its offset (the edge pass reads it).
+        face_offset[f] = polygon_offset(s, z);
+    }
+    return show;
 }
 
 void main() {
     uint f = gl_GlobalInvocationID.x;
-    if (f >= draw.face_count || !lines_can_show(f)) {
+    if (f >= draw.face_count) {
+        return;
+    }
+    if (EACH_EDGE_ONCE) {
+        face_offset[f] = -1.0; // not drawn, unless lines_can_show says otherwise
+    }
+    if (!lines_can_show(f)) {
+        return;
+    }
+    atomicAdd(draw.kept_count, 1u);
+    // Each edge once: the edge pass draws the back faces' edges; only a face with a corner
+    // behind the eye (its offset is the clipped polygon's, not computable here) is drawn
+    // as a face, with the pipeline's own depth bias.
+    if (EACH_EDGE_ONCE && !behind_eye) {
         return;
     }
     uint at = atomicAdd(draw.index_count, 3u);

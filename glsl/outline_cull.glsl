@@ -13,7 +13,8 @@ layout(set = 1, binding = 4, std430) buffer Blocks { float blocks[]; };
 layout(set = 1, binding = 7, std430) buffer Columns { float columns[]; };
 // The corners of every face kept, three indices each, in the order the faces were found.
 layout(set = 1, binding = 5, std430) writeonly buffer Kept { uint kept[]; };
-// A VkDrawIndexedIndirectCommand (index_count grows by 3 per face kept), then the face count.
+// A VkDrawIndexedIndirectCommand (index_count grows by 3 per face drawn as a face), then the
+// face count and the faces kept.
 layout(set = 1, binding = 6, std430) buffer Draw {
     uint index_count;
     uint instance_count;
@@ -21,10 +22,27 @@ layout(set = 1, binding = 6, std430) buffer Draw {
     int vertex_offset;
     uint first_instance;
     uint face_count;
+    // The faces whose lines can show (drawn as faces, or by their edges once each).
+    uint kept_count;
 } draw;
+
+// Each edge once (outline.each_edge_once): per face, the depth offset its lines take if
+// it is drawn (a back face kept), else -1; the faces across each face's edges (corner k to
+// k+1; -1 at a border or a non-manifold edge); the edges drawn, three words each (its two
+// corners' vertices, the offset's bits); their VkDrawIndirectCommand (two vertices each).
+layout(set = 1, binding = 8, std430) buffer FaceOffsets { float face_offset[]; };
+layout(set = 1, binding = 9, std430) readonly buffer Adjacency { int adjacency[]; };
+layout(set = 1, binding = 10, std430) buffer Edges { uint edges[]; };
+layout(set = 1, binding = 11, std430) buffer EdgeDraw {
+    uint vertex_count;
+    uint instance_count;
+    uint first_vertex;
+    uint first_instance;
+} edge_draw;
 
 // Half the line width plus the pixels a wide line reaches past its end points and the
 // rounding of the box to whole pixels, in pixels.
+// y, z: the depth bias's constant and slope factors (each edge once).
 layout(push_constant) uniform Cull { vec4 reach; } cull;
 
 const uint TILE = 8u;

@@ -129,6 +129,8 @@ pub struct Renderer {
     keep_depth: bool,
     /// Whether the last frame prepared culls the outline.
     culls: bool,
+    /// Whether it draws the kept faces' edges once each.
+    edges_once: bool,
     layouts: Layouts,
 }
 
@@ -171,6 +173,7 @@ impl Renderer {
             slots,
             keep_depth: false,
             culls: false,
+            edges_once: false,
             layouts,
         })
     }
@@ -315,6 +318,12 @@ impl Renderer {
             None => None,
         };
         self.culls = outline.as_ref().is_some_and(PreparedOutline::culls);
+        self.edges_once = outline.as_ref().is_some_and(|o| {
+            matches!(
+                o.draw,
+                crate::passes::outline::OutlineDraw::Lines { once: true, .. }
+            )
+        });
         let (t, f) = (params.line_tests, params.feature_tests);
         let mut lines = self.lines.prepare(
             &cx,
@@ -357,6 +366,7 @@ impl Renderer {
         let params = FrameParams::new(&scene.camera, scene.style, &m.bounds, size, m.feature_size);
         self.write_uniforms(slot, scene, &params, extent)?;
         self.culls = false;
+        self.edges_once = false;
         let cx = PassContext {
             device: &self.device,
             layouts: &self.layouts,
@@ -428,6 +438,15 @@ impl Renderer {
     pub fn outline_kept_faces(&self) -> crate::Result<Option<(u32, u32)>> {
         match self.outline.culling() {
             Some(c) if self.culls => c.kept_faces(),
+            _ => Ok(None),
+        }
+    }
+
+    /// How many lines the outline drew for its kept faces in the last frame (read once it
+    /// has completed) when it drew each edge once; None when that frame did not.
+    pub fn outline_drawn_edges(&self) -> crate::Result<Option<u32>> {
+        match self.outline.culling() {
+            Some(c) if self.culls && self.edges_once => c.drawn_edges(),
             _ => Ok(None),
         }
     }

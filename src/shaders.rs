@@ -74,6 +74,10 @@ pub const FULLSCREEN_VERT: &[u8] = spirv!("fullscreen.vert");
 pub const OUTLINE_TILES_COMP: &[u8] = spirv!("outline_tiles.comp");
 /// Outline culling: the back faces whose lines can show.
 pub const OUTLINE_CULL_COMP: &[u8] = spirv!("outline_cull.comp");
+/// Outline culling, each edge once: the kept back faces' edges, once each.
+pub const OUTLINE_EDGES_COMP: &[u8] = spirv!("outline_edges.comp");
+/// The outline's edges drawn once each, pulled from the edge list.
+pub const OUTLINE_EDGES_VERT: &[u8] = spirv!("outline_edges.vert");
 /// The outline's lines from pulled corners, with their face's number (the culling's measure).
 pub const OUTLINE_FACES_VERT: &[u8] = spirv!("outline_faces.vert");
 /// The face numbers into an integer target.

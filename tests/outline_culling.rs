@@ -331,3 +331,81 @@ fn the_faces_whose_lines_show_are_back_faces_and_no_more_than_those_kept() {
         }
     });
 }
+
+/// `outline.each_edge_once`: the kept back faces' edges are drawn once each, a shared edge
+/// with the nearer of its faces' offsets (computed in the shader as the rasterizer's depth
+/// bias), and the picture is pixel for pixel the one every kept face's three lines give,
+/// with between half and all of their lines (half on a closed mesh's interior).
+#[test]
+fn each_edge_once_draws_the_same_picture_with_fewer_lines() {
+    with_gpu(|gpu| {
+        for case in cases() {
+            let mut style = builtin("report").unwrap();
+            style.outline.width = case.width;
+            style.outline.cull_min_faces = 0;
+            let gpu_mesh = GpuMesh::upload(&gpu.device, &case.mesh, &style.texture).unwrap();
+            let mut headless = Headless::with_samples(
+                &gpu.device,
+                case.size.0,
+                case.size.1,
+                vk::SampleCountFlags::TYPE_1,
+            )
+            .unwrap();
+            let mut draw = |style: &Style| {
+                let scene = Scene {
+                    mesh: &gpu_mesh,
+                    camera: case.camera,
+                    style,
+                };
+                let image = headless.render(&scene).expect("render");
+                let r = headless.renderer();
+                let kept = r.outline_kept_faces().unwrap().map(|(k, _)| k);
+                (image, kept, r.outline_drawn_edges().unwrap())
+            };
+            style.outline.each_edge_once = true;
+            let (once, kept, edges) = draw(&style);
+            style.outline.each_edge_once = false;
+            let (faces, kept_faces, none) = draw(&style);
+            assert_eq!(
+                none, None,
+                "{}: each_edge_once = false drew edges",
+                case.name
+            );
+            assert_eq!(kept, kept_faces, "{}: the same faces kept", case.name);
+            let (kept, edges) = (kept.unwrap(), edges.expect("edges were drawn"));
+            let differ = differing_pixels(&once, &faces);
+            println!(
+                "{}: {kept} faces kept, {edges} lines instead of {} ({:.0} %), {differ} pixels differ",
+                case.name,
+                3 * kept,
+                100.0 * edges as f64 / (3 * kept).max(1) as f64
+            );
+            if differ > 0 {
+                once.save_png(&common::temp_path("edges-once.png")).unwrap();
+                faces
+                    .save_png(&common::temp_path("every-face.png"))
+                    .unwrap();
+            }
+            assert_eq!(
+                differ,
+                0,
+                "{}: drawing each edge once changed the picture (pictures in {})",
+                case.name,
+                common::temp_path("").display()
+            );
+            assert!(
+                edges <= 3 * kept,
+                "{}: {edges} lines for {kept} faces",
+                case.name
+            );
+            if kept > 100 {
+                // Most kept back faces share most of their edges with other kept ones.
+                assert!(
+                    (edges as f64) < 0.75 * (3 * kept) as f64,
+                    "{}: {edges} lines for {kept} faces: shared edges were not drawn once",
+                    case.name
+                );
+            }
+        }
+    });
+}

@@ -90,6 +90,18 @@ pub fn describe(f: &Facts<'_>) -> Option<PassExplanation> {
             "vkCmdDrawIndexedIndirect of the faces kept (index count written by the culling)",
             f.recorded(s, "vkCmdDrawIndexedIndirect").join("; "),
         ));
+        let edges = f.recorded(s, "vkCmdDrawIndirect");
+        if !edges.is_empty() {
+            mappings.push(m(
+                Origin::NoGl,
+                "(no GL 3 call: glPolygonOffset offsets polygons only, so each face drew its three lines)",
+                "each kept edge once (style outline.each_edge_once): the culling lists an edge two kept \
+                 faces share once, with the smaller of their offsets (each face's depth bias, computed \
+                 as the rasterizer computes it); a LINE_LIST pipeline pulls the edges and adds the \
+                 offset to each end's window depth in the vertex shader; the picture is the same",
+                format!("vkCmdDrawIndirect of the edges: {}", edges.join("; ")),
+            ));
+        }
     }
     if let Some(st) = &d.stencil {
         mappings.push(m(

@@ -25,6 +25,10 @@ pub struct Layouts {
     /// Set 0 + the cull set + the lines' reach (compute push constant): the outline's
     /// occlusion culling (`outline/cull.rs`).
     pub cull: Arc<PipelineLayout>,
+    /// Set 0 + the cull set + the model's push constants: the outline's edges drawn once
+    /// each, from the culling's edge list (`outline/cull.rs`); compatible with `model`
+    /// for set 0, so the frame's set stays bound.
+    pub outline_edges: Arc<PipelineLayout>,
     /// Set 0: the frame's uniform buffer (vertex, fragment and compute stages).
     pub frame_set: Arc<DescriptorSetLayout>,
     /// Set 1 of the model pass: the material's texture.
@@ -34,8 +38,9 @@ pub struct Layouts {
     /// buffers 0–8).
     pub line_set: Arc<DescriptorSetLayout>,
     /// Set 1 of the outline culling: vertices, indices, the depth copy, its two max-depth
-    /// levels, the faces kept, their indirect draw and the column maxima (storage
-    /// buffers 0–7).
+    /// levels, the faces kept, their indirect draw, the column maxima, and for each edge
+    /// once the faces' offsets, the adjacency, the edges and their draw (storage buffers
+    /// 0–11).
     pub cull_set: Arc<DescriptorSetLayout>,
 }
 
@@ -70,10 +75,19 @@ impl Layouts {
             "set 1: line buffers",
             &bindings,
         )?);
+        let cull_bindings: Vec<_> = (0..12)
+            .map(|b| {
+                vk::DescriptorSetLayoutBinding::default()
+                    .binding(b)
+                    .descriptor_type(vk::DescriptorType::STORAGE_BUFFER)
+                    .descriptor_count(1)
+                    .stage_flags(vk::ShaderStageFlags::COMPUTE | vk::ShaderStageFlags::VERTEX)
+            })
+            .collect();
         let cull_set = Arc::new(DescriptorSetLayout::new(
             device,
             "set 1: outline culling buffers",
-            &bindings[..8],
+            &cull_bindings,
         )?);
         let push = [vk::PushConstantRange::default()
             .stage_flags(vk::ShaderStageFlags::VERTEX | vk::ShaderStageFlags::FRAGMENT)
@@ -101,10 +115,17 @@ impl Layouts {
             &[&frame_set, &cull_set],
             &reach,
         )?;
+        let outline_edges = PipelineLayout::new(
+            device,
+            "layout: outline edges (frame, culling buffers, material push constants)",
+            &[&frame_set, &cull_set],
+            &push,
+        )?;
         Ok(Self {
             model,
             lines,
             cull,
+            outline_edges,
             frame_set,
             material_set,
             line_set,

@@ -114,7 +114,7 @@ impl PreparedFrame<'_> {
                 extract();
             }
             if let Some(outline) = &self.outline {
-                outline.record_cull(rec, views, set, layouts);
+                outline.record_cull(rec, views, set, layouts, &scene.style.outline);
             }
             mark(3, false);
             rec.begin_rendering(views, None, split || self.keep_depth);
@@ -123,7 +123,7 @@ impl PreparedFrame<'_> {
         }
         if let Some(outline) = &self.outline {
             rec.section("outline");
-            outline.record(rec, mesh, &scene.style.outline);
+            outline.record(rec, mesh, &scene.style.outline, layouts);
         }
         mark(4, true);
         if let Some(lines) = &self.lines {

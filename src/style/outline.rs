@@ -75,6 +75,11 @@ pub struct Outline {
     /// culling's fixed cost (the depth copy, its tiles and blocks: about 3 ms at 1280×720 on
     /// lavapipe) is more than the lines it saves (docs/performance.md).
     pub cull_min_faces: u32,
+    /// With the culling: each kept back face's edges drawn once, a shared edge with the
+    /// nearer of its two faces' depth offsets (computed per face as the rasterizer's depth
+    /// bias), instead of every face's three lines (default true; the picture is the same
+    /// with about half the lines, `outline/cull.rs`).
+    pub each_edge_once: bool,
     /// `default` | `bresenham`: how the back-face lines are rasterized (default `default`;
     /// `bresenham` draws them as GL does, on devices with VK_EXT_line_rasterization).
     pub line_rasterization: LineRasterization,
@@ -92,6 +97,7 @@ impl Default for Outline {
             depth_bias_slope: 4.0,
             cull: true,
             cull_min_faces: 5000,
+            each_edge_once: true,
             line_rasterization: LineRasterization::Default,
         }
     }

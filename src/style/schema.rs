@@ -347,6 +347,11 @@ pub const KEYS: &[Key] = &[
         "the fewest faces a mesh has for the culling to run",
     ),
     key(
+        "outline.each_edge_once",
+        KeyKind::Bool,
+        "with the culling: each back-face edge drawn once, with the nearer offset",
+    ),
+    key(
         "outline.line_rasterization",
         KeyKind::Choice(&["default", "bresenham"]),
         "the device's wide lines, or GL's Bresenham runs",

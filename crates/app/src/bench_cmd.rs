@@ -61,6 +61,9 @@ struct Measured {
     /// Back faces whose outline lines show in the last frame's picture (what the culling
     /// is measured against: `Headless::outline_faces_shown`).
     shown: Option<usize>,
+    /// Lines the outline drew for its kept faces in the last frame when it drew each
+    /// edge once (`outline.each_edge_once`), else None.
+    edges: Option<u32>,
 }
 
 impl Measured {
@@ -124,18 +127,24 @@ fn measure(
             times.push((t[p + 1] - t[p]) / 1e6);
         }
     }
-    let (kept, shown) = if floor {
-        (None, None)
+    let (kept, shown, edges) = if floor {
+        (None, None, None)
     } else {
         // The last frame's view: the faces kept then, and those whose lines show in it.
         let mut last = *scene;
         last.camera.yaw_deg += frames.saturating_sub(1) as f32;
         let kept = headless.renderer().outline_kept_faces()?;
-        (kept, headless.outline_faces_shown(&last)?.map(|f| f.len()))
+        let edges = headless.renderer().outline_drawn_edges()?;
+        (
+            kept,
+            headless.outline_faces_shown(&last)?.map(|f| f.len()),
+            edges,
+        )
     };
     Ok(Measured {
         kept,
         shown,
+        edges,
         name: name.to_owned(),
         first_ms,
         gpu: Stats::of(&gpu),
@@ -226,6 +235,14 @@ fn print_row(m: &Measured, base: f64, floor: Option<f64>) {
         (None, Some(s)) => format!("; the outline's lines show for {s} faces (no culling)"),
         (None, None) => String::new(),
     };
+    let kept = match (m.edges, m.kept) {
+        (Some(e), Some((k, _))) => format!(
+            "{kept}, drawn as {e} lines (each edge once: {:.0} % of their {} edges)",
+            100.0 * e as f64 / (3 * k).max(1) as f64,
+            3 * k
+        ),
+        _ => kept,
+    };
     println!(
         "  {:<38} per pass (split rendering, ms): {}; first frame {:.1} ms{kept}",
         "",
@@ -248,6 +265,7 @@ fn measured_json(m: &Measured, base: f64, floor: Option<f64>) -> Value {
         "outline_faces_kept": m.kept.map(|(k, n)| json!({ "kept": k, "faces": n })),
         "outline_faces_shown": m.shown,
         "outline_cull_efficiency": m.kept.zip(m.shown).map(|((k, _), s)| s as f64 / k.max(1) as f64),
+        "outline_lines_drawn": m.edges,
     })
 }
 

@@ -1,6 +1,9 @@
 //! Occlusion culling of the back-face lines: only the back faces whose wide lines can show
 //! are drawn, and the picture is the one all of them give.
 //!
+//! Length: its five compute steps share one set of buffers, one recording and one
+//! explanation of why the picture cannot change.
+//!
 //! The report's outline draws every back face as three 5-pixel lines. On a CPU rasterizer
 //! that is the frame's most expensive pass, and it is paid per line, not per pixel
 //! (lavapipe turns each triangle into lines and each line into a quad on the CPU): on the
@@ -16,6 +19,20 @@
 //!    depth under the box they can reach. The others are appended to an index buffer,
 //!    which the outline pipeline draws with `vkCmdDrawIndexedIndirect`.
 //!
+//! 4. with `outline.each_edge_once` (the default), the face test also writes each kept back
+//!    face's depth offset — the rasterizer's depth bias for that triangle, computed as
+//!    lavapipe computes it for a float depth buffer: the slope factor times the larger of
+//!    |∂z/∂x| and |∂z/∂y| in window coordinates, plus the constant factor times 2^(e − 23)
+//!    for the exponent e of its largest depth — and `glsl/outline_edges.comp` lists each
+//!    kept face's edges once: an edge two kept faces share goes to the one with the lower
+//!    number, with the smaller of their two offsets. `glsl/outline_edges.vert` draws them
+//!    as line primitives, each end's window depth pushed back by the offset (Vulkan, like
+//!    GL's `glPolygonOffset`, applies depth bias to polygons only). A line with the smaller
+//!    offset passes the depth test wherever either face's copy would, and the lines are
+//!    one colour: the same picture with about half the lines (51–55 % of the kept faces'
+//!    edges on the test models). A face with a corner behind the eye is still drawn as a
+//!    face (its clipped polygon's offset is not computable here).
+//!
 //! Why the picture is exactly the same: a dropped face's lines would have failed the depth
 //! test (LESS) at every pixel, and the depth bias only pushes them further back (culling is
 //! off for a negative bias), so they wrote nothing. The kept faces come in a different
@@ -28,6 +45,7 @@
 //! | `glReadPixels(GL_DEPTH_COMPONENT)` into a pixel-pack buffer | `vkCmdCopyImageToBuffer` (depth aspect)     |
 //! | (no compute stage in GL 3; an occlusion query per object)   | `vkCmdDispatch` ×4 with barriers            |
 //! | `glDrawElements` of every face                              | `vkCmdDrawIndexedIndirect` of the faces kept |
+//! | `glPolygonOffset` on each face's three lines                | each shared edge once, `vkCmdDrawIndirect` of lines, the offset added in the vertex shader |
 
 use vk_core::buffer::Buffer;
 use vk_core::commands::ImageBarrier;
@@ -47,8 +65,12 @@ use crate::style::Outline;
 /// Pixels of the depth tiles and of the blocks of tiles (`glsl/outline_cull.glsl`).
 const TILE: u32 = 8;
 
-/// Bytes of the indirect command and the face count (`Draw` in `outline_cull.glsl`).
-const DRAW_BYTES: u64 = 24;
+/// Bytes of the indirect command, the face count and the faces kept (`Draw` in
+/// `outline_cull.glsl`).
+const DRAW_BYTES: u64 = 28;
+
+/// Bytes of the edges' `VkDrawIndirectCommand` (`EdgeDraw` in `outline_cull.glsl`).
+const EDGE_DRAW_BYTES: u64 = 16;
 
 /// Whether the back-face lines of `outline` are culled for a mesh of `faces` faces on
 /// `target`: the style asks for it, the mesh has `outline.cull_min_faces` faces or more,
@@ -69,7 +91,9 @@ pub struct OutlineCull {
     columns: ComputePipeline,
     tiles: ComputePipeline,
     blocks: ComputePipeline,
-    faces: ComputePipeline,
+    /// The face test: for every kept face's lines, and for each edge once.
+    faces: [ComputePipeline; 2],
+    edges: ComputePipeline,
     buffers: Option<CullBuffers>,
 }
 
@@ -84,6 +108,9 @@ struct CullBuffers {
     _columns: Buffer,
     kept: Buffer,
     draw: Buffer,
+    _face_offsets: Buffer,
+    _edges: Buffer,
+    edge_draw: Buffer,
     set: DescriptorSet,
 }
 
@@ -92,6 +119,20 @@ impl OutlineCull {
     pub fn new(cx: &PassContext<'_>) -> crate::Result<Self> {
         let tiles_shader = ShaderModule::new(cx.device, shaders::OUTLINE_TILES_COMP)?;
         let faces_shader = ShaderModule::new(cx.device, shaders::OUTLINE_CULL_COMP)?;
+        let edges_shader = ShaderModule::new(cx.device, shaders::OUTLINE_EDGES_COMP)?;
+        let faces = |once: bool, name: &str| {
+            ComputePipeline::new(
+                cx.device,
+                name,
+                &cx.layouts.cull,
+                &faces_shader,
+                &[SpecConstant {
+                    id: 0,
+                    name: "EACH_EDGE_ONCE",
+                    value: once as u32,
+                }],
+            )
+        };
         let level = |level: u32, name: &str| {
             ComputePipeline::new(
                 cx.device,
@@ -109,11 +150,18 @@ impl OutlineCull {
             columns: level(0, "outline culling: farthest depth per 8-pixel tile column")?,
             tiles: level(1, "outline culling: farthest depth per 8x8 tile")?,
             blocks: level(2, "outline culling: farthest depth per 64x64 block")?,
-            faces: ComputePipeline::new(
+            faces: [
+                faces(false, "outline culling: faces whose lines can show")?,
+                faces(
+                    true,
+                    "outline culling: faces whose lines can show, with their depth offsets",
+                )?,
+            ],
+            edges: ComputePipeline::new(
                 cx.device,
-                "outline culling: faces whose lines can show",
+                "outline culling: each kept back face's edges once",
                 &cx.layouts.cull,
-                &faces_shader,
+                &edges_shader,
                 &[],
             )?,
             buffers: None,
@@ -122,7 +170,15 @@ impl OutlineCull {
 
     /// The compute pipelines, for printing.
     pub fn pipelines(&self) -> impl Iterator<Item = &ComputePipeline> {
-        [&self.columns, &self.tiles, &self.blocks, &self.faces].into_iter()
+        [
+            &self.columns,
+            &self.tiles,
+            &self.blocks,
+            &self.faces[0],
+            &self.faces[1],
+            &self.edges,
+        ]
+        .into_iter()
     }
 
     /// Makes the buffers for `mesh` at `extent` unless they exist (a new mesh or a new
@@ -156,8 +212,20 @@ impl OutlineCull {
             return Ok(None);
         };
         let bytes = b.draw.mapped()?;
-        let indices = u32::from_le_bytes([bytes[0], bytes[1], bytes[2], bytes[3]]);
-        Ok(Some((indices / 3, b.faces)))
+        let kept = u32::from_le_bytes([bytes[24], bytes[25], bytes[26], bytes[27]]);
+        Ok(Some((kept, b.faces)))
+    }
+
+    /// How many edges the last completed frame drew once each (None before any, or 0 if
+    /// it drew faces).
+    pub fn drawn_edges(&self) -> crate::Result<Option<u32>> {
+        let Some(b) = &self.buffers else {
+            return Ok(None);
+        };
+        let bytes = b.edge_draw.mapped()?;
+        Ok(Some(
+            u32::from_le_bytes([bytes[0], bytes[1], bytes[2], bytes[3]]) / 2,
+        ))
     }
 }
 
@@ -199,6 +267,16 @@ impl CullBuffers {
             storage | vk::BufferUsageFlags::INDIRECT_BUFFER | vk::BufferUsageFlags::TRANSFER_DST,
             MemoryLocation::GpuToCpu,
         )?;
+        let face_offsets = gpu("outline culling face offsets", floats(faces), storage)?;
+        // At most three edges per face, three words each.
+        let edges = gpu("outline culling edges", floats(9 * faces), storage)?;
+        let edge_draw = Buffer::new(
+            cx.device,
+            "outline culling edge draw",
+            EDGE_DRAW_BYTES,
+            storage | vk::BufferUsageFlags::INDIRECT_BUFFER | vk::BufferUsageFlags::TRANSFER_DST,
+            MemoryLocation::GpuToCpu,
+        )?;
         let set = super::super::storage_set(
             cx,
             "outline culling set",
@@ -212,6 +290,10 @@ impl CullBuffers {
                 &kept,
                 &draw,
                 &columns,
+                &face_offsets,
+                &mesh.geometry.adjacency,
+                &edges,
+                &edge_draw,
             ],
         )?;
         Ok(CullBuffers {
@@ -224,6 +306,9 @@ impl CullBuffers {
             _columns: columns,
             kept,
             draw,
+            _face_offsets: face_offsets,
+            _edges: edges,
+            edge_draw,
             set,
         })
     }
@@ -234,6 +319,15 @@ impl CullBuffers {
 pub struct PreparedCull<'r> {
     cull: &'r OutlineCull,
     buffers: &'r CullBuffers,
+}
+
+/// How the kept back faces are drawn.
+#[derive(Clone, Copy, Debug)]
+pub struct EdgesOnce {
+    /// The depth bias's constant factor.
+    pub constant: f32,
+    /// Its slope factor.
+    pub slope: f32,
 }
 
 impl PreparedCull<'_> {
@@ -248,6 +342,7 @@ impl PreparedCull<'_> {
         frame_set: &'a DescriptorSet,
         layouts: &'a crate::passes::Layouts,
         reach: f32,
+        once: Option<EdgesOnce>,
     ) {
         let (b, c) = (self.buffers, self.cull);
         rec.section("outline culling");
@@ -275,8 +370,11 @@ impl PreparedCull<'_> {
             ImageBarrier::TRANSFER_SRC_TO_DEPTH,
             "the copy finishes reading before the outline's depth tests read and write the image again",
         );
-        let header: [u32; 6] = [0, 1, 0, 0, 0, b.faces];
+        let header: [u32; 7] = [0, 1, 0, 0, 0, b.faces, 0];
         rec.update_buffer(&b.draw, 0, bytemuck::cast_slice(&header));
+        if once.is_some() {
+            rec.update_buffer(&b.edge_draw, 0, bytemuck::cast_slice(&[0u32, 1, 0, 0]));
+        }
         rec.memory_barrier(
             vk::PipelineStageFlags2::COPY | vk::PipelineStageFlags2::CLEAR,
             vk::AccessFlags2::TRANSFER_WRITE,
@@ -289,7 +387,12 @@ impl PreparedCull<'_> {
         rec.push_constants(
             &layouts.cull,
             vk::ShaderStageFlags::COMPUTE,
-            bytemuck::cast_slice(&[reach, 0.0, 0.0, 0.0]),
+            bytemuck::cast_slice(&[
+                reach,
+                once.map_or(0.0, |o| o.constant),
+                once.map_or(0.0, |o| o.slope),
+                0.0,
+            ]),
         );
         let between = |rec: &Recorder<'_>| {
             rec.memory_barrier(
@@ -311,14 +414,29 @@ impl PreparedCull<'_> {
         rec.bind_compute_pipeline(&c.blocks);
         rec.dispatch((tiles_x.div_ceil(TILE) * tiles_y.div_ceil(TILE)).div_ceil(64));
         between(rec);
-        rec.bind_compute_pipeline(&c.faces);
+        rec.bind_compute_pipeline(&c.faces[once.is_some() as usize]);
         rec.dispatch(b.faces.div_ceil(64));
+        if once.is_some() {
+            rec.memory_barrier(
+                vk::PipelineStageFlags2::COMPUTE_SHADER,
+                vk::AccessFlags2::SHADER_STORAGE_WRITE,
+                vk::PipelineStageFlags2::COMPUTE_SHADER,
+                vk::AccessFlags2::SHADER_STORAGE_READ,
+                "every face's offset (the face test) before the edge pass reads its neighbours'",
+            );
+            rec.bind_compute_pipeline(&c.edges);
+            rec.dispatch(b.faces.div_ceil(64));
+        }
         rec.memory_barrier(
             vk::PipelineStageFlags2::COMPUTE_SHADER,
             vk::AccessFlags2::SHADER_STORAGE_WRITE,
-            vk::PipelineStageFlags2::DRAW_INDIRECT | vk::PipelineStageFlags2::INDEX_INPUT,
-            vk::AccessFlags2::INDIRECT_COMMAND_READ | vk::AccessFlags2::INDEX_READ,
-            "the kept faces' indices and the draw count (compute writes) before the indirect draw and the index fetch read them",
+            vk::PipelineStageFlags2::DRAW_INDIRECT
+                | vk::PipelineStageFlags2::INDEX_INPUT
+                | vk::PipelineStageFlags2::VERTEX_SHADER,
+            vk::AccessFlags2::INDIRECT_COMMAND_READ
+                | vk::AccessFlags2::INDEX_READ
+                | vk::AccessFlags2::SHADER_STORAGE_READ,
+            "the kept faces' indices, the edges and the draw counts (compute writes) before the indirect draws, the index fetch and the edges' vertex shader read them",
         );
     }
 
@@ -329,5 +447,21 @@ impl PreparedCull<'_> {
         rec.bind_index_buffer(&b.kept);
         rec.draw_indexed_indirect(&b.draw);
         rec.bind_index_buffer(&mesh.indices);
+    }
+
+    /// Draws the edges listed once each with `pipeline` (the outline's edge pipeline, whose
+    /// line width is `width`), after [`Self::record_draw`] drew the faces the edge
+    /// pass leaves to the face pipeline (those with a corner behind the eye).
+    pub fn record_edges<'a>(
+        &'a self,
+        rec: &Recorder<'a>,
+        pipeline: &'a vk_core::pipeline::Pipeline,
+        layouts: &'a crate::passes::Layouts,
+        width: f32,
+    ) {
+        rec.bind_pipeline(pipeline);
+        rec.set_line_width(width);
+        rec.bind_descriptor_set(&layouts.outline_edges, 1, &self.buffers.set);
+        rec.draw_indirect(&self.buffers.edge_draw);
     }
 }

@@ -16,6 +16,7 @@
 //! | `glEnable(GL_DEPTH_TEST); glDepthFunc(GL_LESS)`    | `depthTestEnable`, `depthWriteEnable`, `compareOp = LESS` |
 //! | `glUseProgram(outline); glDrawElements(...)`       | `vkCmdBindPipeline`, `vkCmdDrawIndexed` per material |
 //! | (every back face drawn)                            | on one sample: only the back faces whose lines can show, `vkCmdDrawIndexedIndirect` (`cull.rs`) |
+//! | (each face's three lines)                          | with the culling: each kept edge once, as a line primitive with its face's depth offset computed in the shader (`cull.rs`, `outline.each_edge_once`) |
 
 pub mod cull;
 pub mod shown;
@@ -67,6 +68,22 @@ pub fn pipeline_desc(target: TargetFormat) -> PipelineDesc {
         depth_format: target.depth,
         specialization: vec![],
     }
+}
+
+/// The pipeline of the back faces' edges drawn once each (`outline.each_edge_once`): the
+/// lines' state, but line primitives pulled from the culling's edge list, each end's depth
+/// pushed back by its face's offset in the vertex shader (GL's `glPolygonOffset` applies to
+/// polygons only, as Vulkan's depth bias does: a line primitive gets none).
+pub fn edges_pipeline_desc(target: TargetFormat) -> PipelineDesc {
+    let mut d = pipeline_desc(target);
+    d.name = "outline (back-face edges once each)".into();
+    d.topology = vk::PrimitiveTopology::LINE_LIST;
+    d.vertex_input = vk_core::pipeline::VertexInput::none();
+    d.raster.polygon_mode = vk::PolygonMode::FILL;
+    d.raster.cull_mode = vk::CullModeFlags::NONE;
+    d.raster.depth_bias = None;
+    d.dynamic = vec![vk::DynamicState::LINE_WIDTH];
+    d
 }
 
 /// The inverted-hull pipeline's state: the hull's back faces, filled (GL: the same
@@ -127,6 +144,8 @@ pub enum OutlineDraw {
         width: f32,
         /// Only the faces whose lines can show, found after the model pass (`cull.rs`).
         cull: bool,
+        /// With `cull`: their edges once each (`outline.each_edge_once`).
+        once: bool,
         /// Bresenham lines (GL's rule) instead of the device's.
         bresenham: bool,
     },
@@ -162,11 +181,15 @@ impl OutlineDraw {
         let bresenham = outline.line_rasterization == LineRasterization::Bresenham;
         Some(
             match (outline.method, device.features().fill_mode_non_solid) {
-                (OutlineMethod::Lines, true) => OutlineDraw::Lines {
-                    width,
-                    cull: cull::applies(outline, target, faces),
-                    bresenham,
-                },
+                (OutlineMethod::Lines, true) => {
+                    let cull = cull::applies(outline, target, faces);
+                    OutlineDraw::Lines {
+                        width,
+                        cull,
+                        once: cull && outline.each_edge_once,
+                        bresenham,
+                    }
+                }
                 (OutlineMethod::Stencil, true) => OutlineDraw::Stencil { width, bresenham },
                 _ => OutlineDraw::Hull {
                     world: outline.width_mode == WidthMode::World,
@@ -180,11 +203,13 @@ impl OutlineDraw {
 /// when first needed.
 pub struct OutlinePass {
     lines: [Option<Pipeline>; 2],
+    edges: [Option<Pipeline>; 2],
     stencil: [Option<Pipeline>; 2],
     cull: Option<OutlineCull>,
     hull: [Option<Pipeline>; 2],
     vertex: ShaderModule,
     hull_vertex: ShaderModule,
+    edges_vertex: ShaderModule,
     fragment: ShaderModule,
 }
 
@@ -193,10 +218,12 @@ impl OutlinePass {
     pub fn new(device: &Arc<Device>) -> crate::Result<Self> {
         Ok(Self {
             lines: [None, None],
+            edges: [None, None],
             stencil: [None, None],
             cull: None,
             hull: [None, None],
             vertex: ShaderModule::new(device, shaders::OUTLINE_VERT)?,
+            edges_vertex: ShaderModule::new(device, shaders::OUTLINE_EDGES_VERT)?,
             hull_vertex: ShaderModule::new(device, shaders::HULL_VERT)?,
             fragment: ShaderModule::new(device, shaders::OUTLINE_FRAG)?,
         })
@@ -239,9 +266,32 @@ impl OutlinePass {
         let pipeline = super::built(built, || {
             Pipeline::new(cx.device, &cx.layouts.model, &desc, vertex, Some(fragment))
         })?;
+        let edges = match draw {
+            OutlineDraw::Lines {
+                once: true,
+                bresenham: b,
+                ..
+            } => {
+                let (vertex, desc) = (
+                    &self.edges_vertex,
+                    lines_mode(edges_pipeline_desc(cx.target), b),
+                );
+                Some(&*super::built(&mut self.edges[b as usize], || {
+                    Pipeline::new(
+                        cx.device,
+                        &cx.layouts.outline_edges,
+                        &desc,
+                        vertex,
+                        Some(fragment),
+                    )
+                })?)
+            }
+            _ => None,
+        };
         Ok(PreparedOutline {
             draw,
             pipeline,
+            edges,
             cull,
         })
     }
@@ -250,6 +300,7 @@ impl OutlinePass {
     pub fn pipelines(&self) -> impl Iterator<Item = &Pipeline> {
         self.lines
             .iter()
+            .chain(self.edges.iter())
             .chain(self.stencil.iter())
             .chain(self.hull.iter())
             .flatten()
@@ -267,6 +318,8 @@ pub struct PreparedOutline<'r> {
     /// Which outline.
     pub draw: OutlineDraw,
     pipeline: &'r Pipeline,
+    /// The edge pipeline, when each edge is drawn once.
+    edges: Option<&'r Pipeline>,
     cull: Option<cull::PreparedCull<'r>>,
 }
 
@@ -284,17 +337,28 @@ impl PreparedOutline<'_> {
         views: &vk_core::target::TargetViews<'a>,
         frame_set: &'a vk_core::descriptors::DescriptorSet,
         layouts: &'a super::Layouts,
+        outline: &Outline,
     ) {
-        if let (Some(cull), OutlineDraw::Lines { width, .. }) = (&self.cull, self.draw) {
+        if let (Some(cull), OutlineDraw::Lines { width, once, .. }) = (&self.cull, self.draw) {
             // Half the width, the half pixel lavapipe's lines reach past their ends, and
             // a pixel for rounding (more is only slower, never wrong).
             let reach = 0.5 * width + 2.0;
-            cull.record(rec, views, frame_set, layouts, reach);
+            let once = once.then_some(cull::EdgesOnce {
+                constant: outline.depth_bias_constant,
+                slope: outline.depth_bias_slope,
+            });
+            cull.record(rec, views, frame_set, layouts, reach, once);
         }
     }
 
     /// Records the outline draws (set 0 and the vertex buffers are bound by the caller).
-    pub fn record<'a>(&'a self, rec: &Recorder<'a>, mesh: &'a GpuMesh, outline: &Outline) {
+    pub fn record<'a>(
+        &'a self,
+        rec: &Recorder<'a>,
+        mesh: &'a GpuMesh,
+        outline: &Outline,
+        layouts: &'a super::Layouts,
+    ) {
         rec.bind_pipeline(self.pipeline);
         match self.draw {
             OutlineDraw::Lines { width, .. } | OutlineDraw::Stencil { width, .. } => {
@@ -309,6 +373,9 @@ impl PreparedOutline<'_> {
         }
         if let Some(cull) = &self.cull {
             cull.record_draw(rec, mesh);
+            if let (Some(edges), OutlineDraw::Lines { width, .. }) = (self.edges, self.draw) {
+                cull.record_edges(rec, edges, layouts, width);
+            }
             return;
         }
         for range in mesh.ranges() {

@@ -295,6 +295,7 @@ impl WindowRenderer {
             // The culling's count is one buffer for both frames in flight: the other
             // frame may be writing it; a u32 read torn is impossible, a frame old is fine.
             self.gpu.kept_faces = renderer.outline_kept_faces().ok().flatten();
+            self.gpu.outline_lines = renderer.outline_drawn_edges().ok().flatten();
             self.gpu.segments = renderer.segments_extracted(slot);
         }
     }

@@ -19,6 +19,8 @@ pub struct GpuTimes {
     pub passes: Vec<(&'static str, f64)>,
     /// Faces the outline culling kept, of how many.
     pub kept_faces: Option<(u32, u32)>,
+    /// Lines drawn for them when each edge is drawn once.
+    pub outline_lines: Option<u32>,
     /// Segments the line extraction found.
     pub segments: Option<u32>,
 }
@@ -128,8 +130,10 @@ pub fn rows(frames: &FrameTimes, gpu: &GpuTimes) -> Vec<(String, String)> {
         "outline faces".into(),
         match gpu.kept_faces {
             Some((kept, of)) => format!(
-                "{kept} kept of {of} ({:.0} %)",
-                100.0 * kept as f64 / of.max(1) as f64
+                "{kept} kept of {of} ({:.0} %){}",
+                100.0 * kept as f64 / of.max(1) as f64,
+                gpu.outline_lines
+                    .map_or(String::new(), |e| format!(", {e} lines"))
             ),
             None => "- (not culled)".into(),
         },
