@@ -11,6 +11,9 @@
 
 // The kept faces' offsets are written for the edge pass (outline_edges.comp).
 layout(constant_id = 0) const bool EACH_EDGE_ONCE = false;
+// The occlusion test against the model's depth; without it (each edge once for a small
+// mesh, before the model pass) every back face in the image is kept.
+layout(constant_id = 1) const bool OCCLUSION = true;
 
 layout(local_size_x = 64) in;
 
@@ -106,7 +109,7 @@ bool lines_can_show(uint f) {
     float nearest = min(z[0], min(z[1], z[2])) - 2.0 * slope - 1e-6;
     uvec2 a = uvec2(max(lo, vec2(0.0)));
     uvec2 b = min(uvec2(max(hi, vec2(0.0))), image_size() - 1u);
-    bool show = nearest < farthest_under(a, b);
+    bool show = !OCCLUSION || nearest < farthest_under(a, b);
     if (EACH_EDGE_ONCE && show && area > 0.0) {
         // Drawn as a back face: its edges take its offset (the edge pass reads it).
         face_offset[f] = polygon_offset(s, z);

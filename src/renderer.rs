@@ -127,7 +127,7 @@ pub struct Renderer {
     slots: Vec<FrameSlot>,
     /// Store the depth attachment at the end of rendering (for its read-back).
     keep_depth: bool,
-    /// Whether the last frame prepared culls the outline.
+    /// Whether the last frame prepared culls the outline against the model's depth.
     culls: bool,
     /// Whether it draws the kept faces' edges once each.
     edges_once: bool,
@@ -317,7 +317,9 @@ impl Renderer {
             Some(draw) => Some(self.outline.prepare(&cx, draw, mesh, extent)?),
             None => None,
         };
-        self.culls = outline.as_ref().is_some_and(PreparedOutline::culls);
+        self.culls = outline
+            .as_ref()
+            .is_some_and(PreparedOutline::culls_after_model);
         self.edges_once = outline.as_ref().is_some_and(|o| {
             matches!(
                 o.draw,
@@ -446,7 +448,7 @@ impl Renderer {
     /// has completed) when it drew each edge once; None when that frame did not.
     pub fn outline_drawn_edges(&self) -> crate::Result<Option<u32>> {
         match self.outline.culling() {
-            Some(c) if self.culls && self.edges_once => c.drawn_edges(),
+            Some(c) if self.edges_once => c.drawn_edges(),
             _ => Ok(None),
         }
     }

@@ -266,6 +266,18 @@ fn culling_runs_only_where_it_cannot_change_the_picture() {
         assert!(small.triangles < report.outline.cull_min_faces as usize);
         let culls_small = |style: &Style| culls_mesh(&small, style, one);
         assert!(!culls_small(&report));
+        // Its back faces' edges are still drawn once each, found by facing alone.
+        let edges_small = {
+            let mut h = Headless::with_samples(&gpu.device, 64, 48, one).unwrap();
+            let scene = Scene {
+                mesh: &small,
+                camera: cam,
+                style: &report,
+            };
+            h.render(&scene).unwrap();
+            h.renderer().outline_drawn_edges().unwrap()
+        };
+        assert!(edges_small.is_some_and(|e| e > 0), "{edges_small:?}");
         let mut lowered = report.clone();
         lowered.outline.cull_min_faces = 0;
         assert!(culls_small(&lowered));
@@ -364,8 +376,16 @@ fn each_edge_once_draws_the_same_picture_with_fewer_lines() {
             };
             style.outline.each_edge_once = true;
             let (once, kept, edges) = draw(&style);
+            // Under the culling's floor: the back faces by facing alone, before the frame.
+            style.outline.cull_min_faces = u32::MAX;
+            let (facing, no_occlusion, facing_edges) = draw(&style);
+            assert_eq!(no_occlusion, None, "{}: the occlusion test ran", case.name);
+            let facing_edges = facing_edges.expect("edges drawn by facing alone");
+            style.outline.cull_min_faces = 0;
             style.outline.each_edge_once = false;
             let (faces, kept_faces, none) = draw(&style);
+            style.outline.cull = false;
+            let (every_face, _, _) = draw(&style);
             assert_eq!(
                 none, None,
                 "{}: each_edge_once = false drew edges",
@@ -374,11 +394,23 @@ fn each_edge_once_draws_the_same_picture_with_fewer_lines() {
             assert_eq!(kept, kept_faces, "{}: the same faces kept", case.name);
             let (kept, edges) = (kept.unwrap(), edges.expect("edges were drawn"));
             let differ = differing_pixels(&once, &faces);
+            let facing_differ = differing_pixels(&facing, &every_face);
             println!(
-                "{}: {kept} faces kept, {edges} lines instead of {} ({:.0} %), {differ} pixels differ",
+                "{}: {kept} faces kept, {edges} lines instead of {} ({:.0} %), {differ} pixels differ; \
+                 by facing alone {facing_edges} lines, {facing_differ} pixels differ from every back face",
                 case.name,
                 3 * kept,
                 100.0 * edges as f64 / (3 * kept).max(1) as f64
+            );
+            assert_eq!(
+                facing_differ, 0,
+                "{}: each back face's edge once, by facing alone, changed the picture",
+                case.name
+            );
+            assert!(
+                facing_edges >= edges,
+                "{}: facing alone drew fewer lines",
+                case.name
             );
             if differ > 0 {
                 once.save_png(&common::temp_path("edges-once.png")).unwrap();

@@ -69,9 +69,21 @@ impl PreparedFrame<'_> {
                 lines.extract(rec, self.slot, set, layouts);
             }
         };
+        // Culling by facing alone needs no depth: before the frame, with no pause (split for
+        // per-pass timing, it runs in the pause, timed as the culling).
+        let facing = self
+            .outline
+            .as_ref()
+            .is_some_and(|o| o.culls() && !o.culls_after_model());
+        let facing_early = facing && !split;
         mark(0, false);
         if !extract_late {
             extract();
+        }
+        if facing_early {
+            if let Some(outline) = &self.outline {
+                outline.record_cull(rec, views, set, layouts, &scene.style.outline);
+            }
         }
         mark(1, false);
         // Transparent: cleared to zero, so that blending leaves colour premultiplied by
@@ -83,8 +95,8 @@ impl PreparedFrame<'_> {
             [bg[0], bg[1], bg[2], 1.0]
         };
         rec.section("frame");
-        let cull = self.outline.as_ref().is_some_and(|o| o.culls());
-        let pause = cull || extract_late;
+        let cull = self.outline.as_ref().is_some_and(|o| o.culls_after_model());
+        let pause = cull || extract_late || (facing && split);
         rec.begin_rendering(views, Some(clear), split || self.keep_depth || pause);
         rec.set_viewport_gl(views.extent);
         rec.bind_vertex_buffers(&[&mesh.vertices, &mesh.surface]);
@@ -113,7 +125,7 @@ impl PreparedFrame<'_> {
             if extract_late {
                 extract();
             }
-            if let Some(outline) = &self.outline {
+            if let Some(outline) = self.outline.as_ref().filter(|_| !facing_early) {
                 outline.record_cull(rec, views, set, layouts, &scene.style.outline);
             }
             mark(3, false);

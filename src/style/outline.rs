@@ -71,9 +71,11 @@ pub struct Outline {
     /// `lines` only: draw only the back faces whose lines can show, found from the model
     /// pass's depth (default true; the picture is the same, `outline/cull.rs`).
     pub cull: bool,
-    /// The fewest faces a mesh has for the culling to run (default 5000): below it the
-    /// culling's fixed cost (the depth copy, its tiles and blocks: about 3 ms at 1280×720 on
-    /// lavapipe) is more than the lines it saves (docs/performance.md).
+    /// The fewest faces a mesh has for the culling's occlusion test to run (default 5000):
+    /// below it the test's fixed cost (the depth copy, its tiles and blocks: about 3 ms at
+    /// 1280×720 on lavapipe) is more than the lines it saves (docs/performance.md); with
+    /// `each_edge_once` the back faces' edges are still drawn once each, found by facing
+    /// alone before the frame.
     pub cull_min_faces: u32,
     /// With the culling: each kept back face's edges drawn once, a shared edge with the
     /// nearer of its two faces' depth offsets (computed per face as the rasterizer's depth

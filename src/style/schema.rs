@@ -344,7 +344,7 @@ pub const KEYS: &[Key] = &[
             min: 0,
             max: u32::MAX as i64,
         },
-        "the fewest faces a mesh has for the culling to run",
+        "the fewest faces a mesh has for the occlusion test (below: back faces by facing)",
     ),
     key(
         "outline.each_edge_once",

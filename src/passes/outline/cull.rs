@@ -30,8 +30,14 @@
 //!    GL's `glPolygonOffset`, applies depth bias to polygons only). A line with the smaller
 //!    offset passes the depth test wherever either face's copy would, and the lines are
 //!    one colour: the same picture with about half the lines (51–55 % of the kept faces'
-//!    edges on the test models). A face with a corner behind the eye is still drawn as a
+//!    edges on the test models; where a line's end is under no other line, lavapipe's
+//!    line-primitive end rule may differ by a few pixels from a polygon-mode edge's: 3 of
+//!    the holodeck's 36,864, docs/performance.md). A face with a corner behind the eye is still drawn as a
 //!    face (its clipped polygon's offset is not computable here).
+//! 5. under `outline.cull_min_faces`, with `each_edge_once`, only the face test (without
+//!    the occlusion test: every back face in the image is kept) and the edge pass run,
+//!    before the frame: no depth copy, no tiles, no pause in rendering
+//!    ([`facing_applies`]).
 //!
 //! Why the picture is exactly the same: a dropped face's lines would have failed the depth
 //! test (LESS) at every pixel, and the depth bias only pushes them further back (culling is
@@ -78,8 +84,14 @@ const EDGE_DRAW_BYTES: u64 = 16;
 /// (single-sample `D32_SFLOAT`; a multisampled depth image cannot be copied, and GPUs,
 /// which default to 4 samples, draw wide lines cheaply).
 pub fn applies(outline: &Outline, target: TargetFormat, faces: usize) -> bool {
+    faces >= outline.cull_min_faces as usize && facing_applies(outline, target)
+}
+
+/// Whether, below [`applies`]'s floor, the back faces' edges are still drawn once each
+/// (`outline.each_edge_once`), found by facing alone before the frame (no depth copy, no
+/// pause in rendering): the same conditions but the mesh's size.
+pub fn facing_applies(outline: &Outline, target: TargetFormat) -> bool {
     outline.cull
-        && faces >= outline.cull_min_faces as usize
         && outline.depth_bias_constant >= 0.0
         && outline.depth_bias_slope >= 0.0
         && target.samples == vk::SampleCountFlags::TYPE_1
@@ -91,8 +103,9 @@ pub struct OutlineCull {
     columns: ComputePipeline,
     tiles: ComputePipeline,
     blocks: ComputePipeline,
-    /// The face test: for every kept face's lines, and for each edge once.
-    faces: [ComputePipeline; 2],
+    /// The face test: for every kept face's lines, for each edge once, and for each edge
+    /// once by facing alone (no depth).
+    faces: [ComputePipeline; 3],
     edges: ComputePipeline,
     buffers: Option<CullBuffers>,
 }
@@ -120,17 +133,24 @@ impl OutlineCull {
         let tiles_shader = ShaderModule::new(cx.device, shaders::OUTLINE_TILES_COMP)?;
         let faces_shader = ShaderModule::new(cx.device, shaders::OUTLINE_CULL_COMP)?;
         let edges_shader = ShaderModule::new(cx.device, shaders::OUTLINE_EDGES_COMP)?;
-        let faces = |once: bool, name: &str| {
+        let faces = |once: bool, occlusion: bool, name: &str| {
             ComputePipeline::new(
                 cx.device,
                 name,
                 &cx.layouts.cull,
                 &faces_shader,
-                &[SpecConstant {
-                    id: 0,
-                    name: "EACH_EDGE_ONCE",
-                    value: once as u32,
-                }],
+                &[
+                    SpecConstant {
+                        id: 0,
+                        name: "EACH_EDGE_ONCE",
+                        value: once as u32,
+                    },
+                    SpecConstant {
+                        id: 1,
+                        name: "OCCLUSION",
+                        value: occlusion as u32,
+                    },
+                ],
             )
         };
         let level = |level: u32, name: &str| {
@@ -151,10 +171,16 @@ impl OutlineCull {
             tiles: level(1, "outline culling: farthest depth per 8x8 tile")?,
             blocks: level(2, "outline culling: farthest depth per 64x64 block")?,
             faces: [
-                faces(false, "outline culling: faces whose lines can show")?,
+                faces(false, true, "outline culling: faces whose lines can show")?,
                 faces(
                     true,
+                    true,
                     "outline culling: faces whose lines can show, with their depth offsets",
+                )?,
+                faces(
+                    true,
+                    false,
+                    "outline culling: back faces in the image, with their depth offsets",
                 )?,
             ],
             edges: ComputePipeline::new(
@@ -176,6 +202,7 @@ impl OutlineCull {
             &self.blocks,
             &self.faces[0],
             &self.faces[1],
+            &self.faces[2],
             &self.edges,
         ]
         .into_iter()
@@ -328,6 +355,9 @@ pub struct EdgesOnce {
     pub constant: f32,
     /// Its slope factor.
     pub slope: f32,
+    /// Faces are kept by the occlusion test (after the model pass), else by facing alone
+    /// (before it).
+    pub occlusion: bool,
 }
 
 impl PreparedCull<'_> {
@@ -357,19 +387,22 @@ impl PreparedCull<'_> {
             vk::AccessFlags2::NONE,
             "write-after-read: the previous frame's culling and indirect draw finish with these buffers before this frame's copy and clear write them",
         );
-        rec.image_barrier(
-            views.depth_image,
-            vk::ImageAspectFlags::DEPTH,
-            ImageBarrier::DEPTH_TO_TRANSFER_SRC,
-            "the model pass's depth writes finish, and the image becomes a copy source, before the depth is copied out",
-        );
-        rec.copy_depth_to_buffer(views.depth_image, &b.depth, views.extent);
-        rec.image_barrier(
-            views.depth_image,
-            vk::ImageAspectFlags::DEPTH,
-            ImageBarrier::TRANSFER_SRC_TO_DEPTH,
-            "the copy finishes reading before the outline's depth tests read and write the image again",
-        );
+        let occlusion = once.is_none_or(|o| o.occlusion);
+        if occlusion {
+            rec.image_barrier(
+                views.depth_image,
+                vk::ImageAspectFlags::DEPTH,
+                ImageBarrier::DEPTH_TO_TRANSFER_SRC,
+                "the model pass's depth writes finish, and the image becomes a copy source, before the depth is copied out",
+            );
+            rec.copy_depth_to_buffer(views.depth_image, &b.depth, views.extent);
+            rec.image_barrier(
+                views.depth_image,
+                vk::ImageAspectFlags::DEPTH,
+                ImageBarrier::TRANSFER_SRC_TO_DEPTH,
+                "the copy finishes reading before the outline's depth tests read and write the image again",
+            );
+        }
         let header: [u32; 7] = [0, 1, 0, 0, 0, b.faces, 0];
         rec.update_buffer(&b.draw, 0, bytemuck::cast_slice(&header));
         if once.is_some() {
@@ -403,18 +436,27 @@ impl PreparedCull<'_> {
                 "one culling stage's output (columns, tiles, blocks) before the next stage reads it",
             )
         };
-        let tiles_x = views.extent.width.div_ceil(TILE);
-        let tiles_y = views.extent.height.div_ceil(TILE);
-        rec.bind_compute_pipeline(&c.columns);
-        rec.dispatch((views.extent.width * tiles_y).div_ceil(64));
-        between(rec);
-        rec.bind_compute_pipeline(&c.tiles);
-        rec.dispatch((tiles_x * tiles_y).div_ceil(64));
-        between(rec);
-        rec.bind_compute_pipeline(&c.blocks);
-        rec.dispatch((tiles_x.div_ceil(TILE) * tiles_y.div_ceil(TILE)).div_ceil(64));
-        between(rec);
-        rec.bind_compute_pipeline(&c.faces[once.is_some() as usize]);
+        if occlusion {
+            let tiles_x = views.extent.width.div_ceil(TILE);
+            let tiles_y = views.extent.height.div_ceil(TILE);
+            rec.bind_compute_pipeline(&c.columns);
+            rec.dispatch((views.extent.width * tiles_y).div_ceil(64));
+            between(rec);
+            rec.bind_compute_pipeline(&c.tiles);
+            rec.dispatch((tiles_x * tiles_y).div_ceil(64));
+            between(rec);
+            rec.bind_compute_pipeline(&c.blocks);
+            rec.dispatch((tiles_x.div_ceil(TILE) * tiles_y.div_ceil(TILE)).div_ceil(64));
+            between(rec);
+        }
+        let test = match once {
+            None => 0,
+            Some(EdgesOnce {
+                occlusion: true, ..
+            }) => 1,
+            Some(_) => 2,
+        };
+        rec.bind_compute_pipeline(&c.faces[test]);
         rec.dispatch(b.faces.div_ceil(64));
         if once.is_some() {
             rec.memory_barrier(

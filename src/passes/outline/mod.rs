@@ -144,7 +144,11 @@ pub enum OutlineDraw {
         width: f32,
         /// Only the faces whose lines can show, found after the model pass (`cull.rs`).
         cull: bool,
-        /// With `cull`: their edges once each (`outline.each_edge_once`).
+        /// Below the culling's floor (`outline.cull_min_faces`), with
+        /// `outline.each_edge_once`: the back faces in the image found by facing alone,
+        /// before the frame (no depth copy, no pause in rendering), to draw their edges once.
+        facing: bool,
+        /// With `cull` or `facing`: the kept faces' edges once each (`outline.each_edge_once`).
         once: bool,
         /// Bresenham lines (GL's rule) instead of the device's.
         bresenham: bool,
@@ -183,10 +187,13 @@ impl OutlineDraw {
             match (outline.method, device.features().fill_mode_non_solid) {
                 (OutlineMethod::Lines, true) => {
                     let cull = cull::applies(outline, target, faces);
+                    let facing =
+                        !cull && outline.each_edge_once && cull::facing_applies(outline, target);
                     OutlineDraw::Lines {
                         width,
                         cull,
-                        once: cull && outline.each_edge_once,
+                        facing,
+                        once: (cull || facing) && outline.each_edge_once,
                         bresenham,
                     }
                 }
@@ -239,7 +246,7 @@ impl OutlinePass {
         extent: vk::Extent2D,
     ) -> crate::Result<PreparedOutline<'_>> {
         let cull = match draw {
-            OutlineDraw::Lines { cull: true, .. } => {
+            OutlineDraw::Lines { cull: true, .. } | OutlineDraw::Lines { facing: true, .. } => {
                 let cull = super::built(&mut self.cull, || OutlineCull::new(cx))?;
                 Some(cull.prepare(cx, mesh, extent)?)
             }
@@ -329,6 +336,12 @@ impl PreparedOutline<'_> {
         self.cull.is_some()
     }
 
+    /// Whether its culling reads the model pass's depth (runs between the model pass and
+    /// the outline); else, culling by facing alone, it runs before the frame.
+    pub fn culls_after_model(&self) -> bool {
+        matches!(self.draw, OutlineDraw::Lines { cull: true, .. })
+    }
+
     /// Records the culling if it culls (outside rendering, after the model pass stored its
     /// depth); how far a face's lines reach past its corners follows from the line width.
     pub fn record_cull<'a>(
@@ -339,13 +352,23 @@ impl PreparedOutline<'_> {
         layouts: &'a super::Layouts,
         outline: &Outline,
     ) {
-        if let (Some(cull), OutlineDraw::Lines { width, once, .. }) = (&self.cull, self.draw) {
+        if let (
+            Some(cull),
+            OutlineDraw::Lines {
+                width,
+                once,
+                facing,
+                ..
+            },
+        ) = (&self.cull, self.draw)
+        {
             // Half the width, the half pixel lavapipe's lines reach past their ends, and
             // a pixel for rounding (more is only slower, never wrong).
             let reach = 0.5 * width + 2.0;
             let once = once.then_some(cull::EdgesOnce {
                 constant: outline.depth_bias_constant,
                 slope: outline.depth_bias_slope,
+                occlusion: !facing,
             });
             cull.record(rec, views, frame_set, layouts, reach, once);
         }
