@@ -827,6 +827,12 @@ fn the_panel_s_line_checkbox_changes_the_picture_and_its_saves_reproduce_it() {
         .to_owned();
     let saved = std::fs::read_to_string(dir.join("toonvk-style.toml")).unwrap();
     assert!(saved.contains("contours = true"), "{saved}");
+    // A line type re-uploads nothing: the model's geometry and materials went up once.
+    let printed = live.wait_for("uploads: ", false, Duration::from_secs(60));
+    assert!(
+        printed.contains("uploads: geometry 1, materials 1"),
+        "the panel's change re-uploaded the model: {printed}"
+    );
     let o = toonvk(&d, &dir)
         .args([
             "render",
