@@ -21,6 +21,18 @@ fn render(
     style: &Style,
     size: (u32, u32),
 ) -> (RgbaImage, Option<(u32, u32)>) {
+    let (image, kept, _) = render_counts(gpu, mesh, camera, style, size);
+    (image, kept)
+}
+
+/// As [`render`], with the lines drawn when each edge is drawn once.
+fn render_counts(
+    gpu: &Gpu,
+    mesh: &GpuMesh,
+    camera: Camera,
+    style: &Style,
+    size: (u32, u32),
+) -> (RgbaImage, Option<(u32, u32)>, Option<u32>) {
     let mut headless =
         Headless::with_samples(&gpu.device, size.0, size.1, vk::SampleCountFlags::TYPE_1)
             .expect("target");
@@ -30,8 +42,9 @@ fn render(
         style,
     };
     let image = headless.render(&scene).expect("render");
-    let kept = headless.renderer().outline_kept_faces().expect("count");
-    (image, kept)
+    let r = headless.renderer();
+    let kept = r.outline_kept_faces().expect("count");
+    (image, kept, r.outline_drawn_edges().expect("count"))
 }
 
 fn differing_pixels(a: &RgbaImage, b: &RgbaImage) -> usize {
@@ -356,23 +369,10 @@ fn each_edge_once_draws_the_same_picture_with_fewer_lines() {
             style.outline.width = case.width;
             style.outline.cull_min_faces = 0;
             let gpu_mesh = GpuMesh::upload(&gpu.device, &case.mesh, &style.texture).unwrap();
-            let mut headless = Headless::with_samples(
-                &gpu.device,
-                case.size.0,
-                case.size.1,
-                vk::SampleCountFlags::TYPE_1,
-            )
-            .unwrap();
-            let mut draw = |style: &Style| {
-                let scene = Scene {
-                    mesh: &gpu_mesh,
-                    camera: case.camera,
-                    style,
-                };
-                let image = headless.render(&scene).expect("render");
-                let r = headless.renderer();
-                let kept = r.outline_kept_faces().unwrap().map(|(k, _)| k);
-                (image, kept, r.outline_drawn_edges().unwrap())
+            let draw = |style: &Style| {
+                let (image, kept, edges) =
+                    render_counts(gpu, &gpu_mesh, case.camera, style, case.size);
+                (image, kept.map(|(k, _)| k), edges)
             };
             style.outline.each_edge_once = true;
             let (once, kept, edges) = draw(&style);

@@ -61,29 +61,25 @@ impl Layouts {
                 )],
         )?);
         let material_set = Arc::new(material_set_layout(device)?);
-        let bindings: Vec<_> = (0..9)
-            .map(|b| {
-                vk::DescriptorSetLayoutBinding::default()
-                    .binding(b)
-                    .descriptor_type(vk::DescriptorType::STORAGE_BUFFER)
-                    .descriptor_count(1)
-                    .stage_flags(vk::ShaderStageFlags::COMPUTE | vk::ShaderStageFlags::VERTEX)
-            })
-            .collect();
+        // Storage buffers 0..n, read by compute and vertex stages.
+        let storage = |n: u32| -> Vec<_> {
+            (0..n)
+                .map(|b| {
+                    vk::DescriptorSetLayoutBinding::default()
+                        .binding(b)
+                        .descriptor_type(vk::DescriptorType::STORAGE_BUFFER)
+                        .descriptor_count(1)
+                        .stage_flags(vk::ShaderStageFlags::COMPUTE | vk::ShaderStageFlags::VERTEX)
+                })
+                .collect()
+        };
+        let bindings = storage(9);
         let line_set = Arc::new(DescriptorSetLayout::new(
             device,
             "set 1: line buffers",
             &bindings,
         )?);
-        let cull_bindings: Vec<_> = (0..12)
-            .map(|b| {
-                vk::DescriptorSetLayoutBinding::default()
-                    .binding(b)
-                    .descriptor_type(vk::DescriptorType::STORAGE_BUFFER)
-                    .descriptor_count(1)
-                    .stage_flags(vk::ShaderStageFlags::COMPUTE | vk::ShaderStageFlags::VERTEX)
-            })
-            .collect();
+        let cull_bindings = storage(12);
         let cull_set = Arc::new(DescriptorSetLayout::new(
             device,
             "set 1: outline culling buffers",

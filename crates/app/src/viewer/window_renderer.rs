@@ -375,17 +375,18 @@ impl WindowRenderer {
         let renderer = self.renderer.as_mut().expect("made with the targets");
         let target = renderer.target();
         let prepared = renderer.prepare(slot_index, scene, extent)?;
-        let overlay = match panel {
-            Some(p) => Some(prepare_overlay(
-                &mut self.overlay,
-                &self.device,
-                slot_index,
-                target,
-                extent,
-                p,
-            )?),
-            None => None,
-        };
+        let overlay = panel
+            .map(|p| {
+                prepare_overlay(
+                    &mut self.overlay,
+                    &self.device,
+                    slot_index,
+                    target,
+                    extent,
+                    p,
+                )
+            })
+            .transpose()?;
         let timing = timing(&self.timers, timed);
         let out_ref = &*out;
         let views = out_ref.views(slot_index);
@@ -459,17 +460,18 @@ impl WindowRenderer {
         let renderer = self.renderer.as_mut().expect("made with the swapchain");
         let target = renderer.target();
         let prepared = renderer.prepare(slot_index, scene, extent)?;
-        let overlay = match panel {
-            Some(p) => Some(prepare_overlay(
-                &mut self.overlay,
-                &self.device,
-                slot_index,
-                target,
-                extent,
-                p,
-            )?),
-            None => None,
-        };
+        let overlay = panel
+            .map(|p| {
+                prepare_overlay(
+                    &mut self.overlay,
+                    &self.device,
+                    slot_index,
+                    target,
+                    extent,
+                    p,
+                )
+            })
+            .transpose()?;
         let timing = timing(&self.timers, timed);
         let readback = match screenshot {
             Some(_) => Some(screenshot::buffer(&self.device, extent)?),
