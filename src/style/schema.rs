@@ -435,6 +435,37 @@ pub const KEYS: &[Key] = &[
 
 const LINE_DOC: &str = "draw this line type";
 
+/// Every key path of a style's TOML tree, sorted, each once: sections' keys as
+/// `section.key`, a list of tables as its own path and its entries' keys as `list.key`
+/// (the paths [`find`] looks up).
+pub fn key_paths(tree: &toml::Value) -> Vec<String> {
+    fn walk(prefix: &str, v: &toml::Value, out: &mut Vec<String>) {
+        let Some(t) = v.as_table() else { return };
+        for (k, v) in t {
+            let path = if prefix.is_empty() {
+                k.clone()
+            } else {
+                format!("{prefix}.{k}")
+            };
+            match v {
+                toml::Value::Table(_) => walk(&path, v, out),
+                toml::Value::Array(items) if items.first().is_some_and(|i| i.is_table()) => {
+                    out.push(path.clone());
+                    for item in items {
+                        walk(&path, item, out);
+                    }
+                }
+                _ => out.push(path),
+            }
+        }
+    }
+    let mut out = Vec::new();
+    walk("", tree, &mut out);
+    out.sort();
+    out.dedup();
+    out
+}
+
 /// The entry of `path` (list entries' keys without an index: `lighting.lights.kind`).
 pub fn find(path: &str) -> Option<&'static Key> {
     KEYS.iter().find(|k| k.path == path)

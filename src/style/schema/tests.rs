@@ -1,30 +1,8 @@
 //! The schema against the code: every key has an entry, every entry's range and choices are
 //! exactly what validation and parsing accept.
 
-use super::{find, KeyKind, KEYS};
+use super::{find, key_paths, KeyKind, KEYS};
 use crate::style::{builtin, Style, BUILTIN_STYLES};
-
-/// Every key path of a style's TOML tree (lists of tables: `list.key`, once per key).
-fn paths(prefix: &str, value: &toml::Value, out: &mut Vec<String>) {
-    let table = value.as_table().expect("a table");
-    for (k, v) in table {
-        let path = if prefix.is_empty() {
-            k.clone()
-        } else {
-            format!("{prefix}.{k}")
-        };
-        match v {
-            toml::Value::Table(_) => paths(&path, v, out),
-            toml::Value::Array(items) if items.first().is_some_and(|i| i.is_table()) => {
-                out.push(path.clone());
-                for item in items {
-                    paths(&path, item, out);
-                }
-            }
-            _ => out.push(path),
-        }
-    }
-}
 
 fn tree(style: &Style) -> toml::Value {
     toml::Value::try_from(style).expect("a style is TOML")
@@ -87,9 +65,7 @@ fn past(v: f32, up: bool) -> f64 {
 fn every_key_of_every_builtin_style_has_an_entry() {
     let mut seen = Vec::new();
     for name in BUILTIN_STYLES {
-        let mut p = Vec::new();
-        paths("", &tree(&builtin(name).unwrap()), &mut p);
-        for path in p {
+        for path in key_paths(&tree(&builtin(name).unwrap())) {
             assert!(
                 find(&path).is_some(),
                 "style {name}: key {path} has no entry in style/schema.rs's KEYS"

@@ -8,7 +8,7 @@
 use std::collections::BTreeMap;
 
 use egui::{Rect, Ui};
-use toonvk::style::schema::{find, Key, KeyKind, KEYS};
+use toonvk::style::schema::{find, key_paths, Key, KeyKind, KEYS};
 
 /// The sections in the panel's order: the line types first (as rtsc's panel has them),
 /// then the schema's order; a key's section is its first path part (`general` for the
@@ -29,35 +29,6 @@ fn section_of(path: &'static str) -> &'static str {
         Some((s, _)) => s,
         None => "general",
     }
-}
-
-/// Every key path of `tree` (lists of tables: `list.key`), in no particular order.
-pub fn tree_paths(tree: &toml::Value) -> Vec<String> {
-    fn walk(prefix: &str, v: &toml::Value, out: &mut Vec<String>) {
-        let Some(t) = v.as_table() else { return };
-        for (k, v) in t {
-            let path = if prefix.is_empty() {
-                k.clone()
-            } else {
-                format!("{prefix}.{k}")
-            };
-            match v {
-                toml::Value::Table(_) => walk(&path, v, out),
-                toml::Value::Array(items) if items.first().is_some_and(|i| i.is_table()) => {
-                    out.push(path.clone());
-                    for item in items {
-                        walk(&path, item, out);
-                    }
-                }
-                _ => out.push(path),
-            }
-        }
-    }
-    let mut out = Vec::new();
-    walk("", tree, &mut out);
-    out.sort();
-    out.dedup();
-    out
 }
 
 /// The form's state across frames: where each widget was laid out (by key path).
@@ -91,7 +62,7 @@ impl Form {
         } else {
             format!("{section}.")
         };
-        for path in tree_paths(tree) {
+        for path in key_paths(tree) {
             let in_section = if prefix.is_empty() {
                 !path.contains('.')
             } else {
@@ -460,7 +431,7 @@ fn start_value(kind: KeyKind) -> toml::Value {
 /// The leaves that differ between two trees, with their new values (`path = value`).
 pub fn changes(before: &toml::Value, after: &toml::Value) -> Vec<String> {
     let mut out = Vec::new();
-    for path in tree_paths(after) {
+    for path in key_paths(after) {
         let (b, a) = (get(before, &path), get(after, &path));
         if b != a {
             if let Some(a) = a {
@@ -468,7 +439,7 @@ pub fn changes(before: &toml::Value, after: &toml::Value) -> Vec<String> {
             }
         }
     }
-    for path in tree_paths(before) {
+    for path in key_paths(before) {
         if get(after, &path).is_none() && get(before, &path).is_some() {
             out.push(format!("{path} unset"));
         }

@@ -4,8 +4,8 @@
 use egui::{Event, Modifiers, PointerButton, Pos2, Rect, Vec2};
 use toonvk::Style;
 
-use super::style_form::tree_paths;
 use super::ui::{show, PanelAction, PanelState};
+use toonvk::style::schema::key_paths;
 
 /// A screen tall enough that no section scrolls out of view.
 const SCREEN: Vec2 = Vec2::new(420.0, 9000.0);
@@ -79,7 +79,7 @@ fn every_key_of_the_report_style_has_a_widget() {
     frame(&ctx, &mut state, vec![]);
     let tree = toml::Value::try_from(Style::report()).unwrap();
     let screen = Rect::from_min_size(Pos2::ZERO, SCREEN);
-    for path in tree_paths(&tree) {
+    for path in key_paths(&tree) {
         let rect = state
             .form
             .rects

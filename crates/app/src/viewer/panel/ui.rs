@@ -41,8 +41,9 @@ pub struct Uploads {
 pub struct PanelState {
     /// The style shown, as its TOML tree (edited in place; applied when valid).
     pub tree: toml::Value,
-    /// The tree of the style last given by the viewer (an edit not yet valid is kept until
-    /// the viewer's style changes).
+    /// The style last given by the viewer, and its tree (an edit not yet valid is kept
+    /// until the viewer's style changes).
+    given_style: Style,
     given: toml::Value,
     /// The report style's tree: each key's default.
     defaults: toml::Value,
@@ -73,6 +74,7 @@ impl PanelState {
     pub fn new(style: &Style, model: &str) -> Self {
         let tree = toml::Value::try_from(style).expect("a style is TOML");
         Self {
+            given_style: style.clone(),
             given: tree.clone(),
             tree,
             defaults: toml::Value::try_from(Style::report()).expect("a style is TOML"),
@@ -92,6 +94,11 @@ impl PanelState {
     /// Shows `style` (changed elsewhere: a key, a reload, a built-in), unless it is what
     /// the panel holds already.
     pub fn show_style(&mut self, style: &Style) {
+        // Every frame: compared as a struct, made a tree only when it changed.
+        if *style == self.given_style {
+            return;
+        }
+        self.given_style = style.clone();
         let tree = toml::Value::try_from(style).expect("a style is TOML");
         if tree != self.given {
             self.tree = tree.clone();
