@@ -7,10 +7,9 @@ layout(set = 1, binding = 1, std430) readonly buffer Indices { uint index_data[]
 // The depth attachment after the model pass, one float per pixel, top row first.
 layout(set = 1, binding = 2, std430) readonly buffer Depth { float depth_data[]; };
 // The farthest depth in each 8x8-pixel tile, then in each 8x8 block of tiles (64x64
-// pixels), and (before the tiles) in each 8-pixel column of a row of tiles.
+// pixels).
 layout(set = 1, binding = 3, std430) buffer Tiles { float tiles[]; };
 layout(set = 1, binding = 4, std430) buffer Blocks { float blocks[]; };
-layout(set = 1, binding = 7, std430) buffer Columns { float columns[]; };
 // The corners of every face kept, three indices each, in the order the faces were found.
 layout(set = 1, binding = 5, std430) writeonly buffer Kept { uint kept[]; };
 // A VkDrawIndexedIndirectCommand (index_count grows by 3 per face drawn as a face), then the
@@ -30,10 +29,10 @@ layout(set = 1, binding = 6, std430) buffer Draw {
 // it is drawn (a back face kept), else -1; the faces across each face's edges (corner k to
 // k+1; -1 at a border or a non-manifold edge); the edges drawn, three words each (its two
 // corners' vertices, the offset's bits); their VkDrawIndirectCommand (two vertices each).
-layout(set = 1, binding = 8, std430) buffer FaceOffsets { float face_offset[]; };
-layout(set = 1, binding = 9, std430) readonly buffer Adjacency { int adjacency[]; };
-layout(set = 1, binding = 10, std430) buffer Edges { uint edges[]; };
-layout(set = 1, binding = 11, std430) buffer EdgeDraw {
+layout(set = 1, binding = 7, std430) buffer FaceOffsets { float face_offset[]; };
+layout(set = 1, binding = 8, std430) readonly buffer Adjacency { int adjacency[]; };
+layout(set = 1, binding = 9, std430) buffer Edges { uint edges[]; };
+layout(set = 1, binding = 10, std430) buffer EdgeDraw {
     uint vertex_count;
     uint instance_count;
     uint first_vertex;

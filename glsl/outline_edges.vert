@@ -7,7 +7,7 @@
 #include "frame.glsl"
 
 layout(set = 1, binding = 0, std430) readonly buffer Vertices { float vertex_data[]; };
-layout(set = 1, binding = 10, std430) readonly buffer Edges { uint edges[]; };
+layout(set = 1, binding = 9, std430) readonly buffer Edges { uint edges[]; };
 
 void main() {
     uint e = uint(gl_VertexIndex) / 2u;

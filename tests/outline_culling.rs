@@ -119,13 +119,15 @@ const ROWS: &[Row] = &[
         5.0,
         0.1,
     ),
+    // A width of 8k + 4 and a partial row of tiles: the right column of tiles is half
+    // wide (one vec4 a row).
     (
         "torus",
         "builtin:torus",
         0.0,
         35.0,
         None,
-        (320, 240),
+        (324, 244),
         5.0,
         0.35,
     ),

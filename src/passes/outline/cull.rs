@@ -12,8 +12,9 @@
 //! found before drawing and left out:
 //!
 //! 1. the depth the model pass left is copied into a buffer (single-sample `D32_SFLOAT`);
-//! 2. `glsl/outline_tiles.comp` takes the farthest depth of each 8×8 tile (through its
-//!    columns), then of each 8×8 block of tiles (two levels of a max-depth pyramid);
+//! 2. `glsl/outline_tiles.comp` takes the farthest depth of each 8×8 tile (two `vec4`
+//!    loads a row where the width is a multiple of 4), then of each 8×8 block of tiles
+//!    (two levels of a max-depth pyramid);
 //! 3. `glsl/outline_cull.comp` drops each face that faces the eye (the pipeline culls
 //!    those anyway) or whose lines' nearest possible depth is no nearer than the farthest
 //!    depth under the box they can reach. The others are appended to an index buffer,
@@ -100,8 +101,9 @@ pub fn facing_applies(outline: &Outline, target: TargetFormat) -> bool {
 
 /// The culling's pipelines and, once prepared, the buffers for one mesh at one size.
 pub struct OutlineCull {
-    columns: ComputePipeline,
-    tiles: ComputePipeline,
+    /// The tiles' farthest depth, read a float at a time, and in whole `vec4`s (rows that
+    /// start on 16 bytes: a width that is a multiple of 4).
+    tiles: [ComputePipeline; 2],
     blocks: ComputePipeline,
     /// The face test: for every kept face's lines, for each edge once, and for each edge
     /// once by facing alone (no depth).
@@ -118,7 +120,6 @@ struct CullBuffers {
     depth: Buffer,
     _tiles: Buffer,
     _blocks: Buffer,
-    _columns: Buffer,
     kept: Buffer,
     draw: Buffer,
     _face_offsets: Buffer,
@@ -128,7 +129,7 @@ struct CullBuffers {
 }
 
 impl OutlineCull {
-    /// Builds the three compute pipelines.
+    /// Builds the compute pipelines.
     pub fn new(cx: &PassContext<'_>) -> crate::Result<Self> {
         let tiles_shader = ShaderModule::new(cx.device, shaders::OUTLINE_TILES_COMP)?;
         let faces_shader = ShaderModule::new(cx.device, shaders::OUTLINE_CULL_COMP)?;
@@ -153,23 +154,36 @@ impl OutlineCull {
                 ],
             )
         };
-        let level = |level: u32, name: &str| {
+        let level = |level: u32, quads: bool, name: &str| {
             ComputePipeline::new(
                 cx.device,
                 name,
                 &cx.layouts.cull,
                 &tiles_shader,
-                &[SpecConstant {
-                    id: 0,
-                    name: "LEVEL",
-                    value: level,
-                }],
+                &[
+                    SpecConstant {
+                        id: 0,
+                        name: "LEVEL",
+                        value: level,
+                    },
+                    SpecConstant {
+                        id: 1,
+                        name: "ROWS_OF_VEC4",
+                        value: quads as u32,
+                    },
+                ],
             )
         };
         Ok(Self {
-            columns: level(0, "outline culling: farthest depth per 8-pixel tile column")?,
-            tiles: level(1, "outline culling: farthest depth per 8x8 tile")?,
-            blocks: level(2, "outline culling: farthest depth per 64x64 block")?,
+            tiles: [
+                level(1, false, "outline culling: farthest depth per 8x8 tile")?,
+                level(
+                    1,
+                    true,
+                    "outline culling: farthest depth per 8x8 tile, rows read as vec4",
+                )?,
+            ],
+            blocks: level(2, false, "outline culling: farthest depth per 64x64 block")?,
             faces: [
                 faces(false, true, "outline culling: faces whose lines can show")?,
                 faces(
@@ -197,8 +211,8 @@ impl OutlineCull {
     /// The compute pipelines, for printing.
     pub fn pipelines(&self) -> impl Iterator<Item = &ComputePipeline> {
         [
-            &self.columns,
-            &self.tiles,
+            &self.tiles[0],
+            &self.tiles[1],
             &self.blocks,
             &self.faces[0],
             &self.faces[1],
@@ -271,11 +285,6 @@ impl CullBuffers {
             storage | vk::BufferUsageFlags::TRANSFER_DST,
         )?;
         let tiles = gpu("outline culling tiles", floats(tiles_x * tiles_y), storage)?;
-        let columns = gpu(
-            "outline culling columns",
-            floats(extent.width * tiles_y),
-            storage,
-        )?;
         let blocks = gpu(
             "outline culling blocks",
             floats(tiles_x.div_ceil(TILE) * tiles_y.div_ceil(TILE)),
@@ -316,7 +325,6 @@ impl CullBuffers {
                 &blocks,
                 &kept,
                 &draw,
-                &columns,
                 &face_offsets,
                 &mesh.geometry.adjacency,
                 &edges,
@@ -330,7 +338,6 @@ impl CullBuffers {
             depth,
             _tiles: tiles,
             _blocks: blocks,
-            _columns: columns,
             kept,
             draw,
             _face_offsets: face_offsets,
@@ -433,16 +440,14 @@ impl PreparedCull<'_> {
                 vk::AccessFlags2::SHADER_STORAGE_WRITE,
                 vk::PipelineStageFlags2::COMPUTE_SHADER,
                 vk::AccessFlags2::SHADER_STORAGE_READ,
-                "one culling stage's output (columns, tiles, blocks) before the next stage reads it",
+                "one culling stage's output (tiles, blocks) before the next stage reads it",
             )
         };
         if occlusion {
             let tiles_x = views.extent.width.div_ceil(TILE);
             let tiles_y = views.extent.height.div_ceil(TILE);
-            rec.bind_compute_pipeline(&c.columns);
-            rec.dispatch((views.extent.width * tiles_y).div_ceil(64));
-            between(rec);
-            rec.bind_compute_pipeline(&c.tiles);
+            let quads = views.extent.width % 4 == 0;
+            rec.bind_compute_pipeline(&c.tiles[quads as usize]);
             rec.dispatch((tiles_x * tiles_y).div_ceil(64));
             between(rec);
             rec.bind_compute_pipeline(&c.blocks);
