@@ -446,7 +446,7 @@ impl PreparedCull<'_> {
         if occlusion {
             let tiles_x = views.extent.width.div_ceil(TILE);
             let tiles_y = views.extent.height.div_ceil(TILE);
-            let quads = views.extent.width % 4 == 0;
+            let quads = views.extent.width.is_multiple_of(4);
             rec.bind_compute_pipeline(&c.tiles[quads as usize]);
             rec.dispatch((tiles_x * tiles_y).div_ceil(64));
             between(rec);
