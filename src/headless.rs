@@ -243,10 +243,14 @@ impl Headless {
         Ok(cpu)
     }
 
-    /// The back faces whose outline lines show in `scene`'s final picture (sorted face
-    /// numbers; `passes::outline::shown`), what the outline culling is measured against;
-    /// None when the style draws no line outline. Draws nothing into the target.
-    pub fn outline_faces_shown(&mut self, scene: &Scene<'_>) -> Result<Option<Vec<u32>>> {
+    /// The back faces whose outline lines show in `scene`'s final picture, and those whose
+    /// lines pass the model's depth test (sorted face numbers; `passes::outline::shown`),
+    /// what the outline culling is measured against; None when the style draws no line
+    /// outline. Draws nothing into the target.
+    pub fn outline_faces_shown(
+        &mut self,
+        scene: &Scene<'_>,
+    ) -> Result<Option<crate::passes::outline::shown::Shown>> {
         use crate::passes::outline::shown::{OutlineLines, ShownFaces};
         let o = &scene.style.outline;
         if !o.enabled || o.method != crate::style::OutlineMethod::Lines {

@@ -82,6 +82,8 @@ pub const OUTLINE_EDGES_VERT: &[u8] = spirv!("outline_edges.vert");
 pub const OUTLINE_FACES_VERT: &[u8] = spirv!("outline_faces.vert");
 /// The face numbers into an integer target.
 pub const OUTLINE_FACES_FRAG: &[u8] = spirv!("outline_faces.frag");
+/// The faces whose lines pass the model's depth test, marked in a storage buffer.
+pub const OUTLINE_FACES_UNOCCLUDED_FRAG: &[u8] = spirv!("outline_faces_unoccluded.frag");
 /// The viewer's panel: egui's triangles in points.
 pub const OVERLAY_VERT: &[u8] = spirv!("overlay.vert");
 /// The panel's colour, egui's sRGB-encoded product decoded for an sRGB target.

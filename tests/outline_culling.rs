@@ -302,9 +302,10 @@ fn culling_runs_only_where_it_cannot_change_the_picture() {
 /// The culling's measure (`Headless::outline_faces_shown`, what `toonvk bench` reports the
 /// culling against): the faces whose lines show are all back faces as seen from the eye
 /// (their plane faces away from it: the outline draws back faces only), there are some,
-/// and the culling kept at least as many as show. Writing each corner's number instead of
-/// its face's into the face-number target fails it (front faces and out-of-range numbers
-/// appear).
+/// and the culling kept at least as many as show, and at least those whose lines pass the
+/// model's depth test, of which those that show are some. Writing each corner's number
+/// instead of its face's into the face-number target fails it (front faces and
+/// out-of-range numbers appear).
 #[test]
 fn the_faces_whose_lines_show_are_back_faces_and_no_more_than_those_kept() {
     with_gpu(|gpu| {
@@ -327,8 +328,33 @@ fn the_faces_whose_lines_show_are_back_faces_and_no_more_than_those_kept() {
             };
             headless.render(&scene).unwrap();
             let (kept, faces) = headless.renderer().outline_kept_faces().unwrap().unwrap();
-            let shown = headless.outline_faces_shown(&scene).unwrap().unwrap();
+            let measure = headless.outline_faces_shown(&scene).unwrap().unwrap();
+            let shown = measure.shown;
             assert!(!shown.is_empty(), "{model}: some back face's lines show");
+            // Those in front of the model: every face that shows is among them (its last
+            // pixel passed the depth test against the model and the lines), the culling
+            // kept them all, and on a closed mesh neighbours' 5-pixel lines hide some.
+            let unoccluded = measure
+                .unoccluded
+                .expect("lavapipe has fragmentStoresAndAtomics");
+            let missing: Vec<_> = shown
+                .iter()
+                .filter(|f| unoccluded.binary_search(f).is_err())
+                .collect();
+            assert!(
+                missing.is_empty(),
+                "{model}: faces {missing:?} show but were not found in front of the model"
+            );
+            assert!(
+                unoccluded.len() as u32 <= kept,
+                "{model}: {} faces in front of the model, the culling kept {kept}",
+                unoccluded.len()
+            );
+            assert!(
+                unoccluded.len() > shown.len(),
+                "{model}: as many faces in front of the model ({}) as show",
+                unoccluded.len()
+            );
             assert!(
                 shown.len() as u32 <= kept,
                 "{model}: {} faces show, the culling kept {kept}",
@@ -352,8 +378,9 @@ fn the_faces_whose_lines_show_are_back_faces_and_no_more_than_those_kept() {
                 assert!(facing < 1e-3, "{model}: face {f} faces the eye ({facing})");
             }
             eprintln!(
-                "{model}: {} faces show, {kept} kept of {faces}",
-                shown.len()
+                "{model}: {} faces show, {} in front of the model, {kept} kept of {faces}",
+                shown.len(),
+                unoccluded.len()
             );
         }
     });
@@ -393,12 +420,19 @@ fn each_edge_once_draws_the_same_picture_with_fewer_lines() {
                 "{}: each_edge_once = false drew edges",
                 case.name
             );
-            assert_eq!(kept, kept_faces, "{}: the same faces kept", case.name);
             let (kept, edges) = (kept.unwrap(), edges.expect("edges were drawn"));
+            // Each edge once, a face's own offset is in its depth test (its lines are drawn
+            // with exactly that offset): no more faces kept than drawing faces keeps.
+            let kept_faces = kept_faces.expect("faces kept");
+            assert!(
+                kept <= kept_faces,
+                "{}: {kept} faces kept for their edges, {kept_faces} as faces",
+                case.name
+            );
             let differ = differing_pixels(&once, &faces);
             let facing_differ = differing_pixels(&facing, &every_face);
             println!(
-                "{}: {kept} faces kept, {edges} lines instead of {} ({:.0} %), {differ} pixels differ; \
+                "{}: {kept} faces kept ({kept_faces} as faces), {edges} lines instead of {} ({:.0} %), {differ} pixels differ; \
                  by facing alone {facing_edges} lines, {facing_differ} pixels differ from every back face",
                 case.name,
                 3 * kept,

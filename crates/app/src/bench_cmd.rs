@@ -61,6 +61,9 @@ struct Measured {
     /// Back faces whose outline lines show in the last frame's picture (what the culling
     /// is measured against: `Headless::outline_faces_shown`).
     shown: Option<usize>,
+    /// Back faces whose lines pass the model's depth test at some pixel: the fewest a
+    /// culling by the model's depth could keep (None without fragment stores).
+    unoccluded: Option<usize>,
     /// Lines the outline drew for its kept faces in the last frame when it drew each
     /// edge once (`outline.each_edge_once`), else None.
     edges: Option<u32>,
@@ -135,15 +138,17 @@ fn measure(
         last.camera.yaw_deg += frames.saturating_sub(1) as f32;
         let kept = headless.renderer().outline_kept_faces()?;
         let edges = headless.renderer().outline_drawn_edges()?;
-        (
-            kept,
-            headless.outline_faces_shown(&last)?.map(|f| f.len()),
-            edges,
-        )
+        (kept, headless.outline_faces_shown(&last)?, edges)
     };
+    let unoccluded = shown
+        .as_ref()
+        .and_then(|s| s.unoccluded.as_ref())
+        .map(Vec::len);
+    let shown = shown.map(|s| s.shown.len());
     Ok(Measured {
         kept,
         shown,
+        unoccluded,
         edges,
         name: name.to_owned(),
         first_ms,
@@ -226,13 +231,22 @@ fn print_row(m: &Measured, base: f64, floor: Option<f64>) {
         m.fps(),
         m.gpu.median / base
     );
+    let unoccluded = match (m.unoccluded, m.shown) {
+        (Some(u), Some(s)) => format!(
+            "; in front of the model for {u} (the fewest a depth test can keep: {s} show of them, {:.0} %)",
+            100.0 * s as f64 / u.max(1) as f64
+        ),
+        _ => String::new(),
+    };
     let kept = match (m.kept, m.shown) {
         (Some((k, n)), Some(s)) => format!(
-            "; outline culling kept {k} of {n} faces, whose lines show for {s} ({:.0} % of those kept)",
+            "; outline culling kept {k} of {n} faces, whose lines show for {s} ({:.0} % of those kept){unoccluded}",
             100.0 * s as f64 / k.max(1) as f64
         ),
         (Some((k, n)), None) => format!("; outline culling kept {k} of {n} faces"),
-        (None, Some(s)) => format!("; the outline's lines show for {s} faces (no culling)"),
+        (None, Some(s)) => {
+            format!("; the outline's lines show for {s} faces (no culling){unoccluded}")
+        }
         (None, None) => String::new(),
     };
     let kept = match (m.edges, m.kept) {
@@ -265,6 +279,8 @@ fn measured_json(m: &Measured, base: f64, floor: Option<f64>) -> Value {
         "outline_faces_kept": m.kept.map(|(k, n)| json!({ "kept": k, "faces": n })),
         "outline_faces_shown": m.shown,
         "outline_cull_efficiency": m.kept.zip(m.shown).map(|((k, _), s)| s as f64 / k.max(1) as f64),
+        "outline_faces_unoccluded": m.unoccluded,
+        "outline_cull_efficiency_bound": m.unoccluded.zip(m.shown).map(|(u, s)| s as f64 / u.max(1) as f64),
         "outline_lines_drawn": m.edges,
     })
 }

@@ -8,16 +8,25 @@
 //! buffer, so that the number is the face's). A face shows when its number is left in at
 //! least one pixel. GL has no direct counterpart: it would take an integer FBO
 //! (`GL_R32UI`) and `glVertexAttribIPointer` of a per-corner face number.
+//!
+//! Before those lines, the same lines are drawn with depth writes off, tested against the
+//! model's depth alone, and each fragment that passes marks its face in a storage buffer
+//! (`glsl/outline_faces_unoccluded.frag`, where the device has `fragmentStoresAndAtomics`):
+//! the faces whose lines are in front of the model somewhere. No culling by the model's
+//! depth that keeps the picture can keep fewer; a face among them that does not show is
+//! hidden by other faces' lines, which only a test against the lines themselves could
+//! find.
 
 use std::sync::Arc;
 
+use vk_core::buffer::Buffer;
 use vk_core::descriptors::{DescriptorPool, DescriptorSet, DescriptorSetLayout, Write};
 use vk_core::device::Device;
 use vk_core::frame_slot::FrameSlot;
-use vk_core::pipeline::{BlendState, DepthBias, Pipeline, PipelineLayout, VertexInput};
+use vk_core::pipeline::{BlendState, DepthBias, DepthState, Pipeline, PipelineLayout, VertexInput};
 use vk_core::shader::ShaderModule;
 use vk_core::target::OffscreenTarget;
-use vk_core::vk;
+use vk_core::{vk, MemoryLocation};
 
 use crate::gpu_mesh::GpuMesh;
 use crate::passes::{Layouts, TargetFormat};
@@ -34,9 +43,23 @@ pub struct ShownFaces {
     set_layout: Arc<DescriptorSetLayout>,
     depth: Pipeline,
     lines: Pipeline,
-    /// The set of the mesh last measured, by its upload's id.
-    set: Option<(u64, DescriptorSet)>,
+    /// The lines with depth writes off, marking the faces that pass (None without
+    /// `fragmentStoresAndAtomics`).
+    unoccluded: Option<Pipeline>,
+    /// The set of the mesh last measured, by its upload's id, and its face marks.
+    set: Option<(u64, DescriptorSet, Buffer)>,
     device: Arc<Device>,
+}
+
+/// The faces of one measure, sorted face numbers in index order.
+#[derive(Clone, Debug, Default)]
+pub struct Shown {
+    /// The back faces whose lines are left in at least one pixel.
+    pub shown: Vec<u32>,
+    /// Those whose lines pass the model's depth test at some pixel (None without
+    /// `fragmentStoresAndAtomics`): a superset of `shown`, the fewest a culling by the
+    /// model's depth can keep.
+    pub unoccluded: Option<Vec<u32>>,
 }
 
 /// What the outline of one frame draws: its line width in pixels and its depth bias.
@@ -70,17 +93,21 @@ impl ShownFaces {
             depth: vk::Format::D32_SFLOAT,
             samples: vk::SampleCountFlags::TYPE_1,
         };
-        let storage = |b: u32| {
+        let storage = |b: u32, stage: vk::ShaderStageFlags| {
             vk::DescriptorSetLayoutBinding::default()
                 .binding(b)
                 .descriptor_type(vk::DescriptorType::STORAGE_BUFFER)
                 .descriptor_count(1)
-                .stage_flags(vk::ShaderStageFlags::VERTEX)
+                .stage_flags(stage)
         };
         let set_layout = Arc::new(DescriptorSetLayout::new(
             device,
-            "set 1: shown faces (vertices, indices)",
-            &[storage(0), storage(1)],
+            "set 1: shown faces (vertices, indices, face marks)",
+            &[
+                storage(0, vk::ShaderStageFlags::VERTEX),
+                storage(1, vk::ShaderStageFlags::VERTEX),
+                storage(2, vk::ShaderStageFlags::FRAGMENT),
+            ],
         )?);
         let layout = PipelineLayout::new(
             device,
@@ -100,13 +127,33 @@ impl ShownFaces {
         desc.name = "outline (face numbers, for the culling's measure)".into();
         desc.vertex_input = VertexInput::none();
         desc.blend = BlendState::OPAQUE;
+        let faces_vert = ShaderModule::new(device, shaders::OUTLINE_FACES_VERT)?;
         let lines = Pipeline::new(
             device,
             &layout,
             &desc,
-            &ShaderModule::new(device, shaders::OUTLINE_FACES_VERT)?,
+            &faces_vert,
             Some(&ShaderModule::new(device, shaders::OUTLINE_FACES_FRAG)?),
         )?;
+        let unoccluded = if device.features().fragment_stores {
+            desc.name = "outline (faces in front of the model, for the culling's measure)".into();
+            desc.depth = DepthState {
+                write: false,
+                ..DepthState::LESS
+            };
+            Some(Pipeline::new(
+                device,
+                &layout,
+                &desc,
+                &faces_vert,
+                Some(&ShaderModule::new(
+                    device,
+                    shaders::OUTLINE_FACES_UNOCCLUDED_FRAG,
+                )?),
+            )?)
+        } else {
+            None
+        };
         Ok(Self {
             target,
             slot: FrameSlot::new(device, "shown faces")?,
@@ -114,6 +161,7 @@ impl ShownFaces {
             set_layout,
             depth,
             lines,
+            unoccluded,
             set: None,
             device: device.clone(),
         })
@@ -125,21 +173,32 @@ impl ShownFaces {
     }
 
     /// The back faces (numbers in `mesh`'s index order) whose outline lines are left in at
-    /// least one pixel, sorted; `frame_set` holds the frame's uniforms (its camera).
+    /// least one pixel, and those whose lines pass the model's depth test; `frame_set`
+    /// holds the frame's uniforms (its camera).
     pub fn faces(
         &mut self,
         mesh: &GpuMesh,
         frame_set: &DescriptorSet,
         layouts: &Layouts,
         outline: OutlineLines,
-    ) -> crate::Result<Vec<u32>> {
-        if self.set.as_ref().map(|(uid, _)| *uid) != Some(mesh.uid) {
+    ) -> crate::Result<Shown> {
+        let faces = mesh.triangles as u32;
+        if self.set.as_ref().map(|(uid, _, _)| *uid) != Some(mesh.uid) {
+            // Host-visible and coherent: zeroed by the host before each measure, read by it
+            // after.
+            let marks = Buffer::new(
+                &self.device,
+                "shown faces: marks of the faces in front of the model",
+                4 * faces.max(1) as u64,
+                vk::BufferUsageFlags::STORAGE_BUFFER,
+                MemoryLocation::CpuToGpu,
+            )?;
             let pool = DescriptorPool::new(
                 &self.device,
                 1,
                 &[vk::DescriptorPoolSize {
                     ty: vk::DescriptorType::STORAGE_BUFFER,
-                    descriptor_count: 2,
+                    descriptor_count: 3,
                 }],
             )?;
             let set = pool.allocate(
@@ -148,9 +207,11 @@ impl ShownFaces {
                 &[
                     (0, Write::Storage(&mesh.vertices)),
                     (1, Write::Storage(&mesh.indices)),
+                    (2, Write::Storage(&marks)),
                 ],
             )?;
-            self.set = Some((mesh.uid, set));
+            self.set = None;
+            self.set = Some((mesh.uid, set, marks));
         }
         let Self {
             target,
@@ -158,12 +219,15 @@ impl ShownFaces {
             layout,
             depth,
             lines,
+            unoccluded,
             set,
             ..
         } = self;
-        let Some((_, mesh_set)) = set.as_ref() else {
+        let Some((_, mesh_set, marks)) = set.as_mut() else {
             unreachable!("made above")
         };
+        marks.mapped_mut()?.fill(0);
+        let marks = &*marks;
         let views = target.views();
         let corners = 3 * mesh.triangles as u32;
         slot.record_and_wait(None, |rec| {
@@ -176,6 +240,14 @@ impl ShownFaces {
             rec.bind_pipeline(depth);
             rec.set_cull_mode(outline.cull_mode);
             rec.draw_indexed(corners, 0);
+            if let Some(unoccluded) = unoccluded {
+                rec.bind_pipeline(unoccluded);
+                rec.bind_descriptor_set(layout, 0, frame_set);
+                rec.bind_descriptor_set(layout, 1, mesh_set);
+                rec.set_line_width(outline.width);
+                rec.set_depth_bias(outline.bias);
+                rec.draw(corners);
+            }
             rec.bind_pipeline(lines);
             rec.bind_descriptor_set(layout, 0, frame_set);
             rec.bind_descriptor_set(layout, 1, mesh_set);
@@ -183,6 +255,13 @@ impl ShownFaces {
             rec.set_depth_bias(outline.bias);
             rec.draw(corners);
             rec.end_rendering();
+            rec.memory_barrier(
+                vk::PipelineStageFlags2::FRAGMENT_SHADER,
+                vk::AccessFlags2::SHADER_STORAGE_WRITE,
+                vk::PipelineStageFlags2::HOST,
+                vk::AccessFlags2::HOST_READ,
+                "the face marks (fragment shader writes) before the host reads them",
+            );
         })?;
         let bytes = target.read_back()?;
         let mut faces: Vec<u32> = bytes
@@ -193,6 +272,18 @@ impl ShownFaces {
             .collect();
         faces.sort_unstable();
         faces.dedup();
-        Ok(faces)
+        let unoccluded = unoccluded.as_ref().map(|_| -> crate::Result<Vec<u32>> {
+            Ok(marks
+                .mapped()?
+                .chunks_exact(4)
+                .enumerate()
+                .filter(|(_, m)| m.iter().any(|&b| b != 0))
+                .map(|(f, _)| f as u32)
+                .collect())
+        });
+        Ok(Shown {
+            shown: faces,
+            unoccluded: unoccluded.transpose()?,
+        })
     }
 }

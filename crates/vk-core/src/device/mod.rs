@@ -141,7 +141,8 @@ impl Device {
             .wide_lines(enabled.wide_lines)
             .fill_mode_non_solid(enabled.fill_mode_non_solid)
             .depth_bias_clamp(enabled.depth_bias_clamp)
-            .sampler_anisotropy(enabled.sampler_anisotropy);
+            .sampler_anisotropy(enabled.sampler_anisotropy)
+            .fragment_stores_and_atomics(enabled.fragment_stores);
         // Dynamic rendering, synchronization2, the dynamic cull mode and maintenance4's
         // relaxed interface matching: core in Vulkan 1.3, or on 1.2 the extensions they came
         // from (shaders are SPIR-V 1.5, which both take).

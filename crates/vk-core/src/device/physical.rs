@@ -53,6 +53,9 @@ pub struct RendererFeatures {
     pub depth_bias_clamp: bool,
     /// Anisotropic texture filtering.
     pub sampler_anisotropy: bool,
+    /// Storage-buffer writes from fragment shaders (`toonvk bench`'s count of the faces
+    /// whose outline lines pass the model's depth test).
+    pub fragment_stores: bool,
     /// VK_EXT_line_rasterization's `bresenhamLines`: wide lines as GL draws its
     /// non-antialiased ones (runs of pixels along the minor axis).
     pub bresenham_lines: bool,
@@ -301,6 +304,7 @@ pub fn enumerate(instance: &Instance) -> Result<Vec<PhysicalDeviceInfo>> {
                 fill_mode_non_solid: f.fill_mode_non_solid == vk::TRUE,
                 depth_bias_clamp: f.depth_bias_clamp == vk::TRUE,
                 sampler_anisotropy: f.sampler_anisotropy == vk::TRUE,
+                fragment_stores: f.fragment_stores_and_atomics == vk::TRUE,
                 bresenham_lines: ext_features.0,
                 provoking_vertex_last: ext_features.1,
             },
