@@ -556,6 +556,20 @@ fn bench_reports_medians_and_ratios() {
     );
     assert!(k <= n && n == json["triangles"].as_u64().unwrap(), "{kept}");
     assert!(results[2]["outline_faces_kept"].is_null(), "{}", results[2]);
+    // The culling's measure: the faces whose lines show are among those in front of the
+    // model, which are among those kept; each efficiency is the ratio it names.
+    let r = &results[1];
+    let shown = r["outline_faces_shown"].as_u64().unwrap();
+    let unoccluded = r["outline_faces_unoccluded"].as_u64().unwrap();
+    assert!(
+        0 < shown && shown <= unoccluded && unoccluded <= k,
+        "shown {shown}, in front of the model {unoccluded}, kept {k}: {r}"
+    );
+    let ratio = |key: &str| r[key].as_f64().unwrap();
+    assert!((ratio("outline_cull_efficiency") - shown as f64 / k as f64).abs() < 1e-9);
+    assert!(
+        (ratio("outline_cull_efficiency_bound") - shown as f64 / unoccluded as f64).abs() < 1e-9
+    );
     for r in results.iter().chain([&json["floor"]]) {
         for stat in ["gpu_ms", "cpu_ms", "wall_ms"] {
             let (m, p) = (
