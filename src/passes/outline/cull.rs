@@ -405,10 +405,12 @@ pub struct EdgesOnce {
 }
 
 impl PreparedCull<'_> {
-    /// Records the culling, outside rendering, after the model pass stored its depth:
-    /// the depth copied out, its two levels, the faces tested. `reach` is how far (pixels)
-    /// a face's lines reach past its corners. Leaves the depth image in
-    /// `DEPTH_ATTACHMENT_OPTIMAL` and the kept faces ready for [`OutlineCull::record_draw`].
+    /// Records the culling, outside rendering, after the model pass ended (its draws may
+    /// still run): the face test's first phase, then (with the occlusion test) the depth
+    /// copied out, its two levels and the depth test over the candidates, then the edge
+    /// pass. `reach` is how far (pixels) a face's lines reach past its corners. Leaves the
+    /// depth image in `DEPTH_ATTACHMENT_OPTIMAL` and the kept faces ready for
+    /// [`PreparedCull::record_draw`].
     pub fn record<'a>(
         &'a self,
         rec: &Recorder<'a>,

@@ -240,20 +240,16 @@ impl ShownFaces {
             rec.bind_pipeline(depth);
             rec.set_cull_mode(outline.cull_mode);
             rec.draw_indexed(corners, 0);
-            if let Some(unoccluded) = unoccluded {
-                rec.bind_pipeline(unoccluded);
+            // Every back face's lines with the outline's state: first marking the faces
+            // in front of the model (depth writes off), then writing face numbers.
+            for pipeline in unoccluded.iter().chain([&*lines]) {
+                rec.bind_pipeline(pipeline);
                 rec.bind_descriptor_set(layout, 0, frame_set);
                 rec.bind_descriptor_set(layout, 1, mesh_set);
                 rec.set_line_width(outline.width);
                 rec.set_depth_bias(outline.bias);
                 rec.draw(corners);
             }
-            rec.bind_pipeline(lines);
-            rec.bind_descriptor_set(layout, 0, frame_set);
-            rec.bind_descriptor_set(layout, 1, mesh_set);
-            rec.set_line_width(outline.width);
-            rec.set_depth_bias(outline.bias);
-            rec.draw(corners);
             rec.end_rendering();
             rec.memory_barrier(
                 vk::PipelineStageFlags2::FRAGMENT_SHADER,
