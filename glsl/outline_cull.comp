@@ -16,8 +16,6 @@
 //            depth listed, and a workgroup per 64 counted for an indirect dispatch);
 //   PHASE 2, after the tiles: over the candidates, the depth test.
 //   PHASE 0: by facing alone, final (a small mesh, each edge once: no depth test).
-#extension GL_KHR_shader_subgroup_ballot : require
-#extension GL_KHR_shader_subgroup_arithmetic : require
 #include "outline_cull.glsl"
 
 // The kept faces' offsets are written for the edge pass (outline_edges.comp); else the
@@ -74,14 +72,12 @@ float polygon_offset(vec2 s[3], float z[3]) {
     return cull.reach.y * step + cull.reach.z * slope;
 }
 
-// Face f is kept (every invocation that runs this keeps its face): counted, and (unless
-// its edges are drawn once each) its corners listed for the outline's indexed draw.
+// Face f is kept: counted, and (unless its edges are drawn once each) its corners listed
+// for the outline's indexed draw.
 void keep(uint f, bool as_face) {
-    uint unused;
-    SUBGROUP_APPEND(draw.kept_count, 1u, unused);
+    atomicAdd(draw.kept_count, 1u);
     if (as_face) {
-        uint at;
-        SUBGROUP_APPEND(draw.index_count, 3u, at);
+        uint at = atomicAdd(draw.index_count, 3u);
         for (uint k = 0u; k < 3u; k++) {
             kept[at + k] = index_data[3u * f + k];
         }
@@ -153,8 +149,7 @@ void by_facing(uint f) {
     }
     uvec2 a = uvec2(max(lo, vec2(0.0)));
     uvec2 b = min(uvec2(max(hi, vec2(0.0))), image_size() - 1u);
-    uint at;
-    SUBGROUP_APPEND(draw.candidate_count, 1u, at);
+    uint at = atomicAdd(draw.candidate_count, 1u);
     if (at % 64u == 0u) {
         atomicAdd(draw.candidate_groups_x, 1u); // a workgroup per 64 candidates
     }

@@ -58,18 +58,3 @@ const uint TILE = 8u;
 uvec2 image_size() { return uvec2(frame.viewport.xy); }
 uvec2 tile_grid() { return (image_size() + TILE - 1u) / TILE; }
 uvec2 block_grid() { return (tile_grid() + TILE - 1u) / TILE; }
-
-// Appends for the invocations that run it: adds each one's `n` to `counter` with one
-// atomicAdd per subgroup (an atomic per invocation costs llvmpipe more than the rest of
-// the face test: they contend for one cache line), and sets `slot` to where its own `n`
-// start. The file that uses it enables GL_KHR_shader_subgroup_ballot and _arithmetic.
-#define SUBGROUP_APPEND(counter, n, slot)                       \
-    {                                                           \
-        uint total_ = subgroupAdd(n);                           \
-        uint before_ = subgroupExclusiveAdd(n);                 \
-        uint base_ = 0u;                                        \
-        if (subgroupElect()) {                                  \
-            base_ = atomicAdd(counter, total_);                 \
-        }                                                       \
-        slot = subgroupBroadcastFirst(base_) + before_;         \
-    }

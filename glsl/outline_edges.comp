@@ -4,8 +4,6 @@
 // with its own depth offset; one line with the smaller of the two offsets passes the depth
 // test wherever either would, and the lines are one colour, so the picture is the same
 // with half the lines. The face with the lower number emits a shared edge.
-#extension GL_KHR_shader_subgroup_ballot : require
-#extension GL_KHR_shader_subgroup_arithmetic : require
 #include "outline_cull.glsl"
 
 layout(local_size_x = 64) in;
@@ -22,35 +20,21 @@ void main() {
     if (own < 0.0) {
         return; // not drawn as a back face
     }
-    // Which of its edges it emits, with which offset; then their room in the list, one
-    // atomicAdd per subgroup (SUBGROUP_APPEND).
-    float offsets[3];
-    uint count = 0u;
     for (uint k = 0u; k < 3u; k++) {
         int n = adjacency[3u * f + k];
-        offsets[k] = own;
+        float offset = own;
         if (n >= 0) {
             float theirs = face_offset[uint(n)];
             if (theirs >= 0.0) {
                 if (uint(n) < f) {
-                    offsets[k] = -1.0; // the neighbour emits it
-                    continue;
+                    continue; // the neighbour emits it
                 }
-                offsets[k] = min(own, theirs);
+                offset = min(own, theirs);
             }
         }
-        count++;
-    }
-    uint at;
-    SUBGROUP_APPEND(edge_draw.vertex_count, 2u * count, at);
-    at /= 2u;
-    for (uint k = 0u; k < 3u; k++) {
-        if (offsets[k] < 0.0) {
-            continue;
-        }
+        uint at = atomicAdd(edge_draw.vertex_count, 2u) / 2u;
         edges[3u * at] = index_data[3u * f + k];
         edges[3u * at + 1u] = index_data[3u * f + (k + 1u) % 3u];
-        edges[3u * at + 2u] = floatBitsToUint(offsets[k]);
-        at++;
+        edges[3u * at + 2u] = floatBitsToUint(offset);
     }
 }

@@ -66,7 +66,6 @@ use vk_core::buffer::Buffer;
 use vk_core::commands::ImageBarrier;
 use vk_core::compute::ComputePipeline;
 use vk_core::descriptors::DescriptorSet;
-use vk_core::device::Device;
 use vk_core::pipeline::SpecConstant;
 use vk_core::record::Recorder;
 use vk_core::shader::ShaderModule;
@@ -95,18 +94,16 @@ const EDGE_DRAW_BYTES: u64 = 16;
 /// `target`: the style asks for it, the mesh has `outline.cull_min_faces` faces or more,
 /// the bias only pushes lines back, and the depth can be copied out as floats
 /// (single-sample `D32_SFLOAT`; a multisampled depth image cannot be copied, and GPUs,
-/// which default to 4 samples, draw wide lines cheaply), and the device's compute shaders
-/// have subgroup ballots (the appends' atomics, one per subgroup).
-pub fn applies(outline: &Outline, device: &Device, target: TargetFormat, faces: usize) -> bool {
-    faces >= outline.cull_min_faces as usize && facing_applies(outline, device, target)
+/// which default to 4 samples, draw wide lines cheaply).
+pub fn applies(outline: &Outline, target: TargetFormat, faces: usize) -> bool {
+    faces >= outline.cull_min_faces as usize && facing_applies(outline, target)
 }
 
 /// Whether, below [`applies`]'s floor, the back faces' edges are still drawn once each
 /// (`outline.each_edge_once`), found by facing alone before the frame (no depth copy, no
 /// pause in rendering): the same conditions but the mesh's size.
-pub fn facing_applies(outline: &Outline, device: &Device, target: TargetFormat) -> bool {
+pub fn facing_applies(outline: &Outline, target: TargetFormat) -> bool {
     outline.cull
-        && device.features().compute_subgroup_ballot
         && outline.depth_bias_constant >= 0.0
         && outline.depth_bias_slope >= 0.0
         && target.samples == vk::SampleCountFlags::TYPE_1

@@ -186,10 +186,9 @@ impl OutlineDraw {
         Some(
             match (outline.method, device.features().fill_mode_non_solid) {
                 (OutlineMethod::Lines, true) => {
-                    let cull = cull::applies(outline, device, target, faces);
-                    let facing = !cull
-                        && outline.each_edge_once
-                        && cull::facing_applies(outline, device, target);
+                    let cull = cull::applies(outline, target, faces);
+                    let facing =
+                        !cull && outline.each_edge_once && cull::facing_applies(outline, target);
                     OutlineDraw::Lines {
                         width,
                         cull,

@@ -56,10 +56,6 @@ pub struct RendererFeatures {
     /// Storage-buffer writes from fragment shaders (`toonvk bench`'s count of the faces
     /// whose outline lines pass the model's depth test).
     pub fragment_stores: bool,
-    /// Subgroup ballot and arithmetic operations in compute shaders (Vulkan 1.1's
-    /// `VkPhysicalDeviceSubgroupProperties`): the outline culling's appends take one atomic
-    /// per subgroup instead of one per invocation.
-    pub compute_subgroup_ballot: bool,
     /// VK_EXT_line_rasterization's `bresenhamLines`: wide lines as GL draws its
     /// non-antialiased ones (runs of pixels along the minor axis).
     pub bresenham_lines: bool,
@@ -261,10 +257,7 @@ pub fn enumerate(instance: &Instance) -> Result<Vec<PhysicalDeviceInfo>> {
     let mut out = Vec::new();
     for handle in handles {
         let mut driver = vk::PhysicalDeviceDriverProperties::default();
-        let mut subgroup = vk::PhysicalDeviceSubgroupProperties::default();
-        let mut props2 = vk::PhysicalDeviceProperties2::default()
-            .push_next(&mut driver)
-            .push_next(&mut subgroup);
+        let mut props2 = vk::PhysicalDeviceProperties2::default().push_next(&mut driver);
         // SAFETY: valid handle; the chain points to locals.
         unsafe { raw.get_physical_device_properties2(handle, &mut props2) };
         let props = props2.properties;
@@ -312,12 +305,6 @@ pub fn enumerate(instance: &Instance) -> Result<Vec<PhysicalDeviceInfo>> {
                 depth_bias_clamp: f.depth_bias_clamp == vk::TRUE,
                 sampler_anisotropy: f.sampler_anisotropy == vk::TRUE,
                 fragment_stores: f.fragment_stores_and_atomics == vk::TRUE,
-                compute_subgroup_ballot: subgroup
-                    .supported_stages
-                    .contains(vk::ShaderStageFlags::COMPUTE)
-                    && subgroup.supported_operations.contains(
-                        vk::SubgroupFeatureFlags::BALLOT | vk::SubgroupFeatureFlags::ARITHMETIC,
-                    ),
                 bresenham_lines: ext_features.0,
                 provoking_vertex_last: ext_features.1,
             },
