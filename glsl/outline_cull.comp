@@ -1,27 +1,19 @@
 #version 450
-// Outline culling, the face test (outline/cull.rs): keeps each face whose wide lines could
-// show. A face is dropped only when the outline pipeline would draw none of its pixels:
-//   - it faces the eye (the pipeline culls front faces: glCullFace(GL_FRONT)), or no
-//     pixel of its lines is in the image, or
+// Outline culling, step 2 (outline/cull.rs): keeps each face whose wide lines could show.
+// A face is dropped only when the outline pipeline would draw none of its pixels:
+//   - it faces the eye (the pipeline culls front faces: glCullFace(GL_FRONT)), or
 //   - its lines lie behind the model everywhere they reach: the nearest depth its lines
 //     can have is no nearer than the farthest depth the model left under its box (the
 //     lines' depth test is LESS, and the depth bias only pushes them further back).
 // Anything in doubt (a corner behind the eye, a box too big for 16 tiles of either level,
 // an edge-on face) is kept, so the picture is the one every back face gives.
-//
-// In two phases, so that the part that needs no depth runs while the model is still being
-// drawn (lavapipe's compute threads beside its rasterizer threads):
-//   PHASE 1, before the depth is copied out: over every face, by facing and the image
-//            alone; each back face in the image becomes a candidate (its box and nearest
-//            depth listed, and a workgroup per 64 counted for an indirect dispatch);
-//   PHASE 2, after the tiles: over the candidates, the depth test.
-//   PHASE 0: by facing alone, final (a small mesh, each edge once: no depth test).
 #include "outline_cull.glsl"
 
-// The kept faces' offsets are written for the edge pass (outline_edges.comp); else the
-// kept faces' corners are listed for the outline's indexed draw.
+// The kept faces' offsets are written for the edge pass (outline_edges.comp).
 layout(constant_id = 0) const bool EACH_EDGE_ONCE = false;
-layout(constant_id = 1) const int PHASE = 1;
+// The occlusion test against the model's depth; without it (each edge once for a small
+// mesh, before the model pass) every back face in the image is kept.
+layout(constant_id = 1) const bool OCCLUSION = true;
 
 layout(local_size_x = 64) in;
 
@@ -72,27 +64,10 @@ float polygon_offset(vec2 s[3], float z[3]) {
     return cull.reach.y * step + cull.reach.z * slope;
 }
 
-// Face f is kept: counted, and (unless its edges are drawn once each) its corners listed
-// for the outline's indexed draw.
-void keep(uint f, bool as_face) {
-    atomicAdd(draw.kept_count, 1u);
-    if (as_face) {
-        uint at = atomicAdd(draw.index_count, 3u);
-        for (uint k = 0u; k < 3u; k++) {
-            kept[at + k] = index_data[3u * f + k];
-        }
-    }
-}
+// Set by lines_can_show for a face with a corner behind the eye.
+bool behind_eye = false;
 
-uint pack_pixel(uvec2 p) { return p.x | (p.y << 16u); }
-uvec2 unpack_pixel(uint p) { return uvec2(p & 0xffffu, p >> 16u); }
-
-// Phases 0 and 1: face f by facing and the image alone; each back face in the image is
-// listed as a candidate (phase 0: for the edge pass only).
-void by_facing(uint f) {
-    if (EACH_EDGE_ONCE) {
-        face_offset[f] = -1.0; // not drawn as a back face, unless found so below
-    }
+bool lines_can_show(uint f) {
     vec4 c[3];
     for (uint k = 0u; k < 3u; k++) {
         uint v = index_data[3u * f + k];
@@ -100,10 +75,8 @@ void by_facing(uint f) {
         c[k] = frame.mvp * vec4(p, 1.0);
     }
     if (min(c[0].w, min(c[1].w, c[2].w)) <= 0.0) {
-        // A corner behind the eye: no box to test, and its offset is the clipped polygon's
-        // (not computable here), so it is drawn as a face, with the pipeline's own bias.
-        keep(f, true);
-        return;
+        behind_eye = true;
+        return true; // a corner behind the eye: no box to test
     }
     vec2 size = frame.viewport.xy;
     vec2 s[3];
@@ -119,61 +92,54 @@ void by_facing(uint f) {
     vec2 e1 = s[1] - s[0], e2 = s[2] - s[0];
     float area = e1.x * e2.y - e1.y * e2.x;
     if (area < -0.01) {
-        return;
+        return false;
     }
     vec2 lo = min(s[0], min(s[1], s[2])) - cull.reach.x;
     vec2 hi = max(s[0], max(s[1], s[2])) + cull.reach.x;
     if (any(lessThan(hi, vec2(0.0))) || any(greaterThanEqual(lo, size))) {
-        return; // no pixel of its lines is in the image
+        return false; // no pixel of its lines is in the image
     }
-    float offset = 0.0;
-    if (EACH_EDGE_ONCE && area > 0.0) {
-        // Drawn as a back face: its edges take its offset (the edge pass reads it; the
-        // depth test takes it back where the lines cannot show). An edge-on face (area
-        // at most 0) has none: the pipeline, which culls front faces, draws no line of it.
-        offset = polygon_offset(s, z);
-        face_offset[f] = offset;
+    // Along a wide line depth is interpolated between its end points and goes on past
+    // them for the pixels beyond: allow two pixels' worth of each edge's depth slope.
+    float slope = 0.0;
+    for (uint k = 0u; k < 3u; k++) {
+        uint l = (k + 1u) % 3u;
+        slope = max(slope, abs(z[l] - z[k]) / max(distance(s[k], s[l]), 1.0));
     }
-    float nearest = 0.0;
-    if (PHASE == 1) {
-        // Along a wide line depth is interpolated between its end points and goes on past
-        // them for the pixels beyond: allow two pixels' worth of each edge's depth slope.
-        float slope = 0.0;
-        for (uint k = 0u; k < 3u; k++) {
-            uint l = (k + 1u) % 3u;
-            slope = max(slope, abs(z[l] - z[k]) / max(distance(s[k], s[l]), 1.0));
-        }
-        nearest = min(z[0], min(z[1], z[2])) - 2.0 * slope - 1e-6 + offset;
-    } else {
-        keep(f, !EACH_EDGE_ONCE);
-    }
+    float nearest = min(z[0], min(z[1], z[2])) - 2.0 * slope - 1e-6;
+    // Each edge once, its lines are drawn with exactly its offset (outline_edges.vert):
+    // their depth is that much farther, everywhere.
+    float offset = EACH_EDGE_ONCE && area > 0.0 ? polygon_offset(s, z) : 0.0;
     uvec2 a = uvec2(max(lo, vec2(0.0)));
     uvec2 b = min(uvec2(max(hi, vec2(0.0))), image_size() - 1u);
-    uint at = atomicAdd(draw.candidate_count, 1u);
-    if (at % 64u == 0u) {
-        atomicAdd(draw.candidate_groups_x, 1u); // a workgroup per 64 candidates
+    bool show = !OCCLUSION || nearest + offset < farthest_under(a, b);
+    if (EACH_EDGE_ONCE && show && area > 0.0) {
+        // Drawn as a back face: its edges take its offset (the edge pass reads it).
+        face_offset[f] = offset;
     }
-    candidates[at] = uvec4(f, pack_pixel(a), pack_pixel(b), floatBitsToUint(nearest));
-}
-
-// Phase 2: candidate i against the model's depth.
-void by_depth(uint i) {
-    if (i >= draw.candidate_count) {
-        return;
-    }
-    uvec4 c = candidates[i];
-    if (uintBitsToFloat(c.w) < farthest_under(unpack_pixel(c.y), unpack_pixel(c.z))) {
-        keep(c.x, !EACH_EDGE_ONCE);
-    } else if (EACH_EDGE_ONCE) {
-        face_offset[c.x] = -1.0; // its lines cannot show after all
-    }
+    return show;
 }
 
 void main() {
-    uint i = gl_GlobalInvocationID.x;
-    if (PHASE == 2) {
-        by_depth(i);
-    } else if (i < draw.face_count) {
-        by_facing(i);
+    uint f = gl_GlobalInvocationID.x;
+    if (f >= draw.face_count) {
+        return;
+    }
+    if (EACH_EDGE_ONCE) {
+        face_offset[f] = -1.0; // not drawn, unless lines_can_show says otherwise
+    }
+    if (!lines_can_show(f)) {
+        return;
+    }
+    atomicAdd(draw.kept_count, 1u);
+    // Each edge once: the edge pass draws the back faces' edges; only a face with a corner
+    // behind the eye (its offset is the clipped polygon's, not computable here) is drawn
+    // as a face, with the pipeline's own depth bias.
+    if (EACH_EDGE_ONCE && !behind_eye) {
+        return;
+    }
+    uint at = atomicAdd(draw.index_count, 3u);
+    for (uint k = 0u; k < 3u; k++) {
+        kept[at + k] = index_data[3u * f + k];
     }
 }

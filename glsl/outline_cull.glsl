@@ -23,16 +23,7 @@ layout(set = 1, binding = 6, std430) buffer Draw {
     uint face_count;
     // The faces whose lines can show (drawn as faces, or by their edges once each).
     uint kept_count;
-    // The back faces in the image (the candidates), and a VkDispatchIndirectCommand of a
-    // workgroup per 64 of them, for the depth test and the edge pass.
-    uint candidate_count;
-    uint candidate_groups_x;
-    uint candidate_groups_y;
-    uint candidate_groups_z;
 } draw;
-// Per candidate: its face, its lines' pixel box (lo, hi: x | y << 16, inside the image)
-// and the bits of the nearest depth its lines can have.
-layout(set = 1, binding = 11, std430) buffer Candidates { uvec4 candidates[]; };
 
 // Each edge once (outline.each_edge_once): per face, the depth offset its lines take if
 // it is drawn (a back face kept), else -1; the faces across each face's edges (corner k to

@@ -9,13 +9,10 @@
 layout(local_size_x = 64) in;
 
 void main() {
-    // Over the candidates (the back faces in the image): no other face is drawn by its
-    // edges.
-    uint i = gl_GlobalInvocationID.x;
-    if (i >= draw.candidate_count) {
+    uint f = gl_GlobalInvocationID.x;
+    if (f >= draw.face_count) {
         return;
     }
-    uint f = candidates[i].x;
     float own = face_offset[f];
     if (own < 0.0) {
         return; // not drawn as a back face

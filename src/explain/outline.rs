@@ -69,11 +69,9 @@ pub fn describe(f: &Facts<'_>) -> Option<PassExplanation> {
         mappings.push(m(
             Origin::NoGl,
             "(no GL 3 call: GL 3 drew every back face; an occlusion query per object was the nearest thing)",
-            "occlusion culling (src/passes/outline/cull.rs): rendering ends; a compute pass lists the back \
-             faces in the image while the model is still drawn; the depth is copied to a buffer, \
-             compute passes take its farthest depth per 8x8 tile and 64x64 block and keep the listed \
-             faces whose lines can be nearer than that (vkCmdDispatchIndirect: a workgroup per 64 \
-             listed); the picture is the same (style outline.cull)",
+            "occlusion culling (src/passes/outline/cull.rs): rendering ends, the depth is copied to a buffer, \
+             compute passes take its farthest depth per 8x8 tile and 64x64 block and keep the back \
+             faces whose lines can be nearer than that; the picture is the same (style outline.cull)",
             {
                 let n = |c: &str| culling.iter().filter(|t| t.starts_with(c)).count();
                 format!(

@@ -79,7 +79,7 @@ impl Layouts {
             "set 1: line buffers",
             &bindings,
         )?);
-        let cull_bindings = storage(12);
+        let cull_bindings = storage(11);
         let cull_set = Arc::new(DescriptorSetLayout::new(
             device,
             "set 1: outline culling buffers",

@@ -1,8 +1,8 @@
 //! Occlusion culling of the back-face lines: only the back faces whose wide lines can show
 //! are drawn, and the picture is the one all of them give.
 //!
-//! Length: its compute steps share one set of buffers, one recording and one explanation
-//! of why the picture cannot change.
+//! Length: its five compute steps share one set of buffers, one recording and one
+//! explanation of why the picture cannot change.
 //!
 //! The report's outline draws every back face as three 5-pixel lines. On a CPU rasterizer
 //! that is the frame's most expensive pass, and it is paid per line, not per pixel
@@ -11,42 +11,37 @@
 //! every back-face line lies behind it, failing the depth test everywhere. Those are
 //! found before drawing and left out:
 //!
-//! 1. `glsl/outline_cull.comp`, phase 1, over every face: drops each face that faces the
-//!    eye (the pipeline culls those anyway) or whose lines reach no pixel of the image,
-//!    and lists the others as candidates, with the box their lines can reach and the
-//!    nearest depth they can have. It needs no depth, so it is recorded before the depth
-//!    copy, the first command that waits for the model pass to be drawn: lavapipe runs it
-//!    on its compute threads while its rasterizer threads still draw the model. It also
-//!    counts a workgroup per 64 candidates, for the indirect dispatches after it;
-//! 2. the depth the model pass left is copied into a buffer (single-sample `D32_SFLOAT`);
-//! 3. `glsl/outline_tiles.comp` takes the farthest depth of each 8×8 tile (two `vec4`
+//! 1. the depth the model pass left is copied into a buffer (single-sample `D32_SFLOAT`);
+//! 2. `glsl/outline_tiles.comp` takes the farthest depth of each 8×8 tile (two `vec4`
 //!    loads a row where the width is a multiple of 4), then of each 8×8 block of tiles
 //!    (two levels of a max-depth pyramid);
-//! 4. phase 2, over the candidates only (`vkCmdDispatchIndirect`): drops each one whose
-//!    lines' nearest possible depth is no nearer than the farthest depth under its box.
-//!    The others are appended to an index buffer, which the outline pipeline draws with
-//!    `vkCmdDrawIndexedIndirect`;
-//! 5. with `outline.each_edge_once` (the default), phase 1 also writes each back face's
-//!    depth offset — the rasterizer's depth bias for that triangle, computed as lavapipe
-//!    computes it for a float depth buffer: the slope factor times the larger of |∂z/∂x|
-//!    and |∂z/∂y| in window coordinates, plus the constant factor times 2^(e − 23) for the
-//!    exponent e of its largest depth — and adds it to the nearest depth its lines can
-//!    have (they are drawn with exactly that offset); phase 2 takes the offset back from a
-//!    face it drops. `glsl/outline_edges.comp`, over the candidates, lists each kept face's
-//!    edges once: an edge two kept faces share goes to the one with the lower number, with
-//!    the smaller of their two offsets. `glsl/outline_edges.vert` draws them as line
-//!    primitives, each end's window depth pushed back by the offset (Vulkan, like GL's
-//!    `glPolygonOffset`, applies depth bias to polygons only). A line with the smaller
+//! 3. `glsl/outline_cull.comp` drops each face that faces the eye (the pipeline culls
+//!    those anyway) or whose lines' nearest possible depth is no nearer than the farthest
+//!    depth under the box they can reach. The others are appended to an index buffer,
+//!    which the outline pipeline draws with `vkCmdDrawIndexedIndirect`.
+//!
+//! 4. with `outline.each_edge_once` (the default), the face test also writes each kept back
+//!    face's depth offset — the rasterizer's depth bias for that triangle, computed as
+//!    lavapipe computes it for a float depth buffer: the slope factor times the larger of
+//!    |∂z/∂x| and |∂z/∂y| in window coordinates, plus the constant factor times 2^(e − 23)
+//!    for the exponent e of its largest depth — and `glsl/outline_edges.comp` lists each
+//!    kept face's edges once: an edge two kept faces share goes to the one with the lower
+//!    number, with the smaller of their two offsets. (The face test adds a face's own
+//!    offset to the nearest depth its lines can have: each edge once, they are drawn with
+//!    exactly that offset. A neighbour's smaller one comes with the neighbour, which is
+//!    tested with its own.) `glsl/outline_edges.vert` draws them
+//!    as line primitives, each end's window depth pushed back by the offset (Vulkan, like
+//!    GL's `glPolygonOffset`, applies depth bias to polygons only). A line with the smaller
 //!    offset passes the depth test wherever either face's copy would, and the lines are
 //!    one colour: the same picture with about half the lines (51–55 % of the kept faces'
 //!    edges on the test models; where a line's end is under no other line, lavapipe's
 //!    line-primitive end rule may differ by a few pixels from a polygon-mode edge's: 3 of
-//!    the holodeck's 36,864, docs/performance.md). A face with a corner behind the eye is
-//!    kept without a test and drawn as a face (its clipped polygon's offset is not
-//!    computable here);
-//! 6. under `outline.cull_min_faces`, with `each_edge_once`, phase 0 (phase 1 keeping
-//!    every candidate: no depth test) and the edge pass run, before the frame: no depth
-//!    copy, no tiles, no pause in rendering ([`facing_applies`]).
+//!    the holodeck's 36,864, docs/performance.md). A face with a corner behind the eye is still drawn as a
+//!    face (its clipped polygon's offset is not computable here).
+//! 5. under `outline.cull_min_faces`, with `each_edge_once`, only the face test (without
+//!    the occlusion test: every back face in the image is kept) and the edge pass run,
+//!    before the frame: no depth copy, no tiles, no pause in rendering
+//!    ([`facing_applies`]).
 //!
 //! Why the picture is exactly the same: a dropped face's lines would have failed the depth
 //! test (LESS) at every pixel, and the depth bias only pushes them further back (culling is
@@ -58,7 +53,7 @@
 //! | GL 3                                                      | Vulkan (this file)                            |
 //! |-----------------------------------------------------------|-----------------------------------------------|
 //! | `glReadPixels(GL_DEPTH_COMPONENT)` into a pixel-pack buffer | `vkCmdCopyImageToBuffer` (depth aspect)     |
-//! | (no compute stage in GL 3; an occlusion query per object)   | `vkCmdDispatch` ×3 and `vkCmdDispatchIndirect` ×2, with barriers |
+//! | (no compute stage in GL 3; an occlusion query per object)   | `vkCmdDispatch` ×4 with barriers            |
 //! | `glDrawElements` of every face                              | `vkCmdDrawIndexedIndirect` of the faces kept |
 //! | `glPolygonOffset` on each face's three lines                | each shared edge once, `vkCmdDrawIndirect` of lines, the offset added in the vertex shader |
 
@@ -80,12 +75,9 @@ use crate::style::Outline;
 /// Pixels of the depth tiles and of the blocks of tiles (`glsl/outline_cull.glsl`).
 const TILE: u32 = 8;
 
-/// Bytes of the indirect command, the face count, the faces kept, the candidates and their
-/// `VkDispatchIndirectCommand` (`Draw` in `outline_cull.glsl`).
-const DRAW_BYTES: u64 = 44;
-
-/// Where the candidates' `VkDispatchIndirectCommand` is in the draw buffer.
-const CANDIDATE_DISPATCH: u64 = 32;
+/// Bytes of the indirect command, the face count and the faces kept (`Draw` in
+/// `outline_cull.glsl`).
+const DRAW_BYTES: u64 = 28;
 
 /// Bytes of the edges' `VkDrawIndirectCommand` (`EdgeDraw` in `outline_cull.glsl`).
 const EDGE_DRAW_BYTES: u64 = 16;
@@ -116,13 +108,9 @@ pub struct OutlineCull {
     /// start on 16 bytes: a width that is a multiple of 4).
     tiles: [ComputePipeline; 2],
     blocks: ComputePipeline,
-    /// The face test's first phase, over every face, by facing and the image alone: the
-    /// candidates for the depth test (for every kept face's lines, and for each edge
-    /// once), and the faces kept by facing alone (each edge once, no depth test).
-    facing: [ComputePipeline; 3],
-    /// Its second phase, over the candidates, against the tiles: for every kept face's
-    /// lines, and for each edge once.
-    depth: [ComputePipeline; 2],
+    /// The face test: for every kept face's lines, for each edge once, and for each edge
+    /// once by facing alone (no depth).
+    faces: [ComputePipeline; 3],
     edges: ComputePipeline,
     buffers: Option<CullBuffers>,
 }
@@ -138,7 +126,6 @@ struct CullBuffers {
     kept: Buffer,
     draw: Buffer,
     _face_offsets: Buffer,
-    _candidates: Buffer,
     _edges: Buffer,
     edge_draw: Buffer,
     set: DescriptorSet,
@@ -150,7 +137,7 @@ impl OutlineCull {
         let tiles_shader = ShaderModule::new(cx.device, shaders::OUTLINE_TILES_COMP)?;
         let faces_shader = ShaderModule::new(cx.device, shaders::OUTLINE_CULL_COMP)?;
         let edges_shader = ShaderModule::new(cx.device, shaders::OUTLINE_EDGES_COMP)?;
-        let faces = |once: bool, phase: u32, name: &str| {
+        let faces = |once: bool, occlusion: bool, name: &str| {
             ComputePipeline::new(
                 cx.device,
                 name,
@@ -164,8 +151,8 @@ impl OutlineCull {
                     },
                     SpecConstant {
                         id: 1,
-                        name: "PHASE",
-                        value: phase,
+                        name: "OCCLUSION",
+                        value: occlusion as u32,
                     },
                 ],
             )
@@ -200,29 +187,17 @@ impl OutlineCull {
                 )?,
             ],
             blocks: level(2, false, "outline culling: farthest depth per 64x64 block")?,
-            facing: [
+            faces: [
+                faces(false, true, "outline culling: faces whose lines can show")?,
                 faces(
+                    true,
+                    true,
+                    "outline culling: faces whose lines can show, with their depth offsets",
+                )?,
+                faces(
+                    true,
                     false,
-                    1,
-                    "outline culling: back faces in the image, candidates for the depth test",
-                )?,
-                faces(
-                    true,
-                    1,
-                    "outline culling: back faces in the image, candidates for the depth test, with their depth offsets",
-                )?,
-                faces(
-                    true,
-                    0,
-                    "outline culling: back faces in the image, kept, with their depth offsets",
-                )?,
-            ],
-            depth: [
-                faces(false, 2, "outline culling: candidates whose lines can show")?,
-                faces(
-                    true,
-                    2,
-                    "outline culling: candidates whose lines can show, with their depth offsets",
+                    "outline culling: back faces in the image, with their depth offsets",
                 )?,
             ],
             edges: ComputePipeline::new(
@@ -242,11 +217,9 @@ impl OutlineCull {
             &self.tiles[0],
             &self.tiles[1],
             &self.blocks,
-            &self.facing[0],
-            &self.facing[1],
-            &self.facing[2],
-            &self.depth[0],
-            &self.depth[1],
+            &self.faces[0],
+            &self.faces[1],
+            &self.faces[2],
             &self.edges,
         ]
         .into_iter()
@@ -334,8 +307,6 @@ impl CullBuffers {
             MemoryLocation::GpuToCpu,
         )?;
         let face_offsets = gpu("outline culling face offsets", floats(faces), storage)?;
-        // At most one per face, four words each.
-        let candidates = gpu("outline culling candidates", floats(4 * faces), storage)?;
         // At most three edges per face, three words each.
         let edges = gpu("outline culling edges", floats(9 * faces), storage)?;
         let edge_draw = Buffer::new(
@@ -361,7 +332,6 @@ impl CullBuffers {
                 &mesh.geometry.adjacency,
                 &edges,
                 &edge_draw,
-                &candidates,
             ],
         )?;
         Ok(CullBuffers {
@@ -374,7 +344,6 @@ impl CullBuffers {
             kept,
             draw,
             _face_offsets: face_offsets,
-            _candidates: candidates,
             _edges: edges,
             edge_draw,
             set,
@@ -402,12 +371,10 @@ pub struct EdgesOnce {
 }
 
 impl PreparedCull<'_> {
-    /// Records the culling, outside rendering, after the model pass ended (its draws may
-    /// still run): the face test's first phase, then (with the occlusion test) the depth
-    /// copied out, its two levels and the depth test over the candidates, then the edge
-    /// pass. `reach` is how far (pixels) a face's lines reach past its corners. Leaves the
-    /// depth image in `DEPTH_ATTACHMENT_OPTIMAL` and the kept faces ready for
-    /// [`PreparedCull::record_draw`].
+    /// Records the culling, outside rendering, after the model pass stored its depth:
+    /// the depth copied out, its two levels, the faces tested. `reach` is how far (pixels)
+    /// a face's lines reach past its corners. Leaves the depth image in
+    /// `DEPTH_ATTACHMENT_OPTIMAL` and the kept faces ready for [`OutlineCull::record_draw`].
     pub fn record<'a>(
         &'a self,
         rec: &Recorder<'a>,
@@ -426,58 +393,11 @@ impl PreparedCull<'_> {
                 | vk::PipelineStageFlags2::DRAW_INDIRECT
                 | vk::PipelineStageFlags2::INDEX_INPUT,
             vk::AccessFlags2::NONE,
-            vk::PipelineStageFlags2::COPY
-                | vk::PipelineStageFlags2::CLEAR
-                | vk::PipelineStageFlags2::COMPUTE_SHADER,
-            vk::AccessFlags2::NONE,
-            "write-after-read: the previous frame's culling and indirect draws finish with these buffers before this frame's copy, clears and compute shaders write them",
-        );
-        let header: [u32; 11] = [0, 1, 0, 0, 0, b.faces, 0, 0, 0, 1, 1];
-        rec.update_buffer(&b.draw, 0, bytemuck::cast_slice(&header));
-        if once.is_some() {
-            rec.update_buffer(&b.edge_draw, 0, bytemuck::cast_slice(&[0u32, 1, 0, 0]));
-        }
-        rec.memory_barrier(
             vk::PipelineStageFlags2::COPY | vk::PipelineStageFlags2::CLEAR,
-            vk::AccessFlags2::TRANSFER_WRITE,
-            vk::PipelineStageFlags2::COMPUTE_SHADER,
-            vk::AccessFlags2::SHADER_STORAGE_READ | vk::AccessFlags2::SHADER_STORAGE_WRITE,
-            "the draw headers (vkCmdUpdateBuffer) land before the culling shaders' atomics read and add to them",
+            vk::AccessFlags2::NONE,
+            "write-after-read: the previous frame's culling and indirect draw finish with these buffers before this frame's copy and clear write them",
         );
-        rec.bind_compute_descriptor_set(&layouts.cull, 0, frame_set);
-        rec.bind_compute_descriptor_set(&layouts.cull, 1, &b.set);
-        rec.push_constants(
-            &layouts.cull,
-            vk::ShaderStageFlags::COMPUTE,
-            bytemuck::cast_slice(&[
-                reach,
-                once.map_or(0.0, |o| o.constant),
-                once.map_or(0.0, |o| o.slope),
-                0.0,
-            ]),
-        );
-        // The face test's first phase needs no depth: recorded before the depth copy, the
-        // first command that waits for the model pass to be drawn, it runs on lavapipe's
-        // compute threads while its rasterizer threads still draw the model.
         let occlusion = once.is_none_or(|o| o.occlusion);
-        let facing = match once {
-            None => 0,
-            Some(_) if occlusion => 1,
-            Some(_) => 2,
-        };
-        rec.bind_compute_pipeline(&c.facing[facing]);
-        rec.dispatch(b.faces.div_ceil(64));
-        let candidates_written = |rec: &Recorder<'_>, why: &str| {
-            rec.memory_barrier(
-                vk::PipelineStageFlags2::COMPUTE_SHADER,
-                vk::AccessFlags2::SHADER_STORAGE_WRITE,
-                vk::PipelineStageFlags2::COMPUTE_SHADER | vk::PipelineStageFlags2::DRAW_INDIRECT,
-                vk::AccessFlags2::SHADER_STORAGE_READ
-                    | vk::AccessFlags2::SHADER_STORAGE_WRITE
-                    | vk::AccessFlags2::INDIRECT_COMMAND_READ,
-                why,
-            )
-        };
         if occlusion {
             rec.image_barrier(
                 views.depth_image,
@@ -492,41 +412,70 @@ impl PreparedCull<'_> {
                 ImageBarrier::TRANSFER_SRC_TO_DEPTH,
                 "the copy finishes reading before the outline's depth tests read and write the image again",
             );
-            rec.memory_barrier(
-                vk::PipelineStageFlags2::COPY | vk::PipelineStageFlags2::COMPUTE_SHADER,
-                vk::AccessFlags2::TRANSFER_WRITE,
-                vk::PipelineStageFlags2::COMPUTE_SHADER,
-                vk::AccessFlags2::SHADER_STORAGE_READ | vk::AccessFlags2::SHADER_STORAGE_WRITE,
-                "the depth copy lands before the tiles read it, and the face test's first phase (whose shader binds the tiles and blocks) finishes before they are written",
-            );
-            let tiles_x = views.extent.width.div_ceil(TILE);
-            let tiles_y = views.extent.height.div_ceil(TILE);
-            let quads = views.extent.width.is_multiple_of(4);
-            rec.bind_compute_pipeline(&c.tiles[quads as usize]);
-            rec.dispatch((tiles_x * tiles_y).div_ceil(64));
+        }
+        let header: [u32; 7] = [0, 1, 0, 0, 0, b.faces, 0];
+        rec.update_buffer(&b.draw, 0, bytemuck::cast_slice(&header));
+        if once.is_some() {
+            rec.update_buffer(&b.edge_draw, 0, bytemuck::cast_slice(&[0u32, 1, 0, 0]));
+        }
+        rec.memory_barrier(
+            vk::PipelineStageFlags2::COPY | vk::PipelineStageFlags2::CLEAR,
+            vk::AccessFlags2::TRANSFER_WRITE,
+            vk::PipelineStageFlags2::COMPUTE_SHADER,
+            vk::AccessFlags2::SHADER_STORAGE_READ | vk::AccessFlags2::SHADER_STORAGE_WRITE,
+            "the draw header (vkCmdUpdateBuffer) and the depth copy land before the culling shaders read them",
+        );
+        rec.bind_compute_descriptor_set(&layouts.cull, 0, frame_set);
+        rec.bind_compute_descriptor_set(&layouts.cull, 1, &b.set);
+        rec.push_constants(
+            &layouts.cull,
+            vk::ShaderStageFlags::COMPUTE,
+            bytemuck::cast_slice(&[
+                reach,
+                once.map_or(0.0, |o| o.constant),
+                once.map_or(0.0, |o| o.slope),
+                0.0,
+            ]),
+        );
+        let between = |rec: &Recorder<'_>| {
             rec.memory_barrier(
                 vk::PipelineStageFlags2::COMPUTE_SHADER,
                 vk::AccessFlags2::SHADER_STORAGE_WRITE,
                 vk::PipelineStageFlags2::COMPUTE_SHADER,
                 vk::AccessFlags2::SHADER_STORAGE_READ,
-                "the tiles before the blocks are taken from them",
-            );
+                "one culling stage's output (tiles, blocks) before the next stage reads it",
+            )
+        };
+        if occlusion {
+            let tiles_x = views.extent.width.div_ceil(TILE);
+            let tiles_y = views.extent.height.div_ceil(TILE);
+            let quads = views.extent.width.is_multiple_of(4);
+            rec.bind_compute_pipeline(&c.tiles[quads as usize]);
+            rec.dispatch((tiles_x * tiles_y).div_ceil(64));
+            between(rec);
             rec.bind_compute_pipeline(&c.blocks);
             rec.dispatch((tiles_x.div_ceil(TILE) * tiles_y.div_ceil(TILE)).div_ceil(64));
-            candidates_written(
-                rec,
-                "the tiles, the blocks, the candidates, their count and workgroups, and their offsets before the depth test reads them (and writes offsets again)",
-            );
-            rec.bind_compute_pipeline(&c.depth[once.is_some() as usize]);
-            rec.dispatch_indirect(&b.draw, CANDIDATE_DISPATCH);
+            between(rec);
         }
+        let test = match once {
+            None => 0,
+            Some(EdgesOnce {
+                occlusion: true, ..
+            }) => 1,
+            Some(_) => 2,
+        };
+        rec.bind_compute_pipeline(&c.faces[test]);
+        rec.dispatch(b.faces.div_ceil(64));
         if once.is_some() {
-            candidates_written(
-                rec,
-                "every face's offset and the candidates (the face test) before the edge pass reads them and its neighbours' offsets",
+            rec.memory_barrier(
+                vk::PipelineStageFlags2::COMPUTE_SHADER,
+                vk::AccessFlags2::SHADER_STORAGE_WRITE,
+                vk::PipelineStageFlags2::COMPUTE_SHADER,
+                vk::AccessFlags2::SHADER_STORAGE_READ,
+                "every face's offset (the face test) before the edge pass reads its neighbours'",
             );
             rec.bind_compute_pipeline(&c.edges);
-            rec.dispatch_indirect(&b.draw, CANDIDATE_DISPATCH);
+            rec.dispatch(b.faces.div_ceil(64));
         }
         rec.memory_barrier(
             vk::PipelineStageFlags2::COMPUTE_SHADER,

@@ -96,37 +96,6 @@ impl<'a> Recorder<'a> {
                 .cmd_dispatch(self.cmd, groups.max(1), 1, 1)
         };
     }
-    /// Dispatches the compute pipeline bound with the workgroup counts a
-    /// `VkDispatchIndirectCommand` at byte `offset` of `buffer` holds, written by an earlier
-    /// dispatch (GL 4.3's `glDispatchComputeIndirect`; GL 3 had no compute stage). Zero
-    /// workgroups dispatch nothing.
-    pub fn dispatch_indirect(&self, buffer: &'a Buffer, offset: u64) {
-        self.log("vkCmdDispatchIndirect", || {
-            format!("workgroups written by the GPU at byte {offset}")
-        });
-        debug_assert!(
-            !self.rendering.get(),
-            "vkCmdDispatchIndirect inside rendering"
-        );
-        debug_assert!(
-            self.compute.get(),
-            "vkCmdDispatchIndirect with no compute pipeline bound"
-        );
-        debug_assert!(
-            offset.is_multiple_of(4),
-            "an indirect dispatch's offset is a multiple of 4"
-        );
-        Self::check_indirect(buffer, offset + 12);
-        // SAFETY: recording (`Recorder::new`) outside rendering with a compute pipeline
-        // bound; the buffer has INDIRECT_BUFFER usage and holds the 12-byte command at
-        // `offset`, a multiple of 4 (checked above in debug builds).
-        unsafe {
-            self.device
-                .raw()
-                .cmd_dispatch_indirect(self.cmd, buffer.raw(), offset)
-        };
-    }
-
     /// Writes `data` (at most 64 KiB, a multiple of 4 bytes) into `buffer` at `offset`
     /// (GL: `glBufferSubData`).
     pub fn update_buffer(&self, buffer: &'a Buffer, offset: u64, data: &[u8]) {
